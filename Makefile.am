@@ -1,0 +1,56 @@
+## Makefile.am — automake input for impcontact
+ACLOCAL_AMFLAGS = -I m4
+
+AM_CPPFLAGS = -I$(top_srcdir)/include -I$(top_srcdir)/src
+AM_CFLAGS = -std=c11 $(WARN_CFLAGS) $(GSL_CFLAGS) $(SAN_CFLAGS)
+AM_LDFLAGS = $(SAN_LDFLAGS)
+
+include_HEADERS = include/impcontact.h
+pkgconfigdir = $(libdir)/pkgconfig
+pkgconfig_DATA = impcontact.pc
+
+lib_LTLIBRARIES = libimpcontact.la
+libimpcontact_la_SOURCES = \
+	src/scene.c src/scene.h \
+	src/plan.c src/result.h \
+	src/microgeometry.c src/microgeometry.h \
+	src/discretisation.c src/discretisation.h \
+	src/disc_paper.c src/disc_spectral.c src/disc_winkler.c \
+	src/linsolve.c src/linsolve.h \
+	src/solver.c src/solver.h src/newton.c \
+	src/solve.c src/report.c src/convergence.c \
+	src/util.c src/util.h
+libimpcontact_la_LIBADD = $(SUNDIALS_LIBS) $(UMFPACK_LIBS) $(GSL_LIBS) -lm
+libimpcontact_la_LDFLAGS = -version-info $(IC_LT_VERSION) -export-symbols-regex '^ic_[a-z]' $(AM_LDFLAGS)
+
+bin_PROGRAMS = src/impcontact
+src_impcontact_SOURCES = src/impcontact.c
+src_impcontact_LDADD = libimpcontact.la
+
+# ---------------------------------------------------------------- tests
+# Unit tests link the library's objects directly (internal headers);
+# CLI tests drive the installed-style binary.
+TEST_LIBS = libimpcontact.la $(SUNDIALS_LIBS) $(UMFPACK_LIBS) $(GSL_LIBS) -lm
+check_PROGRAMS = tests/test_microgeometry tests/test_winkler tests/test_schemes tests/test_full
+tests_test_microgeometry_SOURCES = tests/test_microgeometry.c
+tests_test_microgeometry_LDFLAGS = -static
+tests_test_microgeometry_LDADD = $(TEST_LIBS)
+tests_test_winkler_SOURCES = tests/test_winkler.c
+tests_test_winkler_LDFLAGS = -static
+tests_test_winkler_LDADD = $(TEST_LIBS)
+tests_test_schemes_SOURCES = tests/test_schemes.c tests/tap.h
+tests_test_schemes_LDFLAGS = -static
+tests_test_schemes_LDADD = $(TEST_LIBS)
+tests_test_full_SOURCES = tests/test_full.c tests/tap.h
+tests_test_full_LDFLAGS = -static
+tests_test_full_LDADD = $(TEST_LIBS)
+
+TESTS = $(check_PROGRAMS) tests/cli.sh
+LOG_DRIVER = env AM_TAP_AWK='$(AWK)' $(SHELL) $(top_srcdir)/build-aux/tap-driver.sh
+TESTS_ENVIRONMENT = IMPCONTACT=$(abs_top_builddir)/src/impcontact srcdir=$(abs_top_srcdir); export IMPCONTACT srcdir;
+EXTRA_DIST = tests/cli.sh impcontact.pc.in README.md
+
+bench: src/impcontact
+	@echo "benchmarks: see bench/"
+
+.PHONY: bench

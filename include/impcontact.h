@@ -1,0 +1,103 @@
+/* include/impcontact.h — public interface of libimpcontact.
+ *
+ * Plane contact of a rigid cylinder on an elastic half-space whose boundary
+ * carries periodic micro-undulations (two-parameter boundary layer model).
+ *
+ * Every call that can fail returns an int status: IC_OK (0) or one of the
+ * IC_E* codes below; ic_strerror() names it.  Objects carry the detailed
+ * message of their last failure (ic_scene_message, ic_result_message).  The
+ * library never prints to stdout and never exits.  Distinct objects may be
+ * used from distinct threads at the same time.
+ */
+#ifndef IMPCONTACT_H
+#define IMPCONTACT_H
+
+#include <stddef.h>
+#include <stdio.h>
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+#define IC_VERSION_MAJOR 0
+#define IC_VERSION_MINOR 1
+#define IC_VERSION_PATCH 0
+
+enum {
+  IC_OK = 0,
+  IC_EINVAL = 1,   /* invalid scene, key or value */
+  IC_ENOMEM = 2,   /* out of memory */
+  IC_EIO = 3,      /* a file could not be read or written */
+  IC_ENOCONV = 4,  /* an iteration did not converge */
+  IC_ESING = 5,    /* singular or too ill-conditioned system */
+  IC_ETOL = 6,     /* the requested tolerance could not be met */
+  IC_ENONFINITE = 7, /* NaN or Inf met in a computed value */
+  IC_EUNSUP = 8,   /* combination of options not supported */
+  IC_ENOTFOUND = 9 /* no such key or value */
+};
+
+const char *ic_strerror(int status);
+const char *ic_version(void);
+
+/* Input/usage errors versus "no trustworthy answer": helps map to exit codes. */
+int ic_status_is_input_error(int status);
+
+/* ---------------------------------------------------------------- scenes */
+
+typedef struct ic_scene ic_scene;
+
+int ic_scene_new(ic_scene **out);
+void ic_scene_free(ic_scene *sc);
+
+/* Parse an INI scene file ("-" reads standard input).  Keys given earlier by
+ * ic_scene_set are not overridden by the file; later ones override it. */
+int ic_scene_read_file(ic_scene *sc, const char *path);
+/* Parse scene text; name is used in messages (e.g. "<builtin>"). */
+int ic_scene_read_string(ic_scene *sc, const char *text, const char *name);
+/* Set "section.key" to value (as if written in a scene file; overrides). */
+int ic_scene_set(ic_scene *sc, const char *section_key, const char *value);
+/* The built-in default scene (the steel example). */
+int ic_scene_load_default(ic_scene *sc);
+/* Message of the last failure on this scene ("" if none). */
+const char *ic_scene_message(const ic_scene *sc);
+
+/* Known keys, for documentation and completion: i = 0, 1, ... until NULL. */
+const char *ic_scene_key_name(size_t i);   /* "section.key" */
+const char *ic_scene_key_help(size_t i);   /* one line: unit, default, range */
+
+/* --------------------------------------------------------------- results */
+
+typedef struct ic_result ic_result;
+
+/* Solve the scene.  *out is allocated even on failure (except IC_ENOMEM),
+ * carrying the failure message; free it with ic_result_free. */
+int ic_solve(const ic_scene *sc, ic_result **out);
+void ic_result_free(ic_result *r);
+const char *ic_result_message(const ic_result *r);
+
+/* Named scalar results ("lam", "a0", "alpha0", "time_s", ...).
+ * IC_ENOTFOUND when the scene did not produce that value. */
+int ic_result_get(const ic_result *r, const char *name, double *value);
+/* Dimensionless pressure p*(s), |s| <= 1 (zero outside). */
+int ic_result_pressure(const ic_result *r, double s, double *p);
+/* Number and text of warnings (contact-assumption checks, model premises). */
+size_t ic_result_warning_count(const ic_result *r);
+const char *ic_result_warning(const ic_result *r, size_t i);
+
+typedef enum { IC_FORMAT_TEXT = 0, IC_FORMAT_JSON = 1, IC_FORMAT_TSV = 2 } ic_format;
+
+/* Write the report of a successful solve to the stream the caller owns. */
+int ic_result_write(const ic_result *r, FILE *f, ic_format format);
+
+/* ---------------------------------------------------- convergence study */
+
+/* Table of n, error estimate, error against the finest solve and time for
+ * every method; written in the given format. */
+int ic_convergence_write(const ic_scene *sc, FILE *f, ic_format format, char *msg,
+                         size_t msglen);
+
+#ifdef __cplusplus
+}
+#endif
+
+#endif

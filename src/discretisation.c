@@ -1,0 +1,20 @@
+/* src/discretisation.c — allocation of a discretisation of any type. */
+#include "config.h"
+
+#include <string.h>
+
+#include "discretisation.h"
+#include "impcontact.h"
+
+int ic_disc_init(ic_disc *d, const ic_disc_type *type, size_t n) {
+  memset(d, 0, sizeof *d);
+  if (n < type->n_min || n > type->n_max) return IC_EINVAL;
+  d->type = type;
+  d->n = n;
+  return type->init(d);
+}
+
+void ic_disc_release(ic_disc *d) {
+  if (d->type && d->state) d->type->release(d);
+  d->state = NULL;
+}

@@ -1,0 +1,79 @@
+/* src/linsolve.c — LU factorisation of the dense system blocks by UMFPACK. */
+#include "config.h"
+
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include <suitesparse/umfpack.h>
+
+#include "impcontact.h"
+#include "linsolve.h"
+
+struct ic_lu {
+  size_t m;
+  int *Ap, *Ai;
+  double *Ax;
+  void *symbolic, *numeric;
+  double control[UMFPACK_CONTROL];
+  size_t symbolic_count;
+};
+
+int ic_lu_new(ic_lu **out, size_t m) {
+  ic_lu *lu = calloc(1, sizeof *lu);
+  if (!lu) return IC_ENOMEM;
+  lu->m = m;
+  lu->Ap = malloc((m + 1) * sizeof(int));
+  lu->Ai = malloc(m * m * sizeof(int));
+  lu->Ax = malloc(m * m * sizeof(double));
+  if (!lu->Ap || !lu->Ai || !lu->Ax) {
+    ic_lu_free(lu);
+    return IC_ENOMEM;
+  }
+  /* Full pattern, explicit zeros kept: the structure is the same for every
+   * value set, which is what lets the symbolic object be reused. */
+  for (size_t j = 0; j <= m; j++) lu->Ap[j] = (int)(j * m);
+  for (size_t j = 0; j < m; j++)
+    for (size_t i = 0; i < m; i++) lu->Ai[j * m + i] = (int)i;
+  umfpack_di_defaults(lu->control);
+  *out = lu;
+  return IC_OK;
+}
+
+void ic_lu_free(ic_lu *lu) {
+  if (!lu) return;
+  if (lu->numeric) umfpack_di_free_numeric(&lu->numeric);
+  if (lu->symbolic) umfpack_di_free_symbolic(&lu->symbolic);
+  free(lu->Ap), free(lu->Ai), free(lu->Ax), free(lu);
+}
+
+size_t ic_lu_symbolic_count(const ic_lu *lu) { return lu->symbolic_count; }
+
+int ic_lu_factor(ic_lu *lu, const double *A, double *rcond) {
+  size_t m = lu->m;
+  double info[UMFPACK_INFO];
+  for (size_t k = 0; k < m * m; k++)
+    if (!isfinite(A[k])) return IC_ENONFINITE;
+  memcpy(lu->Ax, A, m * m * sizeof(double));
+  if (!lu->symbolic) {
+    int st = umfpack_di_symbolic((int)m, (int)m, lu->Ap, lu->Ai, lu->Ax, &lu->symbolic,
+                                 lu->control, info);
+    if (st != UMFPACK_OK) return st == UMFPACK_ERROR_out_of_memory ? IC_ENOMEM : IC_ESING;
+    lu->symbolic_count++;
+  }
+  if (lu->numeric) umfpack_di_free_numeric(&lu->numeric);
+  int st = umfpack_di_numeric(lu->Ap, lu->Ai, lu->Ax, lu->symbolic, &lu->numeric, lu->control,
+                              info);
+  if (rcond) *rcond = info[UMFPACK_RCOND];
+  if (st == UMFPACK_WARNING_singular_matrix) return IC_ESING;
+  if (st != UMFPACK_OK) return st == UMFPACK_ERROR_out_of_memory ? IC_ENOMEM : IC_ESING;
+  return IC_OK;
+}
+
+int ic_lu_solve(ic_lu *lu, const double *b, double *x) {
+  double info[UMFPACK_INFO];
+  int st = umfpack_di_solve(UMFPACK_A, lu->Ap, lu->Ai, lu->Ax, x, b, lu->numeric, lu->control,
+                            info);
+  if (st == UMFPACK_WARNING_singular_matrix) return IC_ESING;
+  return st == UMFPACK_OK ? IC_OK : IC_ESING;
+}

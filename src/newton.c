@@ -1,0 +1,378 @@
+/* src/newton.c — the full problem (load given, a0 unknown) at one resolution level.
+ *
+ * Unknowns u = (x_0 .. x_{m-2}, rho), rho = a0/a_H; lam = rho^2 (MATH.md §3).
+ * The layer parameters follow rho: alpha0 = Ahat/rho and coef = Chat rho^cpow
+ * (beta0 = Bhat rho, or kappa = Khat/rho for Winkler), so
+ *
+ *   F(u) = (M0 + coef(rho) K(alpha0(rho))) x(u) - b,   x(u) = (u_0 .. u_{m-2}, rho^2),
+ *
+ * is the discretised equation, condition (24) and — built into every basis —
+ * condition (25), as one nonlinear system of size m.
+ *
+ * KINSOL solves it by Newton–Krylov (SPGMR, line search).  The Jacobian is
+ *
+ *   J = [ A(:, 0..m-2) | 2 rho A(:, m-1) + (dcoef/drho K + coef dK/dalpha dalpha/drho) x ],
+ *
+ * applied exactly by jtimes (the matrices are assembled anyway).  The
+ * preconditioner is J without the alpha0/beta0 coupling of the last column,
+ * i.e. the dense block A(rho) with its lam column scaled by 2 rho, factored by
+ * UMFPACK (symbolic analysis once per level, numeric refactorisation in
+ * psetup, solves in psolve).  It differs from J by a rank-one term, so SPGMR
+ * converges in about two iterations.
+ *
+ * The independent second path (solver.nonlinear = bracket) solves the scalar
+ * equation rho^2 = Lambda(Ahat/rho, Chat rho^cpow) by Brent's method (GSL)
+ * over linear solves.
+ */
+#include "config.h"
+
+#include <math.h>
+#include <stdio.h>
+#include <string.h>
+
+#include <gsl/gsl_errno.h>
+#include <gsl/gsl_roots.h>
+#include <kinsol/kinsol.h>
+#include <nvector/nvector_serial.h>
+#include <sundials/sundials_context.h>
+#include <sunlinsol/sunlinsol_spgmr.h>
+
+#include "impcontact.h"
+#include "solver.h"
+
+#if SUNDIALS_VERSION_MAJOR >= 7
+#define IC_SUN_COMM_NULL SUN_COMM_NULL
+typedef sunbooleantype ic_sunbool;
+#else
+#define IC_SUN_COMM_NULL NULL
+typedef booleantype ic_sunbool;
+#endif
+
+typedef struct {
+  ic_level *L;
+  ic_scaling sc;
+  char *msg;
+  size_t msglen;
+  char kinsol_msg[512];
+} full_data;
+
+static double coef_of(const ic_scaling *sc, double rho) { return sc->Chat * pow(rho, sc->cpow); }
+static double alpha_of(const ic_scaling *sc, double rho) { return sc->Ahat / rho; }
+
+/* x(u) into L->work. */
+static void expand(const ic_level *L, const double *u, double *x) {
+  memcpy(x, u, (L->m - 1) * sizeof(double));
+  x[L->m - 1] = u[L->m - 1] * u[L->m - 1];
+}
+
+static int assemble_at(full_data *fd, double rho, int want_dK) {
+  ic_level *L = fd->L;
+  if (!(rho > 0) || !isfinite(rho)) return 1; /* recoverable: KINSOL backtracks */
+  return ic_level_kernel(L, alpha_of(&fd->sc, rho), want_dK) ? -1 : 0;
+}
+
+static int full_residual(N_Vector uu, N_Vector ff, void *data) {
+  full_data *fd = data;
+  ic_level *L = fd->L;
+  size_t m = L->m;
+  double *u = N_VGetArrayPointer(uu), *f = N_VGetArrayPointer(ff), *x = L->work;
+  double rho = u[m - 1];
+  int st = assemble_at(fd, rho, 0);
+  if (st) return st;
+  double coef = coef_of(&fd->sc, rho);
+  expand(L, u, x);
+  for (size_t i = 0; i < m; i++) f[i] = -L->b[i];
+  for (size_t j = 0; j < m; j++) {
+    const double *c0 = L->M0 + j * m, *ck = L->K + j * m;
+    double xj = x[j];
+    if (xj == 0.0) continue;
+    for (size_t i = 0; i < m; i++) f[i] += (c0[i] + coef * ck[i]) * xj;
+  }
+  for (size_t i = 0; i < m; i++)
+    if (!isfinite(f[i])) return 1;
+  return 0;
+}
+
+static int full_jtimes(N_Vector vv, N_Vector Jv, N_Vector uu, ic_sunbool *new_u, void *data) {
+  full_data *fd = data;
+  ic_level *L = fd->L;
+  size_t m = L->m;
+  (void)new_u;
+  double *u = N_VGetArrayPointer(uu), *v = N_VGetArrayPointer(vv), *jv = N_VGetArrayPointer(Jv);
+  double rho = u[m - 1];
+  int st = assemble_at(fd, rho, 1);
+  if (st) return st;
+  double coef = coef_of(&fd->sc, rho), alpha = alpha_of(&fd->sc, rho);
+  double dcoef = fd->sc.cpow * coef / rho, dalpha = -alpha / rho;
+  double *x = L->work;
+  expand(L, u, x);
+  memset(jv, 0, m * sizeof(double));
+  for (size_t j = 0; j < m; j++) {
+    const double *c0 = L->M0 + j * m, *ck = L->K + j * m, *cd = L->dK + j * m;
+    double vj = j == m - 1 ? 2.0 * rho * v[j] : v[j];
+    double xr = x[j] * v[m - 1]; /* coupling through alpha0 and coef */
+    for (size_t i = 0; i < m; i++)
+      jv[i] += (c0[i] + coef * ck[i]) * vj + (dcoef * ck[i] + coef * dalpha * cd[i]) * xr;
+  }
+  return 0;
+}
+
+static int full_psetup(N_Vector uu, N_Vector us, N_Vector ff, N_Vector fs, void *data) {
+  full_data *fd = data;
+  ic_level *L = fd->L;
+  size_t m = L->m;
+  (void)us, (void)ff, (void)fs;
+  double rho = N_VGetArrayPointer(uu)[m - 1];
+  int st = assemble_at(fd, rho, 0);
+  if (st) return st;
+  double coef = coef_of(&fd->sc, rho);
+  for (size_t k = 0; k < m * m; k++) L->A[k] = L->M0[k] + coef * L->K[k];
+  for (size_t i = 0; i < m; i++) L->A[i + (m - 1) * m] *= 2.0 * rho;
+  st = ic_lu_factor(L->lu, L->A, &L->rcond);
+  return st == IC_OK ? 0 : (st == IC_ESING ? 1 : -1);
+}
+
+static int full_psolve(N_Vector uu, N_Vector us, N_Vector ff, N_Vector fs, N_Vector vv,
+                       void *data) {
+  full_data *fd = data;
+  ic_level *L = fd->L;
+  (void)uu, (void)us, (void)ff, (void)fs;
+  double *v = N_VGetArrayPointer(vv), *y = L->work + L->m;
+  if (ic_lu_solve(L->lu, v, y)) return 1;
+  memcpy(v, y, L->m * sizeof(double));
+  return 0;
+}
+
+#if SUNDIALS_VERSION_MAJOR < 7
+static void kinsol_quiet(int code, const char *module, const char *function, char *text,
+                         void *data) {
+  full_data *fd = data;
+  (void)code, (void)module;
+  snprintf(fd->kinsol_msg, sizeof fd->kinsol_msg, "%s: %s", function, text);
+}
+#endif
+
+/* KINSOL's return flags in words. */
+static const char *kinsol_sentence(int flag) {
+  switch (flag) {
+  case KIN_MEM_FAIL: return "KINSOL ran out of memory";
+  case KIN_ILL_INPUT: return "KINSOL rejected its input";
+  case KIN_LINESEARCH_NONCONV:
+    return "the line search could not find a step that reduces the residual enough";
+  case KIN_MAXITER_REACHED: return "Newton's method did not converge within the iteration limit";
+  case KIN_MXNEWT_5X_EXCEEDED:
+    return "five successive Newton steps were longer than the maximum step (the iteration diverges)";
+  case KIN_LINESEARCH_BCFAIL: return "the line search failed its beta condition repeatedly";
+  case KIN_LINSOLV_NO_RECOVERY: return "the Krylov solver failed and could not recover";
+  case KIN_LINIT_FAIL: return "the linear solver could not be initialised";
+  case KIN_LSETUP_FAIL: return "the preconditioner setup (UMFPACK factorisation) failed";
+  case KIN_LSOLVE_FAIL: return "the preconditioned Krylov solve failed";
+  case KIN_SYSFUNC_FAIL: return "the residual could not be evaluated";
+  case KIN_FIRST_SYSFUNC_ERR: return "the residual failed at the initial guess";
+  case KIN_REPTD_SYSFUNC_ERR: return "the residual failed repeatedly";
+  case KIN_STEP_LT_STPTOL: return "Newton's steps became smaller than the step tolerance";
+  default: return "KINSOL failed";
+  }
+}
+
+/* One KINSOL run from u (in L->x form: x[m-1] = rho on entry and exit). */
+static int kinsol_run(full_data *fd, SUNContext ctx, double *rho_io, ic_nonlinear_stats *stats) {
+  ic_level *L = fd->L;
+  size_t m = L->m;
+  int result = IC_ENOMEM;
+  void *kmem = NULL;
+  SUNLinearSolver LS = NULL;
+  N_Vector u = N_VNew_Serial((sunindextype)m, ctx);
+  N_Vector scale = N_VNew_Serial((sunindextype)m, ctx);
+  N_Vector constraints = N_VNew_Serial((sunindextype)m, ctx);
+  if (!u || !scale || !constraints) goto done;
+  double *ud = N_VGetArrayPointer(u);
+  memcpy(ud, L->x, m * sizeof(double));
+  ud[m - 1] = *rho_io;
+  N_VConst(1.0, scale);
+  N_VConst(0.0, constraints);
+  N_VGetArrayPointer(constraints)[m - 1] = 2.0; /* rho > 0 */
+  kmem = KINCreate(ctx);
+  if (!kmem) goto done;
+#if SUNDIALS_VERSION_MAJOR < 7
+  KINSetErrHandlerFn(kmem, kinsol_quiet, fd);
+#endif
+  LS = SUNLinSol_SPGMR(u, SUN_PREC_RIGHT, 20, ctx);
+  if (!LS) goto done;
+  result = IC_ENOCONV;
+  if (KINInit(kmem, full_residual, u) != KIN_SUCCESS || KINSetUserData(kmem, fd) != KIN_SUCCESS ||
+      KINSetLinearSolver(kmem, LS, NULL) != KIN_SUCCESS ||
+      KINSetPreconditioner(kmem, full_psetup, full_psolve) != KIN_SUCCESS ||
+      KINSetJacTimesVecFn(kmem, full_jtimes) != KIN_SUCCESS ||
+      KINSetConstraints(kmem, constraints) != KIN_SUCCESS ||
+      KINSetFuncNormTol(kmem, 1e-13) != KIN_SUCCESS ||
+      KINSetScaledStepTol(kmem, 1e-15) != KIN_SUCCESS ||
+      KINSetMaxSetupCalls(kmem, 1) != KIN_SUCCESS || KINSetNumMaxIters(kmem, 100) != KIN_SUCCESS) {
+    snprintf(fd->msg, fd->msglen, "KINSOL could not be set up");
+    goto done;
+  }
+  int flag = KINSol(kmem, u, KIN_LINESEARCH, scale, scale);
+  long nni = 0, nli = 0, npe = 0, nfe = 0;
+  double fnorm = NAN;
+  KINGetNumNonlinSolvIters(kmem, &nni);
+  KINGetNumLinIters(kmem, &nli);
+  KINGetNumPrecEvals(kmem, &npe);
+  KINGetNumFuncEvals(kmem, &nfe);
+  KINGetFuncNorm(kmem, &fnorm);
+  stats->nni += nni, stats->nli += nli, stats->npe += npe, stats->nfe += nfe;
+  stats->fnorm = fnorm;
+  stats->flag = flag;
+  /* A step below tolerance at a residual near rounding is convergence. */
+  int ok = flag == KIN_SUCCESS || flag == KIN_INITIAL_GUESS_OK ||
+           (flag == KIN_STEP_LT_STPTOL && fnorm < 1e-10);
+  if (!ok) {
+    snprintf(fd->msg, fd->msglen, "Newton–Krylov failed (KINSOL flag %d): %s", flag,
+             kinsol_sentence(flag));
+    goto done;
+  }
+  memcpy(L->x, ud, m * sizeof(double));
+  *rho_io = ud[m - 1];
+  L->x[m - 1] = ud[m - 1] * ud[m - 1];
+  result = IC_OK;
+done:
+  if (kmem) KINFree(&kmem);
+  if (LS) SUNLinSolFree(LS);
+  if (u) N_VDestroy(u);
+  if (scale) N_VDestroy(scale);
+  if (constraints) N_VDestroy(constraints);
+  return result;
+}
+
+static int solve_kinsol(ic_level *L, const ic_scaling *sc, double *rho_io,
+                        ic_nonlinear_stats *stats, char *msg, size_t msglen) {
+  full_data fd = {.L = L, .sc = *sc, .msg = msg, .msglen = msglen};
+  SUNContext ctx = NULL;
+  if (SUNContext_Create(IC_SUN_COMM_NULL, &ctx) != 0) return IC_ENOMEM;
+  /* Initial pressure: the linear solve at the start width. */
+  double rho = *rho_io;
+  int st = ic_level_solve_linear(L, coef_of(sc, rho), alpha_of(sc, rho));
+  if (st == IC_OK) st = kinsol_run(&fd, ctx, &rho, stats);
+  if (st == IC_ENOCONV) {
+    /* Continuation in load from a Hertz-like state: a_H -> sigma a_H scales
+     * Ahat by 1/sigma and Chat by sigma^cpow; sigma -> 0 (two-parameter) or
+     * sigma -> inf (Winkler) makes the layer term vanish and rho -> 1. */
+    char first[512];
+    snprintf(first, sizeof first, "%s", msg);
+    double lsig = sc->cpow > 0 ? -4.0 : 4.0, step = -lsig / 8.0;
+    rho = 1.0;
+    ic_scaling s2 = *sc;
+    st = IC_OK;
+    int steps = 0, halvings = 0;
+    for (;;) {
+      double sigma = pow(10.0, lsig);
+      s2.Ahat = sc->Ahat / sigma;
+      s2.Chat = sc->Chat * pow(sigma, sc->cpow);
+      fd.sc = s2;
+      double r = rho;
+      if (steps == 0) st = ic_level_solve_linear(L, coef_of(&s2, r), alpha_of(&s2, r));
+      if (st == IC_OK) st = kinsol_run(&fd, ctx, &r, stats);
+      steps++;
+      if (st == IC_OK) {
+        rho = r;
+        if (lsig == 0.0) break;
+        lsig += step;
+        if ((step > 0 && lsig > 0) || (step < 0 && lsig < 0)) lsig = 0.0;
+      } else if (st == IC_ENOCONV && halvings < 20 && steps > 1) {
+        lsig -= step, step *= 0.5, lsig += step, halvings++;
+      } else {
+        snprintf(msg, msglen, "%s; continuation in load also failed", first);
+        break;
+      }
+    }
+    stats->continuation_steps = steps;
+  }
+  if (st == IC_OK) *rho_io = rho;
+  SUNContext_Free(&ctx);
+  return st;
+}
+
+typedef struct {
+  ic_level *L;
+  const ic_scaling *sc;
+  int status;
+} bracket_data;
+
+static double bracket_f(double rho, void *p) {
+  bracket_data *bd = p;
+  if (bd->status) return NAN;
+  bd->status = ic_level_solve_linear(bd->L, coef_of(bd->sc, rho), alpha_of(bd->sc, rho));
+  if (bd->status) return NAN;
+  return bd->L->x[bd->L->m - 1] - rho * rho;
+}
+
+static int solve_bracket(ic_level *L, const ic_scaling *sc, double *rho_io,
+                         ic_nonlinear_stats *stats, char *msg, size_t msglen) {
+  bracket_data bd = {L, sc, 0};
+  /* lam >= 1 whenever the layer adds compliance, and lam -> 1 as rho -> inf or
+   * rho -> 0 (MATH.md §2), so f(rho) = lam - rho^2 changes sign on [lo, hi]. */
+  double lo = 1.0, hi = 2.0, flo = bracket_f(lo, &bd), fhi;
+  if (bd.status) return bd.status;
+  if (flo == 0.0) {
+    *rho_io = 1.0;
+    return IC_OK;
+  }
+  if (flo > 0) {
+    for (;;) {
+      fhi = bracket_f(hi, &bd);
+      if (bd.status) return bd.status;
+      if (fhi <= 0) break;
+      lo = hi, flo = fhi, hi *= 2.0;
+      if (hi > 1e8) {
+        snprintf(msg, msglen, "no bracket for a0/a_H found up to 1e8");
+        return IC_ENOCONV;
+      }
+    }
+  } else {
+    hi = 1.0, fhi = flo, lo = 0.5;
+    for (;;) {
+      flo = bracket_f(lo, &bd);
+      if (bd.status) return bd.status;
+      if (flo >= 0) break;
+      hi = lo, fhi = flo, lo *= 0.5;
+      if (lo < 1e-8) {
+        snprintf(msg, msglen, "no bracket for a0/a_H found down to 1e-8");
+        return IC_ENOCONV;
+      }
+    }
+  }
+  gsl_function F = {bracket_f, &bd};
+  gsl_root_fsolver *rs = gsl_root_fsolver_alloc(gsl_root_fsolver_brent);
+  if (!rs) return IC_ENOMEM;
+  int st = gsl_root_fsolver_set(rs, &F, lo, hi);
+  int it = 0, result = IC_ENOCONV;
+  while (st == GSL_SUCCESS && it < 200) {
+    it++;
+    st = gsl_root_fsolver_iterate(rs);
+    if (bd.status) break;
+    double a = gsl_root_fsolver_x_lower(rs), b = gsl_root_fsolver_x_upper(rs);
+    if (gsl_root_test_interval(a, b, 0.0, 1e-14) == GSL_SUCCESS) {
+      result = IC_OK;
+      break;
+    }
+  }
+  double root = gsl_root_fsolver_root(rs);
+  gsl_root_fsolver_free(rs);
+  stats->bracket_iterations = it;
+  if (bd.status) return bd.status;
+  if (result != IC_OK) {
+    snprintf(msg, msglen, "Brent's method did not converge in %d iterations", it);
+    return result;
+  }
+  /* Leave the level holding the solution at the root. */
+  bd.status = 0;
+  bracket_f(root, &bd);
+  if (bd.status) return bd.status;
+  *rho_io = root;
+  return IC_OK;
+}
+
+int ic_level_solve_full(ic_level *L, const ic_scaling *sc, int use_bracket, double *rho_io,
+                        ic_nonlinear_stats *stats, char *msg, size_t msglen) {
+  return use_bracket ? solve_bracket(L, sc, rho_io, stats, msg, msglen)
+                     : solve_kinsol(L, sc, rho_io, stats, msg, msglen);
+}

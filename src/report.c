@@ -1,0 +1,271 @@
+/* src/report.c — the last pipeline stage: named values, text, JSON and TSV reports. */
+#include "config.h"
+
+#include <math.h>
+#include <stdio.h>
+#include <string.h>
+
+#include "result.h"
+
+static const char *problem_name(const ic_result *r) {
+  return r->plan.problem == IC_PROBLEM_FULL ? "full" : "simplified";
+}
+
+static const char *model_name(const ic_result *r) {
+  switch (r->plan.model) {
+  case IC_MODEL_HERTZ: return "hertz";
+  case IC_MODEL_WINKLER: return "winkler";
+  default: return "two-parameter";
+  }
+}
+
+static const char *method_name(const ic_result *r) {
+  return r->plan.model == IC_MODEL_HERTZ ? "closed-form" : r->plan.disc->name;
+}
+
+static const struct {
+  unsigned bit;
+  const char *name;
+} stage_names[] = {
+    {IC_STAGE_SCENE, "scene"},
+    {IC_STAGE_MICROGEOMETRY, "microgeometry"},
+    {IC_STAGE_PARAMETERS, "parameters"},
+    {IC_STAGE_HERTZ, "hertz"},
+    {IC_STAGE_DISCRETISATION, "discretisation"},
+    {IC_STAGE_LINEAR, "linear-solve"},
+    {IC_STAGE_NEWTON, "newton"},
+    {IC_STAGE_BRACKET, "bracket"},
+    {IC_STAGE_CHECKS, "checks"},
+    {IC_STAGE_REPORT, "report"},
+};
+
+typedef struct {
+  const char *name;
+  double value;
+  int present;
+} named;
+
+/* Every scalar a result can carry, with whether this scene produced it. */
+static size_t collect(const ic_result *r, named *out) {
+  const ic_plan *p = &r->plan;
+  int phys = p->physical, full = p->problem == IC_PROBLEM_FULL;
+  int disc = r->have_level, layer2 = p->model == IC_MODEL_TWO_PARAMETER;
+  int tk = phys && p->model != IC_MODEL_HERTZ;
+  size_t n = 0;
+#define PUT(nm, v, pr) (out[n++] = (named){nm, (double)(v), (pr)})
+  PUT("alpha0", r->alpha0, p->model != IC_MODEL_WINKLER);
+  PUT("beta0", r->beta0, p->model != IC_MODEL_WINKLER);
+  PUT("kappa", r->kappa, p->model == IC_MODEL_WINKLER);
+  PUT("lam", r->lam, 1);
+  PUT("P_over_PH", 1.0 / r->lam, 1);
+  PUT("a0_over_aH", r->rho, 1);
+  PUT("pstar_max", r->pstar_max, 1);
+  PUT("n", r->n, disc);
+  PUT("time_s", r->time_s, 1);
+  PUT("rcond", r->rcond, disc);
+  PUT("a0", r->a0, phys);
+  PUT("a_H", r->a_H, phys);
+  PUT("P", r->P, phys);
+  PUT("P_H", r->P_H, phys);
+  PUT("p_max", r->p_max, phys);
+  PUT("p_H_max", r->p_H_max, phys);
+  PUT("t", p->t, tk);
+  PUT("k", p->k, tk);
+  PUT("ell", r->ell, tk && layer2);
+  PUT("mu", p->mu, phys);
+  PUT("lambda", p->lambda, phys);
+  PUT("E", p->E, phys);
+  PUT("nu", p->nu, phys);
+  PUT("R", p->R, phys);
+  PUT("time_microgeometry_s", r->time_microgeometry_s, p->averaging);
+  PUT("error_estimate.lam", r->est_lam, r->have_estimate);
+  PUT("error_estimate.a0", r->est_a0, r->have_estimate && full);
+  PUT("error_estimate.p_max", r->est_pmax, r->have_estimate);
+#undef PUT
+  return n;
+}
+
+int ic_result_get(const ic_result *r, const char *name, double *value) {
+  named v[40];
+  if (r->status) return r->status;
+  size_t n = collect(r, v);
+  for (size_t i = 0; i < n; i++)
+    if (!strcmp(v[i].name, name)) {
+      if (!v[i].present) return IC_ENOTFOUND;
+      *value = v[i].value;
+      return IC_OK;
+    }
+  if (!strcmp(name, "kinsol.nonlinear_iterations") && r->have_nonlinear && !r->plan.bracket) {
+    *value = (double)r->nl.nni;
+    return IC_OK;
+  }
+  return IC_ENOTFOUND;
+}
+
+static void json_num(FILE *f, double v) {
+  if (isfinite(v))
+    fprintf(f, "%.17g", v);
+  else
+    fputs("null", f);
+}
+
+static void json_str(FILE *f, const char *s) {
+  fputc('"', f);
+  for (; *s; s++) {
+    unsigned char c = (unsigned char)*s;
+    if (c == '"' || c == '\\')
+      fprintf(f, "\\%c", c);
+    else if (c < 0x20)
+      fprintf(f, "\\u%04x", c);
+    else
+      fputc(c, f);
+  }
+  fputc('"', f);
+}
+
+static void pressure_point(const ic_result *r, size_t i, double *s, double *ps) {
+  size_t npts = r->plan.points;
+  *s = -1.0 + 2.0 * (double)i / (double)(npts - 1);
+  ic_result_pressure(r, *s, ps);
+}
+
+static void write_json(const ic_result *r, FILE *f) {
+  named v[40];
+  size_t n = collect(r, v);
+  fprintf(f, "{\n  \"problem\": \"%s\",\n  \"model\": \"%s\",\n  \"method\": \"%s\"",
+          problem_name(r), model_name(r), method_name(r));
+  for (size_t i = 0; i < n; i++) {
+    if (!v[i].present || strchr(v[i].name, '.')) continue;
+    fprintf(f, ",\n  \"%s\": ", v[i].name);
+    if (!strcmp(v[i].name, "n"))
+      fprintf(f, "%zu", r->n);
+    else
+      json_num(f, v[i].value);
+  }
+  if (!r->have_level) fputs(",\n  \"n\": null", f);
+  fputs(",\n  \"error_estimate\": ", f);
+  if (r->have_estimate) {
+    fputs("{\"lam\": ", f);
+    json_num(f, r->est_lam);
+    if (r->plan.problem == IC_PROBLEM_FULL) {
+      fputs(", \"a0\": ", f);
+      json_num(f, r->est_a0);
+    }
+    fputs(", \"p_max\": ", f);
+    json_num(f, r->est_pmax);
+    fputs("}", f);
+  } else
+    fputs("null", f);
+  if (r->plan.averaging)
+    fprintf(f, ",\n  \"averages\": {\"a\": %.17g, \"a_hp\": %.17g, \"a_hp2\": %.17g, \"a33\": %.17g}",
+            r->avg.a, r->avg.a_hp, r->avg.a_hp2, r->avg.a33);
+  if (r->have_nonlinear && !r->plan.bracket)
+    fprintf(f,
+            ",\n  \"kinsol\": {\"nonlinear_iterations\": %ld, \"linear_iterations\": %ld, "
+            "\"preconditioner_setups\": %ld, \"function_evaluations\": %ld, \"residual_norm\": "
+            "%.6g, \"flag\": %d, \"continuation\": %s, \"continuation_steps\": %d}",
+            r->nl.nni, r->nl.nli, r->nl.npe, r->nl.nfe, r->nl.fnorm, r->nl.flag,
+            r->nl.continuation_steps ? "true" : "false", r->nl.continuation_steps);
+  if (r->have_nonlinear && r->plan.bracket)
+    fprintf(f, ",\n  \"bracket\": {\"iterations\": %d}", r->nl.bracket_iterations);
+  fputs(",\n  \"stages\": [", f);
+  int first = 1;
+  for (size_t i = 0; i < sizeof stage_names / sizeof *stage_names; i++)
+    if (r->stages & stage_names[i].bit) {
+      fprintf(f, "%s\"%s\"", first ? "" : ", ", stage_names[i].name);
+      first = 0;
+    }
+  fputs("],\n  \"warnings\": [", f);
+  for (size_t i = 0; i < r->nwarnings; i++) {
+    if (i) fputs(", ", f);
+    json_str(f, r->warnings[i]);
+  }
+  fputs("]", f);
+  if (r->plan.pressure) {
+    fputs(",\n  \"pressure\": [", f);
+    for (size_t i = 0; i < r->plan.points; i++) {
+      double s, ps;
+      pressure_point(r, i, &s, &ps);
+      fprintf(f, "%s[%.17g, %.17g]", i ? ", " : "", s, ps);
+    }
+    fputs("]", f);
+  }
+  fputs("\n}\n", f);
+}
+
+static void write_tsv(const ic_result *r, FILE *f) {
+  int phys = r->plan.physical;
+  fputs(phys ? "x_m\tp_Pa\n" : "s\tp_star\n", f);
+  for (size_t i = 0; i < r->plan.points; i++) {
+    double s, ps;
+    pressure_point(r, i, &s, &ps);
+    if (phys)
+      fprintf(f, "%.10g\t%.10g\n", s * r->a0, ps * r->P / r->a0);
+    else
+      fprintf(f, "%.10g\t%.10g\n", s, ps);
+  }
+}
+
+static void write_text(const ic_result *r, FILE *f) {
+  const ic_plan *p = &r->plan;
+  fprintf(f, "impcontact: %s problem, %s model", problem_name(r), model_name(r));
+  if (r->have_level) fprintf(f, ", %s scheme, n = %zu", method_name(r), r->n);
+  fputc('\n', f);
+  if (p->averaging)
+    fprintf(f, "  micro-geometry   t = %.6g N/m, k = %.6g Pa/m, ell = %.6g m\n", p->t, p->k, r->ell);
+  else if (p->physical && p->model != IC_MODEL_HERTZ)
+    fprintf(f, "  layer            t = %.6g N/m, k = %.6g Pa/m (given)\n", p->t, p->k);
+  if (p->model == IC_MODEL_WINKLER)
+    fprintf(f, "  parameters       kappa = %.10g\n", r->kappa);
+  else if (p->model == IC_MODEL_TWO_PARAMETER)
+    fprintf(f, "  parameters       alpha0 = %.10g, beta0 = %.10g\n", r->alpha0, r->beta0);
+  if (p->physical && p->problem == IC_PROBLEM_FULL) {
+    fprintf(f, "  load             P = %.6g N/m\n", r->P);
+    fprintf(f, "  half-width       a0 = %.10g m     (Hertz a_H = %.10g m)\n", r->a0, r->a_H);
+    fprintf(f, "  a0/a_H           %.12f\n", r->rho);
+    fprintf(f, "  peak pressure    p_max = %.10g Pa (Hertz %.10g Pa)\n", r->p_max, r->p_H_max);
+  } else if (p->physical) {
+    fprintf(f, "  half-width       a0 = %.10g m (prescribed)\n", r->a0);
+    fprintf(f, "  load             P = %.10g N/m   (Hertz P_H = %.10g N/m)\n", r->P, r->P_H);
+    fprintf(f, "  P/P_H            %.12f\n", 1.0 / r->lam);
+    fprintf(f, "  peak pressure    p_max = %.10g Pa (Hertz %.10g Pa)\n", r->p_max,
+            2.0 * r->P_H / (M_PI * r->a0));
+  } else {
+    fprintf(f, "  lam = P_H/P      %.12f\n", r->lam);
+    fprintf(f, "  P/P_H            %.12f\n", 1.0 / r->lam);
+    fprintf(f, "  max p*           %.12f at s = %.6f\n", r->pstar_max, r->s_max);
+  }
+  if (r->have_estimate && r->have_level) {
+    fprintf(f, "  error estimate   %.2g (lam)", r->est_lam);
+    if (p->problem == IC_PROBLEM_FULL) fprintf(f, ", %.2g (a0)", r->est_a0);
+    fprintf(f, ", %.2g (p_max), relative; tolerance %g\n", r->est_pmax, p->tol);
+  } else if (!r->have_level)
+    fprintf(f, "  exact            closed-form Hertz solution\n");
+  if (r->have_nonlinear && !p->bracket)
+    fprintf(f, "  KINSOL           %ld Newton, %ld Krylov iterations%s\n", r->nl.nni, r->nl.nli,
+            r->nl.continuation_steps ? " (with continuation in load)" : "");
+  if (r->have_nonlinear && p->bracket)
+    fprintf(f, "  Brent            %d iterations\n", r->nl.bracket_iterations);
+  fprintf(f, "  time             %.3g s\n", r->time_s);
+  if (p->pressure) {
+    fputs(p->physical ? "  x (m)             p (Pa)\n" : "  s                 p*\n", f);
+    for (size_t i = 0; i < p->points; i++) {
+      double s, ps;
+      pressure_point(r, i, &s, &ps);
+      if (p->physical)
+        fprintf(f, "  %-16.8g  %.8g\n", s * r->a0, ps * r->P / r->a0);
+      else
+        fprintf(f, "  %-16.8g  %.10f\n", s, ps);
+    }
+  }
+}
+
+int ic_result_write(const ic_result *r, FILE *f, ic_format format) {
+  if (r->status) return r->status;
+  switch (format) {
+  case IC_FORMAT_JSON: write_json(r, f); break;
+  case IC_FORMAT_TSV: write_tsv(r, f); break;
+  default: write_text(r, f); break;
+  }
+  return ferror(f) ? IC_EIO : IC_OK;
+}

@@ -1,0 +1,86 @@
+/* src/result.h — the plan a scene makes (which stages run) and the result of executing it.
+ *
+ * FFTW's idea: reading a scene decides once what work it needs (closed-form
+ * Hertz or a discretised solve; averaging or given t and k; linear solve or
+ * Newton); executing the plan does only that work.
+ */
+#ifndef IC_RESULT_H
+#define IC_RESULT_H
+
+#include <stddef.h>
+
+#include "impcontact.h"
+#include "microgeometry.h"
+#include "scene.h"
+#include "solver.h"
+
+enum { IC_PROBLEM_SIMPLIFIED = 0, IC_PROBLEM_FULL };
+enum { IC_MODEL_HERTZ = 0, IC_MODEL_TWO_PARAMETER, IC_MODEL_WINKLER };
+
+/* Stages, in pipeline order; "stages" in the output lists those that ran. */
+enum {
+  IC_STAGE_SCENE = 1 << 0,
+  IC_STAGE_MICROGEOMETRY = 1 << 1,
+  IC_STAGE_PARAMETERS = 1 << 2,
+  IC_STAGE_HERTZ = 1 << 3,
+  IC_STAGE_DISCRETISATION = 1 << 4,
+  IC_STAGE_LINEAR = 1 << 5,
+  IC_STAGE_NEWTON = 1 << 6,
+  IC_STAGE_BRACKET = 1 << 7,
+  IC_STAGE_CHECKS = 1 << 8,
+  IC_STAGE_REPORT = 1 << 9
+};
+
+typedef struct {
+  int problem, model, physical;
+  int averaging; /* run the microgeometry stage */
+  mg_surface surface;
+  mg_table profile_table, shape_table;
+  double E, nu, mu, lambda, R, a0_given, P;
+  double t, k;
+  double alpha0, beta0, kappa; /* simplified problem */
+  ic_scaling scaling;          /* full problem */
+  double a_H;
+  int method;
+  const ic_disc_type *disc;
+  size_t n_fixed, n_max;
+  double tol;
+  int bracket;
+  int pressure;
+  size_t points;
+} ic_plan;
+
+#define IC_MAX_WARNINGS 16
+
+struct ic_result {
+  int status;
+  char msg[1024];
+  ic_plan plan;
+  unsigned stages;
+  mg_averages avg;
+  double ell;
+  double alpha0, beta0, kappa, lam, rho;
+  double a0, a_H, P, P_H, p_max, p_H_max, pstar_max, s_max;
+  size_t n, n_prev;
+  int have_estimate;
+  double est_lam, est_a0, est_pmax;
+  double time_s, time_microgeometry_s;
+  double rcond;
+  int have_nonlinear;
+  ic_nonlinear_stats nl;
+  ic_level level; /* final level, for the pressure (empty for Hertz) */
+  int have_level;
+  char *warnings[IC_MAX_WARNINGS];
+  size_t nwarnings;
+};
+
+/* Build the plan from the scene (validation of cross-key rules). */
+int ic_plan_make(const ic_scene *sc, ic_plan *plan, char *msg, size_t msglen);
+void ic_plan_release(ic_plan *plan);
+void ic_result_warn(ic_result *r, const char *fmt, ...)
+#if defined(__GNUC__)
+    __attribute__((format(printf, 2, 3)))
+#endif
+    ;
+
+#endif

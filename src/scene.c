@@ -1,0 +1,473 @@
+/* src/scene.c — scene parsing and per-key validation (the first pipeline stage).
+ *
+ * The key table below is the single source of truth for which keys exist,
+ * their type, unit, range and meaning.  Cross-key rules (which problem a
+ * scene describes, conflicting keys) live in plan.c, which reads the parsed
+ * scene.
+ */
+#include "config.h"
+
+#include <ctype.h>
+#include <errno.h>
+#include <math.h>
+#include <stdarg.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "scene.h"
+#include "util.h"
+
+typedef enum { T_REAL, T_INT, T_CHOICE, T_BOOL, T_PATH } key_type;
+
+/* Range flags: lower/upper bound, open (strict) or closed. */
+enum { R_NONE = 0, R_LO = 1, R_LO_OPEN = 2, R_HI = 4, R_HI_OPEN = 8 };
+
+typedef struct {
+  const char *name;      /* section.key */
+  key_type type;
+  const char *unit;      /* "" for dimensionless */
+  int range;
+  double lo, hi;
+  const char *const *choices; /* NULL-terminated, T_CHOICE only */
+  const char *help;
+} key_info;
+
+static const char *const methods[] = {"auto", "spectral", "paper", NULL};
+static const char *const nonlinears[] = {"kinsol", "bracket", NULL};
+static const char *const profiles[] = {"none", "sine", "triangle", "table", NULL};
+static const char *const shapes[] = {"sine", "sawtooth", "table", NULL};
+static const char *const decays[] = {"linear", "quadratic", "sinh", NULL};
+
+static const key_info keys[IC_NKEYS] = {
+    [IC_K_MODEL_ALPHA0] = {"model.alpha0", T_REAL, "", R_LO, 0, 0, NULL,
+                           "layer length scale over half-width, sqrt(2t/k)/a0; >= 0; "
+                           "with model.beta0 selects the nondimensional simplified problem"},
+    [IC_K_MODEL_BETA0] = {"model.beta0", T_REAL, "", R_LO, 0, 0, NULL,
+                          "layer compliance a0 mu/(4 t (1-nu)); >= 0; 0 is Hertz"},
+    [IC_K_MODEL_KAPPA] = {"model.kappa", T_REAL, "", R_LO, 0, 0, NULL,
+                          "Winkler compliance mu/(2 k (1-nu) a0); >= 0; alone selects the "
+                          "nondimensional Winkler problem"},
+    [IC_K_LAYER_T] = {"layer.t", T_REAL, "N/m", R_LO, 0, 0, NULL,
+                      "layer parameter t of eq. (15); >= 0; 0 is the Winkler model"},
+    [IC_K_LAYER_K] = {"layer.k", T_REAL, "Pa/m", R_LO | R_LO_OPEN, 0, 0, NULL,
+                      "layer parameter k of eq. (15); > 0"},
+    [IC_K_MATERIAL_E] = {"material.E", T_REAL, "Pa", R_LO | R_LO_OPEN, 0, 0, NULL,
+                         "Young's modulus; > 0"},
+    [IC_K_MATERIAL_NU] = {"material.nu", T_REAL, "", R_LO | R_LO_OPEN | R_HI | R_HI_OPEN, -1,
+                          0.5, NULL, "Poisson's ratio; -1 < nu < 0.5"},
+    [IC_K_MATERIAL_MU] = {"material.mu", T_REAL, "Pa", R_LO | R_LO_OPEN, 0, 0, NULL,
+                          "shear modulus; > 0; instead of material.E"},
+    [IC_K_PUNCH_R] = {"punch.R", T_REAL, "m", R_LO | R_LO_OPEN, 0, 0, NULL,
+                      "cylinder radius; > 0"},
+    [IC_K_LOAD_A0] = {"load.a0", T_REAL, "m", R_LO | R_LO_OPEN, 0, 0, NULL,
+                      "prescribed contact half-width; > 0; selects the simplified problem"},
+    [IC_K_LOAD_P] = {"load.P", T_REAL, "N/m", R_LO | R_LO_OPEN, 0, 0, NULL,
+                     "load per unit length; > 0; selects the full problem"},
+    [IC_K_SURFACE_PROFILE] = {"surface.profile", T_CHOICE, "", 0, 0, 0, profiles,
+                              "boundary profile h0: none (plane, Hertz), sine, triangle, table"},
+    [IC_K_SURFACE_AMPLITUDE] = {"surface.amplitude", T_REAL, "m", R_LO, 0, 0, NULL,
+                                "profile amplitude A (sine: A(1-cos), triangle: 0..2A); >= 0"},
+    [IC_K_SURFACE_PERIOD] = {"surface.period", T_REAL, "m", R_LO | R_LO_OPEN, 0, 0, NULL,
+                             "undulation period l; > 0"},
+    [IC_K_SURFACE_H] = {"surface.H", T_REAL, "m", R_LO | R_LO_OPEN, 0, 0, NULL,
+                        "depth of the boundary layer; > 2A"},
+    [IC_K_SURFACE_SHAPE] = {"surface.shape", T_CHOICE, "", 0, 0, 0, shapes,
+                            "micro-shape function h: sine (default), sawtooth, table"},
+    [IC_K_SURFACE_DECAY] = {"surface.decay", T_CHOICE, "", 0, 0, 0, decays,
+                            "decay function d(x2): linear (default), quadratic, sinh"},
+    [IC_K_SURFACE_DECAY_GAMMA] = {"surface.decay_gamma", T_REAL, "1/m", R_LO | R_LO_OPEN, 0,
+                                  0, NULL, "rate g of decay = sinh; > 0"},
+    [IC_K_SURFACE_TABLE] = {"surface.table", T_PATH, "", 0, 0, 0, NULL,
+                            "profile table file (x1 in m, h0 in m), one period"},
+    [IC_K_SURFACE_SHAPE_TABLE] = {"surface.shape_table", T_PATH, "", 0, 0, 0, NULL,
+                                  "micro-shape table file (x1 in m, h in m), one period"},
+    [IC_K_SOLVER_METHOD] = {"solver.method", T_CHOICE, "", 0, 0, 0, methods,
+                            "discretisation: auto (= spectral), spectral, paper"},
+    [IC_K_SOLVER_N] = {"solver.n", T_INT, "", R_LO | R_HI, 2, 8191, NULL,
+                       "fixed resolution; disables the automatic choice of n"},
+    [IC_K_SOLVER_TOL] = {"solver.tol", T_REAL, "", R_LO | R_LO_OPEN | R_HI | R_HI_OPEN, 0, 1,
+                         NULL, "relative error tolerance; default 1e-8"},
+    [IC_K_SOLVER_N_MAX] = {"solver.n_max", T_INT, "", R_LO | R_HI, 8, 8191, NULL,
+                           "largest n the automatic choice may use; default 2048 (paper: 4095)"},
+    [IC_K_SOLVER_NONLINEAR] = {"solver.nonlinear", T_CHOICE, "", 0, 0, 0, nonlinears,
+                               "full-problem solver: kinsol (default) or bracket"},
+    [IC_K_OUTPUT_PRESSURE] = {"output.pressure", T_BOOL, "", 0, 0, 0, NULL,
+                              "include the pressure table: yes or no (default no)"},
+    [IC_K_OUTPUT_POINTS] = {"output.points", T_INT, "", R_LO | R_HI, 2, 100000, NULL,
+                            "points of the pressure table; default 41"},
+};
+
+const char *ic_scene_name(ic_key k) { return keys[k].name; }
+
+const char *ic_scene_key_name(size_t i) { return i < IC_NKEYS ? keys[i].name : NULL; }
+
+const char *ic_scene_key_help(size_t i) { return i < IC_NKEYS ? keys[i].help : NULL; }
+
+int ic_scene_new(ic_scene **out) {
+  *out = calloc(1, sizeof **out);
+  return *out ? IC_OK : IC_ENOMEM;
+}
+
+static void value_clear(ic_value *v) {
+  free(v->text);
+  free(v->where);
+  memset(v, 0, sizeof *v);
+}
+
+void ic_scene_free(ic_scene *sc) {
+  if (!sc) return;
+  for (int k = 0; k < IC_NKEYS; k++) value_clear(&sc->v[k]);
+  free(sc->dir);
+  free(sc);
+}
+
+const char *ic_scene_message(const ic_scene *sc) { return sc ? sc->msg : ""; }
+
+int ic_scene_has(const ic_scene *sc, ic_key k) { return sc->v[k].origin != IC_ORIGIN_UNSET; }
+
+int ic_scene_user_set(const ic_scene *sc, ic_key k) {
+  return sc->v[k].origin == IC_ORIGIN_FILE || sc->v[k].origin == IC_ORIGIN_OVERRIDE;
+}
+
+double ic_scene_num(const ic_scene *sc, ic_key k) { return sc->v[k].num; }
+int ic_scene_choice(const ic_scene *sc, ic_key k) { return sc->v[k].choice; }
+const char *ic_scene_text(const ic_scene *sc, ic_key k) { return sc->v[k].text; }
+
+int ic_scene_fail(const ic_scene *sc, char *msg, size_t len, ic_key k, const char *fmt, ...) {
+  const ic_value *v = &sc->v[k];
+  char what[600];
+  va_list ap;
+  va_start(ap, fmt);
+  vsnprintf(what, sizeof what, fmt, ap);
+  va_end(ap);
+  if (v->origin == IC_ORIGIN_UNSET)
+    snprintf(msg, len, "%s: %s", keys[k].name, what);
+  else
+    snprintf(msg, len, "%s: %s = %s: %s", v->where ? v->where : "<scene>", keys[k].name,
+             v->text ? v->text : "", what);
+  return IC_EINVAL;
+}
+
+/* ------------------------------------------------------------ suggestions */
+
+static size_t edit_distance(const char *a, const char *b) {
+  size_t la = strlen(a), lb = strlen(b);
+  if (la > 63 || lb > 63) return 99;
+  size_t d[64][64];
+  for (size_t i = 0; i <= la; i++) d[i][0] = i;
+  for (size_t j = 0; j <= lb; j++) d[0][j] = j;
+  for (size_t i = 1; i <= la; i++)
+    for (size_t j = 1; j <= lb; j++) {
+      size_t c = d[i - 1][j - 1] + (tolower((unsigned char)a[i - 1]) != tolower((unsigned char)b[j - 1]));
+      if (d[i - 1][j] + 1 < c) c = d[i - 1][j] + 1;
+      if (d[i][j - 1] + 1 < c) c = d[i][j - 1] + 1;
+      d[i][j] = c;
+    }
+  return d[la][lb];
+}
+
+/* Closest known key, or NULL if nothing is near (within a third of the length). */
+static const char *suggest_key(const char *name) {
+  const char *best = NULL;
+  size_t bd = 99;
+  for (int k = 0; k < IC_NKEYS; k++) {
+    size_t d = edit_distance(name, keys[k].name);
+    /* also compare the part after the dot: "[model] alfa0" -> model.alpha0 */
+    const char *dot = strchr(keys[k].name, '.');
+    const char *ndot = strchr(name, '.');
+    if (dot && ndot) {
+      size_t d2 = edit_distance(ndot + 1, dot + 1) + 2;
+      if (d2 < d) d = d2;
+    }
+    if (d < bd) {
+      bd = d;
+      best = keys[k].name;
+    }
+  }
+  return bd <= strlen(name) / 3 + 1 ? best : NULL;
+}
+
+static int find_key(const char *name) {
+  for (int k = 0; k < IC_NKEYS; k++)
+    if (strcmp(keys[k].name, name) == 0) return k;
+  return -1;
+}
+
+/* ------------------------------------------------------- value conversion */
+
+static void describe_range(const key_info *ki, char *buf, size_t len) {
+  char lo[64] = "", hi[64] = "";
+  if (ki->range & R_LO) snprintf(lo, sizeof lo, "%s %g", ki->range & R_LO_OPEN ? ">" : ">=", ki->lo);
+  if (ki->range & R_HI) snprintf(hi, sizeof hi, "%s %g", ki->range & R_HI_OPEN ? "<" : "<=", ki->hi);
+  snprintf(buf, len, "%s%s%s%s%s", ki->type == T_INT ? "an integer" : "a finite number",
+           *lo || *hi ? " " : "", lo, *lo && *hi ? " and " : "", hi);
+  if (*ki->unit) {
+    size_t n = strlen(buf);
+    snprintf(buf + n, len - n, " (%s)", ki->unit);
+  }
+}
+
+/* Parse text into v according to the key's type; returns a reason or NULL. */
+static const char *convert(const key_info *ki, const char *text, ic_value *v, char *why,
+                           size_t whylen) {
+  char range[160];
+  switch (ki->type) {
+  case T_REAL:
+  case T_INT: {
+    char *end;
+    errno = 0;
+    double x = strtod(text, &end);
+    describe_range(ki, range, sizeof range);
+    if (end == text || *end != '\0') {
+      snprintf(why, whylen, "not a number (expected %s)", range);
+      return why;
+    }
+    if (!isfinite(x) || errno == ERANGE) {
+      snprintf(why, whylen, "not a finite number (expected %s)", range);
+      return why;
+    }
+    if (ki->type == T_INT && (x != floor(x))) {
+      snprintf(why, whylen, "not an integer (expected %s)", range);
+      return why;
+    }
+    int bad = 0;
+    if (ki->range & R_LO) bad |= (ki->range & R_LO_OPEN) ? !(x > ki->lo) : !(x >= ki->lo);
+    if (ki->range & R_HI) bad |= (ki->range & R_HI_OPEN) ? !(x < ki->hi) : !(x <= ki->hi);
+    if (bad) {
+      snprintf(why, whylen, "out of range (expected %s)", range);
+      return why;
+    }
+    v->num = x;
+    return NULL;
+  }
+  case T_CHOICE: {
+    for (int i = 0; ki->choices[i]; i++)
+      if (strcmp(ki->choices[i], text) == 0) {
+        v->choice = i;
+        return NULL;
+      }
+    size_t n = (size_t)snprintf(why, whylen, "unknown value (expected one of:");
+    for (int i = 0; ki->choices[i] && n < whylen; i++)
+      n += (size_t)snprintf(why + n, whylen - n, " %s", ki->choices[i]);
+    if (n < whylen) snprintf(why + n, whylen - n, ")");
+    return why;
+  }
+  case T_BOOL:
+    if (!strcmp(text, "yes") || !strcmp(text, "true") || !strcmp(text, "1")) {
+      v->num = 1;
+      return NULL;
+    }
+    if (!strcmp(text, "no") || !strcmp(text, "false") || !strcmp(text, "0")) {
+      v->num = 0;
+      return NULL;
+    }
+    snprintf(why, whylen, "not a yes/no value (expected yes or no)");
+    return why;
+  case T_PATH:
+    if (!*text) {
+      snprintf(why, whylen, "empty path (expected a file name)");
+      return why;
+    }
+    return NULL;
+  }
+  return NULL;
+}
+
+static int assign(ic_scene *sc, int k, const char *text, ic_origin origin, const char *where) {
+  ic_value nv = {0};
+  char why[400];
+  if (convert(&keys[k], text, &nv, why, sizeof why)) {
+    snprintf(sc->msg, sizeof sc->msg, "%s: %s = %s: %s", where, keys[k].name, text, why);
+    return IC_EINVAL;
+  }
+  nv.origin = origin;
+  nv.text = ic_strdup(text);
+  nv.where = ic_strdup(where);
+  if (!nv.text || !nv.where) {
+    free(nv.text);
+    free(nv.where);
+    return IC_ENOMEM;
+  }
+  value_clear(&sc->v[k]);
+  sc->v[k] = nv;
+  return IC_OK;
+}
+
+int ic_scene_set(ic_scene *sc, const char *section_key, const char *value) {
+  sc->msg[0] = '\0';
+  int k = find_key(section_key);
+  if (k < 0) {
+    const char *s = suggest_key(section_key);
+    snprintf(sc->msg, sizeof sc->msg, "-s %s=%s: unknown key%s%s%s", section_key, value,
+             s ? " (did you mean " : "", s ? s : "", s ? "?)" : "");
+    return IC_EINVAL;
+  }
+  char where[300];
+  snprintf(where, sizeof where, "-s %s", section_key);
+  /* Make "-s" messages read as "-s section.key = value: ..." without repeating the key. */
+  snprintf(where, sizeof where, "-s");
+  return assign(sc, k, value, IC_ORIGIN_OVERRIDE, where);
+}
+
+/* ----------------------------------------------------------------- parser */
+
+static char *trim(char *s) {
+  while (isspace((unsigned char)*s)) s++;
+  char *e = s + strlen(s);
+  while (e > s && isspace((unsigned char)e[-1])) *--e = '\0';
+  return s;
+}
+
+#define IC_LINE_MAX 4096
+
+static int parse_text(ic_scene *sc, const char *text, size_t len, const char *name,
+                      ic_origin origin) {
+  char section[128] = "";
+  unsigned char seen[IC_NKEYS] = {0};
+  size_t lineno = 0, pos = 0;
+  sc->msg[0] = '\0';
+  if (memchr(text, '\0', len)) {
+    snprintf(sc->msg, sizeof sc->msg, "%s: binary data (NUL byte) in a scene file", name);
+    return IC_EINVAL;
+  }
+  while (pos < len) {
+    size_t end = pos;
+    while (end < len && text[end] != '\n') end++;
+    lineno++;
+    size_t ll = end - pos;
+    if (ll >= IC_LINE_MAX) {
+      snprintf(sc->msg, sizeof sc->msg, "%s:%zu: line longer than %d characters", name, lineno,
+               IC_LINE_MAX - 1);
+      return IC_EINVAL;
+    }
+    char line[IC_LINE_MAX];
+    memcpy(line, text + pos, ll);
+    line[ll] = '\0';
+    pos = end + 1;
+    char *hash = strchr(line, '#');
+    if (hash) *hash = '\0';
+    char *s = trim(line);
+    if (!*s) continue;
+    for (char *c = s; *c; c++)
+      if ((unsigned char)*c < 0x20 && *c != '\t') {
+        snprintf(sc->msg, sizeof sc->msg, "%s:%zu: control character in a scene file", name,
+                 lineno);
+        return IC_EINVAL;
+      }
+    if (*s == '[') {
+      char *close = strchr(s, ']');
+      if (!close || close[1] != '\0') {
+        snprintf(sc->msg, sizeof sc->msg, "%s:%zu: malformed section header '%s' (expected [name])",
+                 name, lineno, s);
+        return IC_EINVAL;
+      }
+      *close = '\0';
+      char *nm = trim(s + 1);
+      if (!*nm || strlen(nm) >= sizeof section) {
+        snprintf(sc->msg, sizeof sc->msg, "%s:%zu: malformed section header (expected [name])",
+                 name, lineno);
+        return IC_EINVAL;
+      }
+      strcpy(section, nm);
+      int known = 0;
+      for (int k = 0; k < IC_NKEYS; k++) {
+        size_t sl = strlen(section);
+        if (!strncmp(keys[k].name, section, sl) && keys[k].name[sl] == '.') known = 1;
+      }
+      if (!known) {
+        snprintf(sc->msg, sizeof sc->msg,
+                 "%s:%zu: unknown section [%s] (expected model, layer, material, punch, load, "
+                 "surface, solver or output)",
+                 name, lineno, section);
+        return IC_EINVAL;
+      }
+      continue;
+    }
+    char *eq = strchr(s, '=');
+    if (!eq) {
+      snprintf(sc->msg, sizeof sc->msg, "%s:%zu: '%s': expected key = value", name, lineno, s);
+      return IC_EINVAL;
+    }
+    *eq = '\0';
+    char *key = trim(s), *val = trim(eq + 1);
+    if (!*section) {
+      snprintf(sc->msg, sizeof sc->msg, "%s:%zu: key '%s' outside any [section]", name, lineno,
+               key);
+      return IC_EINVAL;
+    }
+    char full[300];
+    snprintf(full, sizeof full, "%s.%s", section, key);
+    int k = find_key(full);
+    if (k < 0) {
+      const char *sug = suggest_key(full);
+      snprintf(sc->msg, sizeof sc->msg, "%s:%zu: %s = %s: unknown key%s%s%s", name, lineno, full,
+               val, sug ? " (did you mean " : "", sug ? sug : "", sug ? "?)" : "");
+      return IC_EINVAL;
+    }
+    if (seen[k]) {
+      snprintf(sc->msg, sizeof sc->msg, "%s:%zu: %s = %s: duplicate key (first set at %s)", name,
+               lineno, full, val, sc->v[k].where ? sc->v[k].where : "?");
+      return IC_EINVAL;
+    }
+    seen[k] = 1;
+    if (!*val) {
+      snprintf(sc->msg, sizeof sc->msg, "%s:%zu: %s = : missing value", name, lineno, full);
+      return IC_EINVAL;
+    }
+    if (sc->v[k].origin == IC_ORIGIN_OVERRIDE) continue; /* -s given before the file wins */
+    char where[600];
+    snprintf(where, sizeof where, "%s:%zu", name, lineno);
+    int st = assign(sc, k, val, origin, where);
+    if (st) return st;
+  }
+  return IC_OK;
+}
+
+int ic_scene_read_string(ic_scene *sc, const char *text, const char *name) {
+  return parse_text(sc, text, strlen(text), name ? name : "<string>", IC_ORIGIN_FILE);
+}
+
+int ic_scene_read_file(ic_scene *sc, const char *path) {
+  char *buf = NULL;
+  size_t len = 0;
+  int st = ic_read_whole_file(path, &buf, &len, 1 << 20, sc->msg, sizeof sc->msg);
+  if (st) return st;
+  if (len == 0) {
+    snprintf(sc->msg, sizeof sc->msg, "%s: empty scene file", path);
+    free(buf);
+    return IC_EINVAL;
+  }
+  const char *name = strcmp(path, "-") == 0 ? "<stdin>" : path;
+  st = parse_text(sc, buf, len, name, IC_ORIGIN_FILE);
+  free(buf);
+  if (st == IC_OK && strcmp(path, "-") != 0) {
+    free(sc->dir);
+    sc->dir = ic_dirname(path);
+    if (!sc->dir) return IC_ENOMEM;
+  }
+  return st;
+}
+
+/* The steel example (issue "full problem"): what `impcontact` solves with no scene. */
+static const char default_scene[] =
+    "[material]\n"
+    "E = 210e9\n"
+    "nu = 0.3\n"
+    "[punch]\n"
+    "R = 0.01\n"
+    "[load]\n"
+    "P = 1e5\n"
+    "[surface]\n"
+    "profile = sine\n"
+    "amplitude = 1e-6\n"
+    "period = 1e-5\n"
+    "H = 1e-4\n"
+    "shape = sine\n"
+    "decay = linear\n";
+
+
+
+int ic_scene_load_default(ic_scene *sc) {
+  return parse_text(sc, default_scene, strlen(default_scene), "<builtin>", IC_ORIGIN_DEFAULT);
+}

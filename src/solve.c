@@ -1,0 +1,351 @@
+/* src/solve.c — executes a plan: micro-geometry, parameters, Hertz or adaptive solves, checks.
+ *
+ * Error estimate (every discretised solve).  Each quantity q (lam, a0, p_max)
+ * is computed on the chosen level n and on the previous, coarser level n_c.
+ * For a method of order p the error of the fine value is about
+ * |q_n - q_nc| / (r^p - 1), r = n/n_c.  We use the guaranteed part of the
+ * order, 0.75 p, which makes the estimate pessimistic by a small factor
+ * (about 1.7 for the spectral scheme, 1.6 for the paper's) instead of
+ * optimistic when the sequence is not yet in its asymptotic regime; and when
+ * three levels show that the differences do not yet fall at that rate, the
+ * plain difference is used.  n grows until the estimate meets solver.tol.
+ */
+#include "config.h"
+
+#include <math.h>
+#include <stdarg.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include <gsl/gsl_errno.h>
+
+#include "result.h"
+#include "util.h"
+
+void ic_result_warn(ic_result *r, const char *fmt, ...) {
+  if (r->nwarnings >= IC_MAX_WARNINGS) return;
+  char buf[512];
+  va_list ap;
+  va_start(ap, fmt);
+  vsnprintf(buf, sizeof buf, fmt, ap);
+  va_end(ap);
+  char *w = ic_strdup(buf);
+  if (w) r->warnings[r->nwarnings++] = w;
+}
+
+/* Resolutions tried by the automatic choice of n. */
+static size_t next_n(const ic_disc_type *t, size_t n) {
+  if (t == &ic_disc_paper) return 2 * n + 1; /* 31, 63, 127, ... */
+  /* 16, 24, 32, 48, 64, 96, ...: ratio 1.5 and 4/3 alternately */
+  size_t p = 1;
+  while (p * 2 <= n) p *= 2;
+  return n == p ? p + p / 2 : 2 * p;
+}
+
+static size_t first_n(const ic_disc_type *t) { return t == &ic_disc_paper ? 31 : 16; }
+
+/* A coarser partner for a fixed n (for the estimate). */
+static size_t coarse_n(const ic_disc_type *t, size_t n) {
+  size_t c = t == &ic_disc_paper ? (n - 1) / 2 : (2 * n) / 3;
+  return c < t->n_min ? t->n_min : c;
+}
+
+static double ratio(const ic_disc_type *t, size_t n, size_t nc) {
+  return t == &ic_disc_paper ? (double)(n + 1) / (double)(nc + 1) : (double)n / (double)nc;
+}
+
+typedef struct {
+  double lam, rho, pmax, smax;
+} level_values;
+
+/* Relative estimate of the fine value's error from two (or three) levels. */
+static double estimate(double fine, double coarse, double coarser, int have3, double r,
+                       double p, size_t m) {
+  double d = fabs(fine - coarse) / fabs(fine);
+  double dp = have3 ? fabs(coarse - coarser) / fabs(fine) : 0.0;
+  double rp = pow(r, 0.75 * p);
+  double est = d / (rp - 1.0);
+  if (have3 && d > 0 && dp / d < rp) est = d; /* not yet asymptotic */
+  double floor_ = 1e-15 * (double)m;          /* rounding in assembly and LU */
+  return est > floor_ ? est : floor_;
+}
+
+static int solve_level(ic_result *r, ic_level *L, level_values *v) {
+  const ic_plan *p = &r->plan;
+  int st;
+  if (p->problem == IC_PROBLEM_SIMPLIFIED) {
+    double coef = p->model == IC_MODEL_WINKLER ? p->kappa : p->beta0;
+    st = ic_level_solve_linear(L, coef, p->alpha0);
+    if (st) return st;
+    v->lam = L->x[L->m - 1];
+    v->rho = 1.0;
+  } else {
+    double rho = v->rho > 0 ? v->rho : 1.0; /* start from the Hertz width */
+    st = ic_level_solve_full(L, &p->scaling, p->bracket, &rho, &r->nl, r->msg, sizeof r->msg);
+    r->have_nonlinear = 1;
+    if (st) return st;
+    v->rho = rho;
+    v->lam = rho * rho;
+  }
+  v->pmax = ic_level_pressure_max(L, &v->smax);
+  if (!isfinite(v->lam) || !isfinite(v->pmax) || !isfinite(v->rho)) return IC_ENONFINITE;
+  if (L->rcond < 1e-14) return IC_ESING;
+  return IC_OK;
+}
+
+static const char *regime(const ic_plan *p) {
+  if (p->model == IC_MODEL_WINKLER) return "Winkler layer";
+  if (p->alpha0 > 0 && p->alpha0 < 1e-2) return "small alpha0 (kernel boundary layer)";
+  if (p->beta0 > 1e3) return "large beta0 (edge layer, linear edge behaviour)";
+  return "moderate parameters";
+}
+
+static int run_discrete(ic_result *r) {
+  const ic_plan *p = &r->plan;
+  const ic_disc_type *t = p->disc;
+  size_t n = p->n_fixed ? coarse_n(t, p->n_fixed) : first_n(t);
+  if (!p->n_fixed && n > p->n_max) n = p->n_max;
+  level_values cur = {0}, prev = {0}, prev2 = {0};
+  size_t n_prev = 0;
+  int levels = 0, st;
+  ic_level L;
+  r->stages |= IC_STAGE_DISCRETISATION | IC_STAGE_LINEAR;
+  if (p->problem == IC_PROBLEM_FULL) r->stages |= p->bracket ? IC_STAGE_BRACKET : IC_STAGE_NEWTON;
+  for (;;) {
+    if ((st = ic_level_init(&L, t, n))) return st;
+    level_values v = {.rho = cur.rho};
+    st = solve_level(r, &L, &v);
+    if (st) {
+      if (st == IC_ESING && !r->msg[0])
+        snprintf(r->msg, sizeof r->msg,
+                 "the %s system at n = %zu is singular or too ill-conditioned (rcond = %.3g); "
+                 "regime: %s",
+                 t->name, n, L.rcond, regime(p));
+      r->rcond = L.rcond;
+      ic_level_free(&L);
+      return st;
+    }
+    prev2 = prev, prev = cur, cur = v;
+    levels++;
+    if (levels >= 2) {
+      double rr = ratio(t, n, n_prev);
+      int h3 = levels >= 3;
+      r->est_lam = estimate(cur.lam, prev.lam, prev2.lam, h3, rr, t->order, L.m);
+      r->est_a0 = estimate(cur.rho, prev.rho, prev2.rho, h3, rr, t->order, L.m);
+      r->est_pmax = estimate(cur.pmax / cur.rho, prev.pmax / prev.rho, prev2.pmax / prev2.rho, h3,
+                             rr, t->order, L.m);
+      if (p->problem == IC_PROBLEM_SIMPLIFIED) r->est_a0 = 0.0;
+      r->have_estimate = 1;
+    }
+    int done = 0;
+    if (p->n_fixed)
+      done = n == p->n_fixed;
+    else if (levels >= 2 && r->est_lam <= p->tol && r->est_a0 <= p->tol && r->est_pmax <= p->tol)
+      done = 1;
+    if (done) break;
+    size_t nn = p->n_fixed ? p->n_fixed : next_n(t, n);
+    if (!p->n_fixed && nn > p->n_max) {
+      snprintf(r->msg, sizeof r->msg,
+               "solver.tol = %g not met: error estimate %.3g at n = %zu (solver.n_max = %zu); "
+               "regime: %s; try a larger solver.n_max or a looser solver.tol",
+               p->tol, fmax(r->est_lam, fmax(r->est_a0, r->est_pmax)), n, p->n_max, regime(p));
+      r->n = n;
+      ic_level_free(&L);
+      return IC_ETOL;
+    }
+    ic_level_free(&L);
+    n_prev = n;
+    n = nn;
+  }
+  r->n = n;
+  r->n_prev = n_prev;
+  r->level = L;
+  r->have_level = 1;
+  r->rcond = L.rcond;
+  r->lam = cur.lam;
+  r->rho = cur.rho;
+  r->pstar_max = cur.pmax;
+  r->s_max = cur.smax;
+  return IC_OK;
+}
+
+static void finish_values(ic_result *r) {
+  const ic_plan *p = &r->plan;
+  if (p->problem == IC_PROBLEM_FULL) {
+    r->alpha0 = p->scaling.Ahat / r->rho;
+    if (p->model == IC_MODEL_WINKLER)
+      r->kappa = p->scaling.Chat / r->rho;
+    else if (p->model == IC_MODEL_TWO_PARAMETER)
+      r->beta0 = p->scaling.Chat * r->rho;
+  } else {
+    r->alpha0 = p->alpha0;
+    r->beta0 = p->beta0;
+    r->kappa = p->kappa;
+  }
+  if (p->physical) {
+    r->a_H = p->a_H;
+    r->a0 = r->rho * p->a_H;
+    if (p->problem == IC_PROBLEM_FULL) {
+      r->P = p->P;
+      r->P_H = p->P; /* a_H is the Hertz width of the same load */
+    } else {
+      /* a_H^2 = 2 P_H R (1-nu)/(pi mu) gives the Hertz load of the prescribed width */
+      r->P_H = M_PI * p->mu * p->a_H * p->a_H / (2.0 * p->R * (1.0 - p->nu));
+      r->P = r->P_H / r->lam;
+    }
+    r->p_max = r->pstar_max * r->P / r->a0;
+    r->p_H_max = 2.0 * r->P / (M_PI * p->a_H);
+  }
+}
+
+static void run_checks(ic_result *r) {
+  const ic_plan *p = &r->plan;
+  r->stages |= IC_STAGE_CHECKS;
+  if (r->have_level) {
+    double worst = 0.0, s_at = 0.0;
+    for (int i = 1; i < 2000; i++) {
+      double s = -1.0 + i / 1000.0;
+      double v = ic_level_pressure(&r->level, s);
+      if (v < worst) worst = v, s_at = s;
+    }
+    if (worst < -10.0 * fmax(r->est_pmax, 1e-12) * r->pstar_max)
+      ic_result_warn(r, "contact pressure is negative inside the contact (p* = %.3g at s = %.3f): "
+                        "the contact assumption fails for these parameters",
+                     worst, s_at);
+  }
+  if (p->averaging) {
+    double l = p->surface.period > 0 ? p->surface.period
+               : p->profile_table.n ? p->profile_table.x[p->profile_table.n - 1] - p->profile_table.x[0]
+                                    : 0.0;
+    if (l > 0 && p->physical && l > r->a0 / 5.0)
+      ic_result_warn(r, "period l = %g m is not small against the contact half-width a0 = %g m "
+                        "(l > a0/5): the averaged model's premise l << a0 is violated",
+                     l, r->a0);
+    if (l > 0 && l > p->surface.H / 5.0)
+      ic_result_warn(r, "period l = %g m is not small against the layer depth H = %g m (l > H/5): "
+                        "the averaged model's premise l << H is violated",
+                     l, p->surface.H);
+  }
+}
+
+int ic_solve(const ic_scene *sc, ic_result **out) {
+  ic_result *r = calloc(1, sizeof *r);
+  *out = r;
+  if (!r) return IC_ENOMEM;
+  gsl_set_error_handler_off(); /* library errors come back as codes, never abort() */
+  double t0 = ic_clock();
+  ic_plan *p = &r->plan;
+  int st = ic_plan_make(sc, p, r->msg, sizeof r->msg);
+  r->stages |= IC_STAGE_SCENE | IC_STAGE_PARAMETERS;
+  if (st) goto fail;
+  if (p->averaging) {
+    double ta = ic_clock();
+    char why[700] = "";
+    st = mg_averages_compute(&p->surface, &r->avg, why, sizeof why);
+    if (st == IC_OK) st = mg_parameters(&r->avg, p->mu, p->lambda, &p->t, &p->k, why, sizeof why);
+    r->time_microgeometry_s = ic_clock() - ta;
+    r->stages |= IC_STAGE_MICROGEOMETRY;
+    if (st) {
+      snprintf(r->msg, sizeof r->msg, "micro-geometry: %s", why);
+      goto fail;
+    }
+  }
+  if (p->physical && p->model != IC_MODEL_HERTZ) {
+    if (p->model == IC_MODEL_TWO_PARAMETER) {
+      if (!(p->t > 0)) {
+        p->model = IC_MODEL_WINKLER;
+      }
+    }
+    if (p->model == IC_MODEL_TWO_PARAMETER) {
+      r->ell = sqrt(2.0 * p->t / p->k);
+      double c = p->mu / (4.0 * p->t * (1.0 - p->nu));
+      p->alpha0 = r->ell / p->a_H;
+      p->beta0 = p->a_H * c;
+      p->scaling = (ic_scaling){.Ahat = r->ell / p->a_H, .Chat = p->a_H * c, .cpow = 1.0};
+    } else {
+      double c = p->mu / (2.0 * p->k * (1.0 - p->nu));
+      p->kappa = c / p->a_H;
+      p->scaling = (ic_scaling){.Ahat = 0.0, .Chat = c / p->a_H, .cpow = -1.0};
+      p->disc = &ic_disc_winkler;
+    }
+  }
+  if (p->model == IC_MODEL_HERTZ) {
+    /* Plane boundary: closed form, no matrix, no Newton. */
+    r->stages |= IC_STAGE_HERTZ;
+    r->lam = 1.0;
+    r->rho = 1.0;
+    r->pstar_max = 2.0 / M_PI;
+    r->s_max = 0.0;
+    r->have_estimate = 1;
+    r->est_lam = r->est_a0 = r->est_pmax = 0.0;
+  } else {
+    st = run_discrete(r);
+    if (st) goto fail;
+  }
+  finish_values(r);
+  run_checks(r);
+  r->time_s = ic_clock() - t0;
+  double vals[] = {r->lam, r->rho, r->pstar_max, r->alpha0, r->beta0, r->kappa};
+  for (size_t i = 0; i < sizeof vals / sizeof *vals; i++)
+    if (!isfinite(vals[i])) {
+      st = IC_ENONFINITE;
+      snprintf(r->msg, sizeof r->msg, "a computed value is not finite (NaN or Inf)");
+      goto fail;
+    }
+  r->stages |= IC_STAGE_REPORT;
+  return IC_OK;
+fail:
+  if (!r->msg[0]) snprintf(r->msg, sizeof r->msg, "%s", ic_strerror(st));
+  r->status = st;
+  r->time_s = ic_clock() - t0;
+  return st;
+}
+
+void ic_result_free(ic_result *r) {
+  if (!r) return;
+  if (r->have_level) ic_level_free(&r->level);
+  ic_plan_release(&r->plan);
+  for (size_t i = 0; i < r->nwarnings; i++) free(r->warnings[i]);
+  free(r);
+}
+
+const char *ic_result_message(const ic_result *r) { return r ? r->msg : "out of memory"; }
+
+size_t ic_result_warning_count(const ic_result *r) { return r->nwarnings; }
+
+const char *ic_result_warning(const ic_result *r, size_t i) {
+  return i < r->nwarnings ? r->warnings[i] : NULL;
+}
+
+int ic_result_pressure(const ic_result *r, double s, double *p) {
+  if (r->status) return r->status;
+  if (fabs(s) >= 1.0) {
+    *p = 0.0;
+    return IC_OK;
+  }
+  *p = r->have_level ? ic_level_pressure(&r->level, s) : (2.0 / M_PI) * sqrt(1.0 - s * s);
+  return IC_OK;
+}
+
+const char *ic_strerror(int status) {
+  switch (status) {
+  case IC_OK: return "success";
+  case IC_EINVAL: return "invalid input";
+  case IC_ENOMEM: return "out of memory";
+  case IC_EIO: return "input/output error";
+  case IC_ENOCONV: return "iteration did not converge";
+  case IC_ESING: return "singular or too ill-conditioned system";
+  case IC_ETOL: return "requested tolerance not met";
+  case IC_ENONFINITE: return "non-finite value (NaN or Inf) computed";
+  case IC_EUNSUP: return "unsupported combination of options";
+  case IC_ENOTFOUND: return "no such value";
+  default: return "unknown error";
+  }
+}
+
+int ic_status_is_input_error(int status) {
+  return status == IC_EINVAL || status == IC_EIO || status == IC_EUNSUP;
+}
+
+const char *ic_version(void) { return PACKAGE_VERSION; }

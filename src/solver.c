@@ -1,0 +1,106 @@
+/* src/solver.c — one resolution level: assembly, UMFPACK factorisation, linear solve. */
+#include "config.h"
+
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include <gsl/gsl_errno.h>
+#include <gsl/gsl_min.h>
+
+#include "impcontact.h"
+#include "solver.h"
+
+int ic_level_init(ic_level *L, const ic_disc_type *type, size_t n) {
+  memset(L, 0, sizeof *L);
+  int st = ic_disc_init(&L->d, type, n);
+  if (st) return st;
+  size_t m = L->m = L->d.m;
+  L->M0 = malloc(m * m * sizeof(double));
+  L->K = malloc(m * m * sizeof(double));
+  L->dK = malloc(m * m * sizeof(double));
+  L->A = malloc(m * m * sizeof(double));
+  L->b = malloc(m * sizeof(double));
+  L->x = calloc(m, sizeof(double));
+  L->work = malloc(2 * m * sizeof(double));
+  if (!L->M0 || !L->K || !L->dK || !L->A || !L->b || !L->x || !L->work) {
+    ic_level_free(L);
+    return IC_ENOMEM;
+  }
+  if ((st = type->constant_part(&L->d, L->M0, L->b)) != IC_OK ||
+      (st = ic_lu_new(&L->lu, m)) != IC_OK) {
+    ic_level_free(L);
+    return st;
+  }
+  return IC_OK;
+}
+
+void ic_level_free(ic_level *L) {
+  ic_disc_release(&L->d);
+  free(L->M0), free(L->K), free(L->dK), free(L->A), free(L->b), free(L->x), free(L->work);
+  ic_lu_free(L->lu);
+  memset(L, 0, sizeof *L);
+}
+
+int ic_level_kernel(ic_level *L, double alpha, int want_dK) {
+  if (L->have_K && L->alpha_K == alpha && (!want_dK || L->have_dK)) return IC_OK;
+  int st = L->d.type->kernel_part(&L->d, alpha, L->K, want_dK ? L->dK : NULL);
+  if (st) {
+    L->have_K = 0;
+    return st;
+  }
+  L->have_K = 1;
+  L->have_dK = want_dK;
+  L->alpha_K = alpha;
+  return IC_OK;
+}
+
+int ic_level_solve_linear(ic_level *L, double coef, double alpha) {
+  size_t m = L->m;
+  int st = ic_level_kernel(L, alpha, 0);
+  if (st) return st;
+  for (size_t k = 0; k < m * m; k++) L->A[k] = L->M0[k] + coef * L->K[k];
+  st = ic_lu_factor(L->lu, L->A, &L->rcond);
+  if (st) return st;
+  st = ic_lu_solve(L->lu, L->b, L->x);
+  if (st) return st;
+  for (size_t k = 0; k < m; k++)
+    if (!isfinite(L->x[k])) return IC_ENONFINITE;
+  return IC_OK;
+}
+
+double ic_level_pressure(const ic_level *L, double s) {
+  return L->d.type->pressure(&L->d, L->x, s);
+}
+
+static double neg_pressure(double s, void *p) { return -ic_level_pressure(p, s); }
+
+double ic_level_pressure_max(const ic_level *L, double *s_at) {
+  /* Sample, then polish the best sample with Brent's minimiser (GSL). */
+  enum { SAMPLES = 200 };
+  double best = -INFINITY, sb = 0.0;
+  size_t ib = 0;
+  for (size_t i = 0; i <= SAMPLES; i++) {
+    double s = -1.0 + 2.0 * (double)i / SAMPLES;
+    double p = ic_level_pressure(L, s);
+    if (p > best) best = p, sb = s, ib = i;
+  }
+  if (ib > 0 && ib < SAMPLES) {
+    gsl_function F = {neg_pressure, (void *)L};
+    gsl_min_fminimizer *mz = gsl_min_fminimizer_alloc(gsl_min_fminimizer_brent);
+    double lo = sb - 2.0 / SAMPLES, hi = sb + 2.0 / SAMPLES;
+    if (mz && gsl_min_fminimizer_set_with_values(mz, &F, sb, -best, lo, neg_pressure(lo, (void *)L),
+                                                 hi, neg_pressure(hi, (void *)L)) == GSL_SUCCESS) {
+      for (int it = 0; it < 100; it++) {
+        if (gsl_min_fminimizer_iterate(mz) != GSL_SUCCESS) break;
+        double a = gsl_min_fminimizer_x_lower(mz), b = gsl_min_fminimizer_x_upper(mz);
+        if (gsl_min_test_interval(a, b, 1e-10, 0.0) == GSL_SUCCESS) break;
+      }
+      double p = -gsl_min_fminimizer_f_minimum(mz);
+      if (p > best) best = p, sb = gsl_min_fminimizer_x_minimum(mz);
+    }
+    if (mz) gsl_min_fminimizer_free(mz);
+  }
+  if (s_at) *s_at = sb;
+  return best;
+}

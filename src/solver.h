@@ -1,0 +1,56 @@
+/* src/solver.h — the linear (simplified) and nonlinear (full) solves over a discretisation.
+ *
+ * A level is one resolution n of one method: its matrices, its UMFPACK
+ * factorisation (symbolic analysis kept) and its last solution.  The
+ * adaptive drivers walk a sequence of levels until the a-posteriori error
+ * estimate meets the tolerance.
+ */
+#ifndef IC_SOLVER_H
+#define IC_SOLVER_H
+
+#include <stddef.h>
+
+#include "discretisation.h"
+#include "linsolve.h"
+
+typedef struct {
+  ic_disc d;
+  size_t m;
+  double *M0, *b, *K, *dK, *A, *x, *work;
+  ic_lu *lu;
+  double alpha_K; /* alpha0 at which K (and dK if have_dK) were assembled */
+  int have_K, have_dK;
+  double rcond;   /* of the last factorisation */
+} ic_level;
+
+int ic_level_init(ic_level *L, const ic_disc_type *type, size_t n);
+void ic_level_free(ic_level *L);
+/* Assemble K(alpha) (and dK) unless cached. */
+int ic_level_kernel(ic_level *L, double alpha, int want_dK);
+/* A = M0 + coef K(alpha); factor; solve A x = b.  x[m-1] = lam. */
+int ic_level_solve_linear(ic_level *L, double coef, double alpha);
+double ic_level_pressure(const ic_level *L, double s);
+/* max of p* over [-1, 1] and where it is. */
+double ic_level_pressure_max(const ic_level *L, double *s_at);
+
+/* How the layer enters, in the problem's own variable rho = a0/a_H:
+ * alpha0 = Ahat/rho, coef = Chat * rho^cpow (two-parameter: beta0 = Bhat rho,
+ * cpow = 1; Winkler: kappa = Khat/rho, cpow = -1). */
+typedef struct {
+  double Ahat, Chat, cpow;
+} ic_scaling;
+
+typedef struct {
+  long nni, nli, npe, nfe, nje; /* KINSOL counters */
+  double fnorm;
+  int flag;
+  int continuation_steps;  /* > 0 when Newton needed continuation in load */
+  int bracket_iterations;
+} ic_nonlinear_stats;
+
+/* Full problem at one level: find rho and x with F = 0.  rho_io holds the
+ * start value on entry.  use_bracket selects the Brent path. */
+int ic_level_solve_full(ic_level *L, const ic_scaling *sc, int use_bracket, double *rho_io,
+                        ic_nonlinear_stats *stats, char *msg, size_t msglen);
+
+#endif

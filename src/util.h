@@ -1,0 +1,18 @@
+/* src/util.h — small helpers shared by the pipeline stages (strings, files, clocks). */
+#ifndef IC_UTIL_H
+#define IC_UTIL_H
+
+#include <stddef.h>
+
+char *ic_strdup(const char *s);
+/* Directory part of path ("." if none); malloc'd. */
+char *ic_dirname(const char *path);
+/* Join dir and a relative path (absolute paths are returned as they are); malloc'd. */
+char *ic_path_join(const char *dir, const char *path);
+/* Read a whole file ("-" is stdin) of at most max bytes; NUL-terminated buffer. */
+int ic_read_whole_file(const char *path, char **buf, size_t *len, size_t max, char *msg,
+                       size_t msglen);
+/* Monotonic clock in seconds. */
+double ic_clock(void);
+
+#endif

@@ -1,0 +1,71 @@
+/* tests/test_full.c — the full problem: KINSOL against Brent, convergence in n,
+ * the shape of a0/a_H over the load range. */
+#include "config.h"
+
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+
+#include "impcontact.h"
+#include "tap.h"
+
+static int run(const char **sets, size_t nsets, ic_result **r) {
+  ic_scene *sc;
+  ic_scene_new(&sc);
+  int st = ic_scene_load_default(sc);
+  for (size_t i = 0; st == IC_OK && i < nsets; i += 2) st = ic_scene_set(sc, sets[i], sets[i + 1]);
+  if (st == IC_OK) st = ic_solve(sc, r);
+  else *r = NULL;
+  ic_scene_free(sc);
+  return st;
+}
+
+static double get(const ic_result *r, const char *name) {
+  double v = NAN;
+  if (r) ic_result_get(r, name, &v);
+  return v;
+}
+
+int main(void) {
+  ic_result *rk, *rb;
+  const char *k[] = {"solver.tol", "1e-10"};
+  const char *b[] = {"solver.tol", "1e-10", "solver.nonlinear", "bracket"};
+  int sk = run(k, 2, &rk), sb = run(b, 4, &rb);
+  tap_ok(sk == IC_OK && sb == IC_OK, "default scene solves by kinsol and bracket (%d, %d)", sk, sb);
+  double ak = get(rk, "a0_over_aH"), ab = get(rb, "a0_over_aH");
+  tap_rel(ak, ab, 1e-10, "default scene: a0/a_H by KINSOL equals Brent's to 1e-10");
+  printf("# a0/a_H = %.15f (kinsol), %.15f (bracket), n = %g, estimate %.2e\n", ak, ab, get(rk, "n"),
+         get(rk, "error_estimate.a0"));
+  tap_ok(ak > 1.0, "default scene: a0 exceeds the Hertz width (%.6f)", ak);
+  ic_result_free(rk);
+  ic_result_free(rb);
+
+  /* Loads 1e-2 .. 1e8 N/m all converge; a0/a_H -> 1 at both ends with one maximum between. */
+  double loads[11], rho[11];
+  int ok = 1, nl = 0;
+  for (int e = -2; e <= 8; e++) {
+    char P[32];
+    snprintf(P, sizeof P, "1e%d", e);
+    const char *s[] = {"load.P", P};
+    ic_result *r;
+    int st = run(s, 2, &r);
+    loads[nl] = pow(10, e);
+    rho[nl] = get(r, "a0_over_aH");
+    printf("# P = %-6s a0/a_H = %.12f  n = %g  newton = %g\n", P, rho[nl], get(r, "n"),
+           get(r, "kinsol.nonlinear_iterations"));
+    if (st != IC_OK) ok = 0, printf("# %s\n", ic_result_message(r));
+    ic_result_free(r);
+    nl++;
+  }
+  tap_ok(ok, "loads 1e-2 .. 1e8 N/m all converge");
+  int imax = 0;
+  for (int i = 1; i < nl; i++)
+    if (rho[i] > rho[imax]) imax = i;
+  int rise = 1, fall = 1;
+  for (int i = 1; i <= imax; i++) rise &= rho[i] >= rho[i - 1];
+  for (int i = imax + 1; i < nl; i++) fall &= rho[i] <= rho[i - 1];
+  tap_ok(imax > 0 && imax < nl - 1 && rise && fall, "a0/a_H rises to one maximum (P = %g) and falls", loads[imax]);
+  tap_ok(fabs(rho[0] - 1) < 1e-2 && fabs(rho[nl - 1] - 1) < fabs(rho[imax] - 1) / 2,
+         "a0/a_H tends to 1 at both ends (%.6f, %.6f; max %.6f)", rho[0], rho[nl - 1], rho[imax]);
+  return tap_done();
+}
