@@ -50,7 +50,13 @@ LOG_DRIVER = env AM_TAP_AWK='$(AWK)' $(SHELL) $(top_srcdir)/build-aux/tap-driver
 TESTS_ENVIRONMENT = IMPCONTACT=$(abs_top_builddir)/src/impcontact srcdir=$(abs_top_srcdir); export IMPCONTACT srcdir;
 EXTRA_DIST = tests/cli.sh impcontact.pc.in README.md
 
-bench: src/impcontact
-	@echo "benchmarks: see bench/"
+# Benchmarks are programs, not tests: `make bench` builds and runs them.
+EXTRA_PROGRAMS = bench/bench
+bench_bench_SOURCES = bench/bench.c
+bench_bench_LDADD = libimpcontact.la
+CLEANFILES = $(EXTRA_PROGRAMS)
+
+bench: bench/bench$(EXEEXT)
+	./bench/bench$(EXEEXT)
 
 .PHONY: bench

@@ -1,15 +1,105 @@
-/* src/convergence.c — convergence study: n, estimate, true error and time per method. */
+/* src/convergence.c — convergence study: n, error estimate, error against the finest
+ * solve, and time, for every method (impcontact --convergence). */
 #include "config.h"
 
 #include <math.h>
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 
 #include "result.h"
 #include "util.h"
 
+static int clone_with(const ic_scene *sc, const char *method, size_t n, ic_scene **out) {
+  ic_scene *c;
+  int st = ic_scene_new(&c);
+  if (st) return st;
+  for (int k = 0; k < IC_NKEYS; k++) {
+    const ic_value *v = &sc->v[k];
+    c->v[k] = *v;
+    c->v[k].text = v->text ? ic_strdup(v->text) : NULL;
+    c->v[k].where = v->where ? ic_strdup(v->where) : NULL;
+  }
+  c->dir = sc->dir ? ic_strdup(sc->dir) : NULL;
+  char nb[32];
+  snprintf(nb, sizeof nb, "%zu", n);
+  if ((st = ic_scene_set(c, "solver.method", method)) || (st = ic_scene_set(c, "solver.n", nb))) {
+    ic_scene_free(c);
+    return st;
+  }
+  *out = c;
+  return IC_OK;
+}
+
+typedef struct {
+  const char *method;
+  size_t n;
+  double value, estimate, time;
+} row;
+
+static int solve_at(const ic_scene *sc, const char *method, size_t n, row *rw, int *model,
+                    char *msg, size_t msglen) {
+  ic_scene *c;
+  int st = clone_with(sc, method, n, &c);
+  if (st) return st;
+  ic_result *r = NULL;
+  st = ic_solve(c, &r);
+  ic_scene_free(c);
+  if (st == IC_OK) {
+    const char *q = r->plan.problem == IC_PROBLEM_FULL ? "a0_over_aH" : "lam";
+    const char *e = r->plan.problem == IC_PROBLEM_FULL ? "error_estimate.a0" : "error_estimate.lam";
+    ic_result_get(r, q, &rw->value);
+    if (ic_result_get(r, e, &rw->estimate)) rw->estimate = NAN;
+    rw->time = r->time_s;
+    rw->method = method;
+    rw->n = n;
+    *model = r->plan.model;
+  } else
+    snprintf(msg, msglen, "%s", r ? ic_result_message(r) : "out of memory");
+  ic_result_free(r);
+  return st;
+}
+
 int ic_convergence_write(const ic_scene *sc, FILE *f, ic_format format, char *msg, size_t msglen) {
-  (void)sc, (void)f, (void)format;
-  snprintf(msg, msglen, "--convergence is not implemented yet");
-  return IC_EUNSUP;
+  static const size_t spectral_n[] = {8, 12, 16, 24, 32, 48, 64, 96, 128, 192, 256};
+  static const size_t paper_n[] = {15, 31, 63, 127, 255, 511, 1023};
+  enum { NS = sizeof spectral_n / sizeof *spectral_n, NP = sizeof paper_n / sizeof *paper_n };
+  row rows[NS + NP], ref;
+  int model = 0;
+  /* The reference: the spectral scheme far beyond the rows' finest n. */
+  int st = solve_at(sc, "spectral", 768, &ref, &model, msg, msglen);
+  if (st) return st;
+  if (model == IC_MODEL_HERTZ) {
+    snprintf(msg, msglen, "the scene is solved in closed form (Hertz); nothing converges");
+    return IC_EUNSUP;
+  }
+  size_t nr = 0;
+  for (size_t i = 0; i < NS; i++)
+    if ((st = solve_at(sc, "spectral", spectral_n[i], &rows[nr++], &model, msg, msglen))) return st;
+  if (model != IC_MODEL_WINKLER)
+    for (size_t i = 0; i < NP; i++)
+      if ((st = solve_at(sc, "paper", paper_n[i], &rows[nr++], &model, msg, msglen))) return st;
+  if (format == IC_FORMAT_JSON) {
+    fprintf(f, "{\"reference\": {\"method\": \"spectral\", \"n\": 768, \"value\": %.17g},\n \"rows\": [\n", ref.value);
+    for (size_t i = 0; i < nr; i++)
+      fprintf(f, "  {\"method\": \"%s\", \"n\": %zu, \"value\": %.17g, \"estimate\": %.6g, \"error\": %.6g, \"time_s\": %.6g}%s\n",
+              rows[i].method, rows[i].n, rows[i].value, rows[i].estimate,
+              fabs(rows[i].value - ref.value) / fabs(ref.value), rows[i].time, i + 1 < nr ? "," : "");
+    fputs(" ]}\n", f);
+  } else {
+    if (format == IC_FORMAT_TSV)
+      fputs("method\tn\tvalue\testimate\terror\ttime_s\n", f);
+    else
+      fprintf(f, "%-9s %6s  %-19s %-10s %-10s %s\n", "method", "n", "value", "estimate", "error", "time (s)");
+    for (size_t i = 0; i < nr; i++) {
+      double err = fabs(rows[i].value - ref.value) / fabs(ref.value);
+      if (format == IC_FORMAT_TSV)
+        fprintf(f, "%s\t%zu\t%.17g\t%.6g\t%.6g\t%.6g\n", rows[i].method, rows[i].n, rows[i].value,
+                rows[i].estimate, err, rows[i].time);
+      else
+        fprintf(f, "%-9s %6zu  %.15f %-10.3g %-10.3g %.3g\n", rows[i].method, rows[i].n,
+                rows[i].value, rows[i].estimate, err, rows[i].time);
+    }
+  }
+  return ferror(f) ? IC_EIO : IC_OK;
 }

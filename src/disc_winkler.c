@@ -142,7 +142,7 @@ static double cheb_mean(size_t j) {
   return 2.0 / (1.0 - x * x);
 }
 
-/* F(1) - F(s) and F(s) - F(-1) contributions of T_k/c, s = cos(phi). */
+/* 1 - T_k(s) and T_k(s) - T_k(-1) at s = cos(phi), free of cancellation at the edges. */
 static double one_minus_T(size_t k, double phi) {
   double h = sin(0.5 * (double)k * phi);
   return 2.0 * h * h;

@@ -207,7 +207,11 @@ static int kinsol_run(full_data *fd, SUNContext ctx, double *rho_io, ic_nonlinea
       KINSetConstraints(kmem, constraints) != KIN_SUCCESS ||
       KINSetFuncNormTol(kmem, 1e-13) != KIN_SUCCESS ||
       KINSetScaledStepTol(kmem, 1e-15) != KIN_SUCCESS ||
-      KINSetMaxSetupCalls(kmem, 1) != KIN_SUCCESS || KINSetNumMaxIters(kmem, 100) != KIN_SUCCESS) {
+      KINSetMaxSetupCalls(kmem, 1) != KIN_SUCCESS ||
+      /* The preconditioned operator is the identity plus rank one, so tight
+       * Krylov solves are cheap and keep Newton's quadratic convergence. */
+      KINSetEtaForm(kmem, KIN_ETACONSTANT) != KIN_SUCCESS ||
+      KINSetEtaConstValue(kmem, 1e-8) != KIN_SUCCESS || KINSetNumMaxIters(kmem, 100) != KIN_SUCCESS) {
     snprintf(fd->msg, fd->msglen, "KINSOL could not be set up");
     goto done;
   }

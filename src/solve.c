@@ -59,15 +59,22 @@ typedef struct {
   double lam, rho, pmax, smax;
 } level_values;
 
-/* Relative estimate of the fine value's error from two (or three) levels. */
+/* Relative estimate of the fine value's error from two (or three) levels
+ * n_cc < n_c < n.  If the differences do not yet fall as a method of the
+ * guaranteed order predicts, the sequence is pre-asymptotic and the plain
+ * difference is the estimate. */
 static double estimate(double fine, double coarse, double coarser, int have3, double r,
-                       double p, size_t m) {
+                       double r_prev, double p, size_t m) {
+  double ps = 0.75 * p;
   double d = fabs(fine - coarse) / fabs(fine);
   double dp = have3 ? fabs(coarse - coarser) / fabs(fine) : 0.0;
-  double rp = pow(r, 0.75 * p);
-  double est = d / (rp - 1.0);
-  if (have3 && d > 0 && dp / d < rp) est = d; /* not yet asymptotic */
-  double floor_ = 1e-15 * (double)m;          /* rounding in assembly and LU */
+  double est = d / (pow(r, ps) - 1.0);
+  if (have3 && dp > 0) {
+    /* e(n) = C n^-ps gives d/dp = r_prev^-ps (1 - r^-ps)/(1 - r_prev^-ps) */
+    double predicted = pow(r_prev, -ps) * (1.0 - pow(r, -ps)) / (1.0 - pow(r_prev, -ps));
+    if (d / dp > predicted) est = d;
+  }
+  double floor_ = 1e-15 * (double)m; /* rounding in assembly and LU */
   return est > floor_ ? est : floor_;
 }
 
@@ -107,7 +114,7 @@ static int run_discrete(ic_result *r) {
   size_t n = p->n_fixed ? coarse_n(t, p->n_fixed) : first_n(t);
   if (!p->n_fixed && n > p->n_max) n = p->n_max;
   level_values cur = {0}, prev = {0}, prev2 = {0};
-  size_t n_prev = 0;
+  size_t n_prev = 0, n_prev2 = 0;
   int levels = 0, st;
   ic_level L;
   r->stages |= IC_STAGE_DISCRETISATION | IC_STAGE_LINEAR;
@@ -129,12 +136,12 @@ static int run_discrete(ic_result *r) {
     prev2 = prev, prev = cur, cur = v;
     levels++;
     if (levels >= 2) {
-      double rr = ratio(t, n, n_prev);
+      double rr = ratio(t, n, n_prev), rp = levels >= 3 ? ratio(t, n_prev, n_prev2) : 1.0;
       int h3 = levels >= 3;
-      r->est_lam = estimate(cur.lam, prev.lam, prev2.lam, h3, rr, t->order, L.m);
-      r->est_a0 = estimate(cur.rho, prev.rho, prev2.rho, h3, rr, t->order, L.m);
+      r->est_lam = estimate(cur.lam, prev.lam, prev2.lam, h3, rr, rp, t->order, L.m);
+      r->est_a0 = estimate(cur.rho, prev.rho, prev2.rho, h3, rr, rp, t->order, L.m);
       r->est_pmax = estimate(cur.pmax / cur.rho, prev.pmax / prev.rho, prev2.pmax / prev2.rho, h3,
-                             rr, t->order, L.m);
+                             rr, rp, t->order, L.m);
       if (p->problem == IC_PROBLEM_SIMPLIFIED) r->est_a0 = 0.0;
       r->have_estimate = 1;
     }
@@ -145,6 +152,14 @@ static int run_discrete(ic_result *r) {
       done = 1;
     if (done) break;
     size_t nn = p->n_fixed ? p->n_fixed : next_n(t, n);
+    if (!p->n_fixed && r->have_estimate) {
+      /* Skip levels: the n at which the estimate, falling at the guaranteed
+       * order, would meet the tolerance; at most four times the current n. */
+      double e = fmax(r->est_lam, fmax(r->est_a0, r->est_pmax));
+      double target = (double)n * pow(e / p->tol, 1.0 / (0.75 * t->order));
+      if (target > 4.0 * (double)n) target = 4.0 * (double)n;
+      while ((double)nn < target && next_n(t, nn) <= p->n_max) nn = next_n(t, nn);
+    }
     if (!p->n_fixed && nn > p->n_max) {
       snprintf(r->msg, sizeof r->msg,
                "solver.tol = %g not met: error estimate %.3g at n = %zu (solver.n_max = %zu); "
@@ -155,6 +170,7 @@ static int run_discrete(ic_result *r) {
       return IC_ETOL;
     }
     ic_level_free(&L);
+    n_prev2 = n_prev;
     n_prev = n;
     n = nn;
   }
