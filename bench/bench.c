@@ -54,7 +54,7 @@ int main(int argc, char **argv) {
   int nr = 0;
   for (size_t i = 0; i < 6; i++)
     for (size_t j = 0; j < 4; j++) {
-      double ts[3], ns[3], lam, n, tp, np;
+      double ts[3], ns[3], lam, tp, np;
       int st;
       printf("%-6g %-5g |", alphas[i], betas[j]);
       for (int k = 0; k < 3; k++) {

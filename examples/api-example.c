@@ -1,4 +1,4 @@
-/* examples/api-example.c — solve the nondimensional simplified problem
+/* examples/api-example.c - solve the nondimensional simplified problem
  * (alpha0 = 0.5, beta0 = 2) through the public API and print lam = P_H/P
  * with its error estimate.  Uses only <impcontact.h>; exits nonzero on any
  * failure.
