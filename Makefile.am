@@ -24,6 +24,10 @@ libimpcontact_la_LIBADD = $(SUNDIALS_LIBS) $(UMFPACK_LIBS) $(GSL_LIBS) -lm
 libimpcontact_la_LDFLAGS = -version-info $(IC_LT_VERSION) -export-symbols-regex '^ic_[a-z]' $(AM_LDFLAGS)
 
 bin_PROGRAMS = src/impcontact
+# Built with every build so the documented example keeps compiling.
+noinst_PROGRAMS = examples/api-example
+examples_api_example_SOURCES = examples/api-example.c
+examples_api_example_LDADD = libimpcontact.la
 src_impcontact_SOURCES = src/impcontact.c
 src_impcontact_LDADD = libimpcontact.la
 
@@ -45,10 +49,12 @@ tests_test_full_SOURCES = tests/test_full.c tests/tap.h
 tests_test_full_LDFLAGS = -static
 tests_test_full_LDADD = $(TEST_LIBS)
 
-TESTS = $(check_PROGRAMS) tests/cli.sh
+TESTS = $(check_PROGRAMS) tests/cli.sh tests/man.sh
 LOG_DRIVER = env AM_TAP_AWK='$(AWK)' $(SHELL) $(top_srcdir)/build-aux/tap-driver.sh
 TESTS_ENVIRONMENT = IMPCONTACT=$(abs_top_builddir)/src/impcontact srcdir=$(abs_top_srcdir); export IMPCONTACT srcdir;
-EXTRA_DIST = tests/cli.sh impcontact.pc.in README.md
+dist_man_MANS = man/impcontact.1 man/impcontact.5 man/libimpcontact.3
+EXTRA_DIST = tests/cli.sh tests/man.sh examples/api-example.c impcontact.pc.in README.md \
+	quickstart.sh
 
 # Benchmarks are programs, not tests: `make bench` builds and runs them.
 EXTRA_PROGRAMS = bench/bench

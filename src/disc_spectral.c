@@ -1,36 +1,38 @@
 /* src/disc_spectral.c — Chebyshev-U collocation with the Cauchy part exact and the
- * exponential kernel integrated against the basis (product integration).
+ * exponential kernel integrated against the basis (product integration),
+ * reduced by the problem's symmetry.
  *
- * p*(s) = sqrt(1-s^2) sum_{j<N} c_j U_j(s), so with s = cos(th)
- * p*(cos th) = sum_j c_j sin((j+1) th), and
+ * The punch is symmetric, so p* is even: p*(s) = sqrt(1-s^2) sum_{k<K} c_k U_{2k}(s)
+ * (the odd coefficients, and the paper's regularising gamma0n, vanish; MATH.md §4).
+ * With s = cos(th), p*(cos th) = sum_k c_k sin((2k+1) th), and
  *
  *   (1/pi) PV int sqrt(1-e^2) U_j(e)/(s-e) de = T_{j+1}(s)      (exact),
  *   int p* = (pi/2) c_0                                           (24),
  *   p*(+-1) = 0                                                   (25, built in),
  *
- *   G_j(s) = int_0^pi sin(ph) sin((j+1) ph) sgn(s - cos ph) exp(-|s - cos ph|/alpha0) dph.
+ *   G_k(s) = int_0^pi sin(ph) sin((2k+1) ph) sgn(s - cos ph) exp(-|s - cos ph|/alpha0) dph.
  *
- * As in the paper's scheme, a regularising constant gamma (zero for the exact
- * solution) joins the unknowns, and the N+1 zeros of T_{N+1},
- * s_i = cos((2i+1) pi/(2N+2)), are the collocation points: the Cauchy images
- * T_0 (of gamma), T_1 .. T_N are then discretely orthogonal there, so the
- * Hertz block is perfectly conditioned:
+ * Both sides of the equation are odd in s, so it is collocated at the K
+ * positive zeros of T_{2K}, s_i = cos((2i+1) pi/(4K)) — the points of the
+ * unreduced scheme of degree 2K-1, at which the Cauchy images T_1, T_3, ...
+ * are discretely orthogonal (a well-conditioned Hertz block):
  *
- *   gamma + sum_j c_j [T_{j+1}(s_i) + beta0 G_j(s_i)] - (2/pi) lam s_i = 0,
- *   (pi/2) c_0 = 1.
+ *   sum_k c_k [T_{2k+1}(s_i) + beta0 G_k(s_i)] - (2/pi) lam s_i = 0,   (pi/2) c_0 = 1.
  *
- * The kernel jumps at e = s_i, so G_j is integrated piecewise: the range is
+ * Against the unreduced scheme this quarters the assembly and cuts the LU
+ * by eight, with the same solution.
+ *
+ * The kernel jumps at e = s_i, so G_k is integrated piecewise: the range is
  * split at ph_i = acos(s_i), graded towards it on the scale alpha0 (the kernel
  * is a boundary layer of width alpha0, MATH.md §4), cut where the kernel has
  * decayed below 1e-18 relative, and each piece short enough for the
- * oscillation of sin((j+1) ph) is integrated by fixed Gauss–Legendre
+ * oscillation of sin((2K-1) ph) is integrated by fixed Gauss–Legendre
  * (gsl_integration_glfixed).  Every piece's integrand is analytic, so the
  * quadrature error is at rounding level; what limits the convergence is the
  * solution itself: phi = p* / sqrt(1-s^2) carries (1-s) log(1-s) terms at the
- * edges (MATH.md §4), so lam converges like N^-4 (measured: tests/ and
- * bench/).
+ * edges (MATH.md §4), so lam converges like K^-4 (tests/test_schemes.c).
  *
- * Unknown layout: x[0..N-1] = c_j, x[N] = gamma, x[N+1] = lam.
+ * Resolution n = K (number of coefficients); unknowns x[0..K-1] = c_k, x[K] = lam.
  */
 #include "config.h"
 
@@ -56,8 +58,8 @@ static int spec_init(ic_disc *d) {
   size_t N = d->n;
   spec_state *st = calloc(1, sizeof *st);
   if (!st) return IC_ENOMEM;
-  st->s = malloc((N + 1) * sizeof(double));
-  st->th = malloc((N + 1) * sizeof(double));
+  st->s = malloc(N * sizeof(double));
+  st->th = malloc(N * sizeof(double));
   st->row = malloc(N * sizeof(double));
   st->drow = malloc(N * sizeof(double));
   gsl_integration_glfixed_table *gl = gsl_integration_glfixed_table_alloc(GL_POINTS);
@@ -68,12 +70,12 @@ static int spec_init(ic_disc *d) {
   }
   for (size_t q = 0; q < GL_POINTS; q++) gsl_integration_glfixed_point(-1, 1, q, &st->gx[q], &st->gw[q], gl);
   gsl_integration_glfixed_table_free(gl);
-  for (size_t i = 0; i <= N; i++) {
-    st->th[i] = (double)(2 * i + 1) * M_PI / (double)(2 * N + 2);
+  for (size_t i = 0; i < N; i++) {
+    st->th[i] = (double)(2 * i + 1) * M_PI / (double)(4 * N);
     st->s[i] = cos(st->th[i]);
   }
   d->state = st;
-  d->m = N + 2;
+  d->m = N + 1;
   return IC_OK;
 }
 
@@ -87,36 +89,44 @@ static int spec_constant(const ic_disc *d, double *M0, double *b) {
   size_t N = d->n, m = d->m;
   memset(M0, 0, m * m * sizeof(double));
   memset(b, 0, m * sizeof(double));
-  for (size_t j = 0; j < N; j++)
-    for (size_t i = 0; i <= N; i++) M0[i + j * m] = cos((double)(j + 1) * st->th[i]);
-  for (size_t i = 0; i <= N; i++) {
-    M0[i + N * m] = 1.0; /* gamma */
-    M0[i + (N + 1) * m] = -2.0 / M_PI * st->s[i];
-  }
-  M0[(N + 1) + 0 * m] = M_PI / 2.0;
-  b[N + 1] = 1.0;
+  for (size_t k = 0; k < N; k++)
+    for (size_t i = 0; i < N; i++) M0[i + k * m] = cos((double)(2 * k + 1) * st->th[i]);
+  for (size_t i = 0; i < N; i++) M0[i + N * m] = -2.0 / M_PI * st->s[i];
+  M0[N + 0 * m] = M_PI / 2.0;
+  b[N] = 1.0;
   return IC_OK;
 }
 
 /* Accumulate sum over Gauss nodes in [a, b] (angles) of
- * w * sin(ph) * sign * exp(-|s - cos ph|/alpha) * sin((j+1) ph) into row (and drow). */
+ * w * sin(ph) * sign * exp(-|s - cos ph|/alpha) * sin((2k+1) ph) into row (and drow).
+ * The recurrence runs for all nodes of the piece side by side: independent
+ * chains the compiler can vectorise, instead of one latency-bound chain. */
 static void integrate_piece(const spec_state *st, size_t N, double s, double alpha, double sign,
                             double a, double b, double *row, double *drow) {
   double half = 0.5 * (b - a), mid = 0.5 * (a + b);
+  double kw[GL_POINTS], dkw[GL_POINTS], c2[GL_POINTS], sc[GL_POINTS], sp[GL_POINTS];
   for (size_t q = 0; q < GL_POINTS; q++) {
     double ph = mid + half * st->gx[q];
     double z = fabs(s - cos(ph));
     double e = exp(-z / alpha);
-    double kw = half * st->gw[q] * sin(ph) * sign * e;
-    double dkw = drow ? kw * z / (alpha * alpha) : 0.0;
-    double c2 = 2.0 * cos(ph), sp = 0.0, sc = sin(ph);
-    for (size_t j = 0; j < N; j++) {
-      row[j] += kw * sc;
-      if (drow) drow[j] += dkw * sc;
-      double nx = c2 * sc - sp;
-      sp = sc;
-      sc = nx;
+    kw[q] = half * st->gw[q] * sin(ph) * sign * e;
+    dkw[q] = kw[q] * z / (alpha * alpha);
+    /* sin((2k+3) ph) = 2 cos(2 ph) sin((2k+1) ph) - sin((2k-1) ph) */
+    c2[q] = 2.0 * cos(2.0 * ph);
+    sc[q] = sin(ph);
+    sp[q] = -sc[q];
+  }
+  for (size_t k = 0; k < N; k++) {
+    double acc = 0.0, dacc = 0.0;
+    for (size_t q = 0; q < GL_POINTS; q++) {
+      acc += kw[q] * sc[q];
+      dacc += dkw[q] * sc[q];
+      double nx = c2[q] * sc[q] - sp[q];
+      sp[q] = sc[q];
+      sc[q] = nx;
     }
+    row[k] += acc;
+    if (drow) drow[k] += dacc;
   }
 }
 
@@ -127,7 +137,9 @@ static void integrate_side(const spec_state *st, size_t N, double s, double alph
   double span = fabs(e_far - s);
   if (span <= 0) return;
   double dir = e_far > s ? 1.0 : -1.0;
-  double lmax = 32.0 / (double)N; /* piece length in angle resolving sin(N ph) */
+  /* 24 Gauss points resolve a piece of 30/N in angle: sin((2N-1) ph) then has
+   * degree-47 accuracy to rounding (checked: lam unchanged to 2e-16 from 16/N). */
+  double lmax = 30.0 / (double)N;
   if (lmax > 0.5) lmax = 0.5;
   double dist = 0.0, step = alpha / 16.0;
   while (dist < span) {
@@ -157,7 +169,7 @@ static int spec_kernel(const ic_disc *d, double alpha0, double *K, double *dK) {
   if (dK) memset(dK, 0, m * m * sizeof(double));
   if (!(alpha0 > 0)) return IC_OK; /* alpha0 = 0: the kernel term vanishes */
   double reach = KERNEL_CUT * alpha0;
-  for (size_t i = 0; i <= N; i++) {
+  for (size_t i = 0; i < N; i++) {
     double s = st->s[i];
     memset(st->row, 0, N * sizeof(double));
     if (dK) memset(st->drow, 0, N * sizeof(double));
@@ -175,9 +187,9 @@ static int spec_kernel(const ic_disc *d, double alpha0, double *K, double *dK) {
 static double spec_pressure(const ic_disc *d, const double *x, double s) {
   size_t N = d->n;
   if (fabs(s) >= 1) return 0.0;
-  double th = acos(s), c2 = 2.0 * cos(th), sp = 0.0, sc = sin(th), sum = 0.0;
-  for (size_t j = 0; j < N; j++) {
-    sum += x[j] * sc;
+  double th = acos(s), c2 = 2.0 * cos(2.0 * th), sc = sin(th), sp = -sc, sum = 0.0;
+  for (size_t k = 0; k < N; k++) {
+    sum += x[k] * sc;
     double nx = c2 * sc - sp;
     sp = sc;
     sc = nx;
@@ -188,7 +200,8 @@ static double spec_pressure(const ic_disc *d, const double *x, double s) {
 const ic_disc_type ic_disc_spectral = {
     .name = "spectral",
     .order = 4.0,
-    .n_min = 4,
+    .extrapolate = 1,
+    .n_min = 2,
     .n_max = 4096,
     .init = spec_init,
     .release = spec_release,

@@ -223,7 +223,9 @@ static const char *convert(const key_info *ki, const char *text, ic_value *v, ch
       snprintf(why, whylen, "not a number (expected %s)", range);
       return why;
     }
-    if (!isfinite(x) || errno == ERANGE) {
+    /* ERANGE also flags underflow (tiny or subnormal results, which are finite and
+     * checked against the range below); only overflow is "not finite". */
+    if (!isfinite(x) || (errno == ERANGE && fabs(x) == HUGE_VAL)) {
       snprintf(why, whylen, "not a finite number (expected %s)", range);
       return why;
     }
@@ -294,20 +296,31 @@ static int assign(ic_scene *sc, int k, const char *text, ic_origin origin, const
   return IC_OK;
 }
 
+static char *trim(char *s);
+
 int ic_scene_set(ic_scene *sc, const char *section_key, const char *value) {
   sc->msg[0] = '\0';
-  int k = find_key(section_key);
-  if (k < 0) {
-    const char *s = suggest_key(section_key);
-    snprintf(sc->msg, sizeof sc->msg, "-s %s=%s: unknown key%s%s%s", section_key, value,
-             s ? " (did you mean " : "", s ? s : "", s ? "?)" : "");
-    return IC_EINVAL;
+  /* Blanks around the key and the value are ignored, as in a scene file
+   * ("-s 'material.E = 210e9'"); messages read "-s: section.key = value: ...". */
+  char *kbuf = ic_strdup(section_key), *vbuf = ic_strdup(value);
+  if (!kbuf || !vbuf) {
+    free(kbuf);
+    free(vbuf);
+    return IC_ENOMEM;
   }
-  char where[300];
-  snprintf(where, sizeof where, "-s %s", section_key);
-  /* Make "-s" messages read as "-s section.key = value: ..." without repeating the key. */
-  snprintf(where, sizeof where, "-s");
-  return assign(sc, k, value, IC_ORIGIN_OVERRIDE, where);
+  const char *key = trim(kbuf), *val = trim(vbuf);
+  int st = IC_EINVAL, k = find_key(key);
+  if (k < 0) {
+    const char *s = suggest_key(key);
+    snprintf(sc->msg, sizeof sc->msg, "-s: %s = %s: unknown key%s%s%s", key, val,
+             s ? " (did you mean " : "", s ? s : "", s ? "?)" : "");
+  } else if (!*val)
+    snprintf(sc->msg, sizeof sc->msg, "-s: %s = : missing value", key);
+  else
+    st = assign(sc, k, val, IC_ORIGIN_OVERRIDE, "-s");
+  free(kbuf);
+  free(vbuf);
+  return st;
 }
 
 /* ----------------------------------------------------------------- parser */
@@ -391,6 +404,11 @@ static int parse_text(ic_scene *sc, const char *text, size_t len, const char *na
     }
     *eq = '\0';
     char *key = trim(s), *val = trim(eq + 1);
+    if (!*key) {
+      snprintf(sc->msg, sizeof sc->msg, "%s:%zu: '= %s': missing key name (expected key = value)",
+               name, lineno, val);
+      return IC_EINVAL;
+    }
     if (!*section) {
       snprintf(sc->msg, sizeof sc->msg, "%s:%zu: key '%s' outside any [section]", name, lineno,
                key);
@@ -433,12 +451,12 @@ int ic_scene_read_file(ic_scene *sc, const char *path) {
   size_t len = 0;
   int st = ic_read_whole_file(path, &buf, &len, 1 << 20, sc->msg, sizeof sc->msg);
   if (st) return st;
+  const char *name = strcmp(path, "-") == 0 ? "<stdin>" : path;
   if (len == 0) {
-    snprintf(sc->msg, sizeof sc->msg, "%s: empty scene file", path);
+    snprintf(sc->msg, sizeof sc->msg, "%s: empty scene file", name);
     free(buf);
     return IC_EINVAL;
   }
-  const char *name = strcmp(path, "-") == 0 ? "<stdin>" : path;
   st = parse_text(sc, buf, len, name, IC_ORIGIN_FILE);
   free(buf);
   if (st == IC_OK && strcmp(path, "-") != 0) {

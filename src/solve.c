@@ -9,6 +9,14 @@
  * optimistic when the sequence is not yet in its asymptotic regime; and when
  * three levels show that the differences do not yet fall at that rate, the
  * plain difference is used.  n grows until the estimate meets solver.tol.
+ *
+ * Methods whose error expansion is clean (the spectral scheme: lam_n = lam +
+ * c n^-4 + smaller, ratios 15.5-15.7 per doubling over n = 8..256) report the
+ * Richardson-extrapolated value E_n = q_n + (q_n - q_nc)/(r^4 - 1) from the
+ * last two levels, and as its estimate the full difference |E_n - E_nc| to the
+ * extrapolation one level down: E converges at least like n^-4.5, so this
+ * overestimates by about r^4.5 (6x at r = 1.5, 22x at r = 2).  The pressure
+ * curve is the finest level's, not extrapolated.
  */
 #include "config.h"
 
@@ -78,6 +86,15 @@ static double estimate(double fine, double coarse, double coarser, int have3, do
   return est > floor_ ? est : floor_;
 }
 
+static double richardson(double fine, double coarse, double r, double p) {
+  return fine + (fine - coarse) / (pow(r, p) - 1.0);
+}
+
+static double rel_diff(double a, double b, size_t m) {
+  double d = fabs(a - b) / fabs(a), floor_ = 1e-15 * (double)m;
+  return d > floor_ ? d : floor_;
+}
+
 static int solve_level(ic_result *r, ic_level *L, level_values *v) {
   const ic_plan *p = &r->plan;
   int st;
@@ -108,82 +125,129 @@ static const char *regime(const ic_plan *p) {
   return "moderate parameters";
 }
 
+typedef struct {
+  size_t n;
+  level_values v;
+  double rcond;
+} level_record;
+
+typedef struct {
+  ic_result *r;
+  level_record rec[24];
+  size_t nrec;
+  double rho_guess; /* warm start for the full problem: the last level's rho */
+} ladder;
+
+/* Values at resolution n, solved once; the level solved last stays in
+ * r->level.  keep: n must end up in r->level (re-solved if only cached). */
+static int ladder_level(ladder *ld, size_t n, level_values *out, int keep) {
+  ic_result *r = ld->r;
+  int cached = 0;
+  for (size_t i = 0; i < ld->nrec; i++)
+    if (ld->rec[i].n == n) {
+      *out = ld->rec[i].v;
+      cached = 1;
+    }
+  if (cached && (!keep || (r->have_level && r->level.d.n == n))) return IC_OK;
+  const ic_plan *p = &r->plan;
+  ic_level L;
+  int st = ic_level_init(&L, p->disc, n);
+  if (st) return st;
+  level_values v = {.rho = ld->rho_guess};
+  st = solve_level(r, &L, &v);
+  r->rcond = L.rcond;
+  if (st) {
+    if (st == IC_ESING && !r->msg[0])
+      snprintf(r->msg, sizeof r->msg,
+               "the %s system at n = %zu is singular or too ill-conditioned (rcond = %.3g); "
+               "regime: %s",
+               p->disc->name, n, L.rcond, regime(p));
+    ic_level_free(&L);
+    return st;
+  }
+  if (r->have_level) ic_level_free(&r->level);
+  r->level = L;
+  r->have_level = 1;
+  if (!cached && ld->nrec < sizeof ld->rec / sizeof *ld->rec)
+    ld->rec[ld->nrec++] = (level_record){n, v, L.rcond};
+  ld->rho_guess = v.rho;
+  *out = v;
+  return IC_OK;
+}
+
+/* Solve the triple n_cc < n_c < n (ratios 1.5 for the spectral schemes, 2 for the
+ * paper's) and set the result's values and estimates from it. */
+static int ladder_triple(ladder *ld, size_t n) {
+  ic_result *r = ld->r;
+  const ic_plan *p = &r->plan;
+  const ic_disc_type *t = p->disc;
+  size_t nc = coarse_n(t, n), ncc = coarse_n(t, nc);
+  level_values a, b, c;
+  int st;
+  /* the finest level is the one kept for the pressure curve */
+  if ((st = ladder_level(ld, ncc, &a, 0)) || (st = ladder_level(ld, nc, &b, 0)) ||
+      (st = ladder_level(ld, n, &c, 1)))
+    return st;
+  double rr = ratio(t, n, nc), rp = ratio(t, nc, ncc), q = t->order;
+  size_t m = r->level.m;
+  level_values ex = c;
+  if (t->extrapolate) {
+    ex.lam = richardson(c.lam, b.lam, rr, q);
+    ex.rho = richardson(c.rho, b.rho, rr, q);
+    ex.pmax = richardson(c.pmax, b.pmax, rr, q);
+    double lam2 = richardson(b.lam, a.lam, rp, q), rho2 = richardson(b.rho, a.rho, rp, q);
+    double pmax2 = richardson(b.pmax, a.pmax, rp, q);
+    r->est_lam = rel_diff(ex.lam, lam2, m);
+    r->est_a0 = rel_diff(ex.rho, rho2, m);
+    r->est_pmax = rel_diff(ex.pmax / ex.rho, pmax2 / rho2, m);
+  } else {
+    r->est_lam = estimate(c.lam, b.lam, a.lam, 1, rr, rp, q, m);
+    r->est_a0 = estimate(c.rho, b.rho, a.rho, 1, rr, rp, q, m);
+    r->est_pmax = estimate(c.pmax / c.rho, b.pmax / b.rho, a.pmax / a.rho, 1, rr, rp, q, m);
+  }
+  if (p->problem == IC_PROBLEM_SIMPLIFIED) r->est_a0 = 0.0;
+  r->have_estimate = 1;
+  r->n = n;
+  r->n_prev = nc;
+  r->lam = ex.lam;
+  r->rho = ex.rho;
+  r->pstar_max = ex.pmax;
+  r->s_max = c.smax;
+  return IC_OK;
+}
+
+/* Automatic n: solve a triple, predict from its estimate the n at which the
+ * estimate would meet solver.tol (at a rate below the observed one: 5 for
+ * the extrapolated spectral values, which converge like n^-6, 0.75 p
+ * otherwise), and solve the triple there; repeat until it does. */
 static int run_discrete(ic_result *r) {
   const ic_plan *p = &r->plan;
   const ic_disc_type *t = p->disc;
-  size_t n = p->n_fixed ? coarse_n(t, p->n_fixed) : first_n(t);
-  if (!p->n_fixed && n > p->n_max) n = p->n_max;
-  level_values cur = {0}, prev = {0}, prev2 = {0};
-  size_t n_prev = 0, n_prev2 = 0;
-  int levels = 0, st;
-  ic_level L;
+  ladder ld = {.r = r, .rho_guess = 1.0}; /* the full problem starts from the Hertz width */
   r->stages |= IC_STAGE_DISCRETISATION | IC_STAGE_LINEAR;
   if (p->problem == IC_PROBLEM_FULL) r->stages |= p->bracket ? IC_STAGE_BRACKET : IC_STAGE_NEWTON;
+  if (p->n_fixed) return ladder_triple(&ld, p->n_fixed);
+  size_t n = first_n(t);
+  if (n > p->n_max) n = p->n_max;
   for (;;) {
-    if ((st = ic_level_init(&L, t, n))) return st;
-    level_values v = {.rho = cur.rho};
-    st = solve_level(r, &L, &v);
-    if (st) {
-      if (st == IC_ESING && !r->msg[0])
-        snprintf(r->msg, sizeof r->msg,
-                 "the %s system at n = %zu is singular or too ill-conditioned (rcond = %.3g); "
-                 "regime: %s",
-                 t->name, n, L.rcond, regime(p));
-      r->rcond = L.rcond;
-      ic_level_free(&L);
-      return st;
-    }
-    prev2 = prev, prev = cur, cur = v;
-    levels++;
-    if (levels >= 2) {
-      double rr = ratio(t, n, n_prev), rp = levels >= 3 ? ratio(t, n_prev, n_prev2) : 1.0;
-      int h3 = levels >= 3;
-      r->est_lam = estimate(cur.lam, prev.lam, prev2.lam, h3, rr, rp, t->order, L.m);
-      r->est_a0 = estimate(cur.rho, prev.rho, prev2.rho, h3, rr, rp, t->order, L.m);
-      r->est_pmax = estimate(cur.pmax / cur.rho, prev.pmax / prev.rho, prev2.pmax / prev2.rho, h3,
-                             rr, rp, t->order, L.m);
-      if (p->problem == IC_PROBLEM_SIMPLIFIED) r->est_a0 = 0.0;
-      r->have_estimate = 1;
-    }
-    int done = 0;
-    if (p->n_fixed)
-      done = n == p->n_fixed;
-    else if (levels >= 2 && r->est_lam <= p->tol && r->est_a0 <= p->tol && r->est_pmax <= p->tol)
-      done = 1;
-    if (done) break;
-    size_t nn = p->n_fixed ? p->n_fixed : next_n(t, n);
-    if (!p->n_fixed && r->have_estimate) {
-      /* Skip levels: the n at which the estimate, falling at the guaranteed
-       * order, would meet the tolerance; at most four times the current n. */
-      double e = fmax(r->est_lam, fmax(r->est_a0, r->est_pmax));
-      double target = (double)n * pow(e / p->tol, 1.0 / (0.75 * t->order));
-      if (target > 4.0 * (double)n) target = 4.0 * (double)n;
-      while ((double)nn < target && next_n(t, nn) <= p->n_max) nn = next_n(t, nn);
-    }
-    if (!p->n_fixed && nn > p->n_max) {
+    int st = ladder_triple(&ld, n);
+    if (st) return st;
+    double e = fmax(r->est_lam, fmax(r->est_a0, r->est_pmax));
+    if (e <= p->tol) return IC_OK;
+    if (n >= p->n_max) {
       snprintf(r->msg, sizeof r->msg,
                "solver.tol = %g not met: error estimate %.3g at n = %zu (solver.n_max = %zu); "
                "regime: %s; try a larger solver.n_max or a looser solver.tol",
-               p->tol, fmax(r->est_lam, fmax(r->est_a0, r->est_pmax)), n, p->n_max, regime(p));
-      r->n = n;
-      ic_level_free(&L);
+               p->tol, e, n, p->n_max, regime(p));
       return IC_ETOL;
     }
-    ic_level_free(&L);
-    n_prev2 = n_prev;
-    n_prev = n;
-    n = nn;
+    double rate = t->extrapolate ? 5.0 : 0.75 * t->order;
+    double target = 1.1 * (double)n * pow(e / p->tol, 1.0 / rate);
+    if (target > 4.0 * (double)n) target = 4.0 * (double)n;
+    size_t nn = next_n(t, n);
+    while ((double)nn < target) nn = next_n(t, nn);
+    n = nn > p->n_max ? p->n_max : nn;
   }
-  r->n = n;
-  r->n_prev = n_prev;
-  r->level = L;
-  r->have_level = 1;
-  r->rcond = L.rcond;
-  r->lam = cur.lam;
-  r->rho = cur.rho;
-  r->pstar_max = cur.pmax;
-  r->s_max = cur.smax;
-  return IC_OK;
 }
 
 static void finish_values(ic_result *r) {

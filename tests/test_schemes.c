@@ -34,6 +34,17 @@ static int solve_scene(const char *text, ic_result **r) {
   return st;
 }
 
+/* Reference lam: the extrapolated spectral solve at n = 256 (error ~1e-14). */
+static double ref_lam(double alpha0, double beta0) {
+  char text[256];
+  snprintf(text, sizeof text, "[model]\nalpha0 = %.17g\nbeta0 = %.17g\n[solver]\nn = 256\n", alpha0, beta0);
+  ic_result *r;
+  double lam = NAN;
+  if (solve_scene(text, &r) == IC_OK) ic_result_get(r, "lam", &lam);
+  ic_result_free(r);
+  return lam;
+}
+
 int main(void) {
   /* Gauss–Chebyshev (2nd kind) weights integrate sqrt(1-x^2) x^{2j} exactly. */
   {
@@ -71,16 +82,20 @@ int main(void) {
     double l = lam_at(&ic_disc_paper, 1023, 0.5, 2.0, &p0);
     tap_rel(l, ref1, 1e-6, "paper n = 1023: lam(0.5, 2) within 1e-6 of 1.77027555755");
     tap_rel(p0, 0.61458540266, 1e-5, "paper n = 1023: p*(0) for (0.5, 2)");
-    l = lam_at(&ic_disc_spectral, 256, 0.5, 2.0, &p0);
-    tap_rel(l, ref1, 5e-10, "spectral N = 256: lam(0.5, 2)");
-    tap_rel(p0, 0.61458540266, 5e-10, "spectral N = 256: p*(0) for (0.5, 2)");
-    l = lam_at(&ic_disc_spectral, 256, 0.1, 0.5, &p0);
-    tap_rel(l, ref2, 5e-10, "spectral N = 256: lam(0.1, 0.5)");
-    tap_rel(p0, 0.63841754834, 5e-10, "spectral N = 256: p*(0) for (0.1, 0.5)");
+    l = lam_at(&ic_disc_spectral, 128, 0.5, 2.0, &p0);
+    tap_rel(l, ref1, 5e-10, "spectral n = 128 (degree 255): lam(0.5, 2)");
+    tap_rel(p0, 0.61458540266, 5e-10, "spectral n = 128: p*(0) for (0.5, 2)");
+    l = lam_at(&ic_disc_spectral, 128, 0.1, 0.5, &p0);
+    tap_rel(l, ref2, 5e-10, "spectral n = 128: lam(0.1, 0.5)");
+    tap_rel(p0, 0.63841754834, 5e-10, "spectral n = 128: p*(0) for (0.1, 0.5)");
+    l = ref_lam(0.5, 2.0);
+    tap_rel(l, ref1, 2e-11, "spectral extrapolated n = 256: lam(0.5, 2) to the 11 published digits");
+    l = ref_lam(0.1, 0.5);
+    tap_rel(l, ref2, 2e-11, "spectral extrapolated n = 256: lam(0.1, 0.5) to the 11 published digits");
   }
   /* Observed orders from three n (errors against a far finer spectral solve). */
   {
-    double ref = lam_at(&ic_disc_spectral, 512, 0.5, 2.0, NULL);
+    double ref = ref_lam(0.5, 2.0);
     double e1 = fabs(lam_at(&ic_disc_paper, 63, 0.5, 2, NULL) - ref);
     double e2 = fabs(lam_at(&ic_disc_paper, 127, 0.5, 2, NULL) - ref);
     double e3 = fabs(lam_at(&ic_disc_paper, 255, 0.5, 2, NULL) - ref);
@@ -98,7 +113,7 @@ int main(void) {
     for (size_t i = 0; i < 4; i++)
       for (size_t j = 0; j < 3; j++) {
         char text[512];
-        double ref = lam_at(&ic_disc_spectral, 640, alphas[i], betas[j], NULL);
+        double ref = ref_lam(alphas[i], betas[j]);
         const char *methods[] = {"auto", "paper"};
         for (int m = 0; m < 2; m++) {
           snprintf(text, sizeof text, "[model]\nalpha0 = %g\nbeta0 = %g\n[solver]\nmethod = %s\ntol = %g\n",
