@@ -49,11 +49,12 @@ tests_test_full_SOURCES = tests/test_full.c tests/tap.h
 tests_test_full_LDFLAGS = -static
 tests_test_full_LDADD = $(TEST_LIBS)
 
-TESTS = $(check_PROGRAMS) tests/cli.sh tests/man.sh
+TESTS = $(check_PROGRAMS) tests/cli.sh tests/man.sh tests/bad-inputs.sh
 LOG_DRIVER = env AM_TAP_AWK='$(AWK)' $(SHELL) $(top_srcdir)/build-aux/tap-driver.sh
 TESTS_ENVIRONMENT = IMPCONTACT=$(abs_top_builddir)/src/impcontact srcdir=$(abs_top_srcdir); export IMPCONTACT srcdir;
 dist_man_MANS = man/impcontact.1 man/impcontact.5 man/libimpcontact.3
 EXTRA_DIST = tests/cli.sh tests/man.sh examples/api-example.c impcontact.pc.in README.md \
+	tests/bad-inputs.sh tests/bad-inputs.tsv tests/bad \
 	quickstart.sh
 
 # Benchmarks are programs, not tests: `make bench` builds and runs them.

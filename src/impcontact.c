@@ -126,7 +126,8 @@ int main(int argc, char **argv) {
   strlist sets = {0};
   sets.items = calloc((size_t)argc + 1, sizeof(char *));
   if (!sets.items) return EXIT_SOLVER;
-  while ((c = getopt_long(argc, argv, "s:f:o:qhV", longopts, NULL)) != -1) {
+  opterr = 0; /* our own messages: getopt's would name the libtool wrapper's path */
+  while ((c = getopt_long(argc, argv, ":s:f:o:qhV", longopts, NULL)) != -1) {
     switch (c) {
     case 's': sets.items[sets.n++] = optarg; break;
     case 'f':
@@ -146,8 +147,19 @@ int main(int argc, char **argv) {
     case 'V':
       printf("impcontact %s\n", ic_version());
       return 0;
+    case ':':
+      if (optopt)
+        fprintf(stderr, "%s: option requires an argument -- '%c'\n", prog, optopt);
+      else
+        fprintf(stderr, "%s: option '%s' requires an argument\n", prog, argv[optind - 1]);
+      fprintf(stderr, "Try '%s --help' for more information.\n", prog);
+      return EXIT_USAGE;
     default:
-      usage(stderr);
+      if (optopt)
+        fprintf(stderr, "%s: invalid option -- '%c'\n", prog, optopt);
+      else
+        fprintf(stderr, "%s: unrecognized option '%s'\n", prog, argv[optind - 1]);
+      fprintf(stderr, "Try '%s --help' for more information.\n", prog);
       return EXIT_USAGE;
     }
   }

@@ -95,10 +95,6 @@ int ic_plan_make(const ic_scene *sc, ic_plan *p, char *msg, size_t len) {
                ic_scene_choice(sc, IC_K_SOLVER_NONLINEAR) == IC_NONLINEAR_BRACKET;
   p->pressure = active(&c, IC_K_OUTPUT_PRESSURE) && ic_scene_num(sc, IC_K_OUTPUT_PRESSURE) != 0;
   p->points = active(&c, IC_K_OUTPUT_POINTS) ? (size_t)ic_scene_num(sc, IC_K_OUTPUT_POINTS) : 41;
-  if (p->n_fixed && (p->n_fixed < p->disc->n_min || p->n_fixed > p->disc->n_max))
-    return ic_scene_fail(sc, msg, len, IC_K_SOLVER_N, "out of range for method %s (expected %zu..%zu)",
-                         p->disc->name, p->disc->n_min, p->disc->n_max);
-
   /* ---- nondimensional scenes */
   if (c.user_model) {
     if (c.user_physical)
@@ -249,9 +245,11 @@ finish:
       return ic_scene_fail(sc, msg, len, IC_K_SOLVER_METHOD,
                            "the paper's scheme has no Winkler form; use solver.method = auto");
     p->disc = &ic_disc_winkler;
-    if (p->n_fixed && (p->n_fixed < p->disc->n_min || p->n_fixed > p->disc->n_max))
-      return ic_scene_fail(sc, msg, len, IC_K_SOLVER_N, "out of range for the Winkler scheme (expected %zu..%zu)",
-                           p->disc->n_min, p->disc->n_max);
+  }
+  if (p->n_fixed && (p->n_fixed < p->disc->n_min || p->n_fixed > p->disc->n_max)) {
+    ic_plan_release(p);
+    return ic_scene_fail(sc, msg, len, IC_K_SOLVER_N, "out of range for the %s scheme (expected %zu..%zu)",
+                         p->disc->name, p->disc->n_min, p->disc->n_max);
   }
   return IC_OK;
 }

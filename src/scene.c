@@ -119,6 +119,7 @@ void ic_scene_free(ic_scene *sc) {
   if (!sc) return;
   for (int k = 0; k < IC_NKEYS; k++) value_clear(&sc->v[k]);
   free(sc->dir);
+  free(sc->name);
   free(sc);
 }
 
@@ -142,7 +143,7 @@ int ic_scene_fail(const ic_scene *sc, char *msg, size_t len, ic_key k, const cha
   vsnprintf(what, sizeof what, fmt, ap);
   va_end(ap);
   if (v->origin == IC_ORIGIN_UNSET)
-    snprintf(msg, len, "%s: %s", keys[k].name, what);
+    snprintf(msg, len, "%s%s%s: %s", sc->name ? sc->name : "", sc->name ? ": " : "", keys[k].name, what);
   else
     snprintf(msg, len, "%s: %s = %s: %s", v->where ? v->where : "<scene>", keys[k].name,
              v->text ? v->text : "", what);
@@ -221,6 +222,10 @@ static const char *convert(const key_info *ki, const char *text, ic_value *v, ch
     describe_range(ki, range, sizeof range);
     if (end == text || *end != '\0') {
       snprintf(why, whylen, "not a number (expected %s)", range);
+      return why;
+    }
+    if (strpbrk(text, "xXpP")) { /* strtod also reads C99 hexadecimal floats */
+      snprintf(why, whylen, "not a decimal number (expected %s)", range);
       return why;
     }
     /* ERANGE also flags underflow (tiny or subnormal results, which are finite and
@@ -340,6 +345,7 @@ static int parse_text(ic_scene *sc, const char *text, size_t len, const char *na
   unsigned char seen[IC_NKEYS] = {0};
   size_t lineno = 0, pos = 0;
   sc->msg[0] = '\0';
+  if (len >= 3 && !memcmp(text, "\xef\xbb\xbf", 3)) text += 3, len -= 3; /* UTF-8 byte-order mark */
   if (memchr(text, '\0', len)) {
     snprintf(sc->msg, sizeof sc->msg, "%s: binary data (NUL byte) in a scene file", name);
     return IC_EINVAL;
@@ -459,6 +465,10 @@ int ic_scene_read_file(ic_scene *sc, const char *path) {
   }
   st = parse_text(sc, buf, len, name, IC_ORIGIN_FILE);
   free(buf);
+  if (st == IC_OK) {
+    free(sc->name);
+    if (!(sc->name = ic_strdup(name))) return IC_ENOMEM;
+  }
   if (st == IC_OK && strcmp(path, "-") != 0) {
     free(sc->dir);
     sc->dir = ic_dirname(path);

@@ -56,6 +56,7 @@ typedef struct {
 struct ic_scene {
   ic_value v[IC_NKEYS];
   char *dir;       /* directory of the scene file, for relative table paths */
+  char *name;      /* the scene file as named in messages (NULL: built-in or -s only) */
   char msg[1024];
 };
 

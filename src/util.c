@@ -64,13 +64,13 @@ int ic_read_whole_file(const char *path, char **buf, size_t *len, size_t max, ch
   }
   for (;;) {
     if (n == cap) {
-      if (cap >= max) {
+      if (cap > max) { /* one byte beyond max was read: the file is larger */
         snprintf(msg, msglen, "%s: file larger than %zu bytes", path, max);
         free(b);
         if (!is_stdin) fclose(f);
         return IC_EINVAL;
       }
-      cap *= 2;
+      cap = cap * 2 > max ? max + 1 : cap * 2;
       char *nb = realloc(b, cap + 1);
       if (!nb) {
         free(b);
