@@ -49,13 +49,14 @@ tests_test_full_SOURCES = tests/test_full.c tests/tap.h
 tests_test_full_LDFLAGS = -static
 tests_test_full_LDADD = $(TEST_LIBS)
 
-TESTS = $(check_PROGRAMS) tests/cli.sh tests/man.sh tests/bad-inputs.sh
+TESTS = $(check_PROGRAMS) tests/cli.sh tests/man.sh tests/bad-inputs.sh tests/install.sh
 LOG_DRIVER = env AM_TAP_AWK='$(AWK)' $(SHELL) $(top_srcdir)/build-aux/tap-driver.sh
-TESTS_ENVIRONMENT = IMPCONTACT=$(abs_top_builddir)/src/impcontact srcdir=$(abs_top_srcdir); export IMPCONTACT srcdir;
+TESTS_ENVIRONMENT = IMPCONTACT=$(abs_top_builddir)/src/impcontact srcdir=$(abs_top_srcdir) \
+	TOP_BUILDDIR=$(abs_top_builddir) MAKE='$(MAKE)'; export IMPCONTACT srcdir TOP_BUILDDIR MAKE;
 dist_man_MANS = man/impcontact.1 man/impcontact.5 man/libimpcontact.3
 EXTRA_DIST = tests/cli.sh tests/man.sh examples/api-example.c impcontact.pc.in README.md \
 	tests/bad-inputs.sh tests/bad-inputs.tsv tests/bad \
-	quickstart.sh
+	tests/install.sh quickstart.sh
 
 # Benchmarks are programs, not tests: `make bench` builds and runs them.
 EXTRA_PROGRAMS = bench/bench

@@ -22,15 +22,24 @@
  * Against the unreduced scheme this quarters the assembly and cuts the LU
  * by eight, with the same solution.
  *
- * The kernel jumps at e = s_i, so G_k is integrated piecewise: the range is
- * split at ph_i = acos(s_i), graded towards it on the scale alpha0 (the kernel
- * is a boundary layer of width alpha0, MATH.md §4), cut where the kernel has
- * decayed below 1e-18 relative, and each piece short enough for the
- * oscillation of sin((2K-1) ph) is integrated by fixed Gauss–Legendre
- * (gsl_integration_glfixed).  Every piece's integrand is analytic, so the
- * quadrature error is at rounding level; what limits the convergence is the
- * solution itself: phi = p* / sqrt(1-s^2) carries (1-s) log(1-s) terms at the
- * edges (MATH.md §4), so lam converges like K^-4 (tests/test_schemes.c).
+ * The kernel jumps at e = s_i but is separable on either side of the jump:
+ * exp(-|s - e|/alpha0) = exp(-(e - s)/alpha0) for e > s, so the part of G_k
+ * from above s_i obeys
+ *
+ *   U_k(s_i) = exp(-(s_{i-1} - s_i)/alpha0) U_k(s_{i-1}) + (integral over [s_i, s_{i-1}]),
+ *
+ * and likewise the part from below, swept the other way.  The panels between
+ * consecutive points (angles (2j+1) pi/(4K), half a wavelength of the highest
+ * basis function) are integrated by 12-point Gauss–Legendre
+ * (gsl_integration_glfixed), graded geometrically towards both ends when
+ * alpha0 is below the panel's width (the kernel is then a boundary layer of
+ * width alpha0, MATH.md §4).  Every factor is at most 1, so the sweeps are
+ * stable for any alpha0, and the assembly costs O(K^2) nodes-times-modes
+ * instead of O(K^3) for integrating every row separately.  Every panel's
+ * integrand is analytic, so the quadrature error is at rounding level; what
+ * limits the convergence is the solution itself: phi = p* / sqrt(1-s^2)
+ * carries (1-s) log(1-s) terms at the edges (MATH.md §4), so lam converges
+ * like K^-4 (tests/test_schemes.c).
  *
  * Resolution n = K (number of coefficients); unknowns x[0..K-1] = c_k, x[K] = lam.
  */
@@ -45,13 +54,14 @@
 #include "discretisation.h"
 #include "impcontact.h"
 
-#define GL_POINTS 24
-#define KERNEL_CUT 41.5 /* exp(-41.5) ~ 1e-18 */
+#define GL_POINTS 12
+#define PANEL_CUTS 64 /* graded cuts per panel end: alpha down to 2^-64 of the width */
 
 typedef struct {
   double *s, *th;      /* collocation points and their angles */
   double gx[GL_POINTS], gw[GL_POINTS]; /* Gauss–Legendre on [-1, 1] */
-  double *row, *drow;  /* scratch rows (N) */
+  double *row, *drow;  /* sweep accumulators (N) */
+  double ph[(2 * PANEL_CUTS + 1) * GL_POINTS], w[(2 * PANEL_CUTS + 1) * GL_POINTS]; /* panel nodes */
 } spec_state;
 
 static int spec_init(ic_disc *d) {
@@ -97,89 +107,117 @@ static int spec_constant(const ic_disc *d, double *M0, double *b) {
   return IC_OK;
 }
 
-/* Accumulate sum over Gauss nodes in [a, b] (angles) of
- * w * sin(ph) * sign * exp(-|s - cos ph|/alpha) * sin((2k+1) ph) into row (and drow).
- * The recurrence runs for all nodes of the piece side by side: independent
- * chains the compiler can vectorise, instead of one latency-bound chain. */
-static void integrate_piece(const spec_state *st, size_t N, double s, double alpha, double sign,
-                            double a, double b, double *row, double *drow) {
-  double half = 0.5 * (b - a), mid = 0.5 * (a + b);
-  double kw[GL_POINTS], dkw[GL_POINTS], c2[GL_POINTS], sc[GL_POINTS], sp[GL_POINTS];
-  for (size_t q = 0; q < GL_POINTS; q++) {
-    double ph = mid + half * st->gx[q];
-    double z = fabs(s - cos(ph));
-    double e = exp(-z / alpha);
-    kw[q] = half * st->gw[q] * sin(ph) * sign * e;
-    dkw[q] = kw[q] * z / (alpha * alpha);
-    /* sin((2k+3) ph) = 2 cos(2 ph) sin((2k+1) ph) - sin((2k-1) ph) */
-    c2[q] = 2.0 * cos(2.0 * ph);
-    sc[q] = sin(ph);
-    sp[q] = -sc[q];
-  }
-  for (size_t k = 0; k < N; k++) {
-    double acc = 0.0, dacc = 0.0;
-    for (size_t q = 0; q < GL_POINTS; q++) {
-      acc += kw[q] * sc[q];
-      dacc += dkw[q] * sc[q];
-      double nx = c2[q] * sc[q] - sp[q];
-      sp[q] = sc[q];
-      sc[q] = nx;
+/* Nodes and weights of the panel [a, b] (angles), graded towards both ends
+ * in e = cos(angle) on the scale alpha: sub-panels of widths alpha, 2 alpha,
+ * 4 alpha, ... from each end, so that the kernel varies by at most a factor
+ * e^(2^k) over a sub-panel where it is already below e^(-2^k).  The weight
+ * includes the Jacobian and the sin(angle) of sqrt(1-e^2). */
+static size_t panel_nodes(const spec_state *st, double a, double b, double alpha, double *ph,
+                          double *w) {
+  double ea = cos(a), eb = cos(b), width = ea - eb;
+  double cuts[2 * PANEL_CUTS + 2];
+  size_t nc = 0;
+  cuts[nc++] = a;
+  if (width > 4.0 * alpha) {
+    double lo[PANEL_CUTS], hi[PANEL_CUTS];
+    size_t nl = 0;
+    for (double dist = alpha; dist < 0.5 * width && nl < PANEL_CUTS; dist *= 2.0) {
+      lo[nl] = acos(ea - dist);
+      hi[nl] = acos(eb + dist);
+      nl++;
     }
-    row[k] += acc;
-    if (drow) drow[k] += dacc;
+    for (size_t k = 0; k < nl; k++) cuts[nc++] = lo[k];
+    for (size_t k = nl; k-- > 0;) cuts[nc++] = hi[k];
+  }
+  cuts[nc++] = b;
+  size_t n = 0;
+  for (size_t c = 0; c + 1 < nc; c++) {
+    double half = 0.5 * (cuts[c + 1] - cuts[c]), mid = 0.5 * (cuts[c + 1] + cuts[c]);
+    for (size_t q = 0; q < GL_POINTS; q++) {
+      ph[n] = mid + half * st->gx[q];
+      w[n] = half * st->gw[q] * sin(ph[n]);
+      n++;
+    }
+  }
+  return n;
+}
+
+/* Add to acc (and dacc) the panel [a, b]'s contribution sum_q w_q exp(-z_q/alpha)
+ * sin((2k+1) ph_q), z_q = sign (cos ph_q - s) >= 0, for k < K. */
+static void panel_add(spec_state *st, size_t K, double a, double b, double s, double sign,
+                      double alpha, double *acc, double *dacc) {
+  size_t nq = panel_nodes(st, a, b, alpha, st->ph, st->w);
+  for (size_t q = 0; q < nq; q++) {
+    double z = sign * (cos(st->ph[q]) - s);
+    if (z < 0) z = 0; /* rounding at the panel's own end */
+    double wk = st->w[q] * exp(-z / alpha), dwk = wk * z;
+    if (wk == 0.0) continue;
+    /* sin((2k+3) ph) = 2 cos(2 ph) sin((2k+1) ph) - sin((2k-1) ph) */
+    double c2 = 2.0 * cos(2.0 * st->ph[q]), sc = sin(st->ph[q]), sp = -sc;
+    if (dacc)
+      for (size_t k = 0; k < K; k++) {
+        acc[k] += wk * sc;
+        dacc[k] += dwk * sc;
+        double nx = c2 * sc - sp;
+        sp = sc;
+        sc = nx;
+      }
+    else
+      for (size_t k = 0; k < K; k++) {
+        acc[k] += wk * sc;
+        double nx = c2 * sc - sp;
+        sp = sc;
+        sc = nx;
+      }
   }
 }
 
-/* Integrate over the angles whose e = cos(ph) lie between s (distance 0) and
- * the far end e_far, graded in distance |e - s| on the scale alpha. */
-static void integrate_side(const spec_state *st, size_t N, double s, double alpha, double sign,
-                           double e_far, double *row, double *drow) {
-  double span = fabs(e_far - s);
-  if (span <= 0) return;
-  double dir = e_far > s ? 1.0 : -1.0;
-  /* 24 Gauss points resolve a piece of 30/N in angle: sin((2N-1) ph) then has
-   * degree-47 accuracy to rounding (checked: lam unchanged to 2e-16 from 16/N). */
-  double lmax = 30.0 / (double)N;
-  if (lmax > 0.5) lmax = 0.5;
-  double dist = 0.0, step = alpha / 16.0;
-  while (dist < span) {
-    double next = dist + step;
-    if (next > span || span - next < 0.25 * step) next = span;
-    double e0 = s + dir * dist, e1 = s + dir * next;
-    if (e0 > 1) e0 = 1;
-    if (e0 < -1) e0 = -1;
-    if (e1 > 1) e1 = 1;
-    if (e1 < -1) e1 = -1;
-    double p0 = acos(e0), p1 = acos(e1);
-    double lo = fmin(p0, p1), hi = fmax(p0, p1);
-    size_t pieces = (size_t)ceil((hi - lo) / lmax);
-    if (pieces < 1) pieces = 1;
-    double h = (hi - lo) / (double)pieces;
-    for (size_t k = 0; k < pieces; k++)
-      integrate_piece(st, N, s, alpha, sign, lo + (double)k * h, lo + (double)(k + 1) * h, row, drow);
-    dist = next;
-    step *= 3.0;
-  }
-}
-
+/* The sweeps: breakpoints th_j = (2j+1) pi/(4K), j = 0..2K-1 (the zeros of
+ * T_2K, of which j < K are the collocation points), plus 0 and pi. */
 static int spec_kernel(const ic_disc *d, double alpha0, double *K, double *dK) {
-  const spec_state *st = d->state;
+  spec_state *st = d->state;
   size_t N = d->n, m = d->m;
   memset(K, 0, m * m * sizeof(double));
   if (dK) memset(dK, 0, m * m * sizeof(double));
   if (!(alpha0 > 0)) return IC_OK; /* alpha0 = 0: the kernel term vanishes */
-  double reach = KERNEL_CUT * alpha0;
+  double *U = st->row, *U1 = dK ? st->drow : NULL;
+  double a2 = alpha0 * alpha0;
+  /* from above (e > s, sgn(s - e) = -1), sweeping down in e */
+  memset(U, 0, N * sizeof(double));
+  if (U1) memset(U1, 0, N * sizeof(double));
   for (size_t i = 0; i < N; i++) {
-    double s = st->s[i];
-    memset(st->row, 0, N * sizeof(double));
-    if (dK) memset(st->drow, 0, N * sizeof(double));
-    /* e > s: sgn(s - e) = -1; e < s: +1 */
-    integrate_side(st, N, s, alpha0, -1.0, fmin(1.0, s + reach), st->row, dK ? st->drow : NULL);
-    integrate_side(st, N, s, alpha0, +1.0, fmax(-1.0, s - reach), st->row, dK ? st->drow : NULL);
-    for (size_t j = 0; j < N; j++) {
-      K[i + j * m] = st->row[j];
-      if (dK) dK[i + j * m] = st->drow[j];
+    if (i > 0) {
+      double delta = st->s[i - 1] - st->s[i], rho = exp(-delta / alpha0);
+      for (size_t k = 0; k < N; k++) {
+        if (U1) U1[k] = rho * (U1[k] + delta * U[k]);
+        U[k] *= rho;
+      }
     }
+    panel_add(st, N, i ? st->th[i - 1] : 0.0, st->th[i], st->s[i], +1.0, alpha0, U, U1);
+    for (size_t k = 0; k < N; k++) {
+      K[i + k * m] = -U[k];
+      if (dK) dK[i + k * m] = -U1[k] / a2;
+    }
+  }
+  /* from below (e < s, sgn = +1), sweeping up in e from e = -1 */
+  memset(U, 0, N * sizeof(double));
+  if (U1) memset(U1, 0, N * sizeof(double));
+  for (size_t j = 2 * N; j-- > 0;) {
+    double thj = (double)(2 * j + 1) * M_PI / (double)(4 * N), sj = cos(thj);
+    double thn = j + 1 < 2 * N ? (double)(2 * j + 3) * M_PI / (double)(4 * N) : M_PI;
+    if (j + 1 < 2 * N) {
+      double delta = sj - cos(thn), rho = exp(-delta / alpha0);
+      for (size_t k = 0; k < N; k++) {
+        if (U1) U1[k] = rho * (U1[k] + delta * U[k]);
+        U[k] *= rho;
+      }
+    }
+    panel_add(st, N, thj, thn, sj, -1.0, alpha0, U, U1);
+    if (j < N)
+      for (size_t k = 0; k < N; k++) {
+        K[j + k * m] += U[k];
+        if (dK) dK[j + k * m] += U1[k] / a2;
+      }
   }
   return IC_OK;
 }
