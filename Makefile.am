@@ -35,7 +35,8 @@ src_impcontact_LDADD = libimpcontact.la
 # Unit tests link the library's objects directly (internal headers);
 # CLI tests drive the installed-style binary.
 TEST_LIBS = libimpcontact.la $(SUNDIALS_LIBS) $(UMFPACK_LIBS) $(GSL_LIBS) -lm
-check_PROGRAMS = tests/test_microgeometry tests/test_winkler tests/test_schemes tests/test_full
+check_PROGRAMS = tests/test_microgeometry tests/test_winkler tests/test_schemes tests/test_full \
+	tests/test_threads
 tests_test_microgeometry_SOURCES = tests/test_microgeometry.c
 tests_test_microgeometry_LDFLAGS = -static
 tests_test_microgeometry_LDADD = $(TEST_LIBS)
@@ -48,8 +49,13 @@ tests_test_schemes_LDADD = $(TEST_LIBS)
 tests_test_full_SOURCES = tests/test_full.c tests/tap.h
 tests_test_full_LDFLAGS = -static
 tests_test_full_LDADD = $(TEST_LIBS)
+tests_test_threads_SOURCES = tests/test_threads.c tests/tap.h
+tests_test_threads_CFLAGS = $(AM_CFLAGS) -pthread
+tests_test_threads_LDFLAGS = -static -pthread
+tests_test_threads_LDADD = $(TEST_LIBS)
 
-TESTS = $(check_PROGRAMS) tests/cli.sh tests/man.sh tests/bad-inputs.sh tests/install.sh
+TESTS = $(check_PROGRAMS) tests/cli.sh tests/man.sh tests/bad-inputs.sh tests/install.sh \
+	tests/fuzz-replay.sh
 LOG_DRIVER = env AM_TAP_AWK='$(AWK)' $(SHELL) $(top_srcdir)/build-aux/tap-driver.sh
 TESTS_ENVIRONMENT = IMPCONTACT=$(abs_top_builddir)/src/impcontact srcdir=$(abs_top_srcdir) \
 	TOP_BUILDDIR=$(abs_top_builddir) MAKE='$(MAKE)'; export IMPCONTACT srcdir TOP_BUILDDIR MAKE;
@@ -68,3 +74,40 @@ bench: bench/bench$(EXEEXT)
 	./bench/bench$(EXEEXT)
 
 .PHONY: bench
+
+# ---------------------------------------------------------- reliability
+# `make fuzz` builds the libFuzzer harnesses (clang -fsanitize=fuzzer,address,undefined, the
+# library's sources compiled in) and runs both for FUZZ_SECONDS each, side by side:
+#   make fuzz                      # 60 s each
+#   make fuzz FUZZ_SECONDS=600
+# New corpus entries accumulate in tests/fuzz/work_* of the build tree (rm -rf them to start
+# afresh); crashes land in tests/fuzz/artifacts/.  See tests/fuzz/run.sh.
+FUZZ_SECONDS = 60
+FUZZ_CC = clang
+FUZZ_CFLAGS = -g -O1 -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined \
+	-fno-omit-frame-pointer
+fuzz:
+	@srcs=; for f in $(libimpcontact_la_SOURCES); do \
+	  case $$f in *.c) srcs="$$srcs $(abs_top_srcdir)/$$f";; esac; done; \
+	FUZZ_CC='$(FUZZ_CC)' FUZZ_CFLAGS='$(FUZZ_CFLAGS)' FUZZ_SECONDS='$(FUZZ_SECONDS)' \
+	FUZZ_CPPFLAGS='-I$(abs_top_builddir) -I$(abs_top_srcdir)/include -I$(abs_top_srcdir)/src $(GSL_CFLAGS)' \
+	FUZZ_LIBS='$(SUNDIALS_LIBS) $(UMFPACK_LIBS) $(GSL_LIBS) -lm' FUZZ_SOURCES="$$srcs" \
+	FUZZ_SRCDIR='$(abs_top_srcdir)' FUZZ_OUTDIR='$(abs_top_builddir)/tests/fuzz' \
+	$(SHELL) $(top_srcdir)/tests/fuzz/run.sh
+
+# `make check-valgrind`: the test programs and a few CLI runs under valgrind (not part of
+# `make check`: slow).  Needs a build without --enable-sanitizers.
+check-valgrind: $(check_PROGRAMS) src/impcontact$(EXEEXT)
+	@if test "x$(VALGRIND)" = xno; then \
+	  echo "check-valgrind: valgrind not found (apt-get install valgrind)" >&2; exit 1; fi
+	@if test -n "$(SAN_CFLAGS)"; then \
+	  echo "check-valgrind: this build uses --enable-sanitizers; valgrind needs a plain build" >&2; \
+	  exit 1; fi
+	VALGRIND='$(VALGRIND)' LIBTOOL='$(LIBTOOL)' IMPCONTACT=$(abs_top_builddir)/src/impcontact \
+	  srcdir=$(abs_top_srcdir) $(SHELL) $(top_srcdir)/tests/valgrind.sh $(check_PROGRAMS)
+
+.PHONY: fuzz check-valgrind
+CLEANFILES += tests/fuzz/fuzz_scene tests/fuzz/fuzz_table
+EXTRA_DIST += tests/fuzz-replay.sh tests/valgrind.sh tests/fuzz/run.sh tests/fuzz/fuzz_scene.c \
+	tests/fuzz/fuzz_table.c tests/fuzz/scene.dict tests/fuzz/corpus_scene tests/fuzz/corpus_table \
+	tests/fuzz/tables tests/fuzz/regressions

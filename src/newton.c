@@ -185,11 +185,29 @@ static int kinsol_run(full_data *fd, SUNContext ctx, double *rho_io, ic_nonlinea
   N_Vector u = N_VNew_Serial((sunindextype)m, ctx);
   N_Vector scale = N_VNew_Serial((sunindextype)m, ctx);
   N_Vector constraints = N_VNew_Serial((sunindextype)m, ctx);
-  if (!u || !scale || !constraints) goto done;
+  N_Vector fscale = N_VNew_Serial((sunindextype)m, ctx);
+  if (!u || !scale || !constraints || !fscale) goto done;
   double *ud = N_VGetArrayPointer(u);
   memcpy(ud, L->x, m * sizeof(double));
   ud[m - 1] = *rho_io;
   N_VConst(1.0, scale);
+  /* Each equation is scaled by the size of its terms at the start (row sums
+   * of |M0| + coef |K| against |x|): with large beta0 the kernel terms are
+   * large, their rounding sets the floor of the residual, and an unscaled
+   * tolerance would be out of reach. */
+  {
+    double rho0 = *rho_io, coef = coef_of(&fd->sc, rho0);
+    double *fs = N_VGetArrayPointer(fscale);
+    if (assemble_at(fd, rho0, 0) != 0) goto done;
+    for (size_t i = 0; i < m; i++) {
+      double t = fabs(L->b[i]);
+      for (size_t j = 0; j < m; j++) {
+        double xj = j == m - 1 ? rho0 * rho0 : L->x[j];
+        t += fabs((L->M0[i + j * m] + coef * L->K[i + j * m]) * xj);
+      }
+      fs[i] = 1.0 / (t > 1e-300 ? t : 1.0);
+    }
+  }
   N_VConst(0.0, constraints);
   N_VGetArrayPointer(constraints)[m - 1] = 2.0; /* rho > 0 */
   kmem = KINCreate(ctx);
@@ -215,7 +233,7 @@ static int kinsol_run(full_data *fd, SUNContext ctx, double *rho_io, ic_nonlinea
     snprintf(fd->msg, fd->msglen, "KINSOL could not be set up");
     goto done;
   }
-  int flag = KINSol(kmem, u, KIN_LINESEARCH, scale, scale);
+  int flag = KINSol(kmem, u, KIN_LINESEARCH, scale, fscale);
   long nni = 0, nli = 0, npe = 0, nfe = 0;
   double fnorm = NAN;
   KINGetNumNonlinSolvIters(kmem, &nni);
@@ -226,9 +244,11 @@ static int kinsol_run(full_data *fd, SUNContext ctx, double *rho_io, ic_nonlinea
   stats->nni += nni, stats->nli += nli, stats->npe += npe, stats->nfe += nfe;
   stats->fnorm = fnorm;
   stats->flag = flag;
-  /* A step below tolerance at a residual near rounding is convergence. */
+  /* The residual is scaled by the size of its terms, so 1e-11 is a few
+   * hundred roundings: a step below tolerance, or a line search that cannot
+   * decrease the residual further, at that level is convergence. */
   int ok = flag == KIN_SUCCESS || flag == KIN_INITIAL_GUESS_OK ||
-           (flag == KIN_STEP_LT_STPTOL && fnorm < 1e-10);
+           ((flag == KIN_STEP_LT_STPTOL || flag == KIN_LINESEARCH_NONCONV) && fnorm < 1e-11);
   if (!ok) {
     snprintf(fd->msg, fd->msglen, "Newton–Krylov failed (KINSOL flag %d): %s", flag,
              kinsol_sentence(flag));
@@ -244,6 +264,7 @@ done:
   if (u) N_VDestroy(u);
   if (scale) N_VDestroy(scale);
   if (constraints) N_VDestroy(constraints);
+  if (fscale) N_VDestroy(fscale);
   return result;
 }
 

@@ -42,20 +42,32 @@ void ic_result_warn(ic_result *r, const char *fmt, ...) {
   if (w) r->warnings[r->nwarnings++] = w;
 }
 
-/* Resolutions tried by the automatic choice of n. */
+/* Resolutions.  The paper's scheme doubles (n -> 2n+1, its nodes nest); the
+ * others grow by 3/2 along 2, 3, 5, 8, 12, 18, 27, 41, 62, 93, 140, 210, ...,
+ * so that a triple's coarse levels are the sequence's previous members and
+ * are reused when the ladder moves up by one. */
 static size_t next_n(const ic_disc_type *t, size_t n) {
-  if (t == &ic_disc_paper) return 2 * n + 1; /* 31, 63, 127, ... */
-  /* 16, 24, 32, 48, 64, 96, ...: ratio 1.5 and 4/3 alternately */
-  size_t p = 1;
-  while (p * 2 <= n) p *= 2;
-  return n == p ? p + p / 2 : 2 * p;
+  if (t == &ic_disc_paper) return 2 * n + 1;
+  size_t k = 2;
+  while (k <= n) k = (3 * k + 1) / 2;
+  return k;
 }
 
-static size_t first_n(const ic_disc_type *t) { return t == &ic_disc_paper ? 31 : 16; }
+static size_t first_n(const ic_disc_type *t) {
+  if (t == &ic_disc_paper) return 31;
+  return t == &ic_disc_winkler ? 12 : 8;
+}
 
-/* A coarser partner for a fixed n (for the estimate). */
+/* The coarser partner of n: its predecessor in the sequence, or 2n/3. */
 static size_t coarse_n(const ic_disc_type *t, size_t n) {
-  size_t c = t == &ic_disc_paper ? (n - 1) / 2 : (2 * n) / 3;
+  size_t c;
+  if (t == &ic_disc_paper)
+    c = (n - 1) / 2;
+  else {
+    size_t k = 2, prev = 2;
+    while (k < n) prev = k, k = (3 * k + 1) / 2;
+    c = k == n ? prev : (2 * n) / 3;
+  }
   return c < t->n_min ? t->n_min : c;
 }
 
@@ -184,6 +196,13 @@ static int ladder_triple(ladder *ld, size_t n) {
   size_t nc = coarse_n(t, n), ncc = coarse_n(t, nc);
   level_values a, b, c;
   int st;
+  if (ncc >= nc || nc >= n) { /* too coarse for partners: a value without an estimate */
+    if ((st = ladder_level(ld, n, &c, 1))) return st;
+    r->have_estimate = 0;
+    r->n = n;
+    r->lam = c.lam, r->rho = c.rho, r->pstar_max = c.pmax, r->s_max = c.smax;
+    return IC_OK;
+  }
   /* the finest level is the one kept for the pressure curve */
   if ((st = ladder_level(ld, ncc, &a, 0)) || (st = ladder_level(ld, nc, &b, 0)) ||
       (st = ladder_level(ld, n, &c, 1)))
