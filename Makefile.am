@@ -18,7 +18,7 @@ libimpcontact_la_SOURCES = \
 	src/disc_paper.c src/disc_spectral.c src/disc_winkler.c \
 	src/linsolve.c src/linsolve.h \
 	src/solver.c src/solver.h src/newton.c \
-	src/solve.c src/report.c src/convergence.c \
+	src/solve.c src/checks.c src/report.c src/convergence.c \
 	src/util.c src/util.h
 libimpcontact_la_LIBADD = $(SUNDIALS_LIBS) $(UMFPACK_LIBS) $(GSL_LIBS) -lm
 libimpcontact_la_LDFLAGS = -version-info $(IC_LT_VERSION) -export-symbols-regex '^ic_[a-z]' $(AM_LDFLAGS)
@@ -36,6 +36,7 @@ src_impcontact_LDADD = libimpcontact.la
 # CLI tests drive the installed-style binary.
 TEST_LIBS = libimpcontact.la $(SUNDIALS_LIBS) $(UMFPACK_LIBS) $(GSL_LIBS) -lm
 check_PROGRAMS = tests/test_microgeometry tests/test_winkler tests/test_schemes tests/test_full \
+	tests/test_checks tests/test_stress \
 	tests/test_threads
 tests_test_microgeometry_SOURCES = tests/test_microgeometry.c
 tests_test_microgeometry_LDFLAGS = -static
@@ -46,6 +47,12 @@ tests_test_winkler_LDADD = $(TEST_LIBS)
 tests_test_schemes_SOURCES = tests/test_schemes.c tests/tap.h
 tests_test_schemes_LDFLAGS = -static
 tests_test_schemes_LDADD = $(TEST_LIBS)
+tests_test_stress_SOURCES = tests/test_stress.c tests/tap.h
+tests_test_stress_LDFLAGS = -static
+tests_test_stress_LDADD = $(TEST_LIBS)
+tests_test_checks_SOURCES = tests/test_checks.c tests/tap.h
+tests_test_checks_LDFLAGS = -static
+tests_test_checks_LDADD = $(TEST_LIBS)
 tests_test_full_SOURCES = tests/test_full.c tests/tap.h
 tests_test_full_LDFLAGS = -static
 tests_test_full_LDADD = $(TEST_LIBS)

@@ -150,6 +150,15 @@ static void kinsol_quiet(int code, const char *module, const char *function, cha
   (void)code, (void)module;
   snprintf(fd->kinsol_msg, sizeof fd->kinsol_msg, "%s: %s", function, text);
 }
+#else
+/* SUNDIALS 7: KINSetErrHandlerFn is gone; errors go through the context's
+ * handler stack, whose default handler logs them to stderr. */
+static void kinsol_quiet(int line, const char *func, const char *file, const char *msg,
+                         SUNErrCode code, void *data, SUNContext ctx) {
+  full_data *fd = data;
+  (void)line, (void)file, (void)code, (void)ctx;
+  snprintf(fd->kinsol_msg, sizeof fd->kinsol_msg, "%s: %s", func ? func : "?", msg ? msg : "");
+}
 #endif
 
 /* KINSOL's return flags in words. */
@@ -214,6 +223,9 @@ static int kinsol_run(full_data *fd, SUNContext ctx, double *rho_io, ic_nonlinea
   if (!kmem) goto done;
 #if SUNDIALS_VERSION_MAJOR < 7
   KINSetErrHandlerFn(kmem, kinsol_quiet, fd);
+#else
+  SUNContext_ClearErrHandlers(ctx); /* drop the default stderr logger; once per run */
+  SUNContext_PushErrHandler(ctx, kinsol_quiet, fd);
 #endif
   LS = SUNLinSol_SPGMR(u, SUN_PREC_RIGHT, 20, ctx);
   if (!LS) goto done;
@@ -252,6 +264,7 @@ static int kinsol_run(full_data *fd, SUNContext ctx, double *rho_io, ic_nonlinea
   if (!ok) {
     snprintf(fd->msg, fd->msglen, "Newton–Krylov failed (KINSOL flag %d): %s", flag,
              kinsol_sentence(flag));
+    *rho_io = ud[m - 1]; /* the last iterate, for a polish */
     goto done;
   }
   memcpy(L->x, ud, m * sizeof(double));
@@ -268,6 +281,10 @@ done:
   return result;
 }
 
+static int solve_bracket_from(ic_level *L, const ic_scaling *sc, double rho0, double d,
+                              double *rho_io, ic_nonlinear_stats *stats, char *msg,
+                              size_t msglen);
+
 static int solve_kinsol(ic_level *L, const ic_scaling *sc, double *rho_io,
                         ic_nonlinear_stats *stats, char *msg, size_t msglen) {
   full_data fd = {.L = L, .sc = *sc, .msg = msg, .msglen = msglen};
@@ -277,6 +294,19 @@ static int solve_kinsol(ic_level *L, const ic_scaling *sc, double *rho_io,
   double rho = *rho_io;
   int st = ic_level_solve_linear(L, coef_of(sc, rho), alpha_of(sc, rho));
   if (st == IC_OK) st = kinsol_run(&fd, ctx, &rho, stats);
+  if (st == IC_ENOCONV && stats->fnorm < 1e-6 && rho > 0) {
+    /* Stalled at the residual's rounding floor (stiff scenes: the kernel terms
+     * cancel to many digits): finish the scalar equation in rho by Brent from
+     * Newton's last iterate. */
+    double r2 = rho;
+    int b = solve_bracket_from(L, sc, rho, 1e-6, &r2, stats, msg, msglen);
+    if (b == IC_OK) {
+      st = IC_OK;
+      rho = r2;
+      stats->polished = 1;
+    } else
+      rho = *rho_io;
+  }
   if (st == IC_ENOCONV) {
     /* Continuation in load from a Hertz-like state: a_H -> sigma a_H scales
      * Ahat by 1/sigma and Chat by sigma^cpow; sigma -> 0 (two-parameter) or
@@ -330,41 +360,33 @@ static double bracket_f(double rho, void *p) {
   return bd->L->x[bd->L->m - 1] - rho * rho;
 }
 
-static int solve_bracket(ic_level *L, const ic_scaling *sc, double *rho_io,
-                         ic_nonlinear_stats *stats, char *msg, size_t msglen) {
+/* Brent's method on f(rho) = Lambda(rho) - rho^2 from rho0, expanding the
+ * bracket by the relative step d (times 4 each time) until f changes sign. */
+static int solve_bracket_from(ic_level *L, const ic_scaling *sc, double rho0, double d,
+                              double *rho_io, ic_nonlinear_stats *stats, char *msg,
+                              size_t msglen) {
   bracket_data bd = {L, sc, 0};
-  /* lam >= 1 whenever the layer adds compliance, and lam -> 1 as rho -> inf or
-   * rho -> 0 (MATH.md §2), so f(rho) = lam - rho^2 changes sign on [lo, hi]. */
-  double lo = 1.0, hi = 2.0, flo = bracket_f(lo, &bd), fhi;
+  double lo = rho0, hi = rho0, f0 = bracket_f(rho0, &bd), flo = f0, fhi = f0;
   if (bd.status) return bd.status;
-  if (flo == 0.0) {
-    *rho_io = 1.0;
+  if (f0 == 0.0) {
+    *rho_io = rho0;
     return IC_OK;
   }
-  if (flo > 0) {
-    for (;;) {
-      fhi = bracket_f(hi, &bd);
-      if (bd.status) return bd.status;
-      if (fhi <= 0) break;
-      lo = hi, flo = fhi, hi *= 2.0;
-      if (hi > 1e8) {
-        snprintf(msg, msglen, "no bracket for a0/a_H found up to 1e8");
-        return IC_ENOCONV;
-      }
-    }
-  } else {
-    hi = 1.0, fhi = flo, lo = 0.5;
-    for (;;) {
-      flo = bracket_f(lo, &bd);
-      if (bd.status) return bd.status;
-      if (flo >= 0) break;
-      hi = lo, fhi = flo, lo *= 0.5;
-      if (lo < 1e-8) {
-        snprintf(msg, msglen, "no bracket for a0/a_H found down to 1e-8");
-        return IC_ENOCONV;
-      }
+  for (int k = 0;; k++, d *= 4.0) {
+    double t = f0 > 0 ? rho0 * (1.0 + d) : rho0 / (1.0 + d); /* the root lies above / below */
+    double ft = bracket_f(t, &bd);
+    if (bd.status) return bd.status;
+    if (f0 > 0) hi = t, fhi = ft;
+    else lo = t, flo = ft;
+    if ((ft <= 0) == (f0 > 0)) break;
+    if (f0 > 0) lo = t, flo = ft;
+    else hi = t, fhi = ft;
+    if (k > 40 || t > 1e8 || t < 1e-8) {
+      snprintf(msg, msglen, "no bracket for a0/a_H found between 1e-8 and 1e8");
+      return IC_ENOCONV;
     }
   }
+  (void)flo, (void)fhi;
   gsl_function F = {bracket_f, &bd};
   gsl_root_fsolver *rs = gsl_root_fsolver_alloc(gsl_root_fsolver_brent);
   if (!rs) return IC_ENOMEM;
@@ -394,6 +416,13 @@ static int solve_bracket(ic_level *L, const ic_scaling *sc, double *rho_io,
   if (bd.status) return bd.status;
   *rho_io = root;
   return IC_OK;
+}
+
+/* The independent path: lam >= 1 whenever the layer adds compliance and lam -> 1
+ * as rho -> 0 or inf (MATH.md §2), so a bracket grows from rho = 1. */
+static int solve_bracket(ic_level *L, const ic_scaling *sc, double *rho_io,
+                         ic_nonlinear_stats *stats, char *msg, size_t msglen) {
+  return solve_bracket_from(L, sc, 1.0, 1.0, rho_io, stats, msg, msglen);
 }
 
 int ic_level_solve_full(ic_level *L, const ic_scaling *sc, int use_bracket, double *rho_io,

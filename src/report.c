@@ -163,9 +163,11 @@ static void write_json(const ic_result *r, FILE *f) {
     fprintf(f,
             ",\n  \"kinsol\": {\"nonlinear_iterations\": %ld, \"linear_iterations\": %ld, "
             "\"preconditioner_setups\": %ld, \"function_evaluations\": %ld, \"residual_norm\": "
-            "%.6g, \"flag\": %d, \"continuation\": %s, \"continuation_steps\": %d}",
+            "%.6g, \"flag\": %d, \"continuation\": %s, \"continuation_steps\": %d, "
+            "\"brent_polish\": %s}",
             r->nl.nni, r->nl.nli, r->nl.npe, r->nl.nfe, r->nl.fnorm, r->nl.flag,
-            r->nl.continuation_steps ? "true" : "false", r->nl.continuation_steps);
+            r->nl.continuation_steps ? "true" : "false", r->nl.continuation_steps,
+            r->nl.polished ? "true" : "false");
   if (r->have_nonlinear && r->plan.bracket)
     fprintf(f, ",\n  \"bracket\": {\"iterations\": %d}", r->nl.bracket_iterations);
   fputs(",\n  \"stages\": [", f);
@@ -242,8 +244,9 @@ static void write_text(const ic_result *r, FILE *f) {
   } else if (!r->have_level)
     fprintf(f, "  exact            closed-form Hertz solution\n");
   if (r->have_nonlinear && !p->bracket)
-    fprintf(f, "  KINSOL           %ld Newton, %ld Krylov iterations%s\n", r->nl.nni, r->nl.nli,
-            r->nl.continuation_steps ? " (with continuation in load)" : "");
+    fprintf(f, "  KINSOL           %ld Newton, %ld Krylov iterations%s%s\n", r->nl.nni, r->nl.nli,
+            r->nl.continuation_steps ? " (with continuation in load)" : "",
+            r->nl.polished ? " (last digits by Brent)" : "");
   if (r->have_nonlinear && p->bracket)
     fprintf(f, "  Brent            %d iterations\n", r->nl.bracket_iterations);
   fprintf(f, "  time             %.3g s\n", r->time_s);

@@ -77,6 +77,8 @@ struct ic_result {
 /* Build the plan from the scene (validation of cross-key rules). */
 int ic_plan_make(const ic_scene *sc, ic_plan *plan, char *msg, size_t msglen);
 void ic_plan_release(ic_plan *plan);
+/* Contact-assumption and model-premise checks after a solve (checks.c). */
+void ic_checks_run(ic_result *r);
 void ic_result_warn(ic_result *r, const char *fmt, ...)
 #if defined(__GNUC__)
     __attribute__((format(printf, 2, 3)))

@@ -14,9 +14,9 @@
  * c n^-4 + smaller, ratios 15.5-15.7 per doubling over n = 8..256) report the
  * Richardson-extrapolated value E_n = q_n + (q_n - q_nc)/(r^4 - 1) from the
  * last two levels, and as its estimate the full difference |E_n - E_nc| to the
- * extrapolation one level down: E converges at least like n^-4.5, so this
- * overestimates by about r^4.5 (6x at r = 1.5, 22x at r = 2).  The pressure
- * curve is the finest level's, not extrapolated.
+ * extrapolation one level down, times 3: E converges about like n^-6, so this
+ * overestimates by about 3 r^6 / ... ~ 20x at r = 1.5.  The pressure curve is
+ * the finest level's, not extrapolated.
  */
 #include "config.h"
 
@@ -216,9 +216,14 @@ static int ladder_triple(ladder *ld, size_t n) {
     ex.pmax = richardson(c.pmax, b.pmax, rr, q);
     double lam2 = richardson(b.lam, a.lam, rp, q), rho2 = richardson(b.rho, a.rho, rp, q);
     double pmax2 = richardson(b.pmax, a.pmax, rp, q);
-    r->est_lam = rel_diff(ex.lam, lam2, m);
-    r->est_a0 = rel_diff(ex.rho, rho2, m);
-    r->est_pmax = rel_diff(ex.pmax / ex.rho, pmax2 / rho2, m);
+    /* |E_n - E_nc| is in effect the error of E_nc; E_n is better by about
+     * r^6 asymptotically, but before the asymptotic regime (small alpha0,
+     * large beta0) by less: the factor 3 keeps the estimate above the true
+     * error there (tests/test_stress.c) at the price of ~20x pessimism in
+     * the asymptotic regime (tests/test_schemes.c checks <= 100x). */
+    r->est_lam = 3.0 * rel_diff(ex.lam, lam2, m);
+    r->est_a0 = 3.0 * rel_diff(ex.rho, rho2, m);
+    r->est_pmax = 3.0 * rel_diff(ex.pmax / ex.rho, pmax2 / rho2, m);
   } else {
     r->est_lam = estimate(c.lam, b.lam, a.lam, 1, rr, rp, q, m);
     r->est_a0 = estimate(c.rho, b.rho, a.rho, 1, rr, rp, q, m);
@@ -298,36 +303,6 @@ static void finish_values(ic_result *r) {
   }
 }
 
-static void run_checks(ic_result *r) {
-  const ic_plan *p = &r->plan;
-  r->stages |= IC_STAGE_CHECKS;
-  if (r->have_level) {
-    double worst = 0.0, s_at = 0.0;
-    for (int i = 1; i < 2000; i++) {
-      double s = -1.0 + i / 1000.0;
-      double v = ic_level_pressure(&r->level, s);
-      if (v < worst) worst = v, s_at = s;
-    }
-    if (worst < -10.0 * fmax(r->est_pmax, 1e-12) * r->pstar_max)
-      ic_result_warn(r, "contact pressure is negative inside the contact (p* = %.3g at s = %.3f): "
-                        "the contact assumption fails for these parameters",
-                     worst, s_at);
-  }
-  if (p->averaging) {
-    double l = p->surface.period > 0 ? p->surface.period
-               : p->profile_table.n ? p->profile_table.x[p->profile_table.n - 1] - p->profile_table.x[0]
-                                    : 0.0;
-    if (l > 0 && p->physical && l > r->a0 / 5.0)
-      ic_result_warn(r, "period l = %g m is not small against the contact half-width a0 = %g m "
-                        "(l > a0/5): the averaged model's premise l << a0 is violated",
-                     l, r->a0);
-    if (l > 0 && l > p->surface.H / 5.0)
-      ic_result_warn(r, "period l = %g m is not small against the layer depth H = %g m (l > H/5): "
-                        "the averaged model's premise l << H is violated",
-                     l, p->surface.H);
-  }
-}
-
 int ic_solve(const ic_scene *sc, ic_result **out) {
   ic_result *r = calloc(1, sizeof *r);
   *out = r;
@@ -383,7 +358,7 @@ int ic_solve(const ic_scene *sc, ic_result **out) {
     if (st) goto fail;
   }
   finish_values(r);
-  run_checks(r);
+  ic_checks_run(r);
   r->time_s = ic_clock() - t0;
   double vals[] = {r->lam, r->rho, r->pstar_max, r->alpha0, r->beta0, r->kappa};
   for (size_t i = 0; i < sizeof vals / sizeof *vals; i++)

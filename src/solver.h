@@ -46,6 +46,7 @@ typedef struct {
   int flag;
   int continuation_steps;  /* > 0 when Newton needed continuation in load */
   int bracket_iterations;
+  int polished;            /* Newton stalled at rounding level; Brent finished it */
 } ic_nonlinear_stats;
 
 /* Full problem at one level: find rho and x with F = 0.  rho_io holds the

@@ -8,7 +8,7 @@
 
 static int tap_n = 0, tap_failed = 0;
 
-static void tap_ok(int cond, const char *fmt, ...) {
+static inline void tap_ok(int cond, const char *fmt, ...) {
   va_list ap;
   tap_n++;
   if (!cond) tap_failed++;
@@ -21,13 +21,13 @@ static void tap_ok(int cond, const char *fmt, ...) {
 }
 
 /* |got - want| <= tol |want| (or <= tol when want == 0). */
-static void tap_rel(double got, double want, double tol, const char *what) {
+static inline void tap_rel(double got, double want, double tol, const char *what) {
   double err = want != 0 ? fabs(got - want) / fabs(want) : fabs(got);
   tap_ok(err <= tol && isfinite(got), "%s: got %.15g want %.15g (rel err %.2e <= %.1e)", what, got,
          want, err, tol);
 }
 
-static int tap_done(void) {
+static inline int tap_done(void) {
   printf("1..%d\n", tap_n);
   return tap_failed ? 1 : 0;
 }

@@ -1,0 +1,119 @@
+/* src/checks.c — after every solve: are the contact assumptions and the model's premises met?
+ *
+ * Violations become warnings (in "warnings" and on stderr), never silence:
+ *  - p* >= 0 inside the contact (a tensile contact pressure means the
+ *    assumed contact region is wrong);
+ *  - no interpenetration just outside it: with -u2'(x) the operator of the
+ *    integral equation (MATH.md §2), the gap between punch and surface obeys
+ *      g'(s) = (2/pi) lam s - LHS[p*](s),  g(1) = 0,
+ *    and must stay >= 0 on 1 < s <= 2 (in the units of eq. (23));
+ *  - the averaged model's premises: the period l small against a0 and H.
+ */
+#include "config.h"
+
+#include <math.h>
+#include <stdlib.h>
+
+#include <gsl/gsl_integration.h>
+
+#include "result.h"
+
+enum { GAP_THETA = 400, GAP_PANELS = 20, GAP_GL = 4 };
+
+typedef struct {
+  const ic_level *L;
+  double alpha;
+} kernel_ctx;
+
+/* p*(e) exp(-(1 - e)/alpha0) in e = cos(th): the kernel term outside the contact. */
+static double edge_weight(double th, void *data) {
+  const kernel_ctx *k = data;
+  double e = cos(th);
+  return ic_level_pressure(k->L, e) * exp(-(1.0 - e) / k->alpha) * sin(th);
+}
+
+/* Smallest gap on (1, 2] relative to its largest magnitude; +1 if none computed. */
+static double gap_min(const ic_result *r, double *s_at) {
+  const ic_plan *p = &r->plan;
+  const ic_level *L = &r->level;
+  gsl_integration_glfixed_table *gl = gsl_integration_glfixed_table_alloc(GAP_THETA);
+  gsl_integration_glfixed_table *g4 = gsl_integration_glfixed_table_alloc(GAP_GL);
+  gsl_integration_workspace *ws = gsl_integration_workspace_alloc(200);
+  double *th = malloc(GAP_THETA * sizeof(double)), *w = malloc(GAP_THETA * sizeof(double));
+  double result = 1.0;
+  if (!gl || !g4 || !ws || !th || !w) goto done;
+  /* p* sin(th) at Gauss nodes in th, once */
+  for (size_t q = 0; q < GAP_THETA; q++) {
+    double x, wq;
+    gsl_integration_glfixed_point(0.0, M_PI, q, &x, &wq, gl);
+    th[q] = x;
+    w[q] = wq * ic_level_pressure(L, cos(x)) * sin(x) / M_PI;
+  }
+  int two = p->model == IC_MODEL_TWO_PARAMETER;
+  double coef = two ? r->beta0 : 0.0, alpha = r->alpha0, C = 0.0;
+  if (two && alpha > 0) {
+    kernel_ctx kc = {L, alpha};
+    gsl_function F = {edge_weight, &kc};
+    double err;
+    if (gsl_integration_qag(&F, 0.0, M_PI, 1e-12, 1e-8, 200, GSL_INTEG_GAUSS21, ws, &C, &err))
+      goto done;
+  }
+  double g = 0.0, gmax = 0.0, gmin = 0.0, smin = 0.0;
+  for (int k = 0; k < GAP_PANELS; k++) {
+    double a = 1.0 + (double)k / GAP_PANELS, b = a + 1.0 / GAP_PANELS;
+    for (size_t q = 0; q < GAP_GL; q++) {
+      double t, wt;
+      gsl_integration_glfixed_point(a, b, q, &t, &wt, g4);
+      double cauchy = 0.0; /* (1/pi) int p*(e)/(t-e) de, t > 1 */
+      for (size_t i = 0; i < GAP_THETA; i++) cauchy += w[i] / (t - cos(th[i]));
+      double D = 2.0 / M_PI * r->lam * t - cauchy - coef * C * exp(-(t - 1.0) / alpha);
+      g += wt * D;
+    }
+    if (fabs(g) > gmax) gmax = fabs(g);
+    if (g < gmin) gmin = g, smin = b;
+  }
+  *s_at = smin;
+  result = gmax > 0 ? gmin / gmax : 0.0;
+done:
+  if (gl) gsl_integration_glfixed_table_free(gl);
+  if (g4) gsl_integration_glfixed_table_free(g4);
+  if (ws) gsl_integration_workspace_free(ws);
+  free(th), free(w);
+  return result;
+}
+
+void ic_checks_run(ic_result *r) {
+  const ic_plan *p = &r->plan;
+  r->stages |= IC_STAGE_CHECKS;
+  if (r->have_level) {
+    double worst = 0.0, s_at = 0.0;
+    for (int i = 1; i < 2000; i++) {
+      double s = -1.0 + i / 1000.0;
+      double v = ic_level_pressure(&r->level, s);
+      if (v < worst) worst = v, s_at = s;
+    }
+    if (worst < -10.0 * fmax(r->est_pmax, 1e-12) * r->pstar_max)
+      ic_result_warn(r, "contact pressure is negative inside the contact (p* = %.3g at s = %.3f): "
+                        "the contact assumption fails for these parameters",
+                     worst, s_at);
+    double sg = 0.0;
+    double gm = gap_min(r, &sg);
+    if (gm < -1e-6)
+      ic_result_warn(r, "the surface penetrates the punch just outside the contact (gap %.3g of its "
+                        "range at s = %.2f): the contact width is not consistent",
+                     gm, sg);
+  }
+  if (p->averaging) {
+    double l = p->surface.period > 0 ? p->surface.period
+               : p->profile_table.n ? p->profile_table.x[p->profile_table.n - 1] - p->profile_table.x[0]
+                                    : 0.0;
+    if (l > 0 && p->physical && l > r->a0 / 5.0)
+      ic_result_warn(r, "period l = %g m is not small against the contact half-width a0 = %g m "
+                        "(l > a0/5): the averaged model's premise l << a0 is violated",
+                     l, r->a0);
+    if (l > 0 && l > p->surface.H / 5.0)
+      ic_result_warn(r, "period l = %g m is not small against the layer depth H = %g m (l > H/5): "
+                        "the averaged model's premise l << H is violated",
+                     l, p->surface.H);
+  }
+}

@@ -1,0 +1,72 @@
+/* tests/test_checks.c — the contact-assumption checks fire on violations and stay
+ * silent on consistent solutions (Hertz p* with the right and a wrong load). */
+#include "config.h"
+
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "result.h"
+#include "tap.h"
+
+/* A hand-made result: spectral level with p* = (2/pi) sqrt(1-s^2) (c_0 = 2/pi) plus c_1 U_2. */
+static void make(ic_result *r, double lam, double c1) {
+  memset(r, 0, sizeof *r);
+  r->plan.model = IC_MODEL_HERTZ;
+  ic_level_init(&r->level, &ic_disc_spectral, 8);
+  r->have_level = 1;
+  r->level.x[0] = 2.0 / M_PI;
+  r->level.x[1] = c1;
+  r->lam = lam;
+  r->pstar_max = 2.0 / M_PI;
+}
+
+static int has_warning(const ic_result *r, const char *frag) {
+  for (size_t i = 0; i < r->nwarnings; i++)
+    if (strstr(r->warnings[i], frag)) return 1;
+  return 0;
+}
+
+static void release(ic_result *r) {
+  ic_level_free(&r->level);
+  for (size_t i = 0; i < r->nwarnings; i++) free(r->warnings[i]);
+}
+
+int main(void) {
+  ic_result r;
+  make(&r, 1.0, 0.0);
+  ic_checks_run(&r);
+  tap_ok(r.nwarnings == 0, "Hertz pressure with lam = 1: no warning (%zu)", r.nwarnings);
+  release(&r);
+
+  make(&r, 0.5, 0.0); /* too small a load for this width: the surface rises into the punch */
+  ic_checks_run(&r);
+  tap_ok(has_warning(&r, "penetrates"), "Hertz pressure with lam = 0.5: interpenetration flagged");
+  release(&r);
+
+  make(&r, 1.0, -1.0); /* p* = sqrt(1-s^2)(2/pi - U_2(s)) < 0 near s = +-1 */
+  ic_checks_run(&r);
+  tap_ok(has_warning(&r, "negative inside the contact"), "tensile pressure flagged");
+  release(&r);
+
+  /* Through the public path: a consistent solve raises none. */
+  ic_scene *sc;
+  ic_result *res;
+  ic_scene_new(&sc);
+  ic_scene_read_string(sc, "[model]\nalpha0 = 0.5\nbeta0 = 2\n", "<t>");
+  int st = ic_solve(sc, &res);
+  tap_ok(st == IC_OK && ic_result_warning_count(res) == 0, "(0.5, 2): no warnings");
+  ic_result_free(res);
+  /* the averaged model's premise: l not small against H */
+  ic_scene_free(sc);
+  ic_scene_new(&sc);
+  ic_scene_load_default(sc);
+  ic_scene_set(sc, "surface.H", "2.5e-5");
+  st = ic_solve(sc, &res);
+  tap_ok(st == IC_OK && ic_result_warning_count(res) == 1 && strstr(ic_result_warning(res, 0), "l > H/5"),
+         "l = 1e-5 m, H = 2.5e-5 m: premise warning l > H/5");
+  ic_result_free(res);
+  ic_scene_free(sc);
+  return tap_done();
+}
