@@ -18,7 +18,7 @@ libimpcontact_la_SOURCES = \
 	src/disc_paper.c src/disc_spectral.c src/disc_winkler.c \
 	src/linsolve.c src/linsolve.h \
 	src/solver.c src/solver.h src/newton.c \
-	src/solve.c src/checks.c src/report.c src/convergence.c \
+	src/solve.c src/checks.c src/report.c src/convergence.c src/sweep.c \
 	src/util.c src/util.h
 libimpcontact_la_LIBADD = $(SUNDIALS_LIBS) $(UMFPACK_LIBS) $(GSL_LIBS) -lm
 libimpcontact_la_LDFLAGS = -version-info $(IC_LT_VERSION) -export-symbols-regex '^ic_[a-z]' $(AM_LDFLAGS)
@@ -81,6 +81,45 @@ bench: bench/bench$(EXEEXT)
 	./bench/bench$(EXEEXT)
 
 .PHONY: bench
+
+# ------------------------------------------------------- figures and report
+# `make figures`: the paper's figures, the load-width curve and a physical
+# pressure profile, from the scenes in examples/, drawn by gnuplot into doc/.
+# `make report`: the work-precision diagram (error against run time, both methods).
+FIGURE_SCENES = fig2 fig3 load-width
+EXAMPLE_FILES = examples/README.md examples/fig2.scene examples/fig3.scene \
+	examples/steel.scene examples/measured.scene examples/measured.tab examples/winkler.scene \
+	examples/load-width.scene examples/fig2.gp examples/fig3.gp examples/load-width.gp \
+	examples/pressure.gp examples/work-precision.gp
+EXTRA_DIST += $(EXAMPLE_FILES) doc/fig2.png doc/fig3.png doc/load-width.png \
+	doc/pressure.png doc/work-precision.png
+
+if HAVE_GNUPLOT
+figures: src/impcontact$(EXEEXT)
+	@$(MKDIR_P) doc
+	@for f in $(FIGURE_SCENES); do \
+	  echo "  FIGURE   doc/$$f.png"; \
+	  ./src/impcontact$(EXEEXT) --no-progress --format=tsv $(srcdir)/examples/$$f.scene > doc/$$f.tsv && \
+	  $(GNUPLOT) -e "in='doc/$$f.tsv'; out='doc/$$f.png'" $(srcdir)/examples/$$f.gp || exit 1; \
+	done
+	@echo "  FIGURE   doc/pressure.png"
+	@./src/impcontact$(EXEEXT) --format=tsv $(srcdir)/examples/steel.scene > doc/pressure.tsv && \
+	  $(GNUPLOT) -e "in='doc/pressure.tsv'; out='doc/pressure.png'" $(srcdir)/examples/pressure.gp
+
+report: src/impcontact$(EXEEXT)
+	@$(MKDIR_P) doc
+	@echo "  REPORT   doc/work-precision.png"
+	@./src/impcontact$(EXEEXT) --convergence --format=tsv -s model.alpha0=0.5 -s model.beta0=2 \
+	  > doc/convergence.tsv && \
+	  $(GNUPLOT) -e "in='doc/convergence.tsv'; out='doc/work-precision.png'" \
+	  $(srcdir)/examples/work-precision.gp
+else
+figures report:
+	@echo "gnuplot was not found at configure time: install it (Debian: apt-get install gnuplot-nox)"
+	@echo "and run ./configure again."; exit 1
+endif
+.PHONY: figures report
+CLEANFILES += doc/*.tsv
 
 # ---------------------------------------------------------- reliability
 # `make fuzz` builds the libFuzzer harnesses (clang -fsanitize=fuzzer,address,undefined, the

@@ -61,6 +61,12 @@ int ic_scene_load_default(ic_scene *sc);
 /* Message of the last failure on this scene ("" if none). */
 const char *ic_scene_message(const ic_scene *sc);
 
+/* Add a sweep axis: section_key a numeric key, list "a,b,c", "start:stop:count" or
+ * "start:stop:count:log".  The same as a line "section.key = list" in [sweep]. */
+int ic_scene_add_sweep(ic_scene *sc, const char *section_key, const char *list);
+/* Number of sweep axes ([sweep] lines and ic_scene_add_sweep calls). */
+size_t ic_scene_sweep_count(const ic_scene *sc);
+
 /* Known keys, for documentation and completion: i = 0, 1, ... until NULL. */
 const char *ic_scene_key_name(size_t i);   /* "section.key" */
 const char *ic_scene_key_help(size_t i);   /* one line: unit, default, range */
@@ -88,6 +94,18 @@ typedef enum { IC_FORMAT_TEXT = 0, IC_FORMAT_JSON = 1, IC_FORMAT_TSV = 2 } ic_fo
 
 /* Write the report of a successful solve to the stream the caller owns. */
 int ic_result_write(const ic_result *r, FILE *f, ic_format format);
+
+/* ------------------------------------------------------------- sweeps */
+
+/* Called after each grid point; done counts the points solved so far. */
+typedef void (*ic_progress_fn)(size_t done, size_t total, void *data);
+
+/* Solve every point of the sweep grid (all combinations of the axes, the
+ * last axis fastest), each warm-started from its predecessor, and write one
+ * table: TSV with a header line, JSON {"rows": [...]}, or aligned text.
+ * Nothing is written unless every point succeeds. */
+int ic_sweep_write(const ic_scene *sc, FILE *f, ic_format format, ic_progress_fn progress,
+                   void *data, char *msg, size_t msglen);
 
 /* ---------------------------------------------------- convergence study */
 

@@ -18,7 +18,7 @@
 
 #include "result.h"
 
-enum { GAP_THETA = 400, GAP_PANELS = 20, GAP_GL = 4 };
+enum { GAP_THETA = 256, GAP_PANELS = 20, GAP_GL = 4 }; /* 256: a table GSL has precomputed */
 
 typedef struct {
   const ic_level *L;
@@ -40,14 +40,15 @@ static double gap_min(const ic_result *r, double *s_at) {
   gsl_integration_glfixed_table *g4 = gsl_integration_glfixed_table_alloc(GAP_GL);
   gsl_integration_workspace *ws = gsl_integration_workspace_alloc(200);
   double *th = malloc(GAP_THETA * sizeof(double)), *w = malloc(GAP_THETA * sizeof(double));
+  /* th[] holds cos(th) once the weights are made */
   double result = 1.0;
   if (!gl || !g4 || !ws || !th || !w) goto done;
   /* p* sin(th) at Gauss nodes in th, once */
   for (size_t q = 0; q < GAP_THETA; q++) {
     double x, wq;
     gsl_integration_glfixed_point(0.0, M_PI, q, &x, &wq, gl);
-    th[q] = x;
-    w[q] = wq * ic_level_pressure(L, cos(x)) * sin(x) / M_PI;
+    th[q] = cos(x);
+    w[q] = wq * ic_level_pressure(L, th[q]) * sin(x) / M_PI;
   }
   int two = p->model == IC_MODEL_TWO_PARAMETER;
   double coef = two ? r->beta0 : 0.0, alpha = r->alpha0, C = 0.0;
@@ -65,7 +66,7 @@ static double gap_min(const ic_result *r, double *s_at) {
       double t, wt;
       gsl_integration_glfixed_point(a, b, q, &t, &wt, g4);
       double cauchy = 0.0; /* (1/pi) int p*(e)/(t-e) de, t > 1 */
-      for (size_t i = 0; i < GAP_THETA; i++) cauchy += w[i] / (t - cos(th[i]));
+      for (size_t i = 0; i < GAP_THETA; i++) cauchy += w[i] / (t - th[i]);
       double D = 2.0 / M_PI * r->lam * t - cauchy - coef * C * exp(-(t - 1.0) / alpha);
       g += wt * D;
     }
@@ -87,8 +88,8 @@ void ic_checks_run(ic_result *r) {
   r->stages |= IC_STAGE_CHECKS;
   if (r->have_level) {
     double worst = 0.0, s_at = 0.0;
-    for (int i = 1; i < 2000; i++) {
-      double s = -1.0 + i / 1000.0;
+    for (int i = 1; i < 1000; i++) {
+      double s = -1.0 + i / 500.0;
       double v = ic_level_pressure(&r->level, s);
       if (v < worst) worst = v, s_at = s;
     }

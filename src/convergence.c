@@ -12,15 +12,8 @@
 
 static int clone_with(const ic_scene *sc, const char *method, size_t n, ic_scene **out) {
   ic_scene *c;
-  int st = ic_scene_new(&c);
+  int st = ic_scene_clone(sc, &c);
   if (st) return st;
-  for (int k = 0; k < IC_NKEYS; k++) {
-    const ic_value *v = &sc->v[k];
-    c->v[k] = *v;
-    c->v[k].text = v->text ? ic_strdup(v->text) : NULL;
-    c->v[k].where = v->where ? ic_strdup(v->where) : NULL;
-  }
-  c->dir = sc->dir ? ic_strdup(sc->dir) : NULL;
   char nb[32];
   snprintf(nb, sizeof nb, "%zu", n);
   if ((st = ic_scene_set(c, "solver.method", method)) || (st = ic_scene_set(c, "solver.n", nb))) {

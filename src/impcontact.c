@@ -29,6 +29,10 @@ static void usage(FILE *f) {
           "  -f, --format=FORMAT          text (default), json, or tsv (pressure table)\n"
           "  -o, --output=FILE            write the report to FILE (atomically) instead of stdout\n"
           "      --convergence            table of n, error estimate, error and time per method\n"
+          "      --sweep SECTION.KEY=LIST sweep a numeric key over LIST (a,b,c or start:stop:count\n"
+          "                               or start:stop:count:log); repeat for a grid\n"
+          "      --progress, --no-progress  force the sweep's progress bar on standard error on or\n"
+          "                               off (default: on when standard error is a terminal)\n"
           "      --list-keys              list every scene key with its unit and range\n"
           "  -q, --quiet                  do not repeat warnings on standard error\n"
           "  -h, --help                   show this help and exit\n"
@@ -113,19 +117,33 @@ static int output_close(output *o, int commit) {
   return rc;
 }
 
+/* A progress bar on standard error, redrawn in place. */
+static void show_progress(size_t done, size_t total, void *data) {
+  (void)data;
+  int width = 40, filled = (int)((double)width * (double)done / (double)total);
+  fprintf(stderr, "\r%s: [%.*s%*s] %zu/%zu", prog, filled, "########################################",
+          width - filled, "", done, total);
+  if (done == total) fputc('\n', stderr);
+  fflush(stderr);
+}
+
 int main(int argc, char **argv) {
   static const struct option longopts[] = {
       {"set", required_argument, NULL, 's'},      {"format", required_argument, NULL, 'f'},
       {"output", required_argument, NULL, 'o'},   {"convergence", no_argument, NULL, 'C'},
       {"list-keys", no_argument, NULL, 'L'},      {"quiet", no_argument, NULL, 'q'},
+      {"sweep", required_argument, NULL, 'W'},    {"progress", no_argument, NULL, 'P'},
+      {"no-progress", no_argument, NULL, 'N'},
       {"help", no_argument, NULL, 'h'},           {"version", no_argument, NULL, 'V'},
       {NULL, 0, NULL, 0}};
   ic_format fmt = IC_FORMAT_TEXT;
   const char *outpath = NULL;
   int convergence = 0, quiet = 0, c;
-  strlist sets = {0};
+  strlist sets = {0}, sweeps = {0};
+  int progress = isatty(STDERR_FILENO);
   sets.items = calloc((size_t)argc + 1, sizeof(char *));
-  if (!sets.items) return EXIT_SOLVER;
+  sweeps.items = calloc((size_t)argc + 1, sizeof(char *));
+  if (!sets.items || !sweeps.items) return EXIT_SOLVER;
   opterr = 0; /* our own messages: getopt's would name the libtool wrapper's path */
   while ((c = getopt_long(argc, argv, ":s:f:o:qhV", longopts, NULL)) != -1) {
     switch (c) {
@@ -138,6 +156,9 @@ int main(int argc, char **argv) {
       break;
     case 'o': outpath = optarg; break;
     case 'C': convergence = 1; break;
+    case 'W': sweeps.items[sweeps.n++] = optarg; break;
+    case 'P': progress = 1; break;
+    case 'N': progress = 0; break;
     case 'q': quiet = 1; break;
     case 'L':
       for (size_t i = 0; ic_scene_key_name(i); i++)
@@ -185,6 +206,18 @@ int main(int argc, char **argv) {
     *eq = '=';
   }
   free(sets.items);
+  for (size_t i = 0; st == IC_OK && i < sweeps.n; i++) {
+    char *eq = strchr(sweeps.items[i], '=');
+    if (!eq) {
+      fprintf(stderr, "%s: --sweep %s: expected SECTION.KEY=LIST\n", prog, sweeps.items[i]);
+      ic_scene_free(sc);
+      return EXIT_USAGE;
+    }
+    *eq = '\0';
+    st = ic_scene_add_sweep(sc, sweeps.items[i], eq + 1);
+    *eq = '=';
+  }
+  free(sweeps.items);
   if (st) {
     fprintf(stderr, "%s: %s\n", prog, ic_scene_message(sc));
     ic_scene_free(sc);
@@ -192,6 +225,28 @@ int main(int argc, char **argv) {
   }
 
   output out;
+  if (ic_scene_sweep_count(sc) > 0 && !convergence) {
+    char msg[1024] = "";
+    char *buf = NULL;
+    size_t len = 0;
+    FILE *mem = open_memstream(&buf, &len);
+    st = mem ? ic_sweep_write(sc, mem, fmt, progress ? show_progress : NULL, NULL, msg, sizeof msg)
+             : IC_ENOMEM;
+    if (mem) fclose(mem);
+    ic_scene_free(sc);
+    if (st) {
+      fprintf(stderr, "%s: %s\n", prog, msg[0] ? msg : ic_strerror(st));
+      free(buf);
+      return ic_status_is_input_error(st) ? EXIT_USAGE : EXIT_SOLVER;
+    }
+    if (output_open(&out, outpath)) {
+      free(buf);
+      return EXIT_USAGE;
+    }
+    fwrite(buf, 1, len, out.f);
+    free(buf);
+    return output_close(&out, 1) ? EXIT_SOLVER : 0;
+  }
   if (convergence) {
     char msg[1024] = "";
     /* Run into memory first: output appears only if the whole study succeeds. */

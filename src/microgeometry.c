@@ -21,7 +21,7 @@
  * Nothing here prints or exits; every failure is an IC_* status with a message in the caller's
  * buffer, and no output is written unless the whole computation succeeded.
  */
-#define _POSIX_C_SOURCE 200809L /* getline, strerror_r */
+#define _POSIX_C_SOURCE 200809L /* strerror_r */
 
 #include "microgeometry.h"
 
@@ -181,6 +181,30 @@ static double mg_close_tol(const double *y, size_t n)
   return fmax(MG_CLOSE_RTOL * m, MG_CLOSE_ATOL);
 }
 
+/* Longest table line accepted, newline excluded (the scene parser's limit too).  A row is two
+ * numbers and perhaps a comment; anything longer is a wrong file (binary data, /dev/zero), and
+ * reading it whole would take memory without bound. */
+#define MG_LINE_MAX 4096
+
+/* Read one line into buf[MG_LINE_MAX] without its newline.  Returns its length, or -1 at end
+ * of file (or on a read error: see ferror), -2 when it is longer than MG_LINE_MAX - 1 bytes
+ * (reading stops there), -3 when it holds a NUL byte. */
+static long mg_read_line(FILE *f, char *buf)
+{
+  size_t n = 0;
+  int c, nul = 0;
+  while ((c = getc(f)) != EOF && c != '\n') {
+    if (n + 1 >= MG_LINE_MAX)
+      return -2;
+    nul |= c == '\0';
+    buf[n++] = (char)c;
+  }
+  buf[n] = '\0';
+  if (c == EOF && n == 0)
+    return -1;
+  return nul ? -3 : (long)n;
+}
+
 int mg_table_read(const char *path, mg_table *out, char *msg, size_t msglen)
 {
   if (!out)
@@ -198,14 +222,25 @@ int mg_table_read(const char *path, mg_table *out, char *msg, size_t msglen)
     return mg_fail(msg, msglen, IC_EIO, "%s: cannot open: %s", path, buf);
   }
 
-  char *line = NULL;
-  size_t linecap = 0, cap = 0, lineno = 0, first_line = 0, last_line = 0;
+  char line[MG_LINE_MAX];
+  size_t cap = 0, lineno = 0, first_line = 0, last_line = 0;
   int st = IC_OK;
   for (;;) {
     errno = 0;
-    if (getline(&line, &linecap, f) < 0)
+    long got = mg_read_line(f, line);
+    if (got == -1)
       break;
     lineno++;
+    if (got == -2) {
+      st = mg_fail(msg, msglen, IC_EINVAL, "%s:%zu: line longer than %d characters (not a table?)",
+                   path, lineno, MG_LINE_MAX - 1);
+      goto done;
+    }
+    if (got == -3) {
+      st = mg_fail(msg, msglen, IC_EINVAL, "%s:%zu: binary data (NUL byte) in a table file", path,
+                   lineno);
+      goto done;
+    }
     char *hash = strchr(line, '#');
     if (hash)
       *hash = '\0';
@@ -239,11 +274,7 @@ int mg_table_read(const char *path, mg_table *out, char *msg, size_t msglen)
       goto done;
     }
   }
-  int e = errno; /* set by the failing getline, if it was not plain end of file */
-  if (e == ENOMEM) {
-    st = mg_fail(msg, msglen, IC_ENOMEM, "%s:%zu: out of memory", path, lineno + 1);
-    goto done;
-  }
+  int e = errno; /* set by the failing read, if it was not plain end of file */
   if (ferror(f)) {
     char buf[128] = "read error";
     strerror_r(e ? e : EIO, buf, sizeof buf);
@@ -270,7 +301,6 @@ int mg_table_read(const char *path, mg_table *out, char *msg, size_t msglen)
   }
 
 done:
-  free(line);
   fclose(f);
   if (st != IC_OK)
     mg_table_free(out);

@@ -39,11 +39,7 @@ static const struct {
     {IC_STAGE_REPORT, "report"},
 };
 
-typedef struct {
-  const char *name;
-  double value;
-  int present;
-} named;
+typedef ic_named named;
 
 /* Every scalar a result can carry, with whether this scene produced it. */
 static size_t collect(const ic_result *r, named *out) {
@@ -82,6 +78,14 @@ static size_t collect(const ic_result *r, named *out) {
   PUT("error_estimate.a0", r->est_a0, r->have_estimate && full);
   PUT("error_estimate.p_max", r->est_pmax, r->have_estimate);
 #undef PUT
+  return n;
+}
+
+size_t ic_result_collect(const ic_result *r, ic_named *out, size_t cap) {
+  named v[40];
+  size_t n = collect(r, v);
+  if (n > cap) n = cap;
+  for (size_t i = 0; i < n; i++) out[i] = v[i];
   return n;
 }
 
@@ -197,14 +201,17 @@ static void write_json(const ic_result *r, FILE *f) {
 
 static void write_tsv(const ic_result *r, FILE *f) {
   int phys = r->plan.physical;
-  fputs(phys ? "x_m\tp_Pa\n" : "s\tp_star\n", f);
+  /* the third column: Hertz's pressure for the same load, beside it */
+  fputs(phys ? "x_m\tp_Pa\tp_hertz_Pa\n" : "s\tp_star\tp_star_hertz\n", f);
   for (size_t i = 0; i < r->plan.points; i++) {
     double s, ps;
     pressure_point(r, i, &s, &ps);
-    if (phys)
-      fprintf(f, "%.10g\t%.10g\n", s * r->a0, ps * r->P / r->a0);
-    else
-      fprintf(f, "%.10g\t%.10g\n", s, ps);
+    if (phys) {
+      double x = s * r->a0, u = x / r->a_H;
+      fprintf(f, "%.10g\t%.10g\t%.10g\n", x, ps * r->P / r->a0,
+              fabs(u) < 1 ? r->p_H_max * sqrt(1.0 - u * u) : 0.0);
+    } else
+      fprintf(f, "%.10g\t%.10g\t%.10g\n", s, ps, 2.0 / M_PI * sqrt(fmax(0.0, 1.0 - s * s)));
   }
 }
 

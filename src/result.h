@@ -50,6 +50,12 @@ typedef struct {
   size_t points;
 } ic_plan;
 
+/* Warm start for a solve (sweeps: from the neighbouring point). */
+typedef struct {
+  double rho; /* start for a0/a_H (full problem); 0: the Hertz width */
+  size_t n;   /* first resolution of the automatic ladder; 0: the method's smallest */
+} ic_hint;
+
 #define IC_MAX_WARNINGS 16
 
 struct ic_result {
@@ -68,11 +74,21 @@ struct ic_result {
   double rcond;
   int have_nonlinear;
   ic_nonlinear_stats nl;
+  ic_hint hint;
   ic_level level; /* final level, for the pressure (empty for Hertz) */
   int have_level;
   char *warnings[IC_MAX_WARNINGS];
   size_t nwarnings;
 };
+
+int ic_solve_hinted(const ic_scene *sc, const ic_hint *hint, ic_result **out);
+/* Named scalar results, in report order; returns the count. */
+typedef struct {
+  const char *name;
+  double value;
+  int present;
+} ic_named;
+size_t ic_result_collect(const ic_result *r, ic_named *out, size_t cap);
 
 /* Build the plan from the scene (validation of cross-key rules). */
 int ic_plan_make(const ic_scene *sc, ic_plan *plan, char *msg, size_t msglen);

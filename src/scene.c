@@ -118,6 +118,7 @@ static void value_clear(ic_value *v) {
 void ic_scene_free(ic_scene *sc) {
   if (!sc) return;
   for (int k = 0; k < IC_NKEYS; k++) value_clear(&sc->v[k]);
+  for (size_t i = 0; i < sc->nsweeps; i++) free(sc->sweeps[i].values), free(sc->sweeps[i].where);
   free(sc->dir);
   free(sc->name);
   free(sc);
@@ -328,6 +329,177 @@ int ic_scene_set(ic_scene *sc, const char *section_key, const char *value) {
   return st;
 }
 
+/* ----------------------------------------------------------------- sweeps */
+
+int ic_scene_key_numeric(ic_key k) { return keys[k].type == T_REAL || keys[k].type == T_INT; }
+
+#define IC_SWEEP_MAX_POINTS 100000
+
+/* Parse a sweep list into values; NULL and a reason on failure. */
+static double *parse_list(const char *list, size_t *count, char *why, size_t whylen) {
+  char buf[1024];
+  if (strlen(list) >= sizeof buf) {
+    snprintf(why, whylen, "list too long");
+    return NULL;
+  }
+  strcpy(buf, list);
+  double *v = NULL;
+  *count = 0;
+  if (strchr(buf, ':')) { /* start:stop:count[:log] */
+    char *parts[5] = {0};
+    size_t np = 0;
+    for (char *t = strtok(buf, ":"); t && np < 5; t = strtok(NULL, ":")) parts[np++] = t;
+    char *e1, *e2, *e3;
+    double a = np >= 3 ? strtod(parts[0], &e1) : 0, b = np >= 3 ? strtod(parts[1], &e2) : 0;
+    double c = np >= 3 ? strtod(parts[2], &e3) : 0;
+    int logscale = np == 4 && !strcmp(parts[3], "log");
+    if (np < 3 || np > 4 || (np == 4 && !logscale) || *e1 || *e2 || *e3 || !isfinite(a) ||
+        !isfinite(b) || c != floor(c) || c < 1 || c > IC_SWEEP_MAX_POINTS) {
+      snprintf(why, whylen, "expected start:stop:count or start:stop:count:log (count 1..%d)",
+               IC_SWEEP_MAX_POINTS);
+      return NULL;
+    }
+    if (logscale && !(a > 0 && b > 0)) {
+      snprintf(why, whylen, "a log sweep needs start > 0 and stop > 0");
+      return NULL;
+    }
+    size_t n = (size_t)c;
+    if (!(v = malloc(n * sizeof *v))) return NULL;
+    for (size_t i = 0; i < n; i++) {
+      double t = n > 1 ? (double)i / (double)(n - 1) : 0.0;
+      v[i] = logscale ? exp(log(a) + t * (log(b) - log(a))) : a + t * (b - a);
+    }
+    v[0] = a; /* the ends exactly, not by rounding */
+    if (n > 1) v[n - 1] = b;
+    *count = n;
+    return v;
+  }
+  size_t cap = 8;
+  if (!(v = malloc(cap * sizeof *v))) return NULL;
+  for (char *t = strtok(buf, ","); t; t = strtok(NULL, ",")) {
+    char *e;
+    while (isspace((unsigned char)*t)) t++;
+    double x = strtod(t, &e);
+    while (isspace((unsigned char)*e)) e++;
+    if (e == t || *e || !isfinite(x)) {
+      snprintf(why, whylen, "'%s' is not a number (expected a,b,c or start:stop:count[:log])", t);
+      free(v);
+      return NULL;
+    }
+    if (*count == cap) {
+      double *nv = realloc(v, 2 * cap * sizeof *v);
+      if (!nv) {
+        free(v);
+        return NULL;
+      }
+      v = nv, cap *= 2;
+    }
+    v[(*count)++] = x;
+  }
+  if (*count == 0) {
+    snprintf(why, whylen, "empty list");
+    free(v);
+    return NULL;
+  }
+  return v;
+}
+
+static int add_sweep(ic_scene *sc, const char *key, const char *list, const char *where) {
+  int k = find_key(key);
+  if (k < 0 || !ic_scene_key_numeric((ic_key)k)) {
+    const char *sug = k < 0 ? suggest_key(key) : NULL;
+    snprintf(sc->msg, sizeof sc->msg, "%s: sweep %s = %s: %s%s%s%s", where, key, list,
+             k < 0 ? "unknown key" : "not a numeric key", sug ? " (did you mean " : "",
+             sug ? sug : "", sug ? "?)" : "");
+    return IC_EINVAL;
+  }
+  for (size_t i = 0; i < sc->nsweeps; i++)
+    if (sc->sweeps[i].key == (ic_key)k) {
+      snprintf(sc->msg, sizeof sc->msg, "%s: sweep %s = %s: swept twice (first at %s)", where, key,
+               list, sc->sweeps[i].where);
+      return IC_EINVAL;
+    }
+  if (sc->nsweeps == IC_MAX_SWEEPS) {
+    snprintf(sc->msg, sizeof sc->msg, "%s: sweep %s: more than %d sweep axes", where, key,
+             IC_MAX_SWEEPS);
+    return IC_EINVAL;
+  }
+  char why[300] = "out of memory";
+  size_t count;
+  double *v = parse_list(list, &count, why, sizeof why);
+  if (!v) {
+    snprintf(sc->msg, sizeof sc->msg, "%s: sweep %s = %s: %s", where, key, list, why);
+    return IC_EINVAL;
+  }
+  size_t total = count;
+  for (size_t i = 0; i < sc->nsweeps; i++) total *= sc->sweeps[i].count;
+  if (total > IC_SWEEP_MAX_POINTS) {
+    snprintf(sc->msg, sizeof sc->msg, "%s: sweep %s = %s: the grid would have %zu points (at most %d)",
+             where, key, list, total, IC_SWEEP_MAX_POINTS);
+    free(v);
+    return IC_EINVAL;
+  }
+  /* every value must pass the key's own validation */
+  for (size_t i = 0; i < count; i++) {
+    ic_value tmp = {0};
+    char text[64], r2[400];
+    snprintf(text, sizeof text, "%.17g", v[i]);
+    if (convert(&keys[k], text, &tmp, r2, sizeof r2)) {
+      snprintf(sc->msg, sizeof sc->msg, "%s: sweep %s = %s: value %s %s", where, key, list, text, r2);
+      free(v);
+      return IC_EINVAL;
+    }
+  }
+  ic_sweep_axis *ax = &sc->sweeps[sc->nsweeps];
+  ax->key = (ic_key)k;
+  ax->values = v;
+  ax->count = count;
+  if (!(ax->where = ic_strdup(where))) {
+    free(v);
+    return IC_ENOMEM;
+  }
+  sc->nsweeps++;
+  return IC_OK;
+}
+
+int ic_scene_add_sweep(ic_scene *sc, const char *section_key, const char *list) {
+  sc->msg[0] = '\0';
+  return add_sweep(sc, section_key, list, "--sweep");
+}
+
+size_t ic_scene_sweep_count(const ic_scene *sc) { return sc->nsweeps; }
+
+int ic_scene_clone(const ic_scene *sc, ic_scene **out) {
+  ic_scene *c = calloc(1, sizeof *c);
+  if (!c) return IC_ENOMEM;
+  int bad = 0;
+  for (int k = 0; k < IC_NKEYS; k++) {
+    const ic_value *v = &sc->v[k];
+    c->v[k] = *v;
+    c->v[k].text = v->text ? ic_strdup(v->text) : NULL;
+    c->v[k].where = v->where ? ic_strdup(v->where) : NULL;
+    bad |= (v->text && !c->v[k].text) || (v->where && !c->v[k].where);
+  }
+  c->dir = sc->dir ? ic_strdup(sc->dir) : NULL;
+  c->name = sc->name ? ic_strdup(sc->name) : NULL;
+  bad |= (sc->dir && !c->dir) || (sc->name && !c->name);
+  for (size_t i = 0; i < sc->nsweeps && !bad; i++) {
+    ic_sweep_axis *a = &c->sweeps[i];
+    *a = sc->sweeps[i];
+    a->values = malloc(a->count * sizeof(double));
+    a->where = ic_strdup(sc->sweeps[i].where);
+    if (a->values) memcpy(a->values, sc->sweeps[i].values, a->count * sizeof(double));
+    c->nsweeps = i + 1;
+    bad |= !a->values || !a->where;
+  }
+  if (bad) {
+    ic_scene_free(c);
+    return IC_ENOMEM;
+  }
+  *out = c;
+  return IC_OK;
+}
+
 /* ----------------------------------------------------------------- parser */
 
 static char *trim(char *s) {
@@ -389,7 +561,7 @@ static int parse_text(ic_scene *sc, const char *text, size_t len, const char *na
         return IC_EINVAL;
       }
       strcpy(section, nm);
-      int known = 0;
+      int known = !strcmp(section, "sweep");
       for (int k = 0; k < IC_NKEYS; k++) {
         size_t sl = strlen(section);
         if (!strncmp(keys[k].name, section, sl) && keys[k].name[sl] == '.') known = 1;
@@ -422,6 +594,13 @@ static int parse_text(ic_scene *sc, const char *text, size_t len, const char *na
     }
     char full[300];
     snprintf(full, sizeof full, "%s.%s", section, key);
+    if (!strcmp(section, "sweep")) { /* "[sweep] section.key = LIST" */
+      char where[600];
+      snprintf(where, sizeof where, "%s:%zu", name, lineno);
+      int st = add_sweep(sc, key, val, where);
+      if (st) return st;
+      continue;
+    }
     int k = find_key(full);
     if (k < 0) {
       const char *sug = suggest_key(full);

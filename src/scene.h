@@ -53,10 +53,21 @@ typedef struct {
   char *where;     /* "file:line" or "-s" for overrides */
 } ic_value;
 
+/* One axis of a parameter sweep: a numeric key and its values. */
+#define IC_MAX_SWEEPS 8
+typedef struct {
+  ic_key key;
+  double *values;
+  size_t count;
+  char *where; /* "file:line" or "--sweep" */
+} ic_sweep_axis;
+
 struct ic_scene {
   ic_value v[IC_NKEYS];
   char *dir;       /* directory of the scene file, for relative table paths */
   char *name;      /* the scene file as named in messages (NULL: built-in or -s only) */
+  ic_sweep_axis sweeps[IC_MAX_SWEEPS];
+  size_t nsweeps;
   char msg[1024];
 };
 
@@ -74,6 +85,11 @@ int ic_scene_fail(const ic_scene *sc, char *msg, size_t len, ic_key k, const cha
     __attribute__((format(printf, 5, 6)))
 #endif
     ;
+
+/* A deep copy (sweeps included). */
+int ic_scene_clone(const ic_scene *sc, ic_scene **out);
+/* Is k a numeric key (can be swept)? */
+int ic_scene_key_numeric(ic_key k);
 
 /* Choice lists (index = value of ic_scene_choice). */
 enum { IC_METHOD_AUTO = 0, IC_METHOD_SPECTRAL, IC_METHOD_PAPER };

@@ -247,11 +247,13 @@ static int ladder_triple(ladder *ld, size_t n) {
 static int run_discrete(ic_result *r) {
   const ic_plan *p = &r->plan;
   const ic_disc_type *t = p->disc;
-  ladder ld = {.r = r, .rho_guess = 1.0}; /* the full problem starts from the Hertz width */
+  /* the full problem starts from the Hertz width, or from the neighbour's */
+  ladder ld = {.r = r, .rho_guess = r->hint.rho > 0 ? r->hint.rho : 1.0};
   r->stages |= IC_STAGE_DISCRETISATION | IC_STAGE_LINEAR;
   if (p->problem == IC_PROBLEM_FULL) r->stages |= p->bracket ? IC_STAGE_BRACKET : IC_STAGE_NEWTON;
   if (p->n_fixed) return ladder_triple(&ld, p->n_fixed);
   size_t n = first_n(t);
+  if (r->hint.n > n) n = r->hint.n;
   if (n > p->n_max) n = p->n_max;
   for (;;) {
     int st = ladder_triple(&ld, n);
@@ -303,10 +305,13 @@ static void finish_values(ic_result *r) {
   }
 }
 
-int ic_solve(const ic_scene *sc, ic_result **out) {
+int ic_solve(const ic_scene *sc, ic_result **out) { return ic_solve_hinted(sc, NULL, out); }
+
+int ic_solve_hinted(const ic_scene *sc, const ic_hint *hint, ic_result **out) {
   ic_result *r = calloc(1, sizeof *r);
   *out = r;
   if (!r) return IC_ENOMEM;
+  if (hint) r->hint = *hint;
   gsl_set_error_handler_off(); /* library errors come back as codes, never abort() */
   double t0 = ic_clock();
   ic_plan *p = &r->plan;

@@ -5,7 +5,8 @@
 # scene file; every input of tests/fuzz/corpus_table/ and tests/fuzz/regressions/*.tab as
 # the surface.table of a small scene and, in a second run, as its surface.shape_table.  Each
 # run must exit 0, 1 or 2 (never by a signal, never a sanitizer report) within
-# REPLAY_TIMEOUT seconds (default 20).  Scenes run from a scratch directory holding copies
+# REPLAY_TIMEOUT seconds (default 20) and 2 GiB of address space (not under ASan); a
+# regression input listed in tests/fuzz/regressions/EXPECT must give the status listed there.  Scenes run from a scratch directory holding copies
 # of tests/fuzz/tables/, so relative table paths resolve as they do in the fuzz harness.
 #
 # Environment: IMPCONTACT  the program (default ../src/impcontact)
@@ -41,17 +42,40 @@ work=$(mktemp -d "${TMPDIR:-/tmp}/fuzz-replay.XXXXXX") || {
 trap 'rm -rf "$work"' EXIT
 cp "$fz"/tables/* "$work"/
 
+# Address space per run, so that an input that makes the program take memory without bound
+# fails here instead of exhausting the machine; not under AddressSanitizer, which reserves
+# terabytes of address space (detected: the program cannot start under the limit).
+vlimit=$((2 * 1024 * 1024)) # KiB
+if ! (ulimit -v $vlimit && "$IMPCONTACT" --version) > /dev/null 2>&1; then vlimit=; fi
+
 # A sanitizer build (--enable-sanitizers) must not hide a report behind exit status 1.
 ASAN_OPTIONS="${ASAN_OPTIONS:+$ASAN_OPTIONS:}exitcode=86"
 UBSAN_OPTIONS="${UBSAN_OPTIONS:+$UBSAN_OPTIONS:}halt_on_error=1:exitcode=86:print_stacktrace=1"
 export ASAN_OPTIONS UBSAN_OPTIONS
 
-# run NAME SCENE-FILE: one CLI run, judged.
+# The exit status a regression input must give, and a fragment its message must contain, if
+# tests/fuzz/regressions/EXPECT names it ("FILE STATUS [FRAGMENT...]" lines; '#' comments);
+# otherwise any of 0, 1, 2.
+expected() {
+  [ -r "$fz/regressions/EXPECT" ] || return 0
+  awk -v f="$1" '!/^#/ && $1 == f {print $2; exit}' "$fz/regressions/EXPECT"
+}
+expected_msg() {
+  [ -r "$fz/regressions/EXPECT" ] || return 0
+  awk -v f="$1" '!/^#/ && $1 == f {sub(/^[^ ]+ +[^ ]+ */, ""); print; exit}' "$fz/regressions/EXPECT"
+}
+
+# run NAME SCENE-FILE [EXPECTED-STATUS [EXPECTED-FRAGMENT]]: one CLI run, judged.
 run() {
   name=$1
   scene=$2
+  want=${3:-}
+  wantmsg=${4:-}
   start=$(date +%s)
-  $to "$IMPCONTACT" -q "$scene" > "$work/out" 2> "$work/err"
+  (
+    if [ -n "$vlimit" ]; then ulimit -v $vlimit; fi
+    exec $to "$IMPCONTACT" -q "$scene"
+  ) > "$work/out" 2> "$work/err"
   rc=$?
   secs=$(($(date +%s) - start))
   if grep -q -e 'runtime error:' -e 'Sanitizer' "$work/err"; then
@@ -62,6 +86,10 @@ run() {
     else
       fail "$name" "exit status $rc (signal or crash): $(head -c 300 "$work/err")"
     fi
+  elif [ -n "$want" ] && [ "$rc" != "$want" ]; then
+    fail "$name" "exit status $rc, expected $want: $(head -c 300 "$work/err")"
+  elif [ -n "$wantmsg" ] && ! grep -qF -e "$wantmsg" "$work/err"; then
+    fail "$name" "message lacks '$wantmsg': $(head -c 300 "$work/err")"
   else
     pass "$name exits $rc in ${secs}s"
   fi
@@ -70,7 +98,8 @@ run() {
 for f in "$fz"/corpus_scene/* "$fz"/regressions/*.scene; do
   [ -f "$f" ] || continue
   cp "$f" "$work/input.scene"
-  run "scene $(basename "$(dirname "$f")")/$(basename "$f")" "$work/input.scene"
+  run "scene $(basename "$(dirname "$f")")/$(basename "$f")" "$work/input.scene" \
+    "$(expected "$(basename "$f")")" "$(expected_msg "$(basename "$f")")"
 done
 
 for f in "$fz"/corpus_table/* "$fz"/regressions/*.tab; do
@@ -89,7 +118,10 @@ profile = table
 table = input.tab
 H = 1e-4
 EOF
-  run "table $(basename "$(dirname "$f")")/$(basename "$f") as surface.table" "$work/profile.scene"
+  want=$(expected "$(basename "$f")")
+  wantmsg=$(expected_msg "$(basename "$f")")
+  run "table $(basename "$(dirname "$f")")/$(basename "$f") as surface.table" "$work/profile.scene" \
+    "$want" "$wantmsg"
   cat > "$work/shape.scene" << 'EOF'
 [material]
 E = 210e9
@@ -112,7 +144,8 @@ EOF
     '' | 0 | -* | *[!0-9eE.+-]*) span=1e-5 ;;
   esac
   printf 'period = %s\n' "$span" >> "$work/shape.scene"
-  run "table $(basename "$(dirname "$f")")/$(basename "$f") as surface.shape_table" "$work/shape.scene"
+  run "table $(basename "$(dirname "$f")")/$(basename "$f") as surface.shape_table" "$work/shape.scene" \
+    "$want" "$wantmsg"
 done
 
 echo "1..$n"

@@ -1,0 +1,12 @@
+# pressure.gp — physical contact pressure against x with Hertz dashed, from
+# `impcontact --format=tsv steel.scene > pressure.tsv`
+set terminal pngcairo size 800,560 enhanced font "Sans,12"
+set output out
+set datafile separator "\t"
+set title "Contact pressure, steel, P = 10^5 N/m"
+set xlabel "x (mm)"
+set ylabel "p (MPa)"
+set key top right
+set grid
+plot in using (column("x_m")*1e3):(column("p_Pa")*1e-6) with lines lw 2 title "micro-undulated boundary", \
+     in using (column("x_m")*1e3):(column("p_hertz_Pa")*1e-6) with lines dt 2 lw 2 title "Hertz (plane boundary)"

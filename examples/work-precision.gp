@@ -1,0 +1,17 @@
+# work-precision.gp — error against run time for both methods, from
+# `impcontact --convergence --format=tsv -s model.alpha0=0.5 -s model.beta0=2 > convergence.tsv`
+set terminal pngcairo size 800,560 enhanced font "Sans,12"
+set output out
+set datafile separator "\t"
+set title "Work-precision: relative error of {/Symbol l} = P_H/P ({/Symbol a}_0 = 0.5, {/Symbol b}_0 = 2)"
+set xlabel "in-process solve time (s)"
+set ylabel "relative error"
+set logscale xy
+set format x "10^{%L}"
+set format y "10^{%L}"
+set key bottom left
+set grid
+plot in using (strcol(1) eq "spectral" ? column("time_s") : NaN):"error" with linespoints pt 7 lw 2 title "spectral (default): error", \
+     in using (strcol(1) eq "spectral" ? column("time_s") : NaN):"estimate" with lines dt 2 lw 1 title "spectral: estimate", \
+     in using (strcol(1) eq "paper" ? column("time_s") : NaN):"error" with linespoints pt 5 lw 2 title "paper (Gauss-Chebyshev): error", \
+     in using (strcol(1) eq "paper" ? column("time_s") : NaN):"estimate" with lines dt 2 lw 1 title "paper: estimate"

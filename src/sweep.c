@@ -1,0 +1,213 @@
+/* src/sweep.c — parameter sweeps: the grid of all combinations of the sweep axes,
+ * solved in order, each point warm-started from its predecessor (continuation in
+ * the swept parameter), written as one table once every point has succeeded. */
+#include "config.h"
+
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "result.h"
+#include "util.h"
+
+enum { MAX_COLS = 40 };
+
+typedef struct {
+  double swept[IC_MAX_SWEEPS];
+  ic_named vals[MAX_COLS];
+  size_t nvals;
+  double *s, *p; /* pressure samples (plan.pressure), physical or nondimensional */
+  double *ph;    /* Hertz pressure beside it (physical) */
+} row;
+
+static void free_rows(row *rows, size_t n) {
+  for (size_t i = 0; i < n; i++) free(rows[i].s), free(rows[i].p), free(rows[i].ph);
+  free(rows);
+}
+
+static int solve_point(const ic_scene *sc, size_t idx, const ic_hint *hint, row *rw,
+                       ic_result **res, char *msg, size_t msglen) {
+  ic_scene *c;
+  int st = ic_scene_clone(sc, &c);
+  if (st) return st;
+  size_t rest = idx;
+  char where[512] = "";
+  size_t wl = 0;
+  for (size_t a = sc->nsweeps; a-- > 0;) { /* the last axis runs fastest */
+    const ic_sweep_axis *ax = &sc->sweeps[a];
+    size_t i = rest % ax->count;
+    rest /= ax->count;
+    rw->swept[a] = ax->values[i];
+  }
+  for (size_t a = 0; a < sc->nsweeps && st == IC_OK; a++) {
+    char text[64];
+    snprintf(text, sizeof text, "%.17g", rw->swept[a]);
+    st = ic_scene_set(c, ic_scene_name(sc->sweeps[a].key), text);
+    if (wl < sizeof where)
+      wl += (size_t)snprintf(where + wl, sizeof where - wl, "%s%s = %s", a ? ", " : "",
+                             ic_scene_name(sc->sweeps[a].key), text);
+  }
+  if (st) {
+    snprintf(msg, msglen, "sweep point %zu (%s): %s", idx + 1, where, ic_scene_message(c));
+    ic_scene_free(c);
+    return st;
+  }
+  ic_result *r = NULL;
+  st = ic_solve_hinted(c, hint, &r);
+  if (st && st != IC_ENOMEM && hint) { /* the neighbour's start may mislead: start afresh */
+    ic_result_free(r);
+    r = NULL;
+    st = ic_solve_hinted(c, NULL, &r);
+  }
+  ic_scene_free(c);
+  if (st) {
+    snprintf(msg, msglen, "sweep point %zu (%s): %s", idx + 1, where,
+             r ? ic_result_message(r) : "out of memory");
+    ic_result_free(r);
+    return st;
+  }
+  rw->nvals = ic_result_collect(r, rw->vals, MAX_COLS);
+  *res = r;
+  return IC_OK;
+}
+
+static void sample_pressure(const ic_result *r, row *rw) {
+  size_t np = r->plan.points;
+  rw->s = malloc(np * sizeof(double));
+  rw->p = malloc(np * sizeof(double));
+  rw->ph = malloc(np * sizeof(double));
+  if (!rw->s || !rw->p || !rw->ph) return;
+  for (size_t i = 0; i < np; i++) {
+    double s = -1.0 + 2.0 * (double)i / (double)(np - 1), ps;
+    ic_result_pressure(r, s, &ps);
+    if (r->plan.physical) {
+      double x = s * r->a0, u = x / r->a_H;
+      rw->s[i] = x;
+      rw->p[i] = ps * r->P / r->a0;
+      rw->ph[i] = fabs(u) < 1 ? r->p_H_max * sqrt(1.0 - u * u) : 0.0;
+    } else {
+      rw->s[i] = s;
+      rw->p[i] = ps;
+      rw->ph[i] = fabs(s) < 1 ? 2.0 / M_PI * sqrt(1.0 - s * s) : 0.0;
+    }
+  }
+}
+
+static void put_num(FILE *f, double v, int json) {
+  if (isfinite(v))
+    fprintf(f, "%.17g", v);
+  else
+    fputs(json ? "null" : "NA", f);
+}
+
+int ic_sweep_write(const ic_scene *sc, FILE *f, ic_format format, ic_progress_fn progress,
+                   void *data, char *msg, size_t msglen) {
+  if (sc->nsweeps == 0) {
+    snprintf(msg, msglen, "no sweep axes: give --sweep section.key=LIST or a [sweep] section");
+    return IC_EINVAL;
+  }
+  size_t total = 1;
+  for (size_t a = 0; a < sc->nsweeps; a++) total *= sc->sweeps[a].count;
+  row *rows = calloc(total, sizeof *rows);
+  if (!rows) return IC_ENOMEM;
+  ic_hint hint = {0};
+  int have_hint = 0, st = IC_OK, pressure = 0, physical = 0;
+  char problem[16] = "", model[16] = "";
+  size_t points = 0;
+  for (size_t i = 0; i < total; i++) {
+    ic_result *r = NULL;
+    st = solve_point(sc, i, have_hint ? &hint : NULL, &rows[i], &r, msg, msglen);
+    if (st) break;
+    hint.rho = r->rho;
+    hint.n = r->have_level ? r->n : 0;
+    have_hint = 1;
+    if (i == 0) {
+      pressure = r->plan.pressure, physical = r->plan.physical, points = r->plan.points;
+      snprintf(problem, sizeof problem, "%s", r->plan.problem == IC_PROBLEM_FULL ? "full" : "simplified");
+    }
+    snprintf(model, sizeof model, "%s",
+             r->plan.model == IC_MODEL_HERTZ ? "hertz" : r->plan.model == IC_MODEL_WINKLER ? "winkler" : "two-parameter");
+    if (pressure) sample_pressure(r, &rows[i]);
+    ic_result_free(r);
+    if (progress) progress(i + 1, total, data);
+  }
+  if (st) {
+    free_rows(rows, total);
+    return st;
+  }
+  /* columns: every named value present in any row, in report order */
+  const ic_named *names = rows[0].vals;
+  size_t ncols = rows[0].nvals;
+  int used[MAX_COLS] = {0};
+  for (size_t i = 0; i < total; i++)
+    for (size_t c = 0; c < rows[i].nvals && c < ncols; c++) used[c] |= rows[i].vals[c].present;
+  if (format == IC_FORMAT_JSON) {
+    fprintf(f, "{\"problem\": \"%s\", \"rows\": [\n", problem);
+    for (size_t i = 0; i < total; i++) {
+      fputs("  {", f);
+      for (size_t a = 0; a < sc->nsweeps; a++) {
+        fprintf(f, "%s\"%s\": ", a ? ", " : "", ic_scene_name(sc->sweeps[a].key));
+        put_num(f, rows[i].swept[a], 1);
+      }
+      for (size_t c = 0; c < ncols; c++)
+        if (rows[i].vals[c].present) {
+          fprintf(f, ", \"%s\": ", rows[i].vals[c].name);
+          put_num(f, rows[i].vals[c].value, 1);
+        }
+      if (pressure && rows[i].s) {
+        fputs(", \"pressure\": [", f);
+        for (size_t k = 0; k < points; k++) fprintf(f, "%s[%.17g, %.17g]", k ? ", " : "", rows[i].s[k], rows[i].p[k]);
+        fputs("]", f);
+      }
+      fprintf(f, "}%s\n", i + 1 < total ? "," : "");
+    }
+    fputs("]}\n", f);
+  } else if (format == IC_FORMAT_TSV) {
+    for (size_t a = 0; a < sc->nsweeps; a++) fprintf(f, "%s%s", a ? "\t" : "", ic_scene_name(sc->sweeps[a].key));
+    for (size_t c = 0; c < ncols; c++)
+      if (used[c]) fprintf(f, "\t%s", names[c].name);
+    if (pressure) fputs(physical ? "\tx_m\tp_Pa\tp_hertz_Pa" : "\ts\tp_star\tp_star_hertz", f);
+    fputc('\n', f);
+    for (size_t i = 0; i < total; i++)
+      for (size_t k = 0; k < (pressure ? points : 1); k++) {
+        for (size_t a = 0; a < sc->nsweeps; a++) {
+          if (a) fputc('\t', f);
+          put_num(f, rows[i].swept[a], 0);
+        }
+        for (size_t c = 0; c < ncols; c++)
+          if (used[c]) {
+            fputc('\t', f);
+            put_num(f, rows[i].vals[c].present ? rows[i].vals[c].value : NAN, 0);
+          }
+        if (pressure && rows[i].s) fprintf(f, "\t%.10g\t%.10g\t%.10g", rows[i].s[k], rows[i].p[k], rows[i].ph[k]);
+        fputc('\n', f);
+      }
+  } else {
+    static const char *const show[] = {"lam", "P_over_PH", "a0_over_aH", "a0", "p_max", "n",
+                                       "error_estimate.lam", "time_s"};
+    fprintf(f, "impcontact: sweep of %zu points, %s problem\n", total, problem);
+    for (size_t a = 0; a < sc->nsweeps; a++) fprintf(f, "%-16s ", ic_scene_name(sc->sweeps[a].key));
+    for (size_t k = 0; k < sizeof show / sizeof *show; k++)
+      for (size_t c = 0; c < ncols; c++)
+        if (used[c] && !strcmp(names[c].name, show[k])) fprintf(f, "%-19s ", show[k]);
+    fputc('\n', f);
+    for (size_t i = 0; i < total; i++) {
+      for (size_t a = 0; a < sc->nsweeps; a++) fprintf(f, "%-16.9g ", rows[i].swept[a]);
+      for (size_t k = 0; k < sizeof show / sizeof *show; k++)
+        for (size_t c = 0; c < ncols; c++)
+          if (used[c] && !strcmp(names[c].name, show[k])) {
+            if (!rows[i].vals[c].present)
+              fprintf(f, "%-19s ", "-");
+            else if (!strcmp(show[k], "n"))
+              fprintf(f, "%-19.0f ", rows[i].vals[c].value);
+            else
+              fprintf(f, "%-19.12g ", rows[i].vals[c].value);
+          }
+      fputc('\n', f);
+    }
+  }
+  (void)model;
+  free_rows(rows, total);
+  return ferror(f) ? IC_EIO : IC_OK;
+}
