@@ -61,7 +61,7 @@ tests_test_threads_CFLAGS = $(AM_CFLAGS) -pthread
 tests_test_threads_LDFLAGS = -static -pthread
 tests_test_threads_LDADD = $(TEST_LIBS)
 
-TESTS = $(check_PROGRAMS) tests/cli.sh tests/man.sh tests/bad-inputs.sh tests/install.sh \
+TESTS = $(check_PROGRAMS) tests/cli.sh tests/man.sh tests/bad-inputs.sh tests/install.sh tests/sweep.sh \
 	tests/fuzz-replay.sh
 LOG_DRIVER = env AM_TAP_AWK='$(AWK)' $(SHELL) $(top_srcdir)/build-aux/tap-driver.sh
 TESTS_ENVIRONMENT = IMPCONTACT=$(abs_top_builddir)/src/impcontact srcdir=$(abs_top_srcdir) \
@@ -69,7 +69,7 @@ TESTS_ENVIRONMENT = IMPCONTACT=$(abs_top_builddir)/src/impcontact srcdir=$(abs_t
 dist_man_MANS = man/impcontact.1 man/impcontact.5 man/libimpcontact.3
 EXTRA_DIST = tests/cli.sh tests/man.sh examples/api-example.c impcontact.pc.in README.md \
 	tests/bad-inputs.sh tests/bad-inputs.tsv tests/bad \
-	tests/install.sh quickstart.sh
+	tests/install.sh tests/sweep.sh quickstart.sh bench/fig2-sweep.sh
 
 # Benchmarks are programs, not tests: `make bench` builds and runs them.
 EXTRA_PROGRAMS = bench/bench
@@ -77,8 +77,9 @@ bench_bench_SOURCES = bench/bench.c
 bench_bench_LDADD = libimpcontact.la
 CLEANFILES = $(EXTRA_PROGRAMS)
 
-bench: bench/bench$(EXEEXT)
+bench: bench/bench$(EXEEXT) src/impcontact$(EXEEXT)
 	./bench/bench$(EXEEXT)
+	IMPCONTACT=./src/impcontact$(EXEEXT) $(SHELL) $(srcdir)/bench/fig2-sweep.sh $(srcdir)/examples/fig2.scene
 
 .PHONY: bench
 
