@@ -13,7 +13,7 @@ grep -q 'Hertz' "$tmp/out"; ok $? "default scene prints Hertz values beside"
 for key in problem model alpha0 beta0 lam P_over_PH a0_over_aH method n error_estimate time_s stages; do
   grep -q "\"$key\"" "$tmp/j"; ok $? "json has key $key"
 done
-lam=$(sed -n 's/.*"lam": \([0-9.e+-]*\).*/\1/p' "$tmp/j")
+lam=$(sed -n 's/^  "lam": \([0-9.e+-]*\).*/\1/p' "$tmp/j")
 awk -v l="$lam" 'BEGIN{d=(l-1.77027555755)/1.77027555755; if(d<0)d=-d; exit !(d<1e-6)}'; ok $? "paper n=1023: lam $lam within 1e-6 of 1.77027555755"
 
 "$IMPCONTACT" --format=json -s model.alpha0=0.5 -s model.beta0=0 > "$tmp/h" 2>&1; ok $? "beta0 = 0 exits 0"
@@ -40,6 +40,53 @@ printf '[load]\nP = 1e5\na0 = 1e-4\n[material]\nE=1e9\nnu=0.3\n[punch]\nR=1\n' >
 "$IMPCONTACT" --version | grep -q impcontact; ok $? "--version"
 "$IMPCONTACT" --format=xml > /dev/null 2>&1; [ $? = 2 ]; ok $? "bad --format exits 2"
 printf '[model]\nalpha0 = 0.5\nbeta0 = 2\n' | "$IMPCONTACT" --format=json - > "$tmp/o"; ok $? "scene from stdin"
+
+# the issue's own check: the default method at n = 1023
+"$IMPCONTACT" --format=json -s model.alpha0=0.5 -s model.beta0=2 -s solver.n=1023 > "$tmp/j2" 2>&1
+lam=$(sed -n 's/^  "lam": \([0-9.e+-]*\).*/\1/p' "$tmp/j2")
+awk -v l="$lam" 'BEGIN{d=(l-1.77027555755)/1.77027555755; if(d<0)d=-d; exit !(d<1e-6)}'; ok $? "default method n=1023: lam $lam within 1e-6 of 1.77027555755"
+"$IMPCONTACT" --format=json -s model.alpha0=0.5 -s model.beta0=2 -s solver.tol=1e-10 > "$tmp/j3" 2>&1
+lam=$(sed -n 's/^  "lam": \([0-9.e+-]*\).*/\1/p' "$tmp/j3")
+awk -v l="$lam" 'BEGIN{d=(l-1.77027555755)/1.77027555755; if(d<0)d=-d; exit !(d<1e-10)}'; ok $? "solver.tol=1e-10: lam $lam reproduces 1.77027555755 to 1e-10"
+"$IMPCONTACT" --format=json -s model.alpha0=0.1 -s model.beta0=0.5 -s solver.tol=1e-10 > "$tmp/j3" 2>&1
+lam=$(sed -n 's/^  "lam": \([0-9.e+-]*\).*/\1/p' "$tmp/j3"); p0=$(sed -n 's/^  "pstar_max": \([0-9.e+-]*\).*/\1/p' "$tmp/j3")
+awk -v l="$lam" -v p="$p0" 'BEGIN{d=(l-1.01873168696)/1.01873168696; if(d<0)d=-d; e=(p-0.63841754834)/0.63841754834; if(e<0)e=-e; exit !(d<1e-10 && e<1e-10)}'
+ok $? "solver.tol=1e-10: (0.1, 0.5) lam $lam and p*(0) $p0 reproduce MATH.md 5 to 1e-10"
+
+# ---- stages: the scene decides what runs
+stages() { "$IMPCONTACT" --format=json "$@" 2>/dev/null | sed -n 's/^  "stages": \[\(.*\)\],*$/\1/p'; }
+st=$(stages -s surface.profile=none)
+case "$st" in *'"hertz"'*) case "$st" in *discretisation*|*newton*|*microgeometry*) false;; *) true;; esac;; *) false;; esac
+ok $? "plane boundary: closed-form Hertz, no matrix, no Newton, no averaging ($st)"
+st=$(stages -s model.alpha0=0.5 -s model.beta0=0)
+case "$st" in *'"hertz"'*) case "$st" in *discretisation*) false;; *) true;; esac;; *) false;; esac
+ok $? "beta0 = 0: closed-form Hertz ($st)"
+st=$(stages)
+case "$st" in *microgeometry*newton*) true;; *) false;; esac
+ok $? "default scene: averaging and Newton run ($st)"
+st=$(stages -s load.a0=1e-4)
+case "$st" in *microgeometry*linear-solve*) case "$st" in *newton*) false;; *) true;; esac;; *) false;; esac
+ok $? "prescribed a0: no Newton ($st)"
+printf '[material]\nE = 210e9\nnu = 0.3\n[punch]\nR = 0.01\n[load]\nP = 1e5\n[layer]\nt = 1.3e6\nk = 2.8e15\n' > "$tmp/tk.scene"
+st=$(stages "$tmp/tk.scene")
+case "$st" in *microgeometry*) false;; *newton*) true;; *) false;; esac
+ok $? "[layer] t, k given: no averaging ($st)"
+printf '[material]\nE = 210e9\nnu = 0.3\n[punch]\nR = 0.01\n[load]\nP = 1e5\n[layer]\nt = 0\nk = 2.8e15\n' > "$tmp/w.scene"
+"$IMPCONTACT" --format=json "$tmp/w.scene" > "$tmp/w.json" 2>&1
+grep -q '"model": "winkler"' "$tmp/w.json" && grep -q '"method": "winkler"' "$tmp/w.json" && ! grep -q '"alpha0"' "$tmp/w.json"
+ok $? "t = 0: the Winkler path, no exponential kernel (no alpha0)"
+"$IMPCONTACT" "$tmp/tk.scene" > "$tmp/t.txt" 2>&1
+! grep -q 'micro-geometry' "$tmp/t.txt" && ! grep -q 'p (Pa)' "$tmp/t.txt" && grep -q 'given' "$tmp/t.txt"
+ok $? "text output shows only what the scene asked for (no averaging line, no pressure table)"
+"$IMPCONTACT" -s output.pressure=yes -s output.points=5 "$tmp/tk.scene" > "$tmp/t.txt" 2>&1
+[ "$(grep -c 'e-0' "$tmp/t.txt")" -ge 5 ] && grep -q 'p (Pa)' "$tmp/t.txt"
+ok $? "output.pressure = yes adds the pressure table to the text output"
+
+# ---- the Winkler model is the limit t -> 0 of the two-parameter model (a0 prescribed)
+lam() { "$IMPCONTACT" --format=json -s material.E=210e9 -s material.nu=0.3 -s punch.R=0.01 -s load.a0=1e-4 -s layer.k=2.8e15 -s layer.t="$1" | sed -n 's/^  "lam": \([^,]*\),/\1/p'; }
+lw=$(lam 0); l5=$(lam 1e5); l4=$(lam 1e4); l3=$(lam 1e3)
+awk -v w="$lw" -v a="$l5" -v b="$l4" -v c="$l3" 'BEGIN{d1=w-a; d2=w-b; d3=w-c; exit !(d1>0 && d2>0 && d3>0 && d2<0.6*d1 && d3<0.6*d2 && d3<0.05*w)}'
+ok $? "t = 1e5, 1e4, 1e3 N/m: lam = $l5, $l4, $l3 approaches the Winkler lam = $lw"
 
 echo "1..$n"
 [ $failed = 0 ]
