@@ -53,6 +53,19 @@ lam=$(sed -n 's/^  "lam": \([0-9.e+-]*\).*/\1/p' "$tmp/j3"); p0=$(sed -n 's/^  "
 awk -v l="$lam" -v p="$p0" 'BEGIN{d=(l-1.01873168696)/1.01873168696; if(d<0)d=-d; e=(p-0.63841754834)/0.63841754834; if(e<0)e=-e; exit !(d<1e-10 && e<1e-10)}'
 ok $? "solver.tol=1e-10: (0.1, 0.5) lam $lam and p*(0) $p0 reproduce MATH.md 5 to 1e-10"
 
+# ---- -o FILE writes atomically: complete on success, untouched on failure
+"$IMPCONTACT" -o "$tmp/out.json" --format=json -s model.alpha0=0.5 -s model.beta0=2 > "$tmp/stdout"; rc=$?
+[ $rc = 0 ] && [ ! -s "$tmp/stdout" ] && grep -q '"lam"' "$tmp/out.json" && tail -1 "$tmp/out.json" | grep -q '^}'
+ok $? "-o FILE: the report goes to FILE, complete, nothing on stdout"
+cp "$tmp/out.json" "$tmp/before.json"
+"$IMPCONTACT" -o "$tmp/out.json" -s model.alpha0=0.5 -s model.beta0=2 -s solver.tol=1e-12 -s solver.n_max=16 2> "$tmp/e"; rc=$?
+[ $rc = 1 ] && cmp -s "$tmp/out.json" "$tmp/before.json"; ok $? "-o FILE: a solver failure (exit $rc) leaves the existing file untouched"
+"$IMPCONTACT" -o "$tmp/new.json" -s model.alpha0=-1 -s model.beta0=2 2> /dev/null; rc=$?
+[ $rc = 2 ] && [ ! -e "$tmp/new.json" ]; ok $? "-o FILE: an input error (exit $rc) creates no file"
+[ -z "$(ls "$tmp" | grep 'tmp[A-Za-z0-9]\{6\}$')" ]; ok $? "-o FILE: no temporary file left behind"
+"$IMPCONTACT" -o "$tmp/no/such/dir/x.json" > /dev/null 2> "$tmp/e"; rc=$?
+[ $rc != 0 ] && grep -q 'cannot create output file' "$tmp/e"; ok $? "-o into a missing directory fails with a message (exit $rc)"
+
 # ---- stages: the scene decides what runs
 stages() { "$IMPCONTACT" --format=json "$@" 2>/dev/null | sed -n 's/^  "stages": \[\(.*\)\],*$/\1/p'; }
 st=$(stages -s surface.profile=none)
