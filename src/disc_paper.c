@@ -119,6 +119,7 @@ static double paper_pressure(const ic_disc *d, const double *x, double s) {
 const ic_disc_type ic_disc_paper = {
     .name = "paper",
     .order = 2.0,
+    .samples_kernel = 1,
     .n_min = 2,
     .n_max = 8191,
     .init = paper_init,

@@ -28,6 +28,7 @@ typedef struct {
   const char *name;   /* value of solver.method */
   double order;       /* order of convergence in n that the error estimate may rely on */
   int extrapolate;    /* the error expansion is clean enough for Richardson extrapolation */
+  int samples_kernel; /* the kernel is only sampled at the nodes: needs node spacing <= alpha0 */
   size_t n_min, n_max;/* accepted n */
   /* Allocate d->state for resolution d->n and set d->m. */
   int (*init)(ic_disc *d);

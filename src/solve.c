@@ -251,10 +251,38 @@ static int run_discrete(ic_result *r) {
   ladder ld = {.r = r, .rho_guess = r->hint.rho > 0 ? r->hint.rho : 1.0};
   r->stages |= IC_STAGE_DISCRETISATION | IC_STAGE_LINEAR;
   if (p->problem == IC_PROBLEM_FULL) r->stages |= p->bracket ? IC_STAGE_BRACKET : IC_STAGE_NEWTON;
-  if (p->n_fixed) return ladder_triple(&ld, p->n_fixed);
+  /* A scheme that only samples the kernel sees nothing of a boundary layer
+   * narrower than its node spacing (near pi/(n+1) at the centre): its levels
+   * then agree with one another and with Hertz, and the estimate would be
+   * silently wrong.  Such levels are not used. */
+  size_t n_resolve = 0;
+  if (t->samples_kernel && p->model == IC_MODEL_TWO_PARAMETER) {
+    double alpha = p->problem == IC_PROBLEM_FULL ? p->scaling.Ahat / ld.rho_guess : p->alpha0;
+    double need = M_PI / alpha;
+    n_resolve = need > 1e9 ? (size_t)1e9 : (size_t)ceil(need);
+  }
+  if (p->n_fixed) {
+    if (p->n_fixed < n_resolve)
+      ic_result_warn(r, "the %s scheme samples the kernel exp(-|s-e|/alpha0) at its nodes: at n = %zu "
+                        "they do not resolve alpha0 = %.3g (n >= %zu needed); the answer and its "
+                        "estimate are not trustworthy — use solver.method = auto",
+                     t->name, p->n_fixed, M_PI / (double)n_resolve, n_resolve);
+    return ladder_triple(&ld, p->n_fixed);
+  }
   size_t n = first_n(t);
   if (r->hint.n > n) n = r->hint.n;
-  if (n > p->n_max) n = p->n_max;
+  while (n < n_resolve && n <= p->n_max) n = next_n(t, n);
+  if (n > p->n_max) {
+    if (n_resolve > p->n_max) {
+      snprintf(r->msg, sizeof r->msg,
+               "the %s scheme samples the kernel exp(-|s-e|/alpha0) at its nodes and needs n >= %zu "
+               "to resolve alpha0 = %.3g (solver.n_max = %zu); regime: small alpha0 (kernel boundary "
+               "layer); use solver.method = auto",
+               t->name, n_resolve, M_PI / (double)n_resolve, p->n_max);
+      return IC_ETOL;
+    }
+    n = p->n_max;
+  }
   for (;;) {
     int st = ladder_triple(&ld, n);
     if (st) return st;
