@@ -103,7 +103,8 @@ typedef void (*ic_progress_fn)(size_t done, size_t total, void *data);
 /* Solve every point of the sweep grid (all combinations of the axes, the
  * last axis fastest), each warm-started from its predecessor, and write one
  * table: TSV with a header line, JSON {"rows": [...]}, or aligned text.
- * Nothing is written unless every point succeeds. */
+ * Nothing is written unless every point succeeds.  On success msg is empty, or
+ * summarises the points that raised warnings (each row counts its own). */
 int ic_sweep_write(const ic_scene *sc, FILE *f, ic_format format, ic_progress_fn progress,
                    void *data, char *msg, size_t msglen);
 

@@ -239,6 +239,7 @@ int main(int argc, char **argv) {
       free(buf);
       return ic_status_is_input_error(st) ? EXIT_USAGE : EXIT_SOLVER;
     }
+    if (msg[0] && !quiet) fprintf(stderr, "%s: warning: %s\n", prog, msg);
     if (output_open(&out, outpath)) {
       free(buf);
       return EXIT_USAGE;

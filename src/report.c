@@ -207,7 +207,7 @@ static void write_tsv(const ic_result *r, FILE *f) {
     double s, ps;
     pressure_point(r, i, &s, &ps);
     if (phys) {
-      double x = s * r->a0, u = x / r->a_H;
+      double x = s * r->a0, u = x / r->aH_load;
       fprintf(f, "%.10g\t%.10g\t%.10g\n", x, ps * r->P / r->a0,
               fabs(u) < 1 ? r->p_H_max * sqrt(1.0 - u * u) : 0.0);
     } else
@@ -237,8 +237,8 @@ static void write_text(const ic_result *r, FILE *f) {
     fprintf(f, "  half-width       a0 = %.10g m (prescribed)\n", r->a0);
     fprintf(f, "  load             P = %.10g N/m   (Hertz P_H = %.10g N/m)\n", r->P, r->P_H);
     fprintf(f, "  P/P_H            %.12f\n", 1.0 / r->lam);
-    fprintf(f, "  peak pressure    p_max = %.10g Pa (Hertz %.10g Pa)\n", r->p_max,
-            2.0 * r->P_H / (M_PI * r->a0));
+    fprintf(f, "  peak pressure    p_max = %.10g Pa (Hertz %.10g Pa for the same load)\n", r->p_max,
+            r->p_H_max);
   } else {
     fprintf(f, "  lam = P_H/P      %.12f\n", r->lam);
     fprintf(f, "  P/P_H            %.12f\n", 1.0 / r->lam);

@@ -67,6 +67,7 @@ struct ic_result {
   double ell;
   double alpha0, beta0, kappa, lam, rho;
   double a0, a_H, P, P_H, p_max, p_H_max, pstar_max, s_max;
+  double aH_load; /* Hertz half-width for the load P (= a_H in the full problem) */
   size_t n, n_prev;
   int have_estimate;
   double est_lam, est_a0, est_pmax;

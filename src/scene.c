@@ -348,7 +348,9 @@ static double *parse_list(const char *list, size_t *count, char *why, size_t why
   if (strchr(buf, ':')) { /* start:stop:count[:log] */
     char *parts[5] = {0};
     size_t np = 0;
-    for (char *t = strtok(buf, ":"); t && np < 5; t = strtok(NULL, ":")) parts[np++] = t;
+    for (char *t = strtok(buf, ":"); t && np < 5; t = strtok(NULL, ":")) parts[np++] = trim(t);
+    for (size_t i = 0; i < np && i < 3; i++)
+      if (strpbrk(parts[i], "xXpP")) np = 0; /* decimal numbers only, as for values */
     char *e1, *e2, *e3;
     double a = np >= 3 ? strtod(parts[0], &e1) : 0, b = np >= 3 ? strtod(parts[1], &e2) : 0;
     double c = np >= 3 ? strtod(parts[2], &e3) : 0;
@@ -376,13 +378,15 @@ static double *parse_list(const char *list, size_t *count, char *why, size_t why
   }
   size_t cap = 8;
   if (!(v = malloc(cap * sizeof *v))) return NULL;
-  for (char *t = strtok(buf, ","); t; t = strtok(NULL, ",")) {
+  for (char *t = buf;;) { /* items between commas; an empty item is an error */
+    char *comma = strchr(t, ',');
+    if (comma) *comma = '\0';
     char *e;
     while (isspace((unsigned char)*t)) t++;
     double x = strtod(t, &e);
     while (isspace((unsigned char)*e)) e++;
-    if (e == t || *e || !isfinite(x)) {
-      snprintf(why, whylen, "'%s' is not a number (expected a,b,c or start:stop:count[:log])", t);
+    if (e == t || *e || !isfinite(x) || strpbrk(t, "xXpP")) {
+      snprintf(why, whylen, "'%s' is not a decimal number (expected a,b,c or start:stop:count[:log])", t);
       free(v);
       return NULL;
     }
@@ -395,6 +399,8 @@ static double *parse_list(const char *list, size_t *count, char *why, size_t why
       v = nv, cap *= 2;
     }
     v[(*count)++] = x;
+    if (!comma) break;
+    t = comma + 1;
   }
   if (*count == 0) {
     snprintf(why, whylen, "empty list");
@@ -464,7 +470,10 @@ static int add_sweep(ic_scene *sc, const char *key, const char *list, const char
 
 int ic_scene_add_sweep(ic_scene *sc, const char *section_key, const char *list) {
   sc->msg[0] = '\0';
-  return add_sweep(sc, section_key, list, "--sweep");
+  char k[300], l[1024];
+  snprintf(k, sizeof k, "%s", section_key);
+  snprintf(l, sizeof l, "%s", list);
+  return add_sweep(sc, trim(k), trim(l), "--sweep"); /* blanks as in scene files */
 }
 
 size_t ic_scene_sweep_count(const ic_scene *sc) { return sc->nsweeps; }
@@ -569,7 +578,7 @@ static int parse_text(ic_scene *sc, const char *text, size_t len, const char *na
       if (!known) {
         snprintf(sc->msg, sizeof sc->msg,
                  "%s:%zu: unknown section [%s] (expected model, layer, material, punch, load, "
-                 "surface, solver or output)",
+                 "surface, solver, output or sweep)",
                  name, lineno, section);
         return IC_EINVAL;
       }

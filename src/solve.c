@@ -266,7 +266,8 @@ static int run_discrete(ic_result *r) {
       ic_result_warn(r, "the %s scheme samples the kernel exp(-|s-e|/alpha0) at its nodes: at n = %zu "
                         "they do not resolve alpha0 = %.3g (n >= %zu needed); the answer and its "
                         "estimate are not trustworthy — use solver.method = auto",
-                     t->name, p->n_fixed, M_PI / (double)n_resolve, n_resolve);
+                     t->name, p->n_fixed, p->problem == IC_PROBLEM_FULL ? p->scaling.Ahat : p->alpha0,
+                     n_resolve);
     return ladder_triple(&ld, p->n_fixed);
   }
   size_t n = first_n(t);
@@ -278,7 +279,8 @@ static int run_discrete(ic_result *r) {
                "the %s scheme samples the kernel exp(-|s-e|/alpha0) at its nodes and needs n >= %zu "
                "to resolve alpha0 = %.3g (solver.n_max = %zu); regime: small alpha0 (kernel boundary "
                "layer); use solver.method = auto",
-               t->name, n_resolve, M_PI / (double)n_resolve, p->n_max);
+               t->name, n_resolve, p->problem == IC_PROBLEM_FULL ? p->scaling.Ahat : p->alpha0,
+               p->n_max);
       return IC_ETOL;
     }
     n = p->n_max;
@@ -329,7 +331,9 @@ static void finish_values(ic_result *r) {
       r->P = r->P_H / r->lam;
     }
     r->p_max = r->pstar_max * r->P / r->a0;
-    r->p_H_max = 2.0 * r->P / (M_PI * p->a_H);
+    /* Hertz for the same load P (its width is a_H only in the full problem) */
+    r->aH_load = sqrt(2.0 * r->P * p->R * (1.0 - p->nu) / (M_PI * p->mu));
+    r->p_H_max = 2.0 * r->P / (M_PI * r->aH_load);
   }
 }
 

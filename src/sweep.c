@@ -19,10 +19,12 @@ typedef struct {
   size_t nvals;
   double *s, *p; /* pressure samples (plan.pressure), physical or nondimensional */
   double *ph;    /* Hertz pressure beside it (physical) */
+  char *warnings; /* the point's warnings, "; "-joined (NULL: none) */
+  size_t nwarnings;
 } row;
 
 static void free_rows(row *rows, size_t n) {
-  for (size_t i = 0; i < n; i++) free(rows[i].s), free(rows[i].p), free(rows[i].ph);
+  for (size_t i = 0; i < n; i++) free(rows[i].s), free(rows[i].p), free(rows[i].ph), free(rows[i].warnings);
   free(rows);
 }
 
@@ -68,6 +70,18 @@ static int solve_point(const ic_scene *sc, size_t idx, const ic_hint *hint, row 
     return st;
   }
   rw->nvals = ic_result_collect(r, rw->vals, MAX_COLS);
+  rw->nwarnings = ic_result_warning_count(r);
+  if (rw->nwarnings) {
+    size_t len = 1;
+    for (size_t w = 0; w < rw->nwarnings; w++) len += strlen(ic_result_warning(r, w)) + 2;
+    if ((rw->warnings = malloc(len))) {
+      rw->warnings[0] = '\0';
+      for (size_t w = 0; w < rw->nwarnings; w++) {
+        if (w) strcat(rw->warnings, "; ");
+        strcat(rw->warnings, ic_result_warning(r, w));
+      }
+    }
+  }
   *res = r;
   return IC_OK;
 }
@@ -82,7 +96,7 @@ static void sample_pressure(const ic_result *r, row *rw) {
     double s = -1.0 + 2.0 * (double)i / (double)(np - 1), ps;
     ic_result_pressure(r, s, &ps);
     if (r->plan.physical) {
-      double x = s * r->a0, u = x / r->a_H;
+      double x = s * r->a0, u = x / r->aH_load;
       rw->s[i] = x;
       rw->p[i] = ps * r->P / r->a0;
       rw->ph[i] = fabs(u) < 1 ? r->p_H_max * sqrt(1.0 - u * u) : 0.0;
@@ -120,7 +134,7 @@ int ic_sweep_write(const ic_scene *sc, FILE *f, ic_format format, ic_progress_fn
     st = solve_point(sc, i, have_hint ? &hint : NULL, &rows[i], &r, msg, msglen);
     if (st) break;
     hint.rho = r->rho;
-    hint.n = r->have_level ? r->n : 0;
+    hint.n = r->have_level ? r->n_prev : 0; /* one step below: n may also decrease */
     have_hint = 1;
     if (i == 0) {
       pressure = r->plan.pressure, physical = r->plan.physical, points = r->plan.points;
@@ -155,6 +169,14 @@ int ic_sweep_write(const ic_scene *sc, FILE *f, ic_format format, ic_progress_fn
           fprintf(f, ", \"%s\": ", rows[i].vals[c].name);
           put_num(f, rows[i].vals[c].value, 1);
         }
+      fprintf(f, ", \"warnings\": %zu", rows[i].nwarnings);
+      if (rows[i].warnings) {
+        fputs(", \"warning\": \"", f);
+        for (const char *c = rows[i].warnings; *c; c++)
+          if (*c == '"' || *c == '\\') fprintf(f, "\\%c", *c);
+          else if ((unsigned char)*c >= 0x20) fputc(*c, f);
+        fputc('"', f);
+      }
       if (pressure && rows[i].s) {
         fputs(", \"pressure\": [", f);
         for (size_t k = 0; k < points; k++) fprintf(f, "%s[%.17g, %.17g]", k ? ", " : "", rows[i].s[k], rows[i].p[k]);
@@ -167,6 +189,7 @@ int ic_sweep_write(const ic_scene *sc, FILE *f, ic_format format, ic_progress_fn
     for (size_t a = 0; a < sc->nsweeps; a++) fprintf(f, "%s%s", a ? "\t" : "", ic_scene_name(sc->sweeps[a].key));
     for (size_t c = 0; c < ncols; c++)
       if (used[c]) fprintf(f, "\t%s", names[c].name);
+    fputs("\twarnings", f);
     if (pressure) fputs(physical ? "\tx_m\tp_Pa\tp_hertz_Pa" : "\ts\tp_star\tp_star_hertz", f);
     fputc('\n', f);
     for (size_t i = 0; i < total; i++)
@@ -180,6 +203,7 @@ int ic_sweep_write(const ic_scene *sc, FILE *f, ic_format format, ic_progress_fn
             fputc('\t', f);
             put_num(f, rows[i].vals[c].present ? rows[i].vals[c].value : NAN, 0);
           }
+        fprintf(f, "\t%zu", rows[i].nwarnings);
         if (pressure && rows[i].s) fprintf(f, "\t%.10g\t%.10g\t%.10g", rows[i].s[k], rows[i].p[k], rows[i].ph[k]);
         fputc('\n', f);
       }
@@ -208,6 +232,14 @@ int ic_sweep_write(const ic_scene *sc, FILE *f, ic_format format, ic_progress_fn
     }
   }
   (void)model;
+  /* on success msg summarises the warnings (the caller shows it unless quiet) */
+  size_t warned = 0, first = 0;
+  for (size_t i = total; i-- > 0;)
+    if (rows[i].nwarnings) warned++, first = i;
+  msg[0] = '\0';
+  if (warned)
+    snprintf(msg, msglen, "%zu of %zu sweep points raised warnings (see the warnings column); the first, point %zu: %s",
+             warned, total, first + 1, rows[first].warnings ? rows[first].warnings : "");
   free_rows(rows, total);
   return ferror(f) ? IC_EIO : IC_OK;
 }
