@@ -117,6 +117,24 @@ static int output_close(output *o, int commit) {
   return rc;
 }
 
+/* Apply "SECTION.KEY=X" items with fn; a malformed item sets *bad (usage error). */
+static int apply_assignments(ic_scene *sc, const strlist *l, const char *opt, const char *what,
+                             int (*fn)(ic_scene *, const char *, const char *), int *bad) {
+  for (size_t i = 0; i < l->n; i++) {
+    char *eq = strchr(l->items[i], '=');
+    if (!eq) {
+      fprintf(stderr, "%s: %s %s: expected SECTION.KEY=%s\n", prog, opt, l->items[i], what);
+      *bad = 1;
+      return IC_EINVAL;
+    }
+    *eq = '\0';
+    int st = fn(sc, l->items[i], eq + 1);
+    *eq = '=';
+    if (st) return st;
+  }
+  return IC_OK;
+}
+
 /* A progress bar on standard error, redrawn in place. */
 static void show_progress(size_t done, size_t total, void *data) {
   (void)data;
@@ -194,44 +212,33 @@ int main(int argc, char **argv) {
     return EXIT_SOLVER;
   }
   int st = optind < argc ? ic_scene_read_file(sc, argv[optind]) : ic_scene_load_default(sc);
-  for (size_t i = 0; st == IC_OK && i < sets.n; i++) {
-    char *eq = strchr(sets.items[i], '=');
-    if (!eq) {
-      fprintf(stderr, "%s: -s %s: expected SECTION.KEY=VALUE\n", prog, sets.items[i]);
-      ic_scene_free(sc);
-      return EXIT_USAGE;
-    }
-    *eq = '\0';
-    st = ic_scene_set(sc, sets.items[i], eq + 1);
-    *eq = '=';
-  }
+  int bad = 0;
+  if (st == IC_OK) st = apply_assignments(sc, &sets, "-s", "VALUE", ic_scene_set, &bad);
+  if (st == IC_OK && !bad) st = apply_assignments(sc, &sweeps, "--sweep", "LIST", ic_scene_add_sweep, &bad);
   free(sets.items);
-  for (size_t i = 0; st == IC_OK && i < sweeps.n; i++) {
-    char *eq = strchr(sweeps.items[i], '=');
-    if (!eq) {
-      fprintf(stderr, "%s: --sweep %s: expected SECTION.KEY=LIST\n", prog, sweeps.items[i]);
-      ic_scene_free(sc);
-      return EXIT_USAGE;
-    }
-    *eq = '\0';
-    st = ic_scene_add_sweep(sc, sweeps.items[i], eq + 1);
-    *eq = '=';
-  }
   free(sweeps.items);
+  if (bad) {
+    ic_scene_free(sc);
+    return EXIT_USAGE;
+  }
   if (st) {
     fprintf(stderr, "%s: %s\n", prog, ic_scene_message(sc));
     ic_scene_free(sc);
     return ic_status_is_input_error(st) ? EXIT_USAGE : EXIT_SOLVER;
   }
 
-  output out;
-  if (ic_scene_sweep_count(sc) > 0 && !convergence) {
+  if (ic_scene_sweep_count(sc) > 0 || convergence) {
+    /* Run into memory first: output appears only if the whole table succeeds. */
     char msg[1024] = "";
     char *buf = NULL;
     size_t len = 0;
     FILE *mem = open_memstream(&buf, &len);
-    st = mem ? ic_sweep_write(sc, mem, fmt, progress ? show_progress : NULL, NULL, msg, sizeof msg)
-             : IC_ENOMEM;
+    if (!mem)
+      st = IC_ENOMEM;
+    else if (convergence)
+      st = ic_convergence_write(sc, mem, fmt, msg, sizeof msg);
+    else
+      st = ic_sweep_write(sc, mem, fmt, progress ? show_progress : NULL, NULL, msg, sizeof msg);
     if (mem) fclose(mem);
     ic_scene_free(sc);
     if (st) {
@@ -240,28 +247,7 @@ int main(int argc, char **argv) {
       return ic_status_is_input_error(st) ? EXIT_USAGE : EXIT_SOLVER;
     }
     if (msg[0] && !quiet) fprintf(stderr, "%s: warning: %s\n", prog, msg);
-    if (output_open(&out, outpath)) {
-      free(buf);
-      return EXIT_USAGE;
-    }
-    fwrite(buf, 1, len, out.f);
-    free(buf);
-    return output_close(&out, 1) ? EXIT_SOLVER : 0;
-  }
-  if (convergence) {
-    char msg[1024] = "";
-    /* Run into memory first: output appears only if the whole study succeeds. */
-    char *buf = NULL;
-    size_t len = 0;
-    FILE *mem = open_memstream(&buf, &len);
-    st = mem ? ic_convergence_write(sc, mem, fmt, msg, sizeof msg) : IC_ENOMEM;
-    if (mem) fclose(mem);
-    ic_scene_free(sc);
-    if (st) {
-      fprintf(stderr, "%s: %s\n", prog, msg[0] ? msg : ic_strerror(st));
-      free(buf);
-      return ic_status_is_input_error(st) ? EXIT_USAGE : EXIT_SOLVER;
-    }
+    output out;
     if (output_open(&out, outpath)) {
       free(buf);
       return EXIT_USAGE;
@@ -271,6 +257,7 @@ int main(int argc, char **argv) {
     return output_close(&out, 1) ? EXIT_SOLVER : 0;
   }
 
+  output out;
   ic_result *r = NULL;
   st = ic_solve(sc, &r);
   ic_scene_free(sc);
