@@ -143,15 +143,21 @@ fuzz:
 	$(SHELL) $(top_srcdir)/tests/fuzz/run.sh
 
 # `make check-valgrind`: the test programs and a few CLI runs under valgrind (not part of
-# `make check`: slow).  Needs a build without --enable-sanitizers.
+# `make check`: slow).  Needs a build without --enable-sanitizers.  VALGRIND_SKIP leaves out
+# test programs too slow under valgrind (test_stress: a ~30 s parameter sweep natively, well
+# over half an hour under valgrind); `make check-valgrind VALGRIND_SKIP=` runs them all.
+VALGRIND_SKIP = tests/test_stress
 check-valgrind: $(check_PROGRAMS) src/impcontact$(EXEEXT)
 	@if test "x$(VALGRIND)" = xno; then \
 	  echo "check-valgrind: valgrind not found (apt-get install valgrind)" >&2; exit 1; fi
 	@if test -n "$(SAN_CFLAGS)"; then \
 	  echo "check-valgrind: this build uses --enable-sanitizers; valgrind needs a plain build" >&2; \
 	  exit 1; fi
+	@progs=; for p in $(check_PROGRAMS); do \
+	  case " $(VALGRIND_SKIP) " in *" $$p "*) echo "check-valgrind: skipping $$p (VALGRIND_SKIP)";; \
+	  *) progs="$$progs $$p";; esac; done; \
 	VALGRIND='$(VALGRIND)' LIBTOOL='$(LIBTOOL)' IMPCONTACT=$(abs_top_builddir)/src/impcontact \
-	  srcdir=$(abs_top_srcdir) $(SHELL) $(top_srcdir)/tests/valgrind.sh $(check_PROGRAMS)
+	  srcdir=$(abs_top_srcdir) $(SHELL) $(top_srcdir)/tests/valgrind.sh $$progs
 
 .PHONY: fuzz check-valgrind
 CLEANFILES += tests/fuzz/fuzz_scene tests/fuzz/fuzz_table

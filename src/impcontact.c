@@ -145,7 +145,8 @@ static void show_progress(size_t done, size_t total, void *data) {
   fflush(stderr);
 }
 
-int main(int argc, char **argv) {
+/* Everything after the option lists are allocated; main frees them on every path. */
+static int run(int argc, char **argv, strlist sets, strlist sweeps) {
   static const struct option longopts[] = {
       {"set", required_argument, NULL, 's'},      {"format", required_argument, NULL, 'f'},
       {"output", required_argument, NULL, 'o'},   {"convergence", no_argument, NULL, 'C'},
@@ -157,11 +158,7 @@ int main(int argc, char **argv) {
   ic_format fmt = IC_FORMAT_TEXT;
   const char *outpath = NULL;
   int convergence = 0, quiet = 0, c;
-  strlist sets = {0}, sweeps = {0};
   int progress = isatty(STDERR_FILENO);
-  sets.items = calloc((size_t)argc + 1, sizeof(char *));
-  sweeps.items = calloc((size_t)argc + 1, sizeof(char *));
-  if (!sets.items || !sweeps.items) return EXIT_SOLVER;
   opterr = 0; /* our own messages: getopt's would name the libtool wrapper's path */
   while ((c = getopt_long(argc, argv, ":s:f:o:qhV", longopts, NULL)) != -1) {
     switch (c) {
@@ -215,8 +212,6 @@ int main(int argc, char **argv) {
   int bad = 0;
   if (st == IC_OK) st = apply_assignments(sc, &sets, "-s", "VALUE", ic_scene_set, &bad);
   if (st == IC_OK && !bad) st = apply_assignments(sc, &sweeps, "--sweep", "LIST", ic_scene_add_sweep, &bad);
-  free(sets.items);
-  free(sweeps.items);
   if (bad) {
     ic_scene_free(sc);
     return EXIT_USAGE;
@@ -277,4 +272,14 @@ int main(int argc, char **argv) {
   ic_result_free(r);
   if (output_close(&out, st == IC_OK) || st) return EXIT_SOLVER;
   return 0;
+}
+
+int main(int argc, char **argv) {
+  strlist sets = {0}, sweeps = {0};
+  sets.items = calloc((size_t)argc + 1, sizeof(char *));
+  sweeps.items = calloc((size_t)argc + 1, sizeof(char *));
+  int rc = sets.items && sweeps.items ? run(argc, argv, sets, sweeps) : EXIT_SOLVER;
+  free(sets.items);
+  free(sweeps.items);
+  return rc;
 }

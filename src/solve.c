@@ -26,10 +26,17 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include <threads.h>
+
 #include <gsl/gsl_errno.h>
 
 #include "result.h"
 #include "util.h"
+
+/* GSL's error handler is one process-global pointer: switch it off once, not on every call
+ * (an unsynchronised write that races with the solves of other threads). */
+static once_flag ic_gsl_once = ONCE_FLAG_INIT;
+static void ic_gsl_off(void) { gsl_set_error_handler_off(); }
 
 void ic_result_warn(ic_result *r, const char *fmt, ...) {
   if (r->nwarnings >= IC_MAX_WARNINGS) return;
@@ -344,7 +351,7 @@ int ic_solve_hinted(const ic_scene *sc, const ic_hint *hint, ic_result **out) {
   *out = r;
   if (!r) return IC_ENOMEM;
   if (hint) r->hint = *hint;
-  gsl_set_error_handler_off(); /* library errors come back as codes, never abort() */
+  call_once(&ic_gsl_once, ic_gsl_off); /* library errors come back as codes, never abort() */
   double t0 = ic_clock();
   ic_plan *p = &r->plan;
   int st = ic_plan_make(sc, p, r->msg, sizeof r->msg);

@@ -12,6 +12,7 @@
 #                          run through "$LIBTOOL --mode=execute"
 #              LIBTOOL     libtool of the build tree (default ./libtool, then libtool)
 #              srcdir      the source top directory (default: this script's dir/..)
+#              VALGRIND_FLAGS   more valgrind options (e.g. --track-origins=yes: twice as slow)
 #              VALGRIND_LOGDIR  where the logs go (default: a temporary directory, removed)
 
 : "${VALGRIND:=valgrind}"
@@ -39,7 +40,7 @@ else
   trap 'rm -rf "$logdir"' EXIT
 fi
 
-vg="$VALGRIND -q --error-exitcode=99 --leak-check=full --errors-for-leak-kinds=definite,indirect --show-leak-kinds=definite,indirect --track-origins=yes --num-callers=30"
+vg="$VALGRIND -q --error-exitcode=99 --leak-check=full --errors-for-leak-kinds=definite,indirect --show-leak-kinds=definite,indirect --num-callers=30 ${VALGRIND_FLAGS:-}"
 
 # is_wrapper PROG: a libtool wrapper script rather than the binary?
 is_wrapper() {
