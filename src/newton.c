@@ -262,8 +262,9 @@ static int kinsol_run(full_data *fd, SUNContext ctx, double *rho_io, ic_nonlinea
   int ok = flag == KIN_SUCCESS || flag == KIN_INITIAL_GUESS_OK ||
            ((flag == KIN_STEP_LT_STPTOL || flag == KIN_LINESEARCH_NONCONV) && fnorm < 1e-11);
   if (!ok) {
-    snprintf(fd->msg, fd->msglen, "Newton–Krylov failed (KINSOL flag %d): %s", flag,
-             kinsol_sentence(flag));
+    snprintf(fd->msg, fd->msglen, "Newton–Krylov failed (KINSOL flag %d): %s%s%s%s", flag,
+             kinsol_sentence(flag), fd->kinsol_msg[0] ? " [KINSOL: " : "", fd->kinsol_msg,
+             fd->kinsol_msg[0] ? "]" : "");
     *rho_io = ud[m - 1]; /* the last iterate, for a polish */
     goto done;
   }

@@ -97,9 +97,12 @@ int ic_plan_make(const ic_scene *sc, ic_plan *p, char *msg, size_t len) {
   p->points = active(&c, IC_K_OUTPUT_POINTS) ? (size_t)ic_scene_num(sc, IC_K_OUTPUT_POINTS) : 41;
   /* ---- nondimensional scenes */
   if (c.user_model) {
-    if (c.user_physical)
-      return conflict(sc, msg, len, IC_K_MODEL_ALPHA0 + 0 * 0, (ic_key)(c.user_physical - 1),
+    if (c.user_physical) {
+      ic_key mk = IC_K_MODEL_ALPHA0; /* name the [model] key the user actually set */
+      while (!ic_scene_user_set(sc, mk) && mk < IC_K_MODEL_KAPPA) mk = (ic_key)(mk + 1);
+      return conflict(sc, msg, len, mk, (ic_key)(c.user_physical - 1),
                       "[model] gives the nondimensional problem; leave out the physical keys");
+    }
     p->problem = IC_PROBLEM_SIMPLIFIED;
     if (active(&c, IC_K_MODEL_KAPPA)) {
       if (active(&c, IC_K_MODEL_ALPHA0) || active(&c, IC_K_MODEL_BETA0))
