@@ -367,7 +367,7 @@ static int solve_bracket_from(ic_level *L, const ic_scaling *sc, double rho0, do
                               double *rho_io, ic_nonlinear_stats *stats, char *msg,
                               size_t msglen) {
   bracket_data bd = {L, sc, 0};
-  double lo = rho0, hi = rho0, f0 = bracket_f(rho0, &bd), flo = f0, fhi = f0;
+  double lo = rho0, hi = rho0, f0 = bracket_f(rho0, &bd);
   if (bd.status) return bd.status;
   if (f0 == 0.0) {
     *rho_io = rho0;
@@ -377,17 +377,16 @@ static int solve_bracket_from(ic_level *L, const ic_scaling *sc, double rho0, do
     double t = f0 > 0 ? rho0 * (1.0 + d) : rho0 / (1.0 + d); /* the root lies above / below */
     double ft = bracket_f(t, &bd);
     if (bd.status) return bd.status;
-    if (f0 > 0) hi = t, fhi = ft;
-    else lo = t, flo = ft;
-    if ((ft <= 0) == (f0 > 0)) break;
-    if (f0 > 0) lo = t, flo = ft;
-    else hi = t, fhi = ft;
+    int changed = (ft <= 0) == (f0 > 0);
+    /* t is the far end; without a sign change it is the near end of the next try */
+    if (f0 > 0) hi = t, lo = changed ? lo : t;
+    else lo = t, hi = changed ? hi : t;
+    if (changed) break;
     if (k > 40 || t > 1e8 || t < 1e-8) {
       snprintf(msg, msglen, "no bracket for a0/a_H found between 1e-8 and 1e8");
       return IC_ENOCONV;
     }
   }
-  (void)flo, (void)fhi;
   gsl_function F = {bracket_f, &bd};
   gsl_root_fsolver *rs = gsl_root_fsolver_alloc(gsl_root_fsolver_brent);
   if (!rs) return IC_ENOMEM;

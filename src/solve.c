@@ -263,8 +263,8 @@ static int run_discrete(ic_result *r) {
    * then agree with one another and with Hertz, and the estimate would be
    * silently wrong.  Such levels are not used. */
   size_t n_resolve = 0;
+  double alpha = p->problem == IC_PROBLEM_FULL ? p->scaling.Ahat / ld.rho_guess : p->alpha0;
   if (t->samples_kernel && p->model == IC_MODEL_TWO_PARAMETER) {
-    double alpha = p->problem == IC_PROBLEM_FULL ? p->scaling.Ahat / ld.rho_guess : p->alpha0;
     double need = M_PI / alpha;
     n_resolve = need > 1e9 ? (size_t)1e9 : (size_t)ceil(need);
   }
@@ -273,8 +273,7 @@ static int run_discrete(ic_result *r) {
       ic_result_warn(r, "the %s scheme samples the kernel exp(-|s-e|/alpha0) at its nodes: at n = %zu "
                         "they do not resolve alpha0 = %.3g (n >= %zu needed); the answer and its "
                         "estimate are not trustworthy — use solver.method = auto",
-                     t->name, p->n_fixed, p->problem == IC_PROBLEM_FULL ? p->scaling.Ahat : p->alpha0,
-                     n_resolve);
+                     t->name, p->n_fixed, alpha, n_resolve);
     return ladder_triple(&ld, p->n_fixed);
   }
   size_t n = first_n(t);
@@ -286,8 +285,7 @@ static int run_discrete(ic_result *r) {
                "the %s scheme samples the kernel exp(-|s-e|/alpha0) at its nodes and needs n >= %zu "
                "to resolve alpha0 = %.3g (solver.n_max = %zu); regime: small alpha0 (kernel boundary "
                "layer); use solver.method = auto",
-               t->name, n_resolve, p->problem == IC_PROBLEM_FULL ? p->scaling.Ahat : p->alpha0,
-               p->n_max);
+               t->name, n_resolve, alpha, p->n_max);
       return IC_ETOL;
     }
     n = p->n_max;
