@@ -80,6 +80,9 @@ typedef struct ic_result ic_result;
 int ic_solve(const ic_scene *sc, ic_result **out);
 void ic_result_free(ic_result *r);
 const char *ic_result_message(const ic_result *r);
+/* The scheme that produced the answer ("enriched", "spectral", "paper",
+ * "winkler", "closed-form"); the one solver.method = auto settled on. */
+const char *ic_result_method(const ic_result *r);
 
 /* Named scalar results ("lam", "a0", "alpha0", "time_s", ...).
  * IC_ENOTFOUND when the scene did not produce that value. */

@@ -29,6 +29,7 @@ typedef struct {
   double order;       /* order of convergence in n that the error estimate may rely on */
   int extrapolate;    /* the error expansion is clean enough for Richardson extrapolation */
   int samples_kernel; /* the kernel is only sampled at the nodes: needs node spacing <= alpha0 */
+  double est_factor;  /* > 0: the estimate is est_factor |q_n - q_nc| (no order assumed) */
   size_t n_min, n_max;/* accepted n */
   /* Allocate d->state for resolution d->n and set d->m. */
   int (*init)(ic_disc *d);
@@ -50,6 +51,7 @@ struct ic_disc {
 
 extern const ic_disc_type ic_disc_paper;     /* Gauss–Chebyshev, paper eqs (27)–(28) */
 extern const ic_disc_type ic_disc_spectral;  /* Chebyshev-U collocation, exact Cauchy part */
+extern const ic_disc_type ic_disc_enriched;  /* the same, enriched with the edge-singular terms */
 extern const ic_disc_type ic_disc_winkler;   /* Winkler layer (t = 0) */
 
 /* Allocate and initialise (d->type, d->n set by the caller). */

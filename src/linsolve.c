@@ -36,6 +36,14 @@ int ic_lu_new(ic_lu **out, size_t m) {
   for (size_t j = 0; j < m; j++)
     for (size_t i = 0; i < m; i++) lu->Ai[j * m + i] = (int)i;
   umfpack_di_defaults(lu->control);
+  /* The pattern is full and symmetric, so UMFPACK's automatic choice would be
+   * its symmetric strategy, which prefers diagonal pivots accepted down to
+   * 0.001 of the column's largest entry: too weak for the ill-conditioned
+   * Cauchy-plus-kernel systems.  Unsymmetric strategy, strict partial
+   * pivoting: the dense LU of LAPACK's dgesv, with UMFPACK's row scaling
+   * and iterative refinement on top. */
+  lu->control[UMFPACK_STRATEGY] = UMFPACK_STRATEGY_UNSYMMETRIC;
+  lu->control[UMFPACK_PIVOT_TOLERANCE] = 1.0;
   *out = lu;
   return IC_OK;
 }

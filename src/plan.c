@@ -86,8 +86,17 @@ int ic_plan_make(const ic_scene *sc, ic_plan *p, char *msg, size_t len) {
 
   /* ---- solver and output keys (apply to every problem) */
   p->method = active(&c, IC_K_SOLVER_METHOD) ? ic_scene_choice(sc, IC_K_SOLVER_METHOD) : IC_METHOD_AUTO;
-  p->disc = p->method == IC_METHOD_PAPER ? &ic_disc_paper : &ic_disc_spectral;
   p->n_fixed = active(&c, IC_K_SOLVER_N) ? (size_t)ic_scene_num(sc, IC_K_SOLVER_N) : 0;
+  /* auto: the enriched scheme, which reaches 1e-10 at n ~ 20-45; beyond its
+   * range of n (its edge functions then become numerically dependent on the
+   * polynomial modes) the plain spectral scheme, also when the enriched
+   * ladder fails to meet solver.tol (solve.c) */
+  p->disc = p->method == IC_METHOD_PAPER      ? &ic_disc_paper
+            : p->method == IC_METHOD_SPECTRAL ? &ic_disc_spectral
+                                              : &ic_disc_enriched;
+  if (p->method == IC_METHOD_AUTO && p->n_fixed &&
+      (p->n_fixed < ic_disc_enriched.n_min || p->n_fixed > ic_disc_enriched.n_max))
+    p->disc = &ic_disc_spectral;
   p->tol = active(&c, IC_K_SOLVER_TOL) ? ic_scene_num(sc, IC_K_SOLVER_TOL) : 1e-8;
   p->n_max = active(&c, IC_K_SOLVER_N_MAX) ? (size_t)ic_scene_num(sc, IC_K_SOLVER_N_MAX)
                                            : (p->method == IC_METHOD_PAPER ? 4095 : 2048);
@@ -249,7 +258,8 @@ finish:
                            "the paper's scheme has no Winkler form; use solver.method = auto");
     p->disc = &ic_disc_winkler;
   }
-  if (p->n_max > p->disc->n_max) p->n_max = p->disc->n_max; /* the scheme's own limit */
+  /* the scheme's own limit (auto: applied per scheme in solve.c) */
+  if (p->method != IC_METHOD_AUTO && p->n_max > p->disc->n_max) p->n_max = p->disc->n_max;
   if (p->n_fixed && (p->n_fixed < p->disc->n_min || p->n_fixed > p->disc->n_max)) {
     ic_plan_release(p);
     return ic_scene_fail(sc, msg, len, IC_K_SOLVER_N, "out of range for the %s scheme (expected %zu..%zu)",

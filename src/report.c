@@ -19,9 +19,7 @@ static const char *model_name(const ic_result *r) {
   }
 }
 
-static const char *method_name(const ic_result *r) {
-  return r->plan.model == IC_MODEL_HERTZ ? "closed-form" : r->plan.disc->name;
-}
+static const char *method_name(const ic_result *r) { return ic_result_method(r); }
 
 static const struct {
   unsigned bit;

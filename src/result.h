@@ -54,6 +54,7 @@ typedef struct {
 typedef struct {
   double rho; /* start for a0/a_H (full problem); 0: the Hertz width */
   size_t n;   /* first resolution of the automatic ladder; 0: the method's smallest */
+  const ic_disc_type *disc; /* the scheme n belongs to (solver.method = auto starts with it) */
 } ic_hint;
 
 #define IC_MAX_WARNINGS 16

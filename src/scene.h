@@ -92,7 +92,7 @@ int ic_scene_clone(const ic_scene *sc, ic_scene **out);
 int ic_scene_key_numeric(ic_key k);
 
 /* Choice lists (index = value of ic_scene_choice). */
-enum { IC_METHOD_AUTO = 0, IC_METHOD_SPECTRAL, IC_METHOD_PAPER };
+enum { IC_METHOD_AUTO = 0, IC_METHOD_SPECTRAL, IC_METHOD_PAPER, IC_METHOD_ENRICHED };
 enum { IC_NONLINEAR_KINSOL = 0, IC_NONLINEAR_BRACKET };
 enum { IC_PROFILE_NONE = 0, IC_PROFILE_SINE, IC_PROFILE_TRIANGLE, IC_PROFILE_TABLE };
 enum { IC_SHAPE_SINE = 0, IC_SHAPE_SAWTOOTH, IC_SHAPE_TABLE };

@@ -50,30 +50,43 @@ void ic_result_warn(ic_result *r, const char *fmt, ...) {
 }
 
 /* Resolutions.  The paper's scheme doubles (n -> 2n+1, its nodes nest); the
- * others grow by 3/2 along 2, 3, 5, 8, 12, 18, 27, 41, 62, 93, 140, 210, ...,
- * so that a triple's coarse levels are the sequence's previous members and
- * are reused when the ladder moves up by one. */
+ * spectral schemes grow by 3/2 along 2, 3, 5, 8, 12, 18, 27, 41, 62, 93, 140,
+ * 210, ..., so that a triple's coarse levels are the sequence's previous
+ * members and are reused when the ladder moves up by one.  The enriched
+ * scheme converges fast enough (about n^-7) that steps of 3/2 would make the
+ * difference estimate needlessly pessimistic: 8, 11, 15, 19, 23, ... (+4). */
+static size_t seq_next(const ic_disc_type *t, size_t k) {
+  if (t == &ic_disc_enriched) return k + (k < 11 ? 3 : 4);
+  return (3 * k + 1) / 2;
+}
+
+static size_t seq_start(const ic_disc_type *t) { return t == &ic_disc_enriched ? 8 : 2; }
+
 static size_t next_n(const ic_disc_type *t, size_t n) {
   if (t == &ic_disc_paper) return 2 * n + 1;
-  size_t k = 2;
-  while (k <= n) k = (3 * k + 1) / 2;
+  size_t k = seq_start(t);
+  while (k <= n) k = seq_next(t, k);
   return k;
 }
 
 static size_t first_n(const ic_disc_type *t) {
   if (t == &ic_disc_paper) return 31;
+  if (t == &ic_disc_enriched) return 15; /* the triple 8, 11, 15 */
   return t == &ic_disc_winkler ? 12 : 8;
 }
 
-/* The coarser partner of n: its predecessor in the sequence, or 2n/3. */
+/* The coarser partner of n: its predecessor in the sequence, or 2n/3 (n - 4). */
 static size_t coarse_n(const ic_disc_type *t, size_t n) {
   size_t c;
   if (t == &ic_disc_paper)
     c = (n - 1) / 2;
   else {
-    size_t k = 2, prev = 2;
-    while (k < n) prev = k, k = (3 * k + 1) / 2;
-    c = k == n ? prev : (2 * n) / 3;
+    size_t k = seq_start(t), prev = k;
+    while (k < n) prev = k, k = seq_next(t, k);
+    if (k == n && prev < n)
+      c = prev;
+    else
+      c = t == &ic_disc_enriched ? (n > 4 ? n - 4 : 0) : (2 * n) / 3;
   }
   return c < t->n_min ? t->n_min : c;
 }
@@ -201,9 +214,10 @@ static int ladder_triple(ladder *ld, size_t n) {
   const ic_plan *p = &r->plan;
   const ic_disc_type *t = p->disc;
   size_t nc = coarse_n(t, n), ncc = coarse_n(t, nc);
-  level_values a, b, c;
+  level_values a = {0}, b, c;
   int st;
-  if (ncc >= nc || nc >= n) { /* too coarse for partners: a value without an estimate */
+  int pair = t->est_factor > 0; /* the difference estimate needs no third level */
+  if ((ncc >= nc && !pair) || nc >= n) { /* too coarse for partners: a value without an estimate */
     if ((st = ladder_level(ld, n, &c, 1))) return st;
     r->have_estimate = 0;
     r->n = n;
@@ -211,7 +225,7 @@ static int ladder_triple(ladder *ld, size_t n) {
     return IC_OK;
   }
   /* the finest level is the one kept for the pressure curve */
-  if ((st = ladder_level(ld, ncc, &a, 0)) || (st = ladder_level(ld, nc, &b, 0)) ||
+  if ((!pair && (st = ladder_level(ld, ncc, &a, 0))) || (st = ladder_level(ld, nc, &b, 0)) ||
       (st = ladder_level(ld, n, &c, 1)))
     return st;
   double rr = ratio(t, n, nc), rp = ratio(t, nc, ncc), q = t->order;
@@ -231,6 +245,25 @@ static int ladder_triple(ladder *ld, size_t n) {
     r->est_lam = 3.0 * rel_diff(ex.lam, lam2, m);
     r->est_a0 = 3.0 * rel_diff(ex.rho, rho2, m);
     r->est_pmax = 3.0 * rel_diff(ex.pmax / ex.rho, pmax2 / rho2, m);
+  } else if (t->est_factor > 0) {
+    /* No order assumed for the estimate itself: the difference to the next
+     * coarser level, times a safety factor for the pre-asymptotic steps of
+     * small alpha0 (where the differences can briefly grow).  But a difference
+     * that falls faster than order p predicts from the level before (a
+     * crossing: large alpha0 beta0) is not trusted: then the predicted one. */
+    const level_record *prev = NULL;
+    for (size_t i = 0; i < ld->nrec; i++)
+      if (ld->rec[i].n < nc && (!prev || ld->rec[i].n > prev->n)) prev = &ld->rec[i];
+    double f = t->est_factor, rho_p = 0.0;
+    if (prev) {
+      double pa = pow((double)prev->n, -q), pb = pow((double)nc, -q), pc = pow((double)n, -q);
+      rho_p = (pb - pc) / (pa - pb);
+    }
+    level_values pv = prev ? prev->v : b;
+    r->est_lam = f * fmax(rel_diff(c.lam, b.lam, m), rho_p * rel_diff(b.lam, pv.lam, m));
+    r->est_a0 = f * fmax(rel_diff(c.rho, b.rho, m), rho_p * rel_diff(b.rho, pv.rho, m));
+    r->est_pmax = f * fmax(rel_diff(c.pmax / c.rho, b.pmax / b.rho, m),
+                           rho_p * rel_diff(b.pmax / b.rho, pv.pmax / pv.rho, m));
   } else {
     r->est_lam = estimate(c.lam, b.lam, a.lam, 1, rr, rp, q, m);
     r->est_a0 = estimate(c.rho, b.rho, a.rho, 1, rr, rp, q, m);
@@ -254,6 +287,7 @@ static int ladder_triple(ladder *ld, size_t n) {
 static int run_discrete(ic_result *r) {
   const ic_plan *p = &r->plan;
   const ic_disc_type *t = p->disc;
+  size_t n_max = p->n_max < t->n_max ? p->n_max : t->n_max;
   /* the full problem starts from the Hertz width, or from the neighbour's */
   ladder ld = {.r = r, .rho_guess = r->hint.rho > 0 ? r->hint.rho : 1.0};
   r->stages |= IC_STAGE_DISCRETISATION | IC_STAGE_LINEAR;
@@ -277,37 +311,38 @@ static int run_discrete(ic_result *r) {
     return ladder_triple(&ld, p->n_fixed);
   }
   size_t n = first_n(t);
-  if (r->hint.n > n) n = r->hint.n;
-  while (n < n_resolve && n <= p->n_max) n = next_n(t, n);
-  if (n > p->n_max) {
-    if (n_resolve > p->n_max) {
+  if (r->hint.n > n && (!r->hint.disc || r->hint.disc == t)) n = r->hint.n;
+  while (n < n_resolve && n <= n_max) n = next_n(t, n);
+  if (n > n_max) {
+    if (n_resolve > n_max) {
       snprintf(r->msg, sizeof r->msg,
                "the %s scheme samples the kernel exp(-|s-e|/alpha0) at its nodes and needs n >= %zu "
                "to resolve alpha0 = %.3g (solver.n_max = %zu); regime: small alpha0 (kernel boundary "
                "layer); use solver.method = auto",
-               t->name, n_resolve, alpha, p->n_max);
+               t->name, n_resolve, alpha, n_max);
       return IC_ETOL;
     }
-    n = p->n_max;
+    n = n_max;
   }
   for (;;) {
     int st = ladder_triple(&ld, n);
     if (st) return st;
-    double e = fmax(r->est_lam, fmax(r->est_a0, r->est_pmax));
+    double e = r->have_estimate ? fmax(r->est_lam, fmax(r->est_a0, r->est_pmax)) : INFINITY;
     if (e <= p->tol) return IC_OK;
-    if (n >= p->n_max) {
+    if (n >= n_max) {
       snprintf(r->msg, sizeof r->msg,
                "solver.tol = %g not met: error estimate %.3g at n = %zu (solver.n_max = %zu); "
                "regime: %s; try a larger solver.n_max or a looser solver.tol",
-               p->tol, e, n, p->n_max, regime(p));
+               p->tol, e, n, n_max, regime(p));
       return IC_ETOL;
     }
-    double rate = t->extrapolate ? 5.0 : 0.75 * t->order;
+    double rate = t->extrapolate ? 5.0 : t->est_factor > 0 ? t->order : 0.75 * t->order;
     double target = 1.1 * (double)n * pow(e / p->tol, 1.0 / rate);
-    if (target > 4.0 * (double)n) target = 4.0 * (double)n;
+    double cap = t->est_factor > 0 ? 2.0 : 4.0;
+    if (target > cap * (double)n) target = cap * (double)n;
     size_t nn = next_n(t, n);
     while ((double)nn < target) nn = next_n(t, nn);
-    n = nn > p->n_max ? p->n_max : nn;
+    n = nn > n_max ? n_max : nn;
   }
 }
 
@@ -396,7 +431,20 @@ int ic_solve_hinted(const ic_scene *sc, const ic_hint *hint, ic_result **out) {
     r->have_estimate = 1;
     r->est_lam = r->est_a0 = r->est_pmax = 0.0;
   } else {
+    if (p->method == IC_METHOD_AUTO && p->disc == &ic_disc_enriched && r->hint.disc == &ic_disc_spectral)
+      p->disc = &ic_disc_spectral; /* the neighbour needed more than the enriched range */
     st = run_discrete(r);
+    if (st && p->method == IC_METHOD_AUTO && p->disc == &ic_disc_enriched && !p->n_fixed &&
+        !ic_status_is_input_error(st) && st != IC_ENOMEM) {
+      /* Beyond the enriched scheme's range of n (extreme parameters, or a
+       * tolerance near rounding): start again with the plain spectral one. */
+      if (r->have_level) ic_level_free(&r->level);
+      r->have_level = 0;
+      r->have_estimate = 0;
+      r->msg[0] = '\0';
+      p->disc = &ic_disc_spectral;
+      st = run_discrete(r);
+    }
     if (st) goto fail;
   }
   finish_values(r);
@@ -427,6 +475,11 @@ void ic_result_free(ic_result *r) {
 }
 
 const char *ic_result_message(const ic_result *r) { return r ? r->msg : "out of memory"; }
+
+const char *ic_result_method(const ic_result *r) {
+  if (!r || !r->plan.disc) return "";
+  return r->plan.model == IC_MODEL_HERTZ ? "closed-form" : r->plan.disc->name;
+}
 
 size_t ic_result_warning_count(const ic_result *r) { return r->nwarnings; }
 

@@ -135,6 +135,7 @@ int ic_sweep_write(const ic_scene *sc, FILE *f, ic_format format, ic_progress_fn
     if (st) break;
     hint.rho = r->rho;
     hint.n = r->have_level ? r->n_prev : 0; /* one step below: n may also decrease */
+    hint.disc = r->plan.disc;
     have_hint = 1;
     if (i == 0) {
       pressure = r->plan.pressure, physical = r->plan.physical, points = r->plan.points;

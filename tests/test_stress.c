@@ -52,9 +52,13 @@ static void cell(const char *label, const char *text, const char **sets, const c
   const char *more[16] = {0};
   size_t k = 0;
   for (; sets && sets[k]; k++) more[k] = sets[k];
-  char nbuf[32];
-  int finer = n <= 480;
-  if (finer) { /* fixed n one step up the sequence */
+  char nbuf[32], tbuf[32];
+  int finer = n <= 480, enriched = !strcmp(ic_result_method(r), "enriched");
+  if (enriched) { /* the other scheme, to well below the estimate under test */
+    snprintf(tbuf, sizeof tbuf, "%.3g", fmax(est / 30.0, 1e-12));
+    more[k++] = "solver.method", more[k++] = "spectral";
+    more[k++] = "solver.tol", more[k++] = tbuf;
+  } else if (finer) { /* fixed n one step up the sequence */
     snprintf(nbuf, sizeof nbuf, "%zu", (3 * (size_t)n + 1) / 2);
     more[k++] = "solver.n", more[k++] = nbuf;
   } else { /* expensive cells: the coarser solve must agree within its own estimate */
@@ -62,7 +66,11 @@ static void cell(const char *label, const char *text, const char **sets, const c
   }
   int sf = solve(text, more, &f);
   double vf = get(f, q), ef = get(f, qest), err = fabs(v - vf) / fabs(vf);
-  if (finer)
+  if (enriched)
+    tap_ok(sf == IC_OK && est <= 1e-8 && err <= est + ef,
+           "%s: enriched, n = %g, estimate %.2e >= |%s - spectral solve| = %.2e (its estimate %.1e), "
+           "%.3f s", label, n, est, q, err, ef, t);
+  else if (finer)
     tap_ok(sf == IC_OK && est <= 1e-8 && err <= est + 1e-13,
            "%s: n = %g, estimate %.2e >= |%s - finer solve| = %.2e, %.3f s", label, n, est, q, err, t);
   else
