@@ -1,5 +1,11 @@
 /* src/convergence.c — convergence study: n, error estimate, error against the finest
- * solve, and time, for every method (impcontact --convergence). */
+ * solve, and time, for every method (impcontact --convergence).
+ *
+ * Rows: the enriched scheme (the default) on its ladder 11, 15, ..., 47 (+4, its
+ * whole valid range), then the plain spectral scheme, then the paper's.  Each row
+ * is labelled with the scheme that actually ran (ic_result_method): for the
+ * Winkler model every discretised method is the winkler scheme, so the enriched
+ * rows (which would duplicate it) and the paper's rows are left out. */
 #include "config.h"
 
 #include <math.h>
@@ -25,7 +31,7 @@ static int clone_with(const ic_scene *sc, const char *method, size_t n, ic_scene
 }
 
 typedef struct {
-  const char *method;
+  char method[16];
   size_t n;
   double value, estimate, time;
 } row;
@@ -44,7 +50,7 @@ static int solve_at(const ic_scene *sc, const char *method, size_t n, row *rw, i
     ic_result_get(r, q, &rw->value);
     if (ic_result_get(r, e, &rw->estimate)) rw->estimate = NAN;
     rw->time = r->time_s;
-    rw->method = method;
+    snprintf(rw->method, sizeof rw->method, "%s", ic_result_method(r));
     rw->n = n;
     *model = r->plan.model;
   } else
@@ -54,10 +60,15 @@ static int solve_at(const ic_scene *sc, const char *method, size_t n, row *rw, i
 }
 
 int ic_convergence_write(const ic_scene *sc, FILE *f, ic_format format, char *msg, size_t msglen) {
+  static const size_t enriched_n[] = {11, 15, 19, 23, 27, 31, 35, 39, 43, 47};
   static const size_t spectral_n[] = {8, 12, 16, 24, 32, 48, 64, 96, 128, 192, 256};
   static const size_t paper_n[] = {15, 31, 63, 127, 255, 511, 1023};
-  enum { NS = sizeof spectral_n / sizeof *spectral_n, NP = sizeof paper_n / sizeof *paper_n };
-  row rows[NS + NP], ref;
+  enum {
+    NE = sizeof enriched_n / sizeof *enriched_n,
+    NS = sizeof spectral_n / sizeof *spectral_n,
+    NP = sizeof paper_n / sizeof *paper_n
+  };
+  row rows[NE + NS + NP], ref;
   int model = 0;
   /* The reference: the spectral scheme far beyond the rows' finest n. */
   int st = solve_at(sc, "spectral", 768, &ref, &model, msg, msglen);
@@ -66,14 +77,19 @@ int ic_convergence_write(const ic_scene *sc, FILE *f, ic_format format, char *ms
     snprintf(msg, msglen, "the scene is solved in closed form (Hertz); nothing converges");
     return IC_EUNSUP;
   }
+  int winkler = model == IC_MODEL_WINKLER;
   size_t nr = 0;
+  if (!winkler)
+    for (size_t i = 0; i < NE; i++)
+      if ((st = solve_at(sc, "enriched", enriched_n[i], &rows[nr++], &model, msg, msglen))) return st;
   for (size_t i = 0; i < NS; i++)
     if ((st = solve_at(sc, "spectral", spectral_n[i], &rows[nr++], &model, msg, msglen))) return st;
-  if (model != IC_MODEL_WINKLER)
+  if (!winkler)
     for (size_t i = 0; i < NP; i++)
       if ((st = solve_at(sc, "paper", paper_n[i], &rows[nr++], &model, msg, msglen))) return st;
   if (format == IC_FORMAT_JSON) {
-    fprintf(f, "{\"reference\": {\"method\": \"spectral\", \"n\": 768, \"value\": %.17g},\n \"rows\": [\n", ref.value);
+    fprintf(f, "{\"reference\": {\"method\": \"%s\", \"n\": 768, \"value\": %.17g},\n \"rows\": [\n",
+            ref.method, ref.value);
     for (size_t i = 0; i < nr; i++)
       fprintf(f, "  {\"method\": \"%s\", \"n\": %zu, \"value\": %.17g, \"estimate\": %.6g, \"error\": %.6g, \"time_s\": %.6g}%s\n",
               rows[i].method, rows[i].n, rows[i].value, rows[i].estimate,
