@@ -16,6 +16,8 @@ static int cmp(const void *a, const void *b) {
   return (x > y) - (x < y);
 }
 
+static char last_method[32]; /* ic_result_method() of the last solve */
+
 /* Median in-process time_s of `reps` solves; value and n of the last. */
 static double median_time(const char *text, int reps, double *lam, double *n, int *status) {
   double t[64];
@@ -35,6 +37,7 @@ static double median_time(const char *text, int reps, double *lam, double *n, in
     ic_result_get(r, "time_s", &t[i]);
     ic_result_get(r, "lam", lam);
     ic_result_get(r, "n", n);
+    snprintf(last_method, sizeof last_method, "%s", ic_result_method(r));
     ic_result_free(r);
   }
   qsort(t, (size_t)reps, sizeof *t, cmp);
@@ -48,10 +51,11 @@ int main(int argc, char **argv) {
   const double tols[] = {1e-6, 1e-8, 1e-10};
   char text[512];
   printf("# time to tolerance (median of %d in-process runs; paper: 1 run, tol 1e-6 only)\n", reps);
-  printf("%-6s %-5s | %-22s %-22s %-22s | %-22s %s\n", "alpha0", "beta0", "spectral 1e-6 (n, ms)",
-         "spectral 1e-8", "spectral 1e-10", "paper 1e-6 (n, ms)", "ratio@1e-6");
-  double ratios[24];
-  int nr = 0;
+  printf("# default method (auto): e = enriched, s = spectral (auto's fallback)\n");
+  printf("%-6s %-5s | %-22s %-22s %-22s | %-22s %s\n", "alpha0", "beta0", "default 1e-6 (n, ms)",
+         "default 1e-8", "default 1e-10", "paper 1e-6 (n, ms)", "ratio@1e-6");
+  double ratios[24], t10[24];
+  int nr = 0, under1ms = 0;
   for (size_t i = 0; i < 6; i++)
     for (size_t j = 0; j < 4; j++) {
       double ts[3], ns[3], lam, tp, np;
@@ -60,8 +64,10 @@ int main(int argc, char **argv) {
       for (int k = 0; k < 3; k++) {
         snprintf(text, sizeof text, "[model]\nalpha0=%g\nbeta0=%g\n[solver]\ntol=%g\n", alphas[i], betas[j], tols[k]);
         ts[k] = median_time(text, reps, &lam, &ns[k], &st);
-        printf(" n=%-5g %9.3f ms    ", ns[k], 1e3 * ts[k]);
+        printf(" %c n=%-5g %8.3f ms   ", last_method[0], ns[k], 1e3 * ts[k]);
       }
+      t10[nr] = ts[2];
+      under1ms += ts[2] <= 1e-3;
       snprintf(text, sizeof text, "[model]\nalpha0=%g\nbeta0=%g\n[solver]\nmethod=paper\ntol=1e-6\n", alphas[i], betas[j]);
       tp = median_time(text, 1, &lam, &np, &st);
       printf("| n=%-5g %9.2f ms    | %.0fx\n", np, 1e3 * tp, tp / ts[0]);
@@ -69,7 +75,11 @@ int main(int argc, char **argv) {
       fflush(stdout);
     }
   qsort(ratios, (size_t)nr, sizeof *ratios, cmp);
-  printf("# median speed-up of spectral over paper at tol 1e-6: %.0fx (min %.0fx)\n", ratios[nr / 2], ratios[0]);
+  qsort(t10, (size_t)nr, sizeof *t10, cmp);
+  printf("# median speed-up of the default method over paper at tol 1e-6: %.0fx (min %.0fx)\n",
+         ratios[nr / 2], ratios[0]);
+  printf("# tol 1e-10: median %.3f ms, max %.3f ms; %d of %d scenes within 1 ms\n", 1e3 * t10[nr / 2],
+         1e3 * t10[nr - 1], under1ms, nr);
 
   /* Full problem against one simplified solve at the same n (default scene). */
   const char *full = "[material]\nE=210e9\nnu=0.3\n[punch]\nR=0.01\n[load]\nP=1e5\n[surface]\nprofile=sine\n"
@@ -77,7 +87,10 @@ int main(int argc, char **argv) {
   const char *simp = "[material]\nE=210e9\nnu=0.3\n[punch]\nR=0.01\n[load]\na0=%.17g\n[surface]\nprofile=sine\n"
                      "amplitude=1e-6\nperiod=1e-5\nH=1e-4\n[solver]\nn=%d\n";
   printf("# full problem (default scene) against one simplified solve at the same n, medians of %d\n", reps);
-  for (int n = 64; n <= 256; n *= 2) {
+  printf("# (n <= 47: the enriched scheme, beyond: spectral)\n");
+  static const int fulln[] = {23, 31, 47, 64, 128, 256};
+  for (size_t q = 0; q < sizeof fulln / sizeof *fulln; q++) {
+    int n = fulln[q];
     double lam, nn, a0 = 9.0303e-05;
     int st;
     snprintf(text, sizeof text, full, n);

@@ -48,8 +48,11 @@ static double gap_min(const ic_result *r, double *s_at) {
     double x, wq;
     gsl_integration_glfixed_point(0.0, M_PI, q, &x, &wq, gl);
     th[q] = cos(x);
-    w[q] = wq * ic_level_pressure(L, th[q]) * sin(x) / M_PI;
+    w[q] = wq * sin(x) / M_PI;
   }
+  double pq[GAP_THETA];
+  ic_level_pressure_many(L, th, pq, GAP_THETA);
+  for (size_t q = 0; q < GAP_THETA; q++) w[q] *= pq[q];
   int two = p->model == IC_MODEL_TWO_PARAMETER;
   double coef = two ? r->beta0 : 0.0, alpha = r->alpha0, C = 0.0;
   if (two && alpha > 0) {
@@ -87,12 +90,12 @@ void ic_checks_run(ic_result *r) {
   const ic_plan *p = &r->plan;
   r->stages |= IC_STAGE_CHECKS;
   if (r->have_level) {
-    double worst = 0.0, s_at = 0.0;
-    for (int i = 1; i < 1000; i++) {
-      double s = -1.0 + i / 500.0;
-      double v = ic_level_pressure(&r->level, s);
-      if (v < worst) worst = v, s_at = s;
-    }
+    enum { SIGN_SAMPLES = 999 };
+    double worst = 0.0, s_at = 0.0, ss[SIGN_SAMPLES], ps[SIGN_SAMPLES];
+    for (int i = 0; i < SIGN_SAMPLES; i++) ss[i] = -1.0 + (i + 1) / 500.0;
+    ic_level_pressure_many(&r->level, ss, ps, SIGN_SAMPLES);
+    for (int i = 0; i < SIGN_SAMPLES; i++)
+      if (ps[i] < worst) worst = ps[i], s_at = ss[i];
     if (worst < -10.0 * fmax(r->est_pmax, 1e-12) * r->pstar_max)
       ic_result_warn(r, "contact pressure is negative inside the contact (p* = %.3g at s = %.3f): "
                         "the contact assumption fails for these parameters",

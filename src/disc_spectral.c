@@ -171,7 +171,7 @@ static void spec_free(spec_state *st) {
 }
 
 static int spec_init(ic_disc *d) {
-  size_t N = d->n, P = 2 * N + 1; /* panels */
+  size_t N = d->n, P = N + 1; /* panels */
   spec_state *st = calloc(1, sizeof *st);
   if (!st) return IC_ENOMEM;
   st->E = d->type == &ic_disc_enriched ? N_ENRICH : 0;
@@ -184,7 +184,7 @@ static int spec_init(ic_disc *d) {
   st->ebp = malloc((P + 1) * sizeof(double));
   st->off = malloc(P * sizeof(size_t));
   st->cnt = malloc(P * sizeof(size_t));
-  st->cache = malloc((P * GL_POINTS + 2 * END_CUTS * GL_POINTS) * sizeof(node));
+  st->cache = malloc((P + END_CUTS) * GL_POINTS * sizeof(node));
   gsl_integration_glfixed_table *gl = gsl_integration_glfixed_table_alloc(GL_POINTS);
   if (!st->s || !st->th || !st->row || !st->drow || !st->bp || !st->ebp || !st->off || !st->cnt ||
       !st->cache || !gl) {
@@ -198,21 +198,22 @@ static int spec_init(ic_disc *d) {
     st->th[i] = (double)(2 * i + 1) * M_PI / (double)(4 * N);
     st->s[i] = cos(st->th[i]);
   }
-  /* Panels between consecutive zeros of T_2n (of which the first n are the
-   * collocation points), and the end panels to th = 0 and pi. */
+  /* Panels between consecutive collocation points, the end panel [0, th_0] and
+   * the half panel [th_{n-1}, pi/2] to e = 0: the integrands are even in e, so
+   * the sweeps never need the half e < 0 (spec_kernel). */
   st->bp[0] = 0.0;
-  for (size_t j = 0; j < 2 * N; j++) st->bp[j + 1] = (double)(2 * j + 1) * M_PI / (double)(4 * N);
-  st->bp[P] = M_PI;
-  for (size_t j = 0; j <= P; j++) st->ebp[j] = cos(st->bp[j]);
+  for (size_t j = 0; j < N; j++) st->bp[j + 1] = st->th[j];
+  st->bp[N + 1] = 0.5 * M_PI;
+  for (size_t j = 0; j <= N + 1; j++) st->ebp[j] = cos(st->bp[j]);
+  st->ebp[N + 1] = 0.0;
   size_t total = 0;
   double half = M_PI / (double)(4 * N), cq[GL_POINTS], sq[GL_POINTS];
   for (size_t q = 0; q < GL_POINTS; q++) cq[q] = cos(half * st->gx[q]), sq[q] = sin(half * st->gx[q]);
-  for (size_t j = 0; j < P; j++) {
+  for (size_t j = 0; j <= N; j++) {
     size_t nq = GL_POINTS;
-    if (j == 0 || j + 1 == P) {
-      int ends = st->E > 0; /* only the singular functions need the end grading */
-      nq = panel_nodes(st, st->bp[j], st->bp[j + 1], HUGE_VAL, ends && j == 0, ends && j + 1 == P,
-                       st->ph, st->w);
+    if (j == 0 || j == N) {
+      /* only the singular functions need the end grading */
+      nq = panel_nodes(st, st->bp[j], st->bp[j + 1], HUGE_VAL, st->E > 0 && j == 0, 0, st->ph, st->w);
       node_fill(st, st->ph, st->w, nq, st->cache + total);
     } else
       node_fill_uniform(st, st->bp[j], half, cq, sq, st->cache + total);
@@ -233,8 +234,14 @@ static int spec_constant(const ic_disc *d, double *M0, double *b) {
   size_t N = d->n, m = d->m, K0 = st->K0;
   memset(M0, 0, m * m * sizeof(double));
   memset(b, 0, m * sizeof(double));
+  /* cos((2k+1) th_i) = cos(j pi/(4N)) with j = (2k+1)(2i+1) mod 8N: a table of
+   * 8N cosines instead of K0 N, each from an exactly reduced argument */
+  double *ct = malloc(8 * N * sizeof(double));
+  if (!ct) return IC_ENOMEM;
+  for (size_t j = 0; j < 8 * N; j++) ct[j] = cos((double)j * M_PI / (double)(4 * N));
   for (size_t k = 0; k < K0; k++)
-    for (size_t i = 0; i < N; i++) M0[i + k * m] = cos((double)(2 * k + 1) * st->th[i]);
+    for (size_t i = 0; i < N; i++) M0[i + k * m] = ct[((2 * k + 1) * (2 * i + 1)) % (8 * N)];
+  free(ct);
   for (size_t i = 0; i < N && st->E; i++) {
     double I[N_ENRICH];
     enrich_images(st->th[i], I);
@@ -308,10 +315,7 @@ static const node *panel_get(spec_state *st, size_t j, double alpha, size_t *nq)
     *nq = st->cnt[j];
     return st->cache + st->off[j];
   }
-  int ends = st->E > 0;
-  size_t P = 2 * (st->K0 + st->E) + 1;
-  *nq = panel_nodes(st, st->bp[j], st->bp[j + 1], alpha, ends && j == 0, ends && j + 1 == P,
-                    st->ph, st->w);
+  *nq = panel_nodes(st, st->bp[j], st->bp[j + 1], alpha, st->E > 0 && j == 0, 0, st->ph, st->w);
   node_fill(st, st->ph, st->w, *nq, st->scratch);
   return st->scratch;
 }
@@ -325,37 +329,59 @@ static void panel_add(spec_state *st, size_t j, double s, double sign, double al
   const node *nd = panel_get(st, j, alpha, &nq);
   /* Four nodes at a time: the mode recurrences of different nodes are
    * independent, which hides the latency of each one's chain (nq is a
-   * multiple of GL_POINTS). */
+   * multiple of GL_POINTS).
+   * sin((2k+3) ph) = 2 cos(2 ph) sin((2k+1) ph) - sin((2k-1) ph). */
   for (size_t q = 0; q < nq; q += 4) {
-    double wk[4], dwk[4], c2[4], sc[4], sp[4];
-    for (size_t u = 0; u < 4; u++) {
-      double z = sign * (nd[q + u].e - s);
-      if (z < 0) z = 0; /* rounding at the panel's own end */
-      wk[u] = nd[q + u].w * exp(-z / alpha);
-      dwk[u] = wk[u] * z;
-      c2[u] = nd[q + u].c2;
-      sc[u] = nd[q + u].sn;
-      sp[u] = -sc[u];
-    }
-    /* sin((2k+3) ph) = 2 cos(2 ph) sin((2k+1) ph) - sin((2k-1) ph) */
-    for (size_t k = 0; k < K0; k++) {
-      acc[k] += wk[0] * sc[0] + wk[1] * sc[1] + wk[2] * sc[2] + wk[3] * sc[3];
-      if (dacc) dacc[k] += dwk[0] * sc[0] + dwk[1] * sc[1] + dwk[2] * sc[2] + dwk[3] * sc[3];
-      for (size_t u = 0; u < 4; u++) {
-        double nx = c2[u] * sc[u] - sp[u];
-        sp[u] = sc[u];
-        sc[u] = nx;
+    const node *n0 = nd + q, *n1 = n0 + 1, *n2 = n0 + 2, *n3 = n0 + 3;
+    /* z >= 0 up to rounding at the panel's own end */
+    double z0 = fmax(sign * (n0->e - s), 0.0), z1 = fmax(sign * (n1->e - s), 0.0);
+    double z2 = fmax(sign * (n2->e - s), 0.0), z3 = fmax(sign * (n3->e - s), 0.0);
+    double w0 = n0->w * exp(-z0 / alpha), w1 = n1->w * exp(-z1 / alpha);
+    double w2 = n2->w * exp(-z2 / alpha), w3 = n3->w * exp(-z3 / alpha);
+    double a0 = n0->c2, a1 = n1->c2, a2 = n2->c2, a3 = n3->c2;
+    double s0 = n0->sn, s1 = n1->sn, s2 = n2->sn, s3 = n3->sn;
+    double p0 = -s0, p1 = -s1, p2 = -s2, p3 = -s3;
+    if (dacc) {
+      double d0 = w0 * z0, d1 = w1 * z1, d2 = w2 * z2, d3 = w3 * z3;
+      for (size_t k = 0; k < K0; k++) {
+        acc[k] += (w0 * s0 + w1 * s1) + (w2 * s2 + w3 * s3);
+        dacc[k] += (d0 * s0 + d1 * s1) + (d2 * s2 + d3 * s3);
+        double x0 = a0 * s0 - p0, x1 = a1 * s1 - p1, x2 = a2 * s2 - p2, x3 = a3 * s3 - p3;
+        p0 = s0, p1 = s1, p2 = s2, p3 = s3;
+        s0 = x0, s1 = x1, s2 = x2, s3 = x3;
       }
-    }
-    for (size_t i = 0; i < E; i++)
-      for (size_t u = 0; u < 4; u++) {
-        acc[K0 + i] += wk[u] * nd[q + u].E[i];
-        if (dacc) dacc[K0 + i] += dwk[u] * nd[q + u].E[i];
+      for (size_t i = 0; i < E; i++) {
+        acc[K0 + i] += (w0 * n0->E[i] + w1 * n1->E[i]) + (w2 * n2->E[i] + w3 * n3->E[i]);
+        dacc[K0 + i] += (d0 * n0->E[i] + d1 * n1->E[i]) + (d2 * n2->E[i] + d3 * n3->E[i]);
       }
+    } else {
+      for (size_t k = 0; k < K0; k++) {
+        acc[k] += (w0 * s0 + w1 * s1) + (w2 * s2 + w3 * s3);
+        double x0 = a0 * s0 - p0, x1 = a1 * s1 - p1, x2 = a2 * s2 - p2, x3 = a3 * s3 - p3;
+        p0 = s0, p1 = s1, p2 = s2, p3 = s3;
+        s0 = x0, s1 = x1, s2 = x2, s3 = x3;
+      }
+      for (size_t i = 0; i < E; i++)
+        acc[K0 + i] += (w0 * n0->E[i] + w1 * n1->E[i]) + (w2 * n2->E[i] + w3 * n3->E[i]);
+    }
   }
 }
 
-/* The sweeps over the panels j = 0..2n: [0, th_0], [th_0, th_1], ..., [th_{2n-1}, pi]. */
+/* Move the sweep's reference point by delta >= 0: every term decays by
+ * exp(-delta/alpha); the alpha-derivative sums gain delta times the value. */
+static void sweep_shift(double *U, double *U1, size_t N, double delta, double alpha) {
+  double rho = exp(-delta / alpha);
+  for (size_t k = 0; k < N; k++) {
+    if (U1) U1[k] = rho * (U1[k] + delta * U[k]);
+    U[k] *= rho;
+  }
+}
+
+/* The sweeps.  From above (e > s, sgn(s - e) = -1), down in e from e = 1: the
+ * row of s_i is the sum so far, referred to s_i.  Continued to e = 0, the sum
+ * is int_0^1 f e^(-e/alpha) de, which for the even f is also the integral over
+ * e < 0 referred to e = 0: so the sweep from below (e < s, sgn = +1) starts
+ * there and runs back up through the same panels, without the half e < 0. */
 static int spec_kernel(const ic_disc *d, double alpha0, double *K, double *dK) {
   spec_state *st = d->state;
   size_t N = d->n, m = d->m;
@@ -364,42 +390,26 @@ static int spec_kernel(const ic_disc *d, double alpha0, double *K, double *dK) {
   if (!(alpha0 > 0)) return IC_OK; /* alpha0 = 0: the kernel term vanishes */
   double *U = st->row, *U1 = dK ? st->drow : NULL;
   double a2 = alpha0 * alpha0;
-  /* from above (e > s, sgn(s - e) = -1), sweeping down in e: panel i ends at s_i */
   memset(U, 0, N * sizeof(double));
   if (U1) memset(U1, 0, N * sizeof(double));
   for (size_t i = 0; i < N; i++) {
-    if (i > 0) {
-      double delta = st->s[i - 1] - st->s[i], rho = exp(-delta / alpha0);
-      for (size_t k = 0; k < N; k++) {
-        if (U1) U1[k] = rho * (U1[k] + delta * U[k]);
-        U[k] *= rho;
-      }
-    }
+    if (i > 0) sweep_shift(U, U1, N, st->s[i - 1] - st->s[i], alpha0);
     panel_add(st, i, st->s[i], +1.0, alpha0, U, U1);
     for (size_t k = 0; k < N; k++) {
       K[i + k * m] = -U[k];
       if (dK) dK[i + k * m] = -U1[k] / a2;
     }
   }
-  /* from below (e < s, sgn = +1), sweeping up in e from e = -1: panel j+1 starts
-   * at the breakpoint th_j, whose cosine is s_j for j < n */
-  memset(U, 0, N * sizeof(double));
-  if (U1) memset(U1, 0, N * sizeof(double));
-  for (size_t j = 2 * N; j-- > 0;) {
-    double sj = st->ebp[j + 1];
-    if (j + 1 < 2 * N) {
-      double delta = sj - st->ebp[j + 2], rho = exp(-delta / alpha0);
-      for (size_t k = 0; k < N; k++) {
-        if (U1) U1[k] = rho * (U1[k] + delta * U[k]);
-        U[k] *= rho;
-      }
+  sweep_shift(U, U1, N, st->s[N - 1], alpha0);
+  panel_add(st, N, 0.0, +1.0, alpha0, U, U1); /* [s_{n-1}, 0]: now the sum over e < 0 */
+  for (size_t j = N; j-- > 0;) {
+    /* panel j + 1 (the half panel for j = n - 1) runs from s_{j+1} (0) up to s_j */
+    sweep_shift(U, U1, N, st->s[j] - st->ebp[j + 2], alpha0);
+    panel_add(st, j + 1, st->s[j], -1.0, alpha0, U, U1);
+    for (size_t k = 0; k < N; k++) {
+      K[j + k * m] += U[k];
+      if (dK) dK[j + k * m] += U1[k] / a2;
     }
-    panel_add(st, j + 1, sj, -1.0, alpha0, U, U1);
-    if (j < N)
-      for (size_t k = 0; k < N; k++) {
-        K[j + k * m] += U[k];
-        if (dK) dK[j + k * m] += U1[k] / a2;
-      }
   }
   return IC_OK;
 }
@@ -423,6 +433,39 @@ static double spec_pressure(const ic_disc *d, const double *x, double s) {
   return sum;
 }
 
+/* The same at many points, four at a time (independent recurrences). */
+static void spec_pressure_many(const ic_disc *d, const double *x, const double *s, double *p,
+                               size_t count) {
+  const spec_state *st = d->state;
+  size_t i = 0;
+  for (; i + 4 <= count; i += 4) {
+    double sn[4], c2[4], sc[4], sp[4], sum[4] = {0, 0, 0, 0};
+    for (size_t u = 0; u < 4; u++) {
+      double v = fabs(s[i + u]) < 1 ? s[i + u] : 0.0;
+      sn[u] = sqrt((1.0 - v) * (1.0 + v));
+      c2[u] = 4.0 * v * v - 2.0;
+      sc[u] = sn[u], sp[u] = -sn[u];
+    }
+    for (size_t k = 0; k < st->K0; k++) {
+      double xk = x[k];
+      double n0 = c2[0] * sc[0] - sp[0], n1 = c2[1] * sc[1] - sp[1];
+      double n2 = c2[2] * sc[2] - sp[2], n3 = c2[3] * sc[3] - sp[3];
+      sum[0] += xk * sc[0], sum[1] += xk * sc[1], sum[2] += xk * sc[2], sum[3] += xk * sc[3];
+      sp[0] = sc[0], sp[1] = sc[1], sp[2] = sc[2], sp[3] = sc[3];
+      sc[0] = n0, sc[1] = n1, sc[2] = n2, sc[3] = n3;
+    }
+    for (size_t u = 0; u < 4; u++) {
+      if (st->E && fabs(s[i + u]) < 1) {
+        double E[N_ENRICH];
+        enrich_values(s[i + u], sn[u], E);
+        for (size_t j = 0; j < st->E; j++) sum[u] += x[st->K0 + j] * E[j];
+      }
+      p[i + u] = fabs(s[i + u]) < 1 ? sum[u] : 0.0;
+    }
+  }
+  for (; i < count; i++) p[i] = spec_pressure(d, x, s[i]);
+}
+
 const ic_disc_type ic_disc_spectral = {
     .name = "spectral",
     .order = 4.0,
@@ -434,6 +477,7 @@ const ic_disc_type ic_disc_spectral = {
     .constant_part = spec_constant,
     .kernel_part = spec_kernel,
     .pressure = spec_pressure,
+    .pressure_many = spec_pressure_many,
 };
 
 const ic_disc_type ic_disc_enriched = {
@@ -448,4 +492,5 @@ const ic_disc_type ic_disc_enriched = {
     .constant_part = spec_constant,
     .kernel_part = spec_kernel,
     .pressure = spec_pressure,
+    .pressure_many = spec_pressure_many,
 };

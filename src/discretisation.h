@@ -40,6 +40,8 @@ typedef struct {
   int (*kernel_part)(const ic_disc *d, double alpha0, double *K, double *dK);
   /* p*(s) for |s| <= 1 from the solution x. */
   double (*pressure)(const ic_disc *d, const double *x, double s);
+  /* Optional: p*(s[i]) for i < count at once (NULL: pressure() point by point). */
+  void (*pressure_many)(const ic_disc *d, const double *x, const double *s, double *p, size_t count);
 } ic_disc_type;
 
 struct ic_disc {

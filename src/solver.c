@@ -73,18 +73,24 @@ double ic_level_pressure(const ic_level *L, double s) {
   return L->d.type->pressure(&L->d, L->x, s);
 }
 
+void ic_level_pressure_many(const ic_level *L, const double *s, double *p, size_t count) {
+  if (L->d.type->pressure_many)
+    L->d.type->pressure_many(&L->d, L->x, s, p, count);
+  else
+    for (size_t i = 0; i < count; i++) p[i] = L->d.type->pressure(&L->d, L->x, s[i]);
+}
+
 static double neg_pressure(double s, void *p) { return -ic_level_pressure(p, s); }
 
 double ic_level_pressure_max(const ic_level *L, double *s_at) {
   /* Sample, then polish the best sample with Brent's minimiser (GSL). */
   enum { SAMPLES = 200 };
-  double best = -INFINITY, sb = 0.0;
+  double best = -INFINITY, sb = 0.0, ss[SAMPLES + 1], ps[SAMPLES + 1];
   size_t ib = 0;
-  for (size_t i = 0; i <= SAMPLES; i++) {
-    double s = -1.0 + 2.0 * (double)i / SAMPLES;
-    double p = ic_level_pressure(L, s);
-    if (p > best) best = p, sb = s, ib = i;
-  }
+  for (size_t i = 0; i <= SAMPLES; i++) ss[i] = -1.0 + 2.0 * (double)i / SAMPLES;
+  ic_level_pressure_many(L, ss, ps, SAMPLES + 1);
+  for (size_t i = 0; i <= SAMPLES; i++)
+    if (ps[i] > best) best = ps[i], sb = ss[i], ib = i;
   if (ib > 0 && ib < SAMPLES) {
     gsl_function F = {neg_pressure, (void *)L};
     gsl_min_fminimizer *mz = gsl_min_fminimizer_alloc(gsl_min_fminimizer_brent);

@@ -30,6 +30,8 @@ int ic_level_kernel(ic_level *L, double alpha, int want_dK);
 /* A = M0 + coef K(alpha); factor; solve A x = b.  x[m-1] = lam. */
 int ic_level_solve_linear(ic_level *L, double coef, double alpha);
 double ic_level_pressure(const ic_level *L, double s);
+/* p*(s[i]), i < count: the sampling loops of the checks and the maximum search. */
+void ic_level_pressure_many(const ic_level *L, const double *s, double *p, size_t count);
 /* max of p* over [-1, 1] and where it is. */
 double ic_level_pressure_max(const ic_level *L, double *s_at);
 
