@@ -240,7 +240,8 @@ static void write_text(const ic_result *r, FILE *f) {
   } else {
     fprintf(f, "  lam = P_H/P      %.12f\n", r->lam);
     fprintf(f, "  P/P_H            %.12f\n", 1.0 / r->lam);
-    fprintf(f, "  max p*           %.12f at s = %.6f\n", r->pstar_max, r->s_max);
+    fprintf(f, "  max p*           %.12f at s = %.6f\n", r->pstar_max,
+            fabs(r->s_max) < 5e-7 ? 0.0 : r->s_max); /* no "-0.000000" */
   }
   if (r->have_estimate && r->have_level) {
     fprintf(f, "  error estimate   %.2g (lam)", r->est_lam);

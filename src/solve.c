@@ -264,6 +264,13 @@ static int ladder_triple(ladder *ld, size_t n) {
     r->est_a0 = f * fmax(rel_diff(c.rho, b.rho, m), rho_p * rel_diff(b.rho, pv.rho, m));
     r->est_pmax = f * fmax(rel_diff(c.pmax / c.rho, b.pmax / b.rho, m),
                            rho_p * rel_diff(b.pmax / b.rho, pv.pmax / pv.rho, m));
+    /* The edge functions are nearly dependent on the polynomial modes, more
+     * so as n grows: rounding moves lam by up to ~1e-15 n^2 (measured over the
+     * accuracy grid at n <= 47), which no difference of levels reveals. */
+    double floor_n = 3e-15 * (double)n * (double)n;
+    r->est_lam = fmax(r->est_lam, floor_n);
+    r->est_a0 = fmax(r->est_a0, floor_n);
+    r->est_pmax = fmax(r->est_pmax, floor_n);
   } else {
     r->est_lam = estimate(c.lam, b.lam, a.lam, 1, rr, rp, q, m);
     r->est_a0 = estimate(c.rho, b.rho, a.rho, 1, rr, rp, q, m);
@@ -331,9 +338,9 @@ static int run_discrete(ic_result *r) {
     if (e <= p->tol) return IC_OK;
     if (n >= n_max) {
       snprintf(r->msg, sizeof r->msg,
-               "solver.tol = %g not met: error estimate %.3g at n = %zu (solver.n_max = %zu); "
-               "regime: %s; try a larger solver.n_max or a looser solver.tol",
-               p->tol, e, n, n_max, regime(p));
+               "solver.tol = %g not met: error estimate %.3g at n = %zu of the %s scheme "
+               "(solver.n_max = %zu); regime: %s; try a larger solver.n_max or a looser solver.tol",
+               p->tol, e, n, t->name, n_max, regime(p));
       return IC_ETOL;
     }
     double rate = t->extrapolate ? 5.0 : t->est_factor > 0 ? t->order : 0.75 * t->order;
@@ -438,12 +445,25 @@ int ic_solve_hinted(const ic_scene *sc, const ic_hint *hint, ic_result **out) {
         !ic_status_is_input_error(st) && st != IC_ENOMEM) {
       /* Beyond the enriched scheme's range of n (extreme parameters, or a
        * tolerance near rounding): start again with the plain spectral one. */
+      char first[sizeof r->msg];
+      snprintf(first, sizeof first, "%s", r->msg);
+      int st1 = st;
       if (r->have_level) ic_level_free(&r->level);
       r->have_level = 0;
       r->have_estimate = 0;
       r->msg[0] = '\0';
       p->disc = &ic_disc_spectral;
       st = run_discrete(r);
+      if (st && st1 == IC_ETOL && first[0]) {
+        /* both failed: the enriched scheme's account, which came closer */
+        char second[sizeof r->msg];
+        snprintf(second, sizeof second, "%s", r->msg);
+        if (st == IC_ETOL && r->have_estimate)
+          snprintf(r->msg, sizeof r->msg, "%.900s (the spectral fallback: estimate %.3g at n = %zu)", first,
+                   fmax(r->est_lam, fmax(r->est_a0, r->est_pmax)), r->n);
+        else
+          snprintf(r->msg, sizeof r->msg, "%.600s (the spectral fallback: %.300s)", first, second);
+      }
     }
     if (st) goto fail;
   }
