@@ -1,11 +1,13 @@
 /* tests/test_schemes.c — the discretisations of the simplified problem:
  * nodes and weights, Hertz exactness, observed orders, published check values
- * (shared/MATH.md §5), agreement of the two methods, honesty of the estimate. */
+ * (shared/MATH.md §5), agreement of the methods, honesty of the estimate, and
+ * which scheme solver.method = auto settles on (enriched, else spectral). */
 #include "config.h"
 
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
+#include <string.h>
 
 #include "impcontact.h"
 #include "solver.h"
@@ -45,6 +47,45 @@ static double ref_lam(double alpha0, double beta0) {
   return lam;
 }
 
+/* A far finer reference: the spectral scheme at n = 300 and 450, Richardson
+ * with its order 4.  Against the same at n = 600/900 it agrees to 3e-15
+ * relative for beta0 <= 5 (3e-13 at beta0 = 100); the API's n = 256 value
+ * (ref_lam) is off by up to 5e-14 at beta0 = 5, too close to the enriched
+ * scheme's 1e-12 rounding floor for a ratio test. */
+static double ref_fine(double alpha0, double beta0, double *p0) {
+  double pa = NAN, pb = NAN;
+  double la = lam_at(&ic_disc_spectral, 300, alpha0, beta0, &pa);
+  double lb = lam_at(&ic_disc_spectral, 450, alpha0, beta0, &pb);
+  double f = pow(1.5, 4) - 1;
+  if (p0) *p0 = pb + (pb - pa) / f;
+  return lb + (lb - la) / f;
+}
+
+/* Solve alpha0, beta0 with extra [solver] lines; lam, its estimate, n and the scheme used. */
+typedef struct {
+  int st;
+  double lam, est, n, p0;
+  char method[32];
+} solved;
+
+static solved solve_ab(double alpha0, double beta0, const char *solver_lines) {
+  char text[512];
+  snprintf(text, sizeof text, "[model]\nalpha0 = %.17g\nbeta0 = %.17g\n[solver]\n%s", alpha0, beta0,
+           solver_lines);
+  ic_result *r;
+  solved o = {.lam = NAN, .est = NAN, .n = NAN, .p0 = NAN};
+  o.st = solve_scene(text, &r);
+  if (o.st == IC_OK) {
+    ic_result_get(r, "lam", &o.lam);
+    ic_result_get(r, "error_estimate.lam", &o.est);
+    ic_result_get(r, "n", &o.n);
+    ic_result_pressure(r, 0.0, &o.p0);
+  }
+  snprintf(o.method, sizeof o.method, "%s", r ? ic_result_method(r) : "");
+  ic_result_free(r);
+  return o;
+}
+
 int main(void) {
   /* Gauss–Chebyshev (2nd kind) weights integrate sqrt(1-x^2) x^{2j} exactly. */
   {
@@ -59,10 +100,13 @@ int main(void) {
     tap_rel(sum2, M_PI / 8, 1e-14, "sum w_k x_k^2 = pi/8");
     tap_rel(sum4, M_PI / 16, 1e-14, "sum w_k x_k^4 = pi/16");
   }
-  /* Hertz: beta0 = 0 is exact for both schemes at every n. */
+  /* Hertz: beta0 = 0 is exact for every scheme at every n (the enriched one
+   * to its rounding level: rcond ~1e-11 at n = 31, the edge functions being
+   * nearly dependent on the polynomial modes; measured 4e-14). */
   {
-    const ic_disc_type *types[] = {&ic_disc_paper, &ic_disc_spectral};
-    for (int i = 0; i < 2; i++) {
+    const ic_disc_type *types[] = {&ic_disc_paper, &ic_disc_spectral, &ic_disc_enriched};
+    const double tols[] = {1e-13, 1e-13, 1e-12};
+    for (int i = 0; i < 3; i++) {
       ic_level L;
       ic_level_init(&L, types[i], 31);
       ic_level_solve_linear(&L, 0.0, 0.5);
@@ -71,8 +115,8 @@ int main(void) {
         double s = -1 + k / 20.0, e = fabs(ic_level_pressure(&L, s) - 2 / M_PI * sqrt(fmax(0, 1 - s * s)));
         if (e > worst) worst = e;
       }
-      tap_rel(L.x[L.m - 1], 1.0, 1e-13, types[i]->name);
-      tap_ok(worst < 1e-13, "%s: beta0 = 0 gives p* = (2/pi) sqrt(1-s^2) to %.1e", types[i]->name, worst);
+      tap_rel(L.x[L.m - 1], 1.0, tols[i], types[i]->name);
+      tap_ok(worst < tols[i], "%s: beta0 = 0 gives p* = (2/pi) sqrt(1-s^2) to %.1e", types[i]->name, worst);
       ic_level_free(&L);
     }
   }
@@ -107,31 +151,145 @@ int main(void) {
     o1 = log(e1 / e2) / log(2.0), o2 = log(e2 / e3) / log(2.0);
     tap_ok(o1 > 3.7 && o2 > 3.7, "spectral scheme: observed order %.3f, %.3f (expect 4)", o1, o2);
   }
-  /* Two methods agree to the coarser one's estimate; estimates are honest on a grid. */
+  /* Enriched scheme: observed order from three n against ref_fine.  The edge
+   * functions take out the (1-s) log(1-s) terms that hold the plain
+   * Chebyshev-U collocation at order 4; measured 9.2, 8.7 (moderate) and 8.0,
+   * 7.8 (small alpha0, past its pre-asymptotic n = 15..19). */
+  {
+    const struct {
+      double a, b;
+      size_t n[3];
+    } cases[] = {{0.5, 2.0, {11, 15, 23}}, {0.05, 5.0, {23, 31, 39}}};
+    for (size_t c = 0; c < 2; c++) {
+      double ref = ref_fine(cases[c].a, cases[c].b, NULL), e[3];
+      for (int k = 0; k < 3; k++)
+        e[k] = fabs(lam_at(&ic_disc_enriched, cases[c].n[k], cases[c].a, cases[c].b, NULL) - ref) / ref;
+      double o1 = log(e[0] / e[1]) / log((double)cases[c].n[1] / (double)cases[c].n[0]);
+      double o2 = log(e[1] / e[2]) / log((double)cases[c].n[2] / (double)cases[c].n[1]);
+      tap_ok(o1 >= 6 && o2 >= 6 && e[2] < 1e-10,
+             "enriched scheme (%g, %g): errors %.2e, %.2e, %.2e at n = %zu, %zu, %zu, observed order "
+             "%.2f, %.2f (expect >= 6)",
+             cases[c].a, cases[c].b, e[0], e[1], e[2], cases[c].n[0], cases[c].n[1], cases[c].n[2], o1, o2);
+    }
+  }
+  /* Enriched and spectral agree: a coarse solve of one against a tol = 1e-10
+   * solve of the other, within the coarse one's own estimate. */
+  {
+    const double pts[][2] = {{0.5, 2.0}, {0.05, 5.0}, {2.0, 0.5}};
+    for (size_t i = 0; i < 3; i++) {
+      double a = pts[i][0], b = pts[i][1];
+      solved ec = solve_ab(a, b, "method = enriched\nn = 19\n");
+      solved ef = solve_ab(a, b, "method = enriched\ntol = 1e-10\n");
+      solved sc = solve_ab(a, b, "method = spectral\nn = 41\n");
+      solved sf = solve_ab(a, b, "method = spectral\ntol = 1e-10\n");
+      double d1 = fabs(ec.lam - sf.lam) / sf.lam, d2 = fabs(sc.lam - ef.lam) / ef.lam;
+      tap_ok(ec.st == IC_OK && sf.st == IC_OK && d1 <= ec.est,
+             "(%g, %g): enriched n = 19 and spectral to 1e-10 differ by %.2e <= enriched estimate %.2e", a, b,
+             d1, ec.est);
+      tap_ok(sc.st == IC_OK && ef.st == IC_OK && d2 <= sc.est,
+             "(%g, %g): spectral n = 41 and enriched to 1e-10 differ by %.2e <= spectral estimate %.2e", a, b,
+             d2, sc.est);
+      double d3 = fabs(ef.lam - sf.lam) / sf.lam;
+      tap_ok(d3 <= fmax(ef.est, sf.est) && ef.est <= 1e-10 && sf.est <= 1e-10,
+             "(%g, %g): enriched (n = %g) and spectral (n = %g) to 1e-10 differ by %.2e <= %.2e", a, b, ef.n,
+             sf.n, d3, fmax(ef.est, sf.est));
+    }
+  }
+  /* Estimates are honest on a grid: the true error (against ref_fine) never
+   * exceeds the estimate, and the estimate is at most 100x the true error, or
+   * 100x a floor where the error is at rounding level.  The floor is 1e-13
+   * for the spectral and paper schemes but 1e-12 for the enriched one: above
+   * n ~ 30 its values scatter by ~1e-12 with the rounding of the assembly
+   * (rcond 1e-11 .. 4e-13 at n = 31 .. 47; merely changing the summation
+   * order of the kernel sweeps moved the error at (2, 5), n = 39, from
+   * 3.3e-12 to 1.9e-13), so an error below 1e-12 there is luck, not
+   * accuracy.  At tol = 1e-10 the 100x bound is then implied by the
+   * tolerance; the bound that matters there is error <= estimate. */
   {
     const double alphas[] = {0.05, 0.25, 1.0, 2.0}, betas[] = {0.5, 2.0, 5.0};
+    const struct {
+      const char *method;
+      double tol, floor_;
+    } runs[] = {{"auto", 1e-8, 1e-12},     {"auto", 1e-10, 1e-12},     {"enriched", 1e-8, 1e-12},
+                {"enriched", 1e-10, 1e-12}, {"spectral", 1e-8, 1e-13}, {"spectral", 1e-10, 1e-13},
+                {"paper", 1e-5, 1e-13}};
+    enum { NRUNS = sizeof runs / sizeof *runs };
+    double lo[NRUNS], hi[NRUNS];
+    int bad[NRUNS] = {0};
+    char lo_at[NRUNS][48], hi_at[NRUNS][48];
+    for (size_t m = 0; m < NRUNS; m++) lo[m] = INFINITY, hi[m] = 0, lo_at[m][0] = hi_at[m][0] = '\0';
     for (size_t i = 0; i < 4; i++)
       for (size_t j = 0; j < 3; j++) {
-        char text[512];
-        double ref = ref_lam(alphas[i], betas[j]);
-        const char *methods[] = {"auto", "paper"};
-        for (int m = 0; m < 2; m++) {
-          snprintf(text, sizeof text, "[model]\nalpha0 = %g\nbeta0 = %g\n[solver]\nmethod = %s\ntol = %g\n",
-                   alphas[i], betas[j], methods[m], m ? 1e-5 : 1e-8);
-          ic_result *r;
-          int st = solve_scene(text, &r);
-          double lam = NAN, est = NAN;
-          if (st == IC_OK) {
-            ic_result_get(r, "lam", &lam);
-            ic_result_get(r, "error_estimate.lam", &est);
+        double ref = ref_fine(alphas[i], betas[j], NULL);
+        for (size_t m = 0; m < NRUNS; m++) {
+          char lines[128];
+          snprintf(lines, sizeof lines, "method = %s\ntol = %g\n", runs[m].method, runs[m].tol);
+          solved o = solve_ab(alphas[i], betas[j], lines);
+          double err = fabs(o.lam - ref) / ref, ratio = o.est / err;
+          const char *want = !strcmp(runs[m].method, "auto") ? "enriched" : runs[m].method;
+          /* auto stays with the enriched scheme on this grid */
+          int ok = o.st == IC_OK && err <= o.est && o.est <= 100 * fmax(err, runs[m].floor_) &&
+                   !strcmp(o.method, want);
+          if (!ok) {
+            bad[m]++;
+            tap_ok(0, "%s tol %g (%g, %g): status %d, scheme %s, n = %g: true error %.2e, estimate %.2e",
+                   runs[m].method, runs[m].tol, alphas[i], betas[j], o.st, o.method, o.n, err, o.est);
           }
-          double err = fabs(lam - ref) / ref;
-          tap_ok(st == IC_OK && err <= est && est <= 100 * fmax(err, 1e-14 * 100),
-                 "%s (%g, %g): true error %.2e <= estimate %.2e <= 100x", methods[m], alphas[i],
-                 betas[j], err, est);
-          ic_result_free(r);
+          if (o.st != IC_OK) continue;
+          if (ratio < lo[m]) lo[m] = ratio, snprintf(lo_at[m], 48, "(%g, %g) n = %g", alphas[i], betas[j], o.n);
+          if (ratio > hi[m]) hi[m] = ratio, snprintf(hi_at[m], 48, "(%g, %g) n = %g", alphas[i], betas[j], o.n);
         }
       }
+    for (size_t m = 0; m < NRUNS; m++)
+      tap_ok(!bad[m], "%s tol %g, 12 scenes: estimate / true error from %.3g at %s to %.3g at %s (>= 1; <= 100 "
+             "above a floor of %g)", runs[m].method, runs[m].tol, lo[m], lo_at[m], hi[m], hi_at[m], runs[m].floor_);
+  }
+  /* The default (auto = enriched) at solver.tol = 1e-10 reproduces MATH.md §5. */
+  {
+    const double rows[][4] = {{0.5, 2.0, 1.77027555755, 0.61458540266}, {0.1, 0.5, 1.01873168696, 0.63841754834}};
+    for (size_t i = 0; i < 2; i++) {
+      solved o = solve_ab(rows[i][0], rows[i][1], "tol = 1e-10\n");
+      double el = fabs(o.lam - rows[i][2]) / rows[i][2], ep = fabs(o.p0 - rows[i][3]) / rows[i][3];
+      tap_ok(o.st == IC_OK && el <= 1e-10 && ep <= 1e-10 && !strcmp(o.method, "enriched"),
+             "default tol = 1e-10 (%g, %g): scheme %s, n = %g, lam %.12f (rel err %.1e), p*(0) %.12f "
+             "(rel err %.1e), both <= 1e-10",
+             rows[i][0], rows[i][1], o.method, o.n, o.lam, el, o.p0, ep);
+    }
+    solved h = solve_ab(0.5, 0.0, "tol = 1e-10\n");
+    tap_ok(h.st == IC_OK && h.lam == 1.0 && !strcmp(h.method, "closed-form"),
+           "beta0 = 0 under auto: scheme %s, lam = %.17g", h.method, h.lam);
+  }
+  /* auto falls back to spectral beyond the enriched range; solver.n chooses by range. */
+  {
+    double ref = ref_fine(1000.0, 100.0, NULL);
+    solved o = solve_ab(1000.0, 100.0, "");
+    double err = fabs(o.lam - ref) / ref;
+    tap_ok(o.st == IC_OK && !strcmp(o.method, "spectral") && err <= o.est && o.est <= 1e-8,
+           "auto (1000, 100): enriched cannot reach 1e-8 by n = 47, scheme %s at n = %g: true error "
+           "%.2e <= estimate %.2e <= tol",
+           o.method, o.n, err, o.est);
+    solved e = solve_ab(1000.0, 100.0, "method = enriched\n");
+    tap_ok(e.st == IC_ETOL, "method = enriched (1000, 100): status %d (IC_ETOL: no fallback when asked for)",
+           e.st);
+    const struct {
+      size_t n;
+      const char *want;
+    } fixed[] = {{5, "spectral"}, {6, "enriched"}, {31, "enriched"}, {47, "enriched"}, {48, "spectral"},
+                 {100, "spectral"}};
+    double ref2 = ref_fine(0.5, 2.0, NULL);
+    for (size_t k = 0; k < sizeof fixed / sizeof *fixed; k++) {
+      char lines[64];
+      snprintf(lines, sizeof lines, "n = %zu\n", fixed[k].n);
+      solved f = solve_ab(0.5, 2.0, lines);
+      double fe = fabs(f.lam - ref2) / ref2;
+      /* n = 6 (the enriched n_min) has no coarser partner and so no estimate */
+      int est_ok = fixed[k].n == 6 || fe <= f.est;
+      tap_ok(f.st == IC_OK && f.n == (double)fixed[k].n && !strcmp(f.method, fixed[k].want) && est_ok,
+             "auto with solver.n = %zu: scheme %s (want %s), true error %.2e, estimate %.2e", fixed[k].n,
+             f.method, fixed[k].want, fe, f.est);
+    }
+    solved x = solve_ab(0.5, 2.0, "method = enriched\nn = 48\n");
+    tap_ok(x.st == IC_EINVAL, "method = enriched, solver.n = 48: rejected (status %d)", x.st);
   }
   return tap_done();
 }
