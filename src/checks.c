@@ -90,11 +90,16 @@ void ic_checks_run(ic_result *r) {
   const ic_plan *p = &r->plan;
   r->stages |= IC_STAGE_CHECKS;
   if (r->have_level) {
-    enum { SIGN_SAMPLES = 999 };
-    double worst = 0.0, s_at = 0.0, ss[SIGN_SAMPLES], ps[SIGN_SAMPLES];
-    for (int i = 0; i < SIGN_SAMPLES; i++) ss[i] = -1.0 + (i + 1) / 500.0;
-    ic_level_pressure_many(&r->level, ss, ps, SIGN_SAMPLES);
-    for (int i = 0; i < SIGN_SAMPLES; i++)
+    /* Equal steps in the angle of s = cos(angle), 8 per mode of the level's
+     * expansion (between 200 and 999): they resolve its finest features,
+     * which crowd towards the edges as the Chebyshev nodes do. */
+    enum { SIGN_MAX = 999 };
+    size_t ns = 8 * r->level.d.n + 1;
+    ns = ns < 200 ? 200 : ns > SIGN_MAX ? SIGN_MAX : ns;
+    double worst = 0.0, s_at = 0.0, ss[SIGN_MAX], ps[SIGN_MAX];
+    for (size_t i = 0; i < ns; i++) ss[i] = cos(M_PI * (double)(i + 1) / (double)(ns + 1));
+    ic_level_pressure_many(&r->level, ss, ps, ns);
+    for (size_t i = 0; i < ns; i++)
       if (ps[i] < worst) worst = ps[i], s_at = ss[i];
     if (worst < -10.0 * fmax(r->est_pmax, 1e-12) * r->pstar_max)
       ic_result_warn(r, "contact pressure is negative inside the contact (p* = %.3g at s = %.3f): "

@@ -258,8 +258,7 @@ finish:
                            "the paper's scheme has no Winkler form; use solver.method = auto");
     p->disc = &ic_disc_winkler;
   }
-  /* the scheme's own limit (auto: applied per scheme in solve.c) */
-  if (p->method != IC_METHOD_AUTO && p->n_max > p->disc->n_max) p->n_max = p->disc->n_max;
+  /* p->n_max stays the user's: solve.c applies each scheme's own limit */
   if (p->n_fixed && (p->n_fixed < p->disc->n_min || p->n_fixed > p->disc->n_max)) {
     ic_plan_release(p);
     return ic_scene_fail(sc, msg, len, IC_K_SOLVER_N, "out of range for the %s scheme (expected %zu..%zu)",

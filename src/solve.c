@@ -127,6 +127,35 @@ static double rel_diff(double a, double b, size_t m) {
   return d > floor_ ? d : floor_;
 }
 
+/* The difference estimate of a pair (levels nb < nc), with the level na < nb
+ * before it as a guard (na = 0: none).  d2 = |q_c - q_b| and d1 = |q_b - q_a|.
+ *  - d2 of the other sign than d1 is a crossing (large alpha0 beta0 before
+ *    the asymptotic regime), which can make d2 small by accident: then not
+ *    less than the d2 that order p predicts from d1.
+ *  - d2/d1 above that prediction means convergence slower than order p:
+ *    the effective order from the three levels, and the tail it implies;
+ *    if the differences do not fall at any positive order, d1 + d2.
+ * Times the safety factor f, which covers the rest of the pre-asymptotic
+ * steps (tests/test_stress.c, tests/test_schemes.c). */
+static double diff_estimate(double qc, double qb, double qa, size_t na, size_t nb, size_t nc,
+                            double p, double f, size_t m) {
+  double d2 = rel_diff(qc, qb, m);
+  if (!na) return f * d2;
+  double d1 = rel_diff(qb, qa, m), a = (double)na, b = (double)nb, c = (double)nc;
+  double predicted = (pow(b, -p) - pow(c, -p)) / (pow(a, -p) - pow(b, -p));
+  if ((qc - qb) * (qb - qa) < 0) return f * fmax(d2, predicted * d1);
+  double ratio = d2 / d1;
+  if (ratio <= predicted) return f * d2;
+  if (ratio >= log(c / b) / log(b / a)) return f * (d1 + d2); /* the p -> 0 limit */
+  double lo = 0.0, hi = p; /* the ratio falls as the order rises: bisect */
+  for (int it = 0; it < 60; it++) {
+    double mid = 0.5 * (lo + hi);
+    double r = (pow(b, -mid) - pow(c, -mid)) / (pow(a, -mid) - pow(b, -mid));
+    if (r > ratio) lo = mid; else hi = mid;
+  }
+  return f * d2 / (pow(c / b, 0.5 * (lo + hi)) - 1.0);
+}
+
 static int solve_level(ic_result *r, ic_level *L, level_values *v) {
   const ic_plan *p = &r->plan;
   int st;
@@ -152,8 +181,8 @@ static int solve_level(ic_result *r, ic_level *L, level_values *v) {
 
 static const char *regime(const ic_plan *p) {
   if (p->model == IC_MODEL_WINKLER) return "Winkler layer";
-  if (p->alpha0 > 0 && p->alpha0 < 1e-2) return "small alpha0 (kernel boundary layer)";
-  if (p->beta0 > 1e3) return "large beta0 (edge layer, linear edge behaviour)";
+  if (p->alpha0 > 0 && p->alpha0 <= 1e-2) return "small alpha0 (kernel boundary layer)";
+  if (p->beta0 >= 1e2) return "large beta0 (edge layer, linear edge behaviour)";
   return "moderate parameters";
 }
 
@@ -246,28 +275,22 @@ static int ladder_triple(ladder *ld, size_t n) {
     r->est_a0 = 3.0 * rel_diff(ex.rho, rho2, m);
     r->est_pmax = 3.0 * rel_diff(ex.pmax / ex.rho, pmax2 / rho2, m);
   } else if (t->est_factor > 0) {
-    /* No order assumed for the estimate itself: the difference to the next
-     * coarser level, times a safety factor for the pre-asymptotic steps of
-     * small alpha0 (where the differences can briefly grow).  But a difference
-     * that falls faster than order p predicts from the level before (a
-     * crossing: large alpha0 beta0) is not trusted: then the predicted one. */
+    /* The difference to the next coarser level, checked against the one
+     * before it (diff_estimate). */
     const level_record *prev = NULL;
     for (size_t i = 0; i < ld->nrec; i++)
       if (ld->rec[i].n < nc && (!prev || ld->rec[i].n > prev->n)) prev = &ld->rec[i];
-    double f = t->est_factor, rho_p = 0.0;
-    if (prev) {
-      double pa = pow((double)prev->n, -q), pb = pow((double)nc, -q), pc = pow((double)n, -q);
-      rho_p = (pb - pc) / (pa - pb);
-    }
+    double f = t->est_factor;
+    size_t na = prev ? prev->n : 0;
     level_values pv = prev ? prev->v : b;
-    r->est_lam = f * fmax(rel_diff(c.lam, b.lam, m), rho_p * rel_diff(b.lam, pv.lam, m));
-    r->est_a0 = f * fmax(rel_diff(c.rho, b.rho, m), rho_p * rel_diff(b.rho, pv.rho, m));
-    r->est_pmax = f * fmax(rel_diff(c.pmax / c.rho, b.pmax / b.rho, m),
-                           rho_p * rel_diff(b.pmax / b.rho, pv.pmax / pv.rho, m));
+    r->est_lam = diff_estimate(c.lam, b.lam, pv.lam, na, nc, n, q, f, m);
+    r->est_a0 = diff_estimate(c.rho, b.rho, pv.rho, na, nc, n, q, f, m);
+    r->est_pmax = diff_estimate(c.pmax / c.rho, b.pmax / b.rho, pv.pmax / pv.rho, na, nc, n, q, f, m);
     /* The edge functions are nearly dependent on the polynomial modes, more
-     * so as n grows: rounding moves lam by up to ~1e-15 n^2 (measured over the
-     * accuracy grid at n <= 47), which no difference of levels reveals. */
-    double floor_n = 3e-15 * (double)n * (double)n;
+     * so as n grows: rounding moves lam by up to ~1e-14 n^2 (measured over the
+     * accuracy grid at n <= 47: 1.6e-11 at n = 43), which no difference of
+     * levels reveals. */
+    double floor_n = 1e-14 * (double)n * (double)n;
     r->est_lam = fmax(r->est_lam, floor_n);
     r->est_a0 = fmax(r->est_a0, floor_n);
     r->est_pmax = fmax(r->est_pmax, floor_n);
@@ -337,18 +360,33 @@ static int run_discrete(ic_result *r) {
     double e = r->have_estimate ? fmax(r->est_lam, fmax(r->est_a0, r->est_pmax)) : INFINITY;
     if (e <= p->tol) return IC_OK;
     if (n >= n_max) {
-      snprintf(r->msg, sizeof r->msg,
-               "solver.tol = %g not met: error estimate %.3g at n = %zu of the %s scheme "
-               "(solver.n_max = %zu); regime: %s; try a larger solver.n_max or a looser solver.tol",
-               p->tol, e, n, t->name, n_max, regime(p));
+      if (n_max < p->n_max) /* the scheme's own limit, not the user's */
+        snprintf(r->msg, sizeof r->msg,
+                 "solver.tol = %g not met: error estimate %.3g at n = %zu, the %s scheme's largest n; "
+                 "regime: %s; try solver.method = auto or spectral, or a looser solver.tol",
+                 p->tol, e, n, t->name, regime(p));
+      else
+        snprintf(r->msg, sizeof r->msg,
+                 "solver.tol = %g not met: error estimate %.3g at n = %zu of the %s scheme "
+                 "(solver.n_max = %zu); regime: %s; try a larger solver.n_max or a looser solver.tol",
+                 p->tol, e, n, t->name, n_max, regime(p));
       return IC_ETOL;
     }
-    double rate = t->extrapolate ? 5.0 : t->est_factor > 0 ? t->order : 0.75 * t->order;
-    double target = 1.1 * (double)n * pow(e / p->tol, 1.0 / rate);
+    /* The enriched estimate carries its safety factor 3, and the scheme
+     * converges faster than its nominal order between n = 15 and 47 (about
+     * n^-8): aim at that, without a margin.  A short aim costs one more
+     * level (the pair reuses the finer one), a long aim two expensive ones. */
+    double rate = t->extrapolate ? 5.0 : t->est_factor > 0 ? t->order + 1.0 : 0.75 * t->order;
+    double margin = t->est_factor > 0 ? 1.0 : 1.1;
+    double target = margin * (double)n * pow(e / p->tol, 1.0 / rate);
     double cap = t->est_factor > 0 ? 2.0 : 4.0;
     if (target > cap * (double)n) target = cap * (double)n;
     size_t nn = next_n(t, n);
     while ((double)nn < target) nn = next_n(t, nn);
+    /* A pair's partner is the level below it: a target two steps up costs
+     * two new levels either way, so take one step and look again (the new
+     * pair's estimate also rests on closer levels). */
+    if (t->est_factor > 0 && nn <= next_n(t, next_n(t, n))) nn = next_n(t, n);
     n = nn > n_max ? n_max : nn;
   }
 }
@@ -382,6 +420,22 @@ static void finish_values(ic_result *r) {
     r->aH_load = sqrt(2.0 * r->P * p->R * (1.0 - p->nu) / (M_PI * p->mu));
     r->p_H_max = 2.0 * r->P / (M_PI * r->aH_load);
   }
+}
+
+/* Where the enriched scheme's estimate has been checked (tests/test_stress.c,
+ * tests/test_schemes.c): below alpha0 = 0.01 its n <= 47 cannot resolve the
+ * kernel's boundary layer at the edges, and above beta0 = 10 the edge layer
+ * of large beta0 needs more edge terms than it has (errors stall at 1e-9 to
+ * 1e-7, and rounding, amplified by the large edge coefficients, takes over).
+ * For the full problem alpha0 = Ahat/rho and beta0 = Chat rho with rho =
+ * a0/a_H in about [1, 1.3]. */
+#define ENRICHED_ALPHA_MIN 0.01
+#define ENRICHED_BETA_MAX 10.0
+static int enriched_in_range(const ic_plan *p) {
+  if (p->model != IC_MODEL_TWO_PARAMETER) return 1;
+  double a = p->alpha0, b = p->beta0;
+  if (p->problem == IC_PROBLEM_FULL) a = p->scaling.Ahat / 1.3, b = p->scaling.Chat * 1.3;
+  return a >= ENRICHED_ALPHA_MIN && b <= ENRICHED_BETA_MAX;
 }
 
 int ic_solve(const ic_scene *sc, ic_result **out) { return ic_solve_hinted(sc, NULL, out); }
@@ -438,6 +492,18 @@ int ic_solve_hinted(const ic_scene *sc, const ic_hint *hint, ic_result **out) {
     r->have_estimate = 1;
     r->est_lam = r->est_a0 = r->est_pmax = 0.0;
   } else {
+    if (p->disc == &ic_disc_enriched && !enriched_in_range(p)) {
+      if (p->method == IC_METHOD_AUTO)
+        p->disc = &ic_disc_spectral;
+      else
+        ic_result_warn(r, "alpha0 = %.3g, beta0 = %.3g is outside the enriched scheme's range "
+                          "(alpha0 >= %g, beta0 <= %g): its edge functions do not carry the kernel's "
+                          "boundary layer or the large-beta0 edge layer, and its estimate may be "
+                          "too small; use solver.method = auto",
+                       p->problem == IC_PROBLEM_FULL ? p->scaling.Ahat : p->alpha0,
+                       p->problem == IC_PROBLEM_FULL ? p->scaling.Chat : p->beta0, ENRICHED_ALPHA_MIN,
+                       ENRICHED_BETA_MAX);
+    }
     if (p->method == IC_METHOD_AUTO && p->disc == &ic_disc_enriched && r->hint.disc == &ic_disc_spectral)
       p->disc = &ic_disc_spectral; /* the neighbour needed more than the enriched range */
     st = run_discrete(r);
