@@ -15,7 +15,7 @@ struct ic_lu {
   int *Ap, *Ai;
   double *Ax;
   void *symbolic, *numeric;
-  double control[UMFPACK_CONTROL];
+  double control[UMFPACK_CONTROL], control_plain[UMFPACK_CONTROL]; /* the latter: no refinement */
   size_t symbolic_count;
 };
 
@@ -44,6 +44,8 @@ int ic_lu_new(ic_lu **out, size_t m) {
    * and iterative refinement on top. */
   lu->control[UMFPACK_STRATEGY] = UMFPACK_STRATEGY_UNSYMMETRIC;
   lu->control[UMFPACK_PIVOT_TOLERANCE] = 1.0;
+  memcpy(lu->control_plain, lu->control, sizeof lu->control);
+  lu->control_plain[UMFPACK_IRSTEP] = 0;
   *out = lu;
   return IC_OK;
 }
@@ -82,6 +84,14 @@ int ic_lu_solve(ic_lu *lu, const double *b, double *x) {
   double info[UMFPACK_INFO];
   int st = umfpack_di_solve(UMFPACK_A, lu->Ap, lu->Ai, lu->Ax, x, b, lu->numeric, lu->control,
                             info);
+  if (st == UMFPACK_WARNING_singular_matrix) return IC_ESING;
+  return st == UMFPACK_OK ? IC_OK : IC_ESING;
+}
+
+int ic_lu_solve_unrefined(ic_lu *lu, const double *b, double *x) {
+  double info[UMFPACK_INFO];
+  int st = umfpack_di_solve(UMFPACK_A, lu->Ap, lu->Ai, lu->Ax, x, b, lu->numeric,
+                            lu->control_plain, info);
   if (st == UMFPACK_WARNING_singular_matrix) return IC_ESING;
   return st == UMFPACK_OK ? IC_OK : IC_ESING;
 }

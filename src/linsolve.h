@@ -18,6 +18,9 @@ void ic_lu_free(ic_lu *lu);
 int ic_lu_factor(ic_lu *lu, const double *A, double *rcond);
 /* Solve A x = b with the last factorisation (x and b may not alias). */
 int ic_lu_solve(ic_lu *lu, const double *b, double *x);
+/* The same without UMFPACK's iterative refinement: for preconditioning, where
+ * the factorised matrix is itself only an approximation. */
+int ic_lu_solve_unrefined(ic_lu *lu, const double *b, double *x);
 size_t ic_lu_symbolic_count(const ic_lu *lu);
 
 #endif

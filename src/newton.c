@@ -138,7 +138,7 @@ static int full_psolve(N_Vector uu, N_Vector us, N_Vector ff, N_Vector fs, N_Vec
   ic_level *L = fd->L;
   (void)uu, (void)us, (void)ff, (void)fs;
   double *v = N_VGetArrayPointer(vv), *y = L->work + L->m;
-  if (ic_lu_solve(L->lu, v, y)) return 1;
+  if (ic_lu_solve_unrefined(L->lu, v, y)) return 1;
   memcpy(v, y, L->m * sizeof(double));
   return 0;
 }
