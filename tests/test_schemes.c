@@ -66,6 +66,7 @@ typedef struct {
   int st;
   double lam, est, n, p0;
   char method[32];
+  char warning[512]; /* the first warning, if any */
 } solved;
 
 static solved solve_ab(double alpha0, double beta0, const char *solver_lines) {
@@ -82,6 +83,8 @@ static solved solve_ab(double alpha0, double beta0, const char *solver_lines) {
     ic_result_pressure(r, 0.0, &o.p0);
   }
   snprintf(o.method, sizeof o.method, "%s", r ? ic_result_method(r) : "");
+  snprintf(o.warning, sizeof o.warning, "%s",
+           r && ic_result_warning_count(r) ? ic_result_warning(r, 0) : "");
   ic_result_free(r);
   return o;
 }
@@ -265,7 +268,7 @@ int main(void) {
     solved o = solve_ab(1000.0, 100.0, "");
     double err = fabs(o.lam - ref) / ref;
     tap_ok(o.st == IC_OK && !strcmp(o.method, "spectral") && err <= o.est && o.est <= 1e-8,
-           "auto (1000, 100): enriched cannot reach 1e-8 by n = 47, scheme %s at n = %g: true error "
+           "auto (1000, 100): beyond the enriched range (beta0 > 10), scheme %s at n = %g: true error "
            "%.2e <= estimate %.2e <= tol",
            o.method, o.n, err, o.est);
     solved e = solve_ab(1000.0, 100.0, "method = enriched\n");
@@ -290,6 +293,23 @@ int main(void) {
     }
     solved x = solve_ab(0.5, 2.0, "method = enriched\nn = 48\n");
     tap_ok(x.st == IC_EINVAL, "method = enriched, solver.n = 48: rejected (status %d)", x.st);
+    /* the range rule: enriched for alpha0 >= 0.01 and beta0 <= 10 only */
+    const struct {
+      double a, b;
+      const char *want;
+    } range[] = {{0.01, 2.0, "enriched"}, {0.005, 2.0, "spectral"}, {0.5, 10.0, "enriched"},
+                 {0.5, 20.0, "spectral"}};
+    for (size_t k = 0; k < sizeof range / sizeof *range; k++) {
+      double rf = ref_fine(range[k].a, range[k].b, NULL);
+      solved g = solve_ab(range[k].a, range[k].b, "");
+      double ge = fabs(g.lam - rf) / rf;
+      tap_ok(g.st == IC_OK && !strcmp(g.method, range[k].want) && ge <= g.est && !g.warning[0],
+             "auto (%g, %g): scheme %s (want %s), true error %.2e <= estimate %.2e, no warning",
+             range[k].a, range[k].b, g.method, range[k].want, ge, g.est);
+    }
+    solved w = solve_ab(0.5, 20.0, "method = enriched\n");
+    tap_ok(strstr(w.warning, "outside the enriched scheme's range") != NULL,
+           "method = enriched at beta0 = 20: warned (%s)", w.warning);
   }
   return tap_done();
 }
