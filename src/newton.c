@@ -77,7 +77,9 @@ static int full_residual(N_Vector uu, N_Vector ff, void *data) {
   size_t m = L->m;
   double *u = N_VGetArrayPointer(uu), *f = N_VGetArrayPointer(ff), *x = L->work;
   double rho = u[m - 1];
-  int st = assemble_at(fd, rho, 0);
+  /* with dK: KINSOL asks for J v at (almost) every point whose residual it
+   * accepts, and assembling K and dK together costs far less than twice */
+  int st = assemble_at(fd, rho, 1);
   if (st) return st;
   double coef = coef_of(&fd->sc, rho);
   expand(L, u, x);
@@ -207,7 +209,7 @@ static int kinsol_run(full_data *fd, SUNContext ctx, double *rho_io, ic_nonlinea
   {
     double rho0 = *rho_io, coef = coef_of(&fd->sc, rho0);
     double *fs = N_VGetArrayPointer(fscale);
-    if (assemble_at(fd, rho0, 0) != 0) goto done;
+    if (assemble_at(fd, rho0, 1) != 0) goto done; /* dK too: the first J v is at rho0 */
     for (size_t i = 0; i < m; i++) {
       double t = fabs(L->b[i]);
       for (size_t j = 0; j < m; j++) {
