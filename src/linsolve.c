@@ -44,6 +44,13 @@ int ic_lu_new(ic_lu **out, size_t m) {
    * and iterative refinement on top. */
   lu->control[UMFPACK_STRATEGY] = UMFPACK_STRATEGY_UNSYMMETRIC;
   lu->control[UMFPACK_PIVOT_TOLERANCE] = 1.0;
+  /* A dense matrix has one frontal matrix of the full size, and fills UMFPACK's
+   * upper-bound estimate of the memory: allocate both in full at once.  The
+   * defaults (0.7 and 0.5) make it grow the front and reallocate the numeric
+   * object on every factorisation, which near m = 40 doubled its time
+   * (a fresh mmap, page faults and a garbage collection each time). */
+  lu->control[UMFPACK_ALLOC_INIT] = 1.0;
+  lu->control[UMFPACK_FRONT_ALLOC_INIT] = 1.0;
   memcpy(lu->control_plain, lu->control, sizeof lu->control);
   lu->control_plain[UMFPACK_IRSTEP] = 0;
   *out = lu;
