@@ -86,7 +86,7 @@ bench: bench/bench$(EXEEXT) src/impcontact$(EXEEXT)
 # ------------------------------------------------------- figures and report
 # `make figures`: the paper's figures, the load-width curve and a physical
 # pressure profile, from the scenes in examples/, drawn by gnuplot into doc/.
-# `make report`: the work-precision diagram (error against run time, both methods).
+# `make report`: the work-precision diagram (error against run time, all three methods).
 FIGURE_SCENES = fig2 fig3 load-width
 EXAMPLE_FILES = examples/README.md examples/fig2.scene examples/fig3.scene \
 	examples/steel.scene examples/measured.scene examples/measured.tab examples/winkler.scene \
