@@ -17,6 +17,15 @@
  * extrapolation one level down, times 3: E converges about like n^-6, so this
  * overestimates by about 3 r^6 / ... ~ 20x at r = 1.5.  The pressure curve is
  * the finest level's, not extrapolated.
+ *
+ * The enriched scheme (no clean expansion: its edge functions absorb the
+ * leading terms, and what is left converges like n^-7 to n^-9 with
+ * pre-asymptotic steps at small alpha0) solves pairs n_c = n - 4 < n and
+ * reports q_n with 3 |q_n - q_nc|, checked against the level before
+ * (diff_estimate) and floored at its rounding level.
+ *
+ * solver.method = auto (ic_solve_hinted): the enriched scheme inside its
+ * verified range, else, or when it fails, the spectral one.
  */
 #include "config.h"
 
@@ -71,7 +80,7 @@ static size_t next_n(const ic_disc_type *t, size_t n) {
 
 static size_t first_n(const ic_disc_type *t) {
   if (t == &ic_disc_paper) return 31;
-  if (t == &ic_disc_enriched) return 15; /* the triple 8, 11, 15 */
+  if (t == &ic_disc_enriched) return 15; /* the pair 11, 15 */
   return t == &ic_disc_winkler ? 12 : 8;
 }
 
@@ -237,7 +246,8 @@ static int ladder_level(ladder *ld, size_t n, level_values *out, int keep) {
 }
 
 /* Solve the triple n_cc < n_c < n (ratios 1.5 for the spectral schemes, 2 for the
- * paper's) and set the result's values and estimates from it. */
+ * paper's; the enriched scheme's pair n_c < n) and set the result's values and
+ * estimates from it. */
 static int ladder_triple(ladder *ld, size_t n) {
   ic_result *r = ld->r;
   const ic_plan *p = &r->plan;
