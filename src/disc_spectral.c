@@ -28,9 +28,12 @@
  *
  *   U_k(s_i) = exp(-(s_{i-1} - s_i)/alpha0) U_k(s_{i-1}) + (integral over [s_i, s_{i-1}]),
  *
- * and likewise the part from below, swept the other way.  The panels between
- * consecutive points (angles (2j+1) pi/(4K), half a wavelength of the highest
- * basis function) are integrated by 12-point Gauss–Legendre
+ * and likewise the part from below, swept the other way.  Both need only
+ * e >= 0: the integrands are even, so the sum over e < 0, referred to e = 0,
+ * is the sum over e > 0 that the sweep from above reaches at e = 0, and the
+ * sweep from below starts from it.  The panels between consecutive points
+ * (angles (2j+1) pi/(4K), half a wavelength of the highest basis function)
+ * are integrated by 12-point Gauss–Legendre
  * (gsl_integration_glfixed), graded geometrically towards both ends when
  * alpha0 is below the panel's width (the kernel is then a boundary layer of
  * width alpha0, MATH.md §4).  Every factor is at most 1, so the sweeps are
@@ -41,7 +44,13 @@
  * carries (1-s) log(1-s) terms at the edges (MATH.md §4), so lam converges
  * like K^-4 (tests/test_schemes.c).
  *
- * Resolution n = K (number of coefficients); unknowns x[0..K-1] = c_k, x[K] = lam.
+ * The enriched scheme (ic_disc_enriched) adds three edge-singular functions
+ * to the basis (enrich_values below), which carry those terms; the rest is
+ * the same.  lam then converges like n^-7 to n^-9 up to n = 47.
+ *
+ * Resolution n (number of coefficients) = K0 polynomial modes + E edge
+ * functions (E = 0 for spectral, 3 for enriched); unknowns x[0..K0-1] = c_k,
+ * x[K0..n-1] the edge functions' coefficients, x[n] = lam.
  */
 #include "config.h"
 
@@ -57,7 +66,7 @@
 
 #define GL_POINTS 12 /* a multiple of 4: panel_add takes nodes four at a time */
 #define PANEL_CUTS 64 /* graded cuts per panel end: alpha down to 2^-64 of the width */
-#define END_CUTS 10   /* geometric cuts (ratio 4) towards th = 0, pi for the log terms */
+#define END_CUTS 10   /* geometric cuts (ratio 4) towards th = 0 for the log terms */
 #define N_ENRICH 3    /* edge-singular functions of the enriched scheme */
 #define MAX_NODES ((2 * PANEL_CUTS + END_CUTS + 2) * GL_POINTS)
 
@@ -73,7 +82,7 @@ typedef struct {
   double *s, *th;      /* collocation points and their angles */
   double gx[GL_POINTS], gw[GL_POINTS]; /* Gauss–Legendre on [-1, 1] */
   double *row, *drow;  /* sweep accumulators (n) */
-  double *bp, *ebp;    /* panel breakpoints 0, th_0, ..., th_{2n-1}, pi and their cosines */
+  double *bp, *ebp;    /* panel breakpoints 0, th_0, ..., th_{n-1}, pi/2 and their cosines */
   node *cache;         /* every panel's nodes without the alpha grading, */
   size_t *off, *cnt;   /* computed once per level: only exp() depends on alpha0 */
   double ph[MAX_NODES], w[MAX_NODES]; /* scratch for a panel graded on alpha0 */
@@ -113,7 +122,7 @@ static void enrich_images(double th, double *I) {
 }
 
 static size_t panel_nodes(const spec_state *st, double a, double b, double alpha, int end_a,
-                          int end_b, double *ph, double *w);
+                          double *ph, double *w);
 
 /* Fill nodes from the angles and weights of panel_nodes(). */
 static void node_fill(const spec_state *st, const double *ph, const double *w, size_t nq,
@@ -156,7 +165,7 @@ static void enrich_integrals(void) {
   gsl_integration_glfixed_table_free(gl);
   for (size_t p = 0; p < HALF_PANELS; p++) {
     double a = 0.5 * M_PI * (double)p / HALF_PANELS, b = 0.5 * M_PI * (double)(p + 1) / HALF_PANELS;
-    size_t nq = panel_nodes(&st, a, b, HUGE_VAL, p == 0, 0, st.ph, st.w);
+    size_t nq = panel_nodes(&st, a, b, HUGE_VAL, p == 0, st.ph, st.w);
     for (size_t q = 0; q < nq; q++) {
       double E[N_ENRICH];
       enrich_values(cos(st.ph[q]), sin(st.ph[q]), E);
@@ -213,7 +222,7 @@ static int spec_init(ic_disc *d) {
     size_t nq = GL_POINTS;
     if (j == 0 || j == N) {
       /* only the singular functions need the end grading */
-      nq = panel_nodes(st, st->bp[j], st->bp[j + 1], HUGE_VAL, st->E > 0 && j == 0, 0, st->ph, st->w);
+      nq = panel_nodes(st, st->bp[j], st->bp[j + 1], HUGE_VAL, st->E > 0 && j == 0, st->ph, st->w);
       node_fill(st, st->ph, st->w, nq, st->cache + total);
     } else
       node_fill_uniform(st, st->bp[j], half, cq, sq, st->cache + total);
@@ -266,13 +275,13 @@ static void sort_doubles(double *v, size_t n) {
 /* Nodes and weights of the panel [a, b] (angles), graded towards both ends
  * in e = cos(angle) on the scale alpha: sub-panels of widths alpha, 2 alpha,
  * 4 alpha, ... from each end, so that the kernel varies by at most a factor
- * e^(2^k) over a sub-panel where it is already below e^(-2^k).  end_a/end_b:
- * that end is th = 0 or pi, where the edge-singular functions carry
- * th^4 log th; geometric cuts at ratio 4 towards it keep every sub-panel's
- * integrand analytic on a neighbourhood.  The weight includes the Jacobian and
+ * e^(2^k) over a sub-panel where it is already below e^(-2^k).  end_a: a is
+ * th = 0, where the edge-singular functions carry th^4 log th; geometric cuts
+ * at ratio 4 towards it keep every sub-panel's integrand analytic on a
+ * neighbourhood.  The weight includes the Jacobian and
  * the sin(angle) of sqrt(1-e^2). */
 static size_t panel_nodes(const spec_state *st, double a, double b, double alpha, int end_a,
-                          int end_b, double *ph, double *w) {
+                          double *ph, double *w) {
   double ea = cos(a), eb = cos(b), width = ea - eb;
   double cuts[2 * PANEL_CUTS + END_CUTS + 2];
   size_t nc = 0;
@@ -288,10 +297,9 @@ static size_t panel_nodes(const spec_state *st, double a, double b, double alpha
     for (size_t k = 0; k < nl; k++) cuts[nc++] = lo[k];
     for (size_t k = nl; k-- > 0;) cuts[nc++] = hi[k];
   }
-  if (end_a || end_b) {
+  if (end_a) {
     double f = 0.25;
-    for (size_t k = 0; k < END_CUTS; k++, f *= 0.25)
-      cuts[nc++] = end_a ? a + f * (b - a) : b - f * (b - a);
+    for (size_t k = 0; k < END_CUTS; k++, f *= 0.25) cuts[nc++] = a + f * (b - a);
     sort_doubles(cuts + 1, nc - 1);
   }
   cuts[nc++] = b;
@@ -315,7 +323,7 @@ static const node *panel_get(spec_state *st, size_t j, double alpha, size_t *nq)
     *nq = st->cnt[j];
     return st->cache + st->off[j];
   }
-  *nq = panel_nodes(st, st->bp[j], st->bp[j + 1], alpha, st->E > 0 && j == 0, 0, st->ph, st->w);
+  *nq = panel_nodes(st, st->bp[j], st->bp[j + 1], alpha, st->E > 0 && j == 0, st->ph, st->w);
   node_fill(st, st->ph, st->w, *nq, st->scratch);
   return st->scratch;
 }
