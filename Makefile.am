@@ -37,7 +37,7 @@ src_impcontact_LDADD = libimpcontact.la
 TEST_LIBS = libimpcontact.la $(SUNDIALS_LIBS) $(UMFPACK_LIBS) $(GSL_LIBS) -lm
 check_PROGRAMS = tests/test_microgeometry tests/test_winkler tests/test_schemes tests/test_full \
 	tests/test_checks tests/test_stress \
-	tests/test_threads
+	tests/test_threads tests/test_honesty
 tests_test_microgeometry_SOURCES = tests/test_microgeometry.c
 tests_test_microgeometry_LDFLAGS = -static
 tests_test_microgeometry_LDADD = $(TEST_LIBS)
@@ -56,6 +56,9 @@ tests_test_checks_LDADD = $(TEST_LIBS)
 tests_test_full_SOURCES = tests/test_full.c tests/tap.h
 tests_test_full_LDFLAGS = -static
 tests_test_full_LDADD = $(TEST_LIBS)
+tests_test_honesty_SOURCES = tests/test_honesty.c tests/tap.h
+tests_test_honesty_LDFLAGS = -static
+tests_test_honesty_LDADD = $(TEST_LIBS)
 tests_test_threads_SOURCES = tests/test_threads.c tests/tap.h
 tests_test_threads_CFLAGS = $(AM_CFLAGS) -pthread
 tests_test_threads_LDFLAGS = -static -pthread

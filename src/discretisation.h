@@ -30,6 +30,8 @@ typedef struct {
   int extrapolate;    /* the error expansion is clean enough for Richardson extrapolation */
   int samples_kernel; /* the kernel is only sampled at the nodes: needs node spacing <= alpha0 */
   double est_factor;  /* > 0: the estimate is est_factor |q_n - q_nc| (no order assumed) */
+  double resolve;     /* levels are trusted only for n * theta_edge >= resolve (solve.c) */
+  size_t n_trust;     /* and only from this n on (the first triple or pair that is asymptotic) */
   size_t n_min, n_max;/* accepted n */
   /* Allocate d->state for resolution d->n and set d->m. */
   int (*init)(ic_disc *d);

@@ -50,7 +50,9 @@ typedef struct {
   size_t points;
 } ic_plan;
 
-/* Warm start for a solve (sweeps: from the neighbouring point). */
+/* Warm start for a solve (sweeps: from the neighbouring point).  It may save work, never
+ * change the answer beyond its estimate: the scheme is chosen for the point itself, and
+ * the ladder starting at n still checks the estimate and the resolution floor there. */
 typedef struct {
   double rho; /* start for a0/a_H (full problem); 0: the Hertz width */
   size_t n;   /* first resolution of the automatic ladder; 0: the method's smallest */

@@ -146,6 +146,7 @@ static double rel_diff(double a, double b, size_t m) {
  *    if the differences do not fall at any positive order, d1 + d2.
  * Times the safety factor f, which covers the rest of the pre-asymptotic
  * steps (tests/test_stress.c, tests/test_schemes.c). */
+#define P_FAST 12.0 /* well above the enriched scheme's fastest observed rate, about n^-9 */
 static double diff_estimate(double qc, double qb, double qa, size_t na, size_t nb, size_t nc,
                             double p, double f, size_t m) {
   double d2 = rel_diff(qc, qb, m);
@@ -154,6 +155,11 @@ static double diff_estimate(double qc, double qb, double qa, size_t na, size_t n
   double predicted = (pow(b, -p) - pow(c, -p)) / (pow(a, -p) - pow(b, -p));
   if ((qc - qb) * (qb - qa) < 0) return f * fmax(d2, predicted * d1);
   double ratio = d2 / d1;
+  /* Agreement closer than even order P_FAST predicts is an accident: two levels on a
+   * plateau of the error (alpha0 = 0.3, beta0 = 10: errors 9.6e-9 at n = 15 and 1.3e-8
+   * at n = 19, a pair difference of 3.1e-9).  Not less than that order's d2, then. */
+  double fastest = (pow(b, -P_FAST) - pow(c, -P_FAST)) / (pow(a, -P_FAST) - pow(b, -P_FAST));
+  if (ratio < fastest) return f * fastest * d1;
   if (ratio <= predicted) return f * d2;
   if (ratio >= log(c / b) / log(b / a)) return f * (d1 + d2); /* the p -> 0 limit */
   double lo = 0.0, hi = p; /* the ratio falls as the order rises: bisect */
@@ -263,8 +269,13 @@ static int ladder_triple(ladder *ld, size_t n) {
     r->lam = c.lam, r->rho = c.rho, r->pstar_max = c.pmax, r->s_max = c.smax;
     return IC_OK;
   }
+  /* A pair's estimate is checked against the level before it (diff_estimate): solve that
+   * level too when the ladder has not (the first pair, a fixed n, a warm start); without
+   * it a pre-asymptotic pair can agree by accident (alpha0 = 0.01, beta0 = 9.7 at n = 15:
+   * the pair alone gave 3.0e-6 against a true error of 1.2e-5). */
+  int guard = pair && ncc < nc && ncc >= t->n_min;
   /* the finest level is the one kept for the pressure curve */
-  if ((!pair && (st = ladder_level(ld, ncc, &a, 0))) || (st = ladder_level(ld, nc, &b, 0)) ||
+  if (((!pair || guard) && (st = ladder_level(ld, ncc, &a, 0))) || (st = ladder_level(ld, nc, &b, 0)) ||
       (st = ladder_level(ld, n, &c, 1)))
     return st;
   double rr = ratio(t, n, nc), rp = ratio(t, nc, ncc), q = t->order;
@@ -299,8 +310,10 @@ static int ladder_triple(ladder *ld, size_t n) {
     /* The edge functions are nearly dependent on the polynomial modes, more
      * so as n grows: rounding moves lam by up to ~1e-14 n^2 (measured over the
      * accuracy grid at n <= 47: 1.6e-11 at n = 43), which no difference of
-     * levels reveals. */
-    double floor_n = 1e-14 * (double)n * (double)n;
+     * levels reveals; more at large beta0 (3.6e-11 at beta0 = 10, n = 47, where
+     * 1e-14 n^2 is 2.2e-11), the edge coefficients being larger. */
+    double beta = p->problem == IC_PROBLEM_FULL ? p->scaling.Chat * c.rho : p->beta0;
+    double floor_n = 1e-14 * (double)n * (double)n * (1.0 + beta / 2.0);
     r->est_lam = fmax(r->est_lam, floor_n);
     r->est_a0 = fmax(r->est_a0, floor_n);
     r->est_pmax = fmax(r->est_pmax, floor_n);
@@ -320,6 +333,99 @@ static int ladder_triple(ladder *ld, size_t n) {
   return IC_OK;
 }
 
+/* The edge layers' angular width (s = cos theta): p* leaves its square-root edge law
+ * within 1 - s ~ 1/(2 beta0) (the layer's stiffness) and, for alpha0 < 1, has a shelf
+ * out to 1 - s ~ alpha0 (the kernel's range), that is within theta ~ 1/sqrt(beta0) and
+ * sqrt(2 alpha0) of the ends.  Levels that do not resolve it agree with one another
+ * and with Hertz, and the differences of levels say nothing of the error. */
+static double edge_width(double alpha0, double beta0) {
+  double w = 1.0;
+  if (alpha0 > 0 && alpha0 < 0.5) w = sqrt(2.0 * alpha0);
+  if (beta0 > 1.0 && 1.0 / sqrt(beta0) < w) w = 1.0 / sqrt(beta0);
+  return w;
+}
+
+/* The smallest n whose levels the estimate may rest on at rho = a0/a_H: n theta_edge >=
+ * t->resolve (the finest level of a triple or pair; measured on 150 random cells,
+ * alpha0 in 1e-3..1e2, beta0 in 1e-2..1e3, fixed n from 8 to 210: the spectral estimate
+ * was below the true error up to n theta_edge = 4.0, and at least 15x above it from 5.3
+ * on; the enriched one, with its guard level, was honest from n theta_edge = 1 on inside
+ * its range), not below t->n_trust, and for a scheme that only samples the kernel, a
+ * node spacing (about pi/n at the centre) below alpha0. */
+static size_t resolve_n(const ic_plan *p, const ic_disc_type *t, double rho) {
+  if (p->model != IC_MODEL_TWO_PARAMETER) return 0;
+  double alpha = p->alpha0, beta = p->beta0;
+  if (p->problem == IC_PROBLEM_FULL) alpha = p->scaling.Ahat / rho, beta = p->scaling.Chat * rho;
+  double need = t->resolve > 0 ? t->resolve / edge_width(alpha, beta) : 0.0;
+  if (t->samples_kernel && M_PI / alpha > need) need = M_PI / alpha;
+  if ((double)t->n_trust > need) need = (double)t->n_trust;
+  return need > 1e9 ? (size_t)1e9 : (size_t)ceil(need);
+}
+
+/* No level up to n_max resolves the scene's layers: refuse, naming the regime. */
+static int unresolved(ic_result *r, size_t n_res, size_t n_max, double rho) {
+  const ic_plan *p = &r->plan;
+  double alpha = p->alpha0, beta = p->beta0;
+  if (p->problem == IC_PROBLEM_FULL) alpha = p->scaling.Ahat / rho, beta = p->scaling.Chat * rho;
+  snprintf(r->msg, sizeof r->msg,
+           "the %s scheme needs n >= %zu to resolve %s at alpha0 = %.3g, beta0 = %.3g, beyond its "
+           "largest n = %zu; regime: %s; %s",
+           p->disc->name, n_res,
+           p->disc->samples_kernel && M_PI / alpha >= (double)n_res - 1
+               ? "the kernel exp(-|s-e|/alpha0), which it samples at its nodes,"
+               : "the edge layers of the pressure",
+           alpha, beta, n_max, regime(p),
+           n_max < p->n_max ? "use solver.method = auto or spectral" : "try a larger solver.n_max");
+  return IC_ETOL;
+}
+
+/* A fixed solver.n: the triple (or pair) at n, as in the ladder.  Where n does not
+ * resolve the layers (resolve_n), the differences of levels below n say nothing, and
+ * below n = 4 or so there are no partners at all: the estimate is then the distance
+ * to a resolved solve plus that solve's own estimate, which bounds the error of the
+ * fixed-n answer whatever n is. */
+static int run_fixed(ladder *ld, size_t n_resolve, size_t n_max) {
+  ic_result *r = ld->r;
+  const ic_plan *p = &r->plan;
+  const ic_disc_type *t = p->disc;
+  size_t n = p->n_fixed;
+  double alpha = p->problem == IC_PROBLEM_FULL ? p->scaling.Ahat / ld->rho_guess : p->alpha0;
+  if (t->samples_kernel && p->model == IC_MODEL_TWO_PARAMETER && (double)n < M_PI / alpha)
+    ic_result_warn(r, "the %s scheme samples the kernel exp(-|s-e|/alpha0) at its nodes: at n = %zu "
+                      "they do not resolve alpha0 = %.3g (n >= %.0f needed); the answer is not "
+                      "trustworthy — use solver.method = auto",
+                   t->name, n, alpha, ceil(M_PI / alpha));
+  int st;
+  if (n >= n_resolve || n_resolve > n_max) {
+    /* a resolved n has its own estimate, unless too coarse for partners (n = 2, 3) */
+    if ((st = ladder_triple(ld, n)) || r->have_estimate) return st;
+  }
+  size_t nr = first_n(t);
+  while (nr < n_resolve || nr <= n) nr = next_n(t, nr);
+  if (nr > n_max) return ladder_triple(ld, n);
+  st = ladder_triple(ld, nr);
+  if (st) return st;
+  double lam = r->lam, rho = r->rho, pm = r->pstar_max / r->rho;
+  double e_lam = r->est_lam, e_a0 = r->est_a0, e_pm = r->est_pmax;
+  int have = r->have_estimate;
+  if ((st = ladder_triple(ld, n))) return st;
+  if (!have) return IC_OK;
+  size_t m = r->level.m;
+  double d_lam = rel_diff(lam, r->lam, m) + e_lam, d_a0 = rel_diff(rho, r->rho, m) + e_a0;
+  double d_pm = rel_diff(pm, r->pstar_max / r->rho, m) + e_pm;
+  if (!r->have_estimate) r->est_lam = r->est_a0 = r->est_pmax = 0.0;
+  r->est_lam = fmax(r->est_lam, d_lam);
+  r->est_pmax = fmax(r->est_pmax, d_pm);
+  r->est_a0 = p->problem == IC_PROBLEM_SIMPLIFIED ? 0.0 : fmax(r->est_a0, d_a0);
+  r->have_estimate = 1;
+  if (n < n_resolve)
+    ic_result_warn(r, "solver.n = %zu does not resolve the edge layers of this scene (n >= %zu for the "
+                      "%s scheme): the error estimate is the difference to the solve at n = %zu plus "
+                      "that solve's estimate",
+                   n, n_resolve, t->name, nr);
+  return IC_OK;
+}
+
 /* Automatic n: solve a triple, predict from its estimate the n at which the
  * estimate would meet solver.tol (at a rate below the observed one: 5 for
  * the extrapolated spectral values, which converge like n^-6, 0.75 p
@@ -332,42 +438,25 @@ static int run_discrete(ic_result *r) {
   ladder ld = {.r = r, .rho_guess = r->hint.rho > 0 ? r->hint.rho : 1.0};
   r->stages |= IC_STAGE_DISCRETISATION | IC_STAGE_LINEAR;
   if (p->problem == IC_PROBLEM_FULL) r->stages |= p->bracket ? IC_STAGE_BRACKET : IC_STAGE_NEWTON;
-  /* A scheme that only samples the kernel sees nothing of a boundary layer
-   * narrower than its node spacing (near pi/(n+1) at the centre): its levels
-   * then agree with one another and with Hertz, and the estimate would be
-   * silently wrong.  Such levels are not used. */
-  size_t n_resolve = 0;
-  double alpha = p->problem == IC_PROBLEM_FULL ? p->scaling.Ahat / ld.rho_guess : p->alpha0;
-  if (t->samples_kernel && p->model == IC_MODEL_TWO_PARAMETER) {
-    double need = M_PI / alpha;
-    n_resolve = need > 1e9 ? (size_t)1e9 : (size_t)ceil(need);
-  }
-  if (p->n_fixed) {
-    if (p->n_fixed < n_resolve)
-      ic_result_warn(r, "the %s scheme samples the kernel exp(-|s-e|/alpha0) at its nodes: at n = %zu "
-                        "they do not resolve alpha0 = %.3g (n >= %zu needed); the answer and its "
-                        "estimate are not trustworthy — use solver.method = auto",
-                     t->name, p->n_fixed, alpha, n_resolve);
-    return ladder_triple(&ld, p->n_fixed);
-  }
+  size_t n_resolve = resolve_n(p, t, ld.rho_guess);
+  if (p->n_fixed) return run_fixed(&ld, n_resolve, n_max);
   size_t n = first_n(t);
   if (r->hint.n > n && (!r->hint.disc || r->hint.disc == t)) n = r->hint.n;
-  while (n < n_resolve && n <= n_max) n = next_n(t, n);
-  if (n > n_max) {
-    if (n_resolve > n_max) {
-      snprintf(r->msg, sizeof r->msg,
-               "the %s scheme samples the kernel exp(-|s-e|/alpha0) at its nodes and needs n >= %zu "
-               "to resolve alpha0 = %.3g (solver.n_max = %zu); regime: small alpha0 (kernel boundary "
-               "layer); use solver.method = auto",
-               t->name, n_resolve, alpha, n_max);
-      return IC_ETOL;
-    }
-    n = n_max;
-  }
+  if (n_resolve > n_max) return unresolved(r, n_resolve, n_max, ld.rho_guess);
+  while (n < n_resolve) n = next_n(t, n);
+  if (n > n_max) n = n_max;
   for (;;) {
     int st = ladder_triple(&ld, n);
     if (st) return st;
     double e = r->have_estimate ? fmax(r->est_lam, fmax(r->est_a0, r->est_pmax)) : INFINITY;
+    /* the full problem's alpha0 and beta0 follow a0: its floor, judged again at the a0 found */
+    size_t n_res = p->problem == IC_PROBLEM_FULL ? resolve_n(p, t, r->rho) : n_resolve;
+    if (n < n_res) {
+      if (n_res > n_max) return unresolved(r, n_res, n_max, r->rho);
+      while (n < n_res) n = next_n(t, n);
+      if (n > n_max) n = n_max;
+      continue;
+    }
     if (e <= p->tol) return IC_OK;
     if (n >= n_max) {
       if (n_max < p->n_max) /* the scheme's own limit, not the user's */
@@ -514,8 +603,6 @@ int ic_solve_hinted(const ic_scene *sc, const ic_hint *hint, ic_result **out) {
                        p->problem == IC_PROBLEM_FULL ? p->scaling.Chat : p->beta0, ENRICHED_ALPHA_MIN,
                        ENRICHED_BETA_MAX);
     }
-    if (p->method == IC_METHOD_AUTO && p->disc == &ic_disc_enriched && r->hint.disc == &ic_disc_spectral)
-      p->disc = &ic_disc_spectral; /* the neighbour needed more than the enriched range */
     st = run_discrete(r);
     if (st && p->method == IC_METHOD_AUTO && p->disc == &ic_disc_enriched && !p->n_fixed &&
         !ic_status_is_input_error(st) && st != IC_ENOMEM) {

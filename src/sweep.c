@@ -21,6 +21,7 @@ typedef struct {
   double *ph;    /* Hertz pressure beside it (physical) */
   char *warnings; /* the point's warnings, "; "-joined (NULL: none) */
   size_t nwarnings;
+  char method[16]; /* the scheme that produced the row (solver.method = auto decides per point) */
 } row;
 
 static void free_rows(row *rows, size_t n) {
@@ -70,6 +71,7 @@ static int solve_point(const ic_scene *sc, size_t idx, const ic_hint *hint, row 
     return st;
   }
   rw->nvals = ic_result_collect(r, rw->vals, MAX_COLS);
+  snprintf(rw->method, sizeof rw->method, "%s", ic_result_method(r));
   rw->nwarnings = ic_result_warning_count(r);
   if (rw->nwarnings) {
     size_t len = 1;
@@ -170,7 +172,7 @@ int ic_sweep_write(const ic_scene *sc, FILE *f, ic_format format, ic_progress_fn
           fprintf(f, ", \"%s\": ", rows[i].vals[c].name);
           put_num(f, rows[i].vals[c].value, 1);
         }
-      fprintf(f, ", \"warnings\": %zu", rows[i].nwarnings);
+      fprintf(f, ", \"method\": \"%s\", \"warnings\": %zu", rows[i].method, rows[i].nwarnings);
       if (rows[i].warnings) {
         fputs(", \"warning\": \"", f);
         for (const char *c = rows[i].warnings; *c; c++)
@@ -190,7 +192,7 @@ int ic_sweep_write(const ic_scene *sc, FILE *f, ic_format format, ic_progress_fn
     for (size_t a = 0; a < sc->nsweeps; a++) fprintf(f, "%s%s", a ? "\t" : "", ic_scene_name(sc->sweeps[a].key));
     for (size_t c = 0; c < ncols; c++)
       if (used[c]) fprintf(f, "\t%s", names[c].name);
-    fputs("\twarnings", f);
+    fputs("\tmethod\twarnings", f);
     if (pressure) fputs(physical ? "\tx_m\tp_Pa\tp_hertz_Pa" : "\ts\tp_star\tp_star_hertz", f);
     fputc('\n', f);
     for (size_t i = 0; i < total; i++)
@@ -204,7 +206,7 @@ int ic_sweep_write(const ic_scene *sc, FILE *f, ic_format format, ic_progress_fn
             fputc('\t', f);
             put_num(f, rows[i].vals[c].present ? rows[i].vals[c].value : NAN, 0);
           }
-        fprintf(f, "\t%zu", rows[i].nwarnings);
+        fprintf(f, "\t%s\t%zu", rows[i].method, rows[i].nwarnings);
         if (pressure && rows[i].s) fprintf(f, "\t%.10g\t%.10g\t%.10g", rows[i].s[k], rows[i].p[k], rows[i].ph[k]);
         fputc('\n', f);
       }
@@ -216,7 +218,7 @@ int ic_sweep_write(const ic_scene *sc, FILE *f, ic_format format, ic_progress_fn
     for (size_t k = 0; k < sizeof show / sizeof *show; k++)
       for (size_t c = 0; c < ncols; c++)
         if (used[c] && !strcmp(names[c].name, show[k])) fprintf(f, "%-19s ", show[k]);
-    fputc('\n', f);
+    fputs("method\n", f);
     for (size_t i = 0; i < total; i++) {
       for (size_t a = 0; a < sc->nsweeps; a++) fprintf(f, "%-16.9g ", rows[i].swept[a]);
       for (size_t k = 0; k < sizeof show / sizeof *show; k++)
@@ -229,7 +231,7 @@ int ic_sweep_write(const ic_scene *sc, FILE *f, ic_format format, ic_progress_fn
             else
               fprintf(f, "%-19.12g ", rows[i].vals[c].value);
           }
-      fputc('\n', f);
+      fprintf(f, "%s\n", rows[i].method);
     }
   }
   (void)model;
