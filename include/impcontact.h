@@ -67,6 +67,14 @@ int ic_scene_add_sweep(ic_scene *sc, const char *section_key, const char *list);
 /* Number of sweep axes ([sweep] lines and ic_scene_add_sweep calls). */
 size_t ic_scene_sweep_count(const ic_scene *sc);
 
+/* Warnings that the scene's own values raise before any solve: an elastic
+ * modulus or a load many orders of magnitude from anything physical.  fn is
+ * called once per warning (the same texts reappear among the result's
+ * warnings); returns their count, 0 also for an invalid scene (ic_solve
+ * reports its error).  Lets a caller warn before a solve that such values
+ * can make long. */
+size_t ic_scene_premises(const ic_scene *sc, void (*fn)(const char *warning, void *data), void *data);
+
 /* Known keys, for documentation and completion: i = 0, 1, ... until NULL. */
 const char *ic_scene_key_name(size_t i);   /* "section.key" */
 const char *ic_scene_key_help(size_t i);   /* one line: unit, default, range */

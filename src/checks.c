@@ -7,12 +7,18 @@
  *    integral equation (MATH.md §2), the gap between punch and surface obeys
  *      g'(s) = (2/pi) lam s - LHS[p*](s),  g(1) = 0,
  *    and must stay >= 0 on 1 < s <= 2 (in the units of eq. (23));
- *  - the averaged model's premises: the period l small against a0 and H.
+ *  - the averaged model's premises: the period l small against a0 and H;
+ *  - the premises of linear elasticity on a half-space, in physical scenes:
+ *    a modulus and a load within reach of real solids (these need no solve,
+ *    and ic_scene_premises reports them before it), a contact half-width
+ *    small against the radius, a peak pressure small against the modulus.
  */
 #include "config.h"
 
 #include <math.h>
+#include <stdio.h>
 #include <stdlib.h>
+#include <string.h>
 
 #include <gsl/gsl_integration.h>
 
@@ -86,6 +92,82 @@ done:
   return result;
 }
 
+/* Physical plausibility.  The moduli of solids run from soft rubber (about
+ * 1e6 Pa) to diamond (1.2e12 Pa): a decade of slack either side still
+ * catches the usual slip, a modulus typed in GPa or MPa into a key in Pa
+ * (E = 70 for aluminium), which moves it nine or six decades. */
+#define PREMISE_E_MIN 1e5
+#define PREMISE_E_MAX 1e13
+/* A continuum contact narrower than a nanometre is a few atoms wide. */
+#define PREMISE_A_MIN 1e-9
+
+enum { PREMISE_MAX = 4, PREMISE_LEN = 512 };
+
+/* Warnings that the plan alone raises (no solve needed); returns their count. */
+static size_t plan_premises(const ic_plan *p, char out[][PREMISE_LEN]) {
+  size_t n = 0;
+  if (!p->physical) return 0;
+  int e_ok = p->E >= PREMISE_E_MIN && p->E <= PREMISE_E_MAX;
+  if (p->E < PREMISE_E_MIN) {
+    char guess[200] = "";
+    double g = p->E * 1e9, m = p->E * 1e6;
+    int gi = g >= PREMISE_E_MIN && g <= PREMISE_E_MAX, mi = m >= PREMISE_E_MIN && m <= PREMISE_E_MAX;
+    if (gi && mi)
+      snprintf(guess, sizeof guess, ": did you mean %g GPa (%g Pa) or %g MPa (%g Pa)?", p->E, g, p->E, m);
+    else if (gi || mi)
+      snprintf(guess, sizeof guess, ": did you mean %g %s (%g Pa)?", p->E, gi ? "GPa" : "MPa", gi ? g : m);
+    snprintf(out[n++], PREMISE_LEN,
+             "the elastic modulus E = %g Pa is many orders of magnitude below that of any solid "
+             "(soft rubber about 1e6 Pa, steel 2.1e11 Pa)%s material.E and material.mu are in Pa",
+             p->E, guess[0] ? guess : ":");
+  } else if (p->E > PREMISE_E_MAX) {
+    snprintf(out[n++], PREMISE_LEN,
+             "the elastic modulus E = %g Pa is orders of magnitude above that of any solid (diamond "
+             "about 1.2e12 Pa): material.E and material.mu are in Pa",
+             p->E);
+  }
+  /* A load beyond E R: the Hertz contact would be wider than the cylinder
+   * (a_H/R = sqrt(4 (1 - nu^2) P/(pi E R))) and its peak pressure half of E;
+   * no solid carries that elastically.  Judged only against a plausible E,
+   * or an E typed in the wrong unit would be blamed on the load. */
+  if (e_ok && p->problem == IC_PROBLEM_FULL && p->P > p->E * p->R) {
+    double pH = 2.0 * p->P / (M_PI * p->a_H);
+    snprintf(out[n++], PREMISE_LEN,
+             "the load P = %g N/m is %.3g times E R = %g N/m, beyond what any solid carries "
+             "elastically (the Hertz contact would be %.3g R wide, its peak pressure %.3g E): check "
+             "load.P, a force per metre of the cylinder's length",
+             p->P, p->P / (p->E * p->R), p->E * p->R, 2.0 * p->a_H / p->R, pH / p->E);
+  }
+  if (e_ok && p->a_H > 0 && p->a_H < PREMISE_A_MIN) {
+    if (p->problem == IC_PROBLEM_FULL)
+      snprintf(out[n++], PREMISE_LEN,
+               "the load P = %g N/m gives a Hertz half-width a_H = %.3g m, below atomic dimensions "
+               "(1 nm), where a continuum model does not apply: check load.P (N/m) and punch.R (m)",
+               p->P, p->a_H);
+    else
+      snprintf(out[n++], PREMISE_LEN,
+               "the contact half-width load.a0 = %g m is below atomic dimensions (1 nm), where a "
+               "continuum model does not apply: load.a0 is in m",
+               p->a_H);
+  }
+  return n;
+}
+
+size_t ic_scene_premises(const ic_scene *sc, void (*fn)(const char *warning, void *data), void *data) {
+  ic_plan p;
+  char msg[1024], out[PREMISE_MAX][PREMISE_LEN];
+  memset(&p, 0, sizeof p);
+  if (ic_plan_make(sc, &p, msg, sizeof msg) != IC_OK) {
+    ic_plan_release(&p);
+    return 0; /* ic_solve reports the scene's error */
+  }
+  size_t n = plan_premises(&p, out);
+  ic_plan_release(&p);
+  for (size_t i = 0; i < n; i++)
+    if (fn) fn(out[i], data);
+  return n;
+}
+
 void ic_checks_run(ic_result *r) {
   const ic_plan *p = &r->plan;
   r->stages |= IC_STAGE_CHECKS;
@@ -124,5 +206,27 @@ void ic_checks_run(ic_result *r) {
       ic_result_warn(r, "period l = %g m is not small against the layer depth H = %g m (l > H/5): "
                         "the averaged model's premise l << H is violated",
                      l, p->surface.H);
+  }
+  if (p->physical) {
+    char out[PREMISE_MAX][PREMISE_LEN];
+    size_t n = plan_premises(p, out);
+    for (size_t i = 0; i < n; i++) ic_result_warn(r, "%s", out[i]);
+    /* The half-space and the parabolic punch are expansions in
+     * a0/R: at a0 = R/10 the punch's profile departs from its parabola by
+     * 0.25 % and the surface slope is 0.1; beyond, the model's answer no
+     * longer describes a cylinder. */
+    if (r->a0 > p->R / 10.0)
+      ic_result_warn(r, "the contact half-width a0 = %.3g m is not small against the cylinder radius "
+                        "R = %g m (a0 > R/10): the premises of a half-space and of a shallow "
+                        "parabolic punch (a0 << R) are violated",
+                     r->a0, p->R);
+    /* Linear elasticity is first order in the strain, of order p/E: at 1 %
+     * the neglected terms are as large as the model's other simplifications,
+     * and metals have yielded long before (yield strains 0.1 to 1 %). */
+    if (r->p_max > p->E / 100.0)
+      ic_result_warn(r, "the peak pressure p_max = %.3g Pa is not small against the modulus E = %.3g Pa "
+                        "(p_max > E/100): strains of order p_max/E beyond 1 %% leave linear "
+                        "elasticity, and most solids yield well before",
+                     r->p_max, p->E);
   }
 }

@@ -1,0 +1,61 @@
+#!/bin/sh
+# tests/premises.sh — warnings on absurd physics: modulus, load, a0 against R, p_max against E.
+: "${IMPCONTACT:=../src/impcontact}"
+n=0; failed=0
+ok() { n=$((n+1)); if [ "$1" = 0 ]; then echo "ok $n - $2"; else echo "not ok $n - $2"; failed=$((failed+1)); fi; }
+tmp=$(mktemp -d); trap 'rm -rf "$tmp"' EXIT
+warnings() { sed -n 's/^  "warnings": \[\(.*\)\]$/\1/p' "$1"; }
+
+# ---- the issue's reproductions on the default scene
+# E = 70 (GPa typed into a key in Pa): the solve takes many seconds, the
+# warning must come before it.  The forced progress line (shown at once with
+# the delay 0) marks the start of the solve; wait for it, then stop the solve.
+IMPCONTACT_PROGRESS_DELAY=0 "$IMPCONTACT" --progress -s material.E=70 > /dev/null 2> "$tmp/e70" & pid=$!
+i=0
+while [ $i -lt 600 ] && ! grep -q 'solving' "$tmp/e70" && kill -0 $pid 2> /dev/null; do
+  sleep 0.1; i=$((i+1))
+done
+kill $pid 2> /dev/null; wait $pid 2> /dev/null
+head -1 "$tmp/e70" | grep -q "warning: the elastic modulus E = 70 Pa .*did you mean 70 GPa (7e+10 Pa)"
+ok $? "-s material.E=70 warns first, naming the likely slip: $(head -1 "$tmp/e70")"
+w=$(grep -n 'elastic modulus' "$tmp/e70" | head -1 | cut -d: -f1); s=$(grep -n 'solving' "$tmp/e70" | head -1 | cut -d: -f1)
+[ -n "$w" ] && [ -n "$s" ] && [ "$w" -lt "$s" ]; ok $? "... before the long solve starts (warning on line $w, solve on line $s)"
+
+# The same physics at a load scaled with E solves at once: the answer's warnings.
+"$IMPCONTACT" --format=json -s material.E=70 -s load.P=0.0333 > "$tmp/j" 2> "$tmp/e"; rc=$?
+w=$(warnings "$tmp/j")
+[ $rc = 0 ] && case "$w" in *"elastic modulus E = 70 Pa"*"a0 > R/10"*"p_max > E/100"*) true;; *) false;; esac
+ok $? "E = 70 Pa: JSON warnings name the modulus, a0 > R/10 and p_max > E/100 (rc $rc)"
+[ "$(grep -c 'elastic modulus' "$tmp/e")" = 1 ]
+ok $? "the early warning is not repeated after the solve ($(grep -c 'elastic modulus' "$tmp/e") times)"
+
+"$IMPCONTACT" --format=json -s load.P=2e10 > "$tmp/j" 2> "$tmp/e"; rc=$?
+w=$(warnings "$tmp/j")
+[ $rc = 0 ] && case "$w" in *"load P = 2e+10 N/m is 9.52 times E R"*"a0 > R/10"*"p_max > E/100"*) true;; *) false;; esac
+ok $? "load.P = 2e10: the load, a0 against R and p_max against E are warned of (rc $rc)"
+grep -q 'warning: the load P = 2e+10' "$tmp/e"; ok $? "... on standard error too"
+
+# ---- the other ends, and silence where the physics is sound
+"$IMPCONTACT" -s material.E=1e14 > /dev/null 2> "$tmp/e"
+grep -q 'E = 1e+14 Pa is orders of magnitude above' "$tmp/e"; ok $? "E = 1e14 Pa: above any solid"
+"$IMPCONTACT" -s surface.profile=none -s load.P=1e-12 > /dev/null 2> "$tmp/e"
+grep -q 'a_H = 2.35e-13 m, below atomic dimensions' "$tmp/e"; ok $? "load.P = 1e-12: a contact below atomic size"
+"$IMPCONTACT" -s load.a0=1e-10 > /dev/null 2> "$tmp/e"
+grep -q 'load.a0 = 1e-10 m is below atomic dimensions' "$tmp/e"; ok $? "load.a0 = 1e-10 m: below atomic size"
+"$IMPCONTACT" -s material.mu=30 > /dev/null 2> "$tmp/e" & pid=$!
+i=0; while [ $i -lt 600 ] && ! grep -q warning "$tmp/e" && kill -0 $pid 2> /dev/null; do sleep 0.1; i=$((i+1)); done
+kill $pid 2> /dev/null; wait $pid 2> /dev/null
+grep -q 'E = 78 Pa' "$tmp/e"; ok $? "material.mu = 30 Pa is judged by its E = 2 mu (1 + nu)"
+"$IMPCONTACT" > /dev/null 2> "$tmp/e"; rc=$?
+[ $rc = 0 ] && [ ! -s "$tmp/e" ]; ok $? "the default steel scene raises no warning: $(cat "$tmp/e")"
+"$IMPCONTACT" -s material.E=1e6 -s load.P=1 > /dev/null 2> "$tmp/e"; rc=$?
+! grep -q 'elastic modulus\|a0 > R/10\|p_max > E/100' "$tmp/e"
+ok $? "rubber (E = 1e6 Pa) at a light load: no premise warning"
+"$IMPCONTACT" -q --format=json -s load.P=2e10 > "$tmp/j" 2> "$tmp/e"
+[ ! -s "$tmp/e" ] && warnings "$tmp/j" | grep -q 'load P'; ok $? "-q silences stderr, JSON keeps the warnings"
+"$IMPCONTACT" --no-progress --format=json -s load.P=0.0333 --sweep material.E=70,2.1e11 > "$tmp/j" 2> "$tmp/e"; rc=$?
+[ $rc = 0 ] && [ "$(grep -c 'elastic modulus E = 70 Pa' "$tmp/j")" = 1 ]
+ok $? "a sweep row carries the premise warning of its own point (rc $rc)"
+
+echo "1..$n"
+[ $failed = 0 ]
