@@ -6,10 +6,17 @@
 #include "config.h"
 
 #include <errno.h>
+#include <fcntl.h>
 #include <getopt.h>
+#include <math.h>
+#include <poll.h>
+#include <signal.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/stat.h>
+#include <threads.h>
+#include <time.h>
 #include <unistd.h>
 
 #include "impcontact.h"
@@ -57,64 +64,252 @@ static int parse_format(const char *s, ic_format *fmt) {
   return 0;
 }
 
-/* Output goes to a temporary file beside the target and is renamed into
- * place only when complete: a failed run leaves no file, or the old one. */
+/* Where -o sends the report.  A regular file or a new path is replaced
+ * atomically: the report goes to a temporary file beside it, which is renamed
+ * into place only when complete, so a failed run leaves no file or the old
+ * one.  Everything else is treated as a shell redirection would treat it, so
+ * that the node itself survives: a symbolic link is followed to its target
+ * (a dangling one creates the target), and a pipe or device is opened and
+ * written directly, never renamed over.  The target is examined before the
+ * solve (a bad -o fails at once, not after a long solve) and written after
+ * it, the whole report at once. */
+enum { OUT_STDOUT, OUT_REPLACE, OUT_DIRECT };
 typedef struct {
-  FILE *f;
-  char *target, *tmp;
+  int kind;
+  const char *name; /* the -o operand, as messages name it */
+  char *target;     /* the file written: name with its symbolic links followed */
+  int exists;       /* target exists (st is its status) */
+  struct stat st;
 } output;
 
-static int output_open(output *o, const char *path) {
-  memset(o, 0, sizeof *o);
-  if (!path || !strcmp(path, "-")) {
-    o->f = stdout;
-    return 0;
+static void output_fail(const output *o, const char *what, int err) {
+  fprintf(stderr, "%s: %s: %s%s%s\n", prog, o->name, what ? what : "", what ? ": " : "", strerror(err));
+}
+
+/* Directory part of path ("." for a bare name), malloc'd. */
+static char *dir_of(const char *path) {
+  const char *slash = strrchr(path, '/');
+  if (!slash) return strdup(".");
+  if (slash == path) return strdup("/");
+  return strndup(path, (size_t)(slash - path));
+}
+
+/* Follow the symbolic links of the last component of path, as open(2) would. */
+static char *follow_links(const char *path, struct stat *st, int *exists, int *err) {
+  char *cur = strdup(path);
+  for (int hops = 0; cur; hops++) {
+    if (lstat(cur, st) != 0) {
+      if (errno == ENOENT) {
+        *exists = 0;
+        return cur;
+      }
+      *err = errno;
+      break;
+    }
+    if (!S_ISLNK(st->st_mode)) {
+      *exists = 1;
+      return cur;
+    }
+    if (hops >= 40) {
+      *err = ELOOP;
+      break;
+    }
+    char link[4096];
+    ssize_t len = readlink(cur, link, sizeof link - 1);
+    if (len < 0 || (size_t)len >= sizeof link - 1) {
+      *err = len < 0 ? errno : ENAMETOOLONG;
+      break;
+    }
+    link[len] = '\0';
+    char *next;
+    if (link[0] == '/' || !strchr(cur, '/')) {
+      next = strdup(link);
+    } else {
+      char *dir = dir_of(cur);
+      next = dir ? malloc(strlen(dir) + (size_t)len + 2) : NULL;
+      if (next) sprintf(next, "%s/%s", dir, link);
+      free(dir);
+    }
+    free(cur);
+    cur = next;
   }
-  size_t n = strlen(path) + 16;
-  o->tmp = malloc(n);
-  o->target = strdup(path);
-  if (!o->tmp || !o->target) return -1;
-  snprintf(o->tmp, n, "%s.tmpXXXXXX", path);
-  int fd = mkstemp(o->tmp);
+  if (!cur) *err = ENOMEM;
+  free(cur);
+  return NULL;
+}
+
+/* Create the temporary file beside o->target; -1 with errno set on failure. */
+static int make_temp(const output *o, char **tmp) {
+  size_t n = strlen(o->target) + 16;
+  if (!(*tmp = malloc(n))) return -1;
+  snprintf(*tmp, n, "%s.tmpXXXXXX", o->target);
+  int fd = mkstemp(*tmp);
   if (fd < 0) {
-    fprintf(stderr, "%s: %s: cannot create output file: %s\n", prog, path, strerror(errno));
-    free(o->tmp), free(o->target);
-    o->tmp = o->target = NULL;
+    int e = errno;
+    free(*tmp);
+    *tmp = NULL;
+    errno = e;
+  }
+  return fd;
+}
+
+static void report_temp_failure(const output *o, int err) {
+  if (!o->exists) {
+    output_fail(o, "cannot create output file", err);
+    return;
+  }
+  char *dir = dir_of(o->target), what[4200];
+  snprintf(what, sizeof what, "cannot be replaced: no file can be created beside it in %s",
+           dir ? dir : "its directory");
+  output_fail(o, what, err);
+  free(dir);
+}
+
+/* Before the solve: what is path, and can it be written?  Messages on stderr. */
+static int output_plan(output *o, const char *path) {
+  memset(o, 0, sizeof *o);
+  o->kind = OUT_STDOUT;
+  o->name = path;
+  if (!path || !strcmp(path, "-")) return 0;
+  if (!path[0]) {
+    fprintf(stderr, "%s: -o '': the output file name is empty\n", prog);
     return -1;
   }
-  o->f = fdopen(fd, "w");
-  if (!o->f) {
+  int err = 0;
+  o->target = follow_links(path, &o->st, &o->exists, &err);
+  if (!o->target) {
+    output_fail(o, "cannot create output file", err);
+    return -1;
+  }
+  mode_t m = o->st.st_mode;
+  if (!o->exists || S_ISREG(m)) {
+    o->kind = OUT_REPLACE;
+    if (o->exists && access(o->target, W_OK) != 0) { /* as `>` would refuse it */
+      output_fail(o, NULL, errno);
+      return -1;
+    }
+    /* The one sure test that the directory takes the temporary file is to make one. */
+    char *tmp;
+    int fd = make_temp(o, &tmp);
+    if (fd < 0) {
+      report_temp_failure(o, errno);
+      return -1;
+    }
     close(fd);
-    unlink(o->tmp);
+    unlink(tmp);
+    free(tmp);
+    return 0;
+  }
+  if (S_ISDIR(m)) {
+    output_fail(o, NULL, EISDIR);
+    return -1;
+  }
+  if (S_ISSOCK(m)) {
+    fprintf(stderr, "%s: %s: is a socket: cannot write the report to it\n", prog, path);
+    return -1;
+  }
+  o->kind = OUT_DIRECT; /* pipe, character or block device */
+  if (access(o->target, W_OK) != 0) {
+    output_fail(o, NULL, errno);
     return -1;
   }
   return 0;
 }
 
-static int output_close(output *o, int commit) {
-  if (!o->tmp) {
-    if (fflush(stdout) != 0 || ferror(stdout)) {
-      fprintf(stderr, "%s: write error on standard output\n", prog);
+static int write_all(int fd, const char *buf, size_t len) {
+  while (len > 0) {
+    ssize_t w = write(fd, buf, len);
+    if (w < 0) {
+      if (errno == EINTR) continue;
+      return -1;
+    }
+    buf += w, len -= (size_t)w;
+  }
+  return 0;
+}
+
+/* After a successful solve: the whole report, or nothing.  0 or -1 (message printed). */
+static int output_write(const output *o, const char *buf, size_t len) {
+  if (o->kind == OUT_STDOUT) {
+    if (fwrite(buf, 1, len, stdout) != len || fflush(stdout) != 0 || ferror(stdout)) {
+      fprintf(stderr, "%s: write error on standard output: %s\n", prog, strerror(errno));
       return -1;
     }
     return 0;
   }
-  int bad = fflush(o->f) != 0 || ferror(o->f) || fsync(fileno(o->f)) != 0;
-  bad |= fclose(o->f) != 0;
-  int rc = 0;
-  if (commit && !bad) {
-    if (rename(o->tmp, o->target) != 0) {
-      fprintf(stderr, "%s: %s: cannot write output file: %s\n", prog, o->target, strerror(errno));
-      rc = -1;
-      unlink(o->tmp);
+  if (o->kind == OUT_DIRECT) {
+    /* A reader that went away is a write error with a message, not a silent death. */
+    signal(SIGPIPE, SIG_IGN);
+    int fd = open(o->target, O_WRONLY | O_TRUNC | O_NOCTTY);
+    if (fd < 0) {
+      output_fail(o, NULL, errno);
+      return -1;
     }
-  } else {
-    if (commit) fprintf(stderr, "%s: %s: write error\n", prog, o->target);
-    unlink(o->tmp);
-    rc = commit ? -1 : 0;
+    if (write_all(fd, buf, len) != 0) {
+      output_fail(o, "write error", errno);
+      close(fd);
+      return -1;
+    }
+    if (close(fd) != 0) {
+      output_fail(o, "write error", errno);
+      return -1;
+    }
+    return 0;
   }
-  free(o->tmp), free(o->target);
-  return rc;
+  char *tmp;
+  int fd = make_temp(o, &tmp);
+  if (fd < 0) {
+    report_temp_failure(o, errno);
+    return -1;
+  }
+  /* mkstemp makes 0600; the file should look as if `>` had made it, or keep
+   * the replaced file's owner and mode (chown first: it clears set-id bits). */
+  mode_t mode;
+  if (o->exists) {
+    if (fchown(fd, o->st.st_uid, o->st.st_gid) != 0 && fchown(fd, (uid_t)-1, o->st.st_gid) != 0) {
+      /* not ours to give away: the new file stays the writer's */
+    }
+    mode = o->st.st_mode & 07777;
+  } else {
+    mode_t mask = umask(0);
+    umask(mask);
+    mode = 0666 & ~mask;
+  }
+  int err = 0;
+  if (fchmod(fd, mode) != 0) err = errno;
+  if (!err && write_all(fd, buf, len) != 0) err = errno;
+  if (!err && fsync(fd) != 0) err = errno;
+  if (close(fd) != 0 && !err) err = errno;
+  if (err) {
+    output_fail(o, "write error", err);
+    unlink(tmp);
+    free(tmp);
+    return -1;
+  }
+  if (rename(tmp, o->target) != 0) {
+    output_fail(o, "cannot write output file", errno);
+    unlink(tmp);
+    free(tmp);
+    return -1;
+  }
+  free(tmp);
+  return 0;
+}
+
+/* No report after all: a pipe's reader, if any, gets end-of-file rather than
+ * waiting for a writer that never comes (as it would after `cmd > fifo`). */
+static void output_abandon(output *o) {
+  if (o->kind == OUT_DIRECT && S_ISFIFO(o->st.st_mode)) {
+    int fd = open(o->target, O_WRONLY | O_NONBLOCK | O_NOCTTY);
+    if (fd >= 0) close(fd);
+  }
+  free(o->target);
+  o->target = NULL;
+}
+
+static void output_release(output *o) {
+  free(o->target);
+  o->target = NULL;
 }
 
 /* Apply "SECTION.KEY=X" items with fn; a malformed item sets *bad (usage error). */
@@ -143,6 +338,125 @@ static void show_progress(size_t done, size_t total, void *data) {
           width - filled, "", done, total);
   if (done == total) fputc('\n', stderr);
   fflush(stderr);
+}
+
+/* Warnings printed before the solve, so that the result's copies are not repeated. */
+typedef struct {
+  char **items;
+  size_t n;
+  int quiet;
+} premise_list;
+
+static void premise_print(const char *warning, void *data) {
+  premise_list *l = data;
+  if (!l->quiet) fprintf(stderr, "%s: warning: %s\n", prog, warning);
+  char **grown = realloc(l->items, (l->n + 1) * sizeof *grown);
+  if (!grown) return;
+  l->items = grown;
+  if ((l->items[l->n] = strdup(warning))) l->n++;
+}
+
+static int premise_seen(const premise_list *l, const char *warning) {
+  for (size_t i = 0; i < l->n; i++)
+    if (!strcmp(l->items[i], warning)) return 1;
+  return 0;
+}
+
+static void premise_list_free(premise_list *l) {
+  for (size_t i = 0; i < l->n; i++) free(l->items[i]);
+  free(l->items);
+}
+
+/* `impcontact < scene` solves the default scene: say so, since nothing else
+ * would.  Only input that is really there counts (a file with content, a pipe
+ * with data or closed), not the empty or idle stdin of scripts and services. */
+static void stdin_note(void) {
+  struct stat st;
+  if (isatty(STDIN_FILENO) || fstat(STDIN_FILENO, &st) != 0) return;
+  int there = 0;
+  if (S_ISREG(st.st_mode)) {
+    there = st.st_size > 0;
+  } else if (S_ISFIFO(st.st_mode) || S_ISSOCK(st.st_mode)) {
+    struct pollfd pfd = {.fd = STDIN_FILENO, .events = POLLIN};
+    there = poll(&pfd, 1, 0) == 1 && (pfd.revents & POLLIN);
+  }
+  if (there)
+    fprintf(stderr, "%s: note: standard input is ignored without a scene operand (the default scene "
+                    "is solved); '-' reads the scene from it: %s [OPTION]... -\n",
+            prog, prog);
+}
+
+/* A long single solve says on standard error that it is still running: a
+ * thread wakes after a delay and redraws one line until the solve ends, then
+ * erases it.  The library is not involved; the line shows the elapsed time. */
+typedef struct {
+  mtx_t m;
+  cnd_t c;
+  thrd_t t;
+  int done;
+  double delay;
+  const char *what;
+} watch;
+
+static double since(const struct timespec *t0) {
+  struct timespec t;
+  timespec_get(&t, TIME_UTC);
+  return (double)(t.tv_sec - t0->tv_sec) + 1e-9 * (double)(t.tv_nsec - t0->tv_nsec);
+}
+
+static int watch_main(void *arg) {
+  watch *w = arg;
+  struct timespec t0;
+  timespec_get(&t0, TIME_UTC);
+  int shown = 0;
+  double next = w->delay;
+  mtx_lock(&w->m);
+  while (!w->done) {
+    double whole = floor(next);
+    struct timespec until = t0;
+    until.tv_sec += (time_t)whole;
+    until.tv_nsec += (long)((next - whole) * 1e9);
+    if (until.tv_nsec >= 1000000000L) until.tv_sec++, until.tv_nsec -= 1000000000L;
+    if (cnd_timedwait(&w->c, &w->m, &until) != thrd_timedout || w->done) continue;
+    double t = since(&t0);
+    int len = fprintf(stderr, "\r%s: solving %s ... %.1f s", prog, w->what, t);
+    if (len > shown) shown = len;
+    fflush(stderr);
+    next = t + 0.2;
+  }
+  mtx_unlock(&w->m);
+  if (shown) fprintf(stderr, "\r%*s\r", shown, ""), fflush(stderr);
+  return 0;
+}
+
+static int watch_start(watch *w, const char *scene) {
+  memset(w, 0, sizeof *w);
+  w->delay = 1.0;
+  /* For the tests: a solve long enough to see the line would slow them down. */
+  const char *d = getenv("IMPCONTACT_PROGRESS_DELAY");
+  if (d && *d) w->delay = fmax(0.0, atof(d));
+  w->what = scene && strcmp(scene, "-") ? scene : scene ? "the scene" : "the default scene";
+  if (mtx_init(&w->m, mtx_plain) != thrd_success) return 0;
+  if (cnd_init(&w->c) != thrd_success) {
+    mtx_destroy(&w->m);
+    return 0;
+  }
+  if (thrd_create(&w->t, watch_main, w) != thrd_success) {
+    cnd_destroy(&w->c);
+    mtx_destroy(&w->m);
+    return 0;
+  }
+  return 1;
+}
+
+static void watch_stop(watch *w) {
+  mtx_lock(&w->m);
+  w->done = 1;
+  cnd_signal(&w->c);
+  mtx_unlock(&w->m);
+  thrd_join(w->t, NULL);
+  cnd_destroy(&w->c);
+  mtx_destroy(&w->m);
 }
 
 /* Everything after the option lists are allocated; main frees them on every path. */
@@ -222,56 +536,65 @@ static int run(int argc, char **argv, strlist sets, strlist sweeps) {
     return ic_status_is_input_error(st) ? EXIT_USAGE : EXIT_SOLVER;
   }
 
-  if (ic_scene_sweep_count(sc) > 0 || convergence) {
-    /* Run into memory first: output appears only if the whole table succeeds. */
-    char msg[1024] = "";
-    char *buf = NULL;
-    size_t len = 0;
-    FILE *mem = open_memstream(&buf, &len);
-    if (!mem)
-      st = IC_ENOMEM;
-    else if (convergence)
+  output out;
+  if (output_plan(&out, outpath)) {
+    ic_scene_free(sc);
+    output_release(&out);
+    return EXIT_USAGE;
+  }
+  if (optind == argc && !quiet) stdin_note();
+
+  /* Everything is made in memory first: output appears only if all of it succeeds. */
+  char msg[1024] = "";
+  char *buf = NULL;
+  size_t len = 0;
+  FILE *mem = open_memstream(&buf, &len);
+  ic_result *r = NULL;
+  if (!mem) {
+    st = IC_ENOMEM;
+  } else if (ic_scene_sweep_count(sc) > 0 || convergence) {
+    if (convergence)
       st = ic_convergence_write(sc, mem, fmt, msg, sizeof msg);
     else
       st = ic_sweep_write(sc, mem, fmt, progress ? show_progress : NULL, NULL, msg, sizeof msg);
-    if (mem) fclose(mem);
-    ic_scene_free(sc);
+    if (st && !msg[0]) snprintf(msg, sizeof msg, "%s", ic_strerror(st));
+  } else {
+    /* The scene's own premises, before a solve that absurd values can make long. */
+    premise_list early = {.quiet = quiet};
+    ic_scene_premises(sc, premise_print, &early);
+    watch w;
+    int watching = progress && watch_start(&w, optind < argc ? argv[optind] : NULL);
+    st = ic_solve(sc, &r);
+    if (watching) watch_stop(&w);
     if (st) {
-      fprintf(stderr, "%s: %s\n", prog, msg[0] ? msg : ic_strerror(st));
-      free(buf);
-      return ic_status_is_input_error(st) ? EXIT_USAGE : EXIT_SOLVER;
+      snprintf(msg, sizeof msg, "%s", ic_result_message(r));
+    } else {
+      if (!quiet)
+        for (size_t i = 0; i < ic_result_warning_count(r); i++)
+          if (!premise_seen(&early, ic_result_warning(r, i)))
+            fprintf(stderr, "%s: warning: %s\n", prog, ic_result_warning(r, i));
+      st = ic_result_write(r, mem, fmt);
+      if (st) snprintf(msg, sizeof msg, "cannot format the report: %s", ic_strerror(st));
     }
-    if (msg[0] && !quiet) fprintf(stderr, "%s: warning: %s\n", prog, msg);
-    output out;
-    if (output_open(&out, outpath)) {
-      free(buf);
-      return EXIT_USAGE;
-    }
-    fwrite(buf, 1, len, out.f);
-    free(buf);
-    return output_close(&out, 1) ? EXIT_SOLVER : 0;
+    premise_list_free(&early);
   }
-
-  output out;
-  ic_result *r = NULL;
-  st = ic_solve(sc, &r);
+  if (mem && fclose(mem) != 0 && !st) {
+    st = IC_ENOMEM;
+    snprintf(msg, sizeof msg, "%s", ic_strerror(st));
+  }
+  ic_result_free(r);
   ic_scene_free(sc);
   if (st) {
-    fprintf(stderr, "%s: %s\n", prog, ic_result_message(r));
-    ic_result_free(r);
+    fprintf(stderr, "%s: %s\n", prog, msg);
+    free(buf);
+    output_abandon(&out);
     return ic_status_is_input_error(st) ? EXIT_USAGE : EXIT_SOLVER;
   }
-  if (!quiet)
-    for (size_t i = 0; i < ic_result_warning_count(r); i++)
-      fprintf(stderr, "%s: warning: %s\n", prog, ic_result_warning(r, i));
-  if (output_open(&out, outpath)) {
-    ic_result_free(r);
-    return EXIT_USAGE;
-  }
-  st = ic_result_write(r, out.f, fmt);
-  ic_result_free(r);
-  if (output_close(&out, st == IC_OK) || st) return EXIT_SOLVER;
-  return 0;
+  if (msg[0] && !quiet) fprintf(stderr, "%s: warning: %s\n", prog, msg); /* the sweep's summary */
+  int bad_out = output_write(&out, buf, len);
+  free(buf);
+  output_release(&out);
+  return bad_out ? EXIT_USAGE : 0;
 }
 
 int main(int argc, char **argv) {
