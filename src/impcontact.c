@@ -1,7 +1,8 @@
 /* src/impcontact.c — the command-line tool: a thin layer over include/impcontact.h.
  *
  * Exit status: 0 success, 1 no trustworthy answer (solver failure, tolerance
- * not met, ill-conditioning), 2 usage or input error.
+ * not met, ill-conditioning), 2 usage or input error, or an output that cannot
+ * be written.
  */
 #include "config.h"
 
@@ -34,19 +35,21 @@ static void usage(FILE *f) {
           "\n"
           "  -s, --set SECTION.KEY=VALUE  set or override a scene key (repeatable)\n"
           "  -f, --format=FORMAT          text (default), json, or tsv (pressure table)\n"
-          "  -o, --output=FILE            write the report to FILE (atomically) instead of stdout\n"
+          "  -o, --output=FILE            write the report to FILE instead of stdout (a file\n"
+          "                               atomically; links followed, pipes and devices directly)\n"
           "      --convergence            table of n, error estimate, error and time per method\n"
           "      --sweep SECTION.KEY=LIST sweep a numeric key over LIST (a,b,c or start:stop:count\n"
           "                               or start:stop:count:log); repeat for a grid\n"
-          "      --progress, --no-progress  force the sweep's progress bar on standard error on or\n"
-          "                               off (default: on when standard error is a terminal)\n"
+          "      --progress, --no-progress  force the sweep's progress bar, or a long solve's\n"
+          "                               progress line, on standard error on or off\n"
+          "                               (default: on when standard error is a terminal)\n"
           "      --list-keys              list every scene key with its unit and range\n"
           "  -q, --quiet                  do not repeat warnings on standard error\n"
           "  -h, --help                   show this help and exit\n"
           "  -V, --version                show the version and exit\n"
           "\n"
           "Exit status: 0 success; 1 no trustworthy answer (solver failure, tolerance not met,\n"
-          "ill-conditioned system); 2 usage or input error.\n"
+          "ill-conditioned system); 2 usage or input error, or the output cannot be written.\n"
           "See impcontact(1) and the scene format in impcontact(5).\n",
           prog);
 }

@@ -1,5 +1,6 @@
 /* tests/test_checks.c — the contact-assumption checks fire on violations and stay
- * silent on consistent solutions (Hertz p* with the right and a wrong load). */
+ * silent on consistent solutions (Hertz p* with the right and a wrong load); the
+ * physical premises (modulus, load, a0 against R, p_max against E), before and after a solve. */
 #include "config.h"
 
 #include <math.h>
@@ -26,6 +27,12 @@ static int has_warning(const ic_result *r, const char *frag) {
   for (size_t i = 0; i < r->nwarnings; i++)
     if (strstr(r->warnings[i], frag)) return 1;
   return 0;
+}
+
+static char first_warning[512];
+static void collect_first(const char *warning, void *data) {
+  (void)data;
+  if (!first_warning[0]) snprintf(first_warning, sizeof first_warning, "%s", warning);
 }
 
 static void release(ic_result *r) {
@@ -67,6 +74,35 @@ int main(void) {
   tap_ok(st == IC_OK && ic_result_warning_count(res) == 1 && strstr(ic_result_warning(res, 0), "l > H/5"),
          "l = 1e-5 m, H = 2.5e-5 m: premise warning l > H/5");
   ic_result_free(res);
+  ic_scene_free(sc);
+
+  /* premises of linear elasticity: before the solve (ic_scene_premises) and in its result */
+  ic_scene_new(&sc);
+  ic_scene_load_default(sc);
+  size_t early = ic_scene_premises(sc, collect_first, NULL);
+  tap_ok(early == 0, "default steel scene: no premise warning before the solve (%zu)", early);
+  ic_scene_set(sc, "material.E", "70");
+  ic_scene_set(sc, "load.P", "0.0333");
+  first_warning[0] = '\0';
+  early = ic_scene_premises(sc, collect_first, NULL);
+  tap_ok(early == 1 && strstr(first_warning, "did you mean 70 GPa"),
+         "E = 70 Pa: one warning before the solve, naming 70 GPa (%zu: %s)", early, first_warning);
+  st = ic_solve(sc, &res);
+  tap_ok(st == IC_OK && has_warning(res, first_warning) && has_warning(res, "a0 > R/10") &&
+             has_warning(res, "p_max > E/100"),
+         "E = 70 Pa: the result repeats it and adds a0 > R/10 and p_max > E/100 (%zu warnings)",
+         ic_result_warning_count(res));
+  ic_result_free(res);
+  ic_scene_set(sc, "material.E", "210e9");
+  ic_scene_set(sc, "load.P", "2e10");
+  early = ic_scene_premises(sc, NULL, NULL);
+  tap_ok(early == 1, "P = 2e10 N/m against E R = 2.1e9 N/m: one warning before the solve (%zu)", early);
+  ic_scene_set(sc, "load.a0", "1e-4"); /* conflicts with the load.P set above */
+  tap_ok(ic_scene_premises(sc, NULL, NULL) == 0, "an invalid scene (load.P and load.a0): 0, left to ic_solve");
+  ic_scene_free(sc);
+  ic_scene_new(&sc);
+  ic_scene_read_string(sc, "[model]\nalpha0 = 0.5\nbeta0 = 2\n", "<t>");
+  tap_ok(ic_scene_premises(sc, NULL, NULL) == 0, "a nondimensional scene has no physical premises");
   ic_scene_free(sc);
   return tap_done();
 }
