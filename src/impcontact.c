@@ -76,9 +76,10 @@ static int parse_format(const char *s, ic_format *fmt) {
  * written directly, never renamed over.  The target is examined before the
  * solve (a bad -o fails at once, not after a long solve) and written after
  * it, the whole report at once. */
-enum { OUT_STDOUT, OUT_REPLACE, OUT_DIRECT };
+enum { OUT_STDOUT, OUT_REPLACE, OUT_DIRECT, OUT_FD };
 typedef struct {
   int kind;
+  int fd;           /* OUT_FD: the standard output or error that the path names */
   const char *name; /* the -o operand, as messages name it */
   char *target;     /* the file written: name with its symbolic links followed */
   int exists;       /* target exists (st is its status) */
@@ -179,7 +180,27 @@ static int output_plan(output *o, const char *path) {
     return -1;
   }
   int err = 0;
-  o->target = follow_links(path, &o->st, &o->exists, &err);
+  struct stat lst;
+  if (lstat(path, &lst) == 0 && S_ISLNK(lst.st_mode) && stat(path, &o->st) == 0) {
+    /* A link that resolves is judged by what the kernel reaches through it,
+     * which also covers /dev/stdout and /proc/self/fd/N, whose link texts
+     * ("pipe:[123]") are no paths. */
+    o->exists = 1;
+    for (int fd = STDOUT_FILENO; fd <= STDERR_FILENO; fd++) {
+      struct stat fs;
+      if (S_ISREG(o->st.st_mode) && fstat(fd, &fs) == 0 && fs.st_dev == o->st.st_dev &&
+          fs.st_ino == o->st.st_ino) {
+        /* the file the shell opened for us (perhaps for appending): write it there */
+        o->kind = OUT_FD;
+        o->fd = fd;
+        return 0;
+      }
+    }
+    o->target = S_ISREG(o->st.st_mode) ? realpath(path, NULL) : strdup(path);
+    if (!o->target) err = errno;
+  } else {
+    o->target = follow_links(path, &o->st, &o->exists, &err);
+  }
   if (!o->target) {
     output_fail(o, "cannot create output file", err);
     return -1;
@@ -236,6 +257,14 @@ static int output_write(const output *o, const char *buf, size_t len) {
   if (o->kind == OUT_STDOUT) {
     if (fwrite(buf, 1, len, stdout) != len || fflush(stdout) != 0 || ferror(stdout)) {
       fprintf(stderr, "%s: write error on standard output: %s\n", prog, strerror(errno));
+      return -1;
+    }
+    return 0;
+  }
+  if (o->kind == OUT_FD) {
+    signal(SIGPIPE, SIG_IGN);
+    if (write_all(o->fd, buf, len) != 0) {
+      output_fail(o, "write error", errno);
       return -1;
     }
     return 0;

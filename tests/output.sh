@@ -48,6 +48,22 @@ echo old > "$tmp/target.json"
 [ $rc = 0 ] && [ -L "$tmp/link.json" ] && [ "$(wc -l < "$tmp/target.json")" = 3 ]
 ok $? "a sweep's table goes the same way: through the link (rc $rc)"
 
+# a link to this process's standard output (as /dev/stdout is): its link
+# text ("pipe:[...]") is no path, but what it reaches is a pipe, or the file
+# the shell opened, perhaps for appending
+if [ -e /proc/self/fd/1 ]; then
+  ln -s /proc/self/fd/1 "$tmp/self1"
+  "$IMPCONTACT" $quick -o "$tmp/self1" | cat > "$tmp/piped"; rc=$?
+  [ -L "$tmp/self1" ] && complete "$tmp/piped"; ok $? "-o a link to /proc/self/fd/1 writes into the pipe on standard output"
+  echo prior > "$tmp/appended"
+  "$IMPCONTACT" $quick -o "$tmp/self1" >> "$tmp/appended"; rc=$?
+  [ $rc = 0 ] && [ "$(head -1 "$tmp/appended")" = prior ] && complete "$tmp/appended"
+  ok $? "... and appends to the file standard output appends to (rc $rc)"
+else
+  skip "-o a link to /proc/self/fd/1 (a pipe)" "no /proc/self/fd"
+  skip "-o a link to /proc/self/fd/1 (appending)" "no /proc/self/fd"
+fi
+
 # ---- fifos: written directly, never renamed over
 mkfifo "$tmp/fifo"
 timeout 60 cat "$tmp/fifo" > "$tmp/from-fifo" & reader=$!
