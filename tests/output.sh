@@ -128,8 +128,9 @@ fi
 chmod 755 "$ro/ro"; chmod 700 "$tmp"
 if [ -f /proc/version ]; then
   "$IMPCONTACT" $quick -o /proc/version 2> "$tmp/e"; rc=$?
-  [ $rc = 2 ] && grep -q "^impcontact: /proc/version: " "$tmp/e" && ! grep -q 'tmp[A-Za-z0-9]\{6\}' "$tmp/e"
-  ok $? "-o /proc/version exits 2 naming it, not a temporary file: $(cat "$tmp/e")"
+  [ $rc = 2 ] && grep -q "^impcontact: /proc/version: cannot be replaced: .* in /proc: " "$tmp/e" \
+    && ! grep -q 'tmp[A-Za-z0-9]\{6\}' "$tmp/e"
+  ok $? "-o /proc/version exits 2 with the real cause, its directory, not a temporary file: $(cat "$tmp/e")"
 else
   skip "-o /proc/version" "no /proc"
 fi
