@@ -7,6 +7,7 @@
 n=0; failed=0
 ok() { n=$((n+1)); if [ "$1" = 0 ]; then echo "ok $n - $2"; else echo "not ok $n - $2"; failed=$((failed+1)); fi; }
 skip() { n=$((n+1)); echo "ok $n - $1 # SKIP $2"; }
+exec < /dev/null # whatever the harness's stdin holds, no note on it here
 tmp=$(mktemp -d); trap 'chmod -R u+rwx "$tmp" 2>/dev/null; rm -rf "$tmp"' EXIT
 quick="-s model.alpha0=0.5 -s model.beta0=2 --format=json"
 fail="-s model.alpha0=0.5 -s model.beta0=2 -s solver.tol=1e-12 -s solver.n_max=16"

@@ -3,6 +3,7 @@
 : "${IMPCONTACT:=../src/impcontact}"
 n=0; failed=0
 ok() { n=$((n+1)); if [ "$1" = 0 ]; then echo "ok $n - $2"; else echo "not ok $n - $2"; failed=$((failed+1)); fi; }
+exec < /dev/null # whatever the harness's stdin holds, no note on it here
 tmp=$(mktemp -d); trap 'rm -rf "$tmp"' EXIT
 warnings() { sed -n 's/^  "warnings": \[\(.*\)\]$/\1/p' "$1"; }
 

@@ -5,6 +5,7 @@
 n=0; failed=0
 ok() { n=$((n+1)); if [ "$1" = 0 ]; then echo "ok $n - $2"; else echo "not ok $n - $2"; failed=$((failed+1)); fi; }
 skip() { n=$((n+1)); echo "ok $n - $1 # SKIP $2"; }
+exec < /dev/null # whatever the harness's stdin holds, no note on it here
 tmp=$(mktemp -d); trap 'rm -rf "$tmp"' EXIT
 scene=$srcdir/examples/steel.scene
 

@@ -108,6 +108,11 @@ if [ -x "$IMPCONTACT" ]; then
       -s surface.shape_table="$srcdir/tests/fuzz/tables/shape.tab"
   fi
   check "impcontact --convergence" 0 "$IMPCONTACT" --convergence -s model.alpha0=0.5 -s model.beta0=2
+  ln -s report.txt "$logdir/link"
+  IMPCONTACT_PROGRESS_DELAY=0; export IMPCONTACT_PROGRESS_DELAY # the progress thread at once
+  check "impcontact -o through a link, premise warnings, the progress thread" 0 "$IMPCONTACT" --progress \
+    -s load.P=2e10 -o "$logdir/link"
+  unset IMPCONTACT_PROGRESS_DELAY
   printf '[model]\nalpha0 = 0.5\nbeta0 = 2\nbogus = 1\n' > "$logdir/bad.scene"
   check "impcontact on a bad scene (error path)" 2 "$IMPCONTACT" "$logdir/bad.scene"
   check "impcontact tolerance not met (exit 1 path)" 1 "$IMPCONTACT" -s solver.tol=1e-15 -s solver.n_max=16
