@@ -274,6 +274,8 @@ static int ladder_triple(ladder *ld, size_t n) {
    * it a pre-asymptotic pair can agree by accident (alpha0 = 0.01, beta0 = 9.7 at n = 15:
    * the pair alone gave 3.0e-6 against a true error of 1.2e-5). */
   int guard = pair && ncc < nc && ncc >= t->n_min;
+  for (size_t i = 0; guard && i < ld->nrec; i++)
+    if (ld->rec[i].n < nc) guard = 0; /* the ladder has one already */
   /* the finest level is the one kept for the pressure curve */
   if (((!pair || guard) && (st = ladder_level(ld, ncc, &a, 0))) || (st = ladder_level(ld, nc, &b, 0)) ||
       (st = ladder_level(ld, n, &c, 1)))
