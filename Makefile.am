@@ -104,7 +104,7 @@ figures: src/impcontact$(EXEEXT)
 	  $(GNUPLOT) -e "in='doc/$$f.tsv'; out='doc/$$f.png'" $(srcdir)/examples/$$f.gp || exit 1; \
 	done
 	@echo "  FIGURE   doc/pressure.png"
-	@./src/impcontact$(EXEEXT) --format=tsv $(srcdir)/examples/steel.scene > doc/pressure.tsv && \
+	@./src/impcontact$(EXEEXT) --format=tsv -s output.points=201 $(srcdir)/examples/steel.scene > doc/pressure.tsv && \
 	  $(GNUPLOT) -e "in='doc/pressure.tsv'; out='doc/pressure.png'" $(srcdir)/examples/pressure.gp
 
 report: src/impcontact$(EXEEXT)

@@ -14,6 +14,6 @@ set y2tics
 unset logscale y2
 set key top left
 set grid
-plot in using "load.P":"a0" with linespoints pt 7 ps 0.6 lw 2 title "a_0 (micro-undulated boundary)", \
-     in using "load.P":"a_H" with lines dt 2 lw 2 title "a_H (Hertz, plane boundary)", \
-     in using "load.P":"a0_over_aH" axes x1y2 with lines lw 1 lc rgb "gray40" title "a_0 / a_H (right axis)"
+plot in using "load.P_N_per_m":"a0_m" with linespoints pt 7 ps 0.6 lw 2 title "a_0 (micro-undulated boundary)", \
+     in using "load.P_N_per_m":"a_H_m" with lines dt 2 lw 2 title "a_H (Hertz, plane boundary)", \
+     in using "load.P_N_per_m":"a0_over_aH" axes x1y2 with lines lw 1 lc rgb "gray40" title "a_0 / a_H (right axis)"

@@ -1,5 +1,5 @@
 # pressure.gp — physical contact pressure against x with Hertz dashed, from
-# `impcontact --format=tsv steel.scene > pressure.tsv`
+# `impcontact --format=tsv -s output.points=201 steel.scene > pressure.tsv`
 set terminal pngcairo size 800,560 enhanced font "Sans,12"
 set output out
 set datafile separator "\t"

@@ -54,22 +54,33 @@ void ic_scene_free(ic_scene *sc);
 int ic_scene_read_file(ic_scene *sc, const char *path);
 /* Parse scene text; name is used in messages (e.g. "<builtin>"). */
 int ic_scene_read_string(ic_scene *sc, const char *text, const char *name);
-/* Set "section.key" to value (as if written in a scene file; overrides). */
+/* Set "section.key" to value (as if written in a scene file; overrides).
+ * Messages name the place as "ic_scene_set"; ic_scene_set_origin names it origin
+ * (e.g. "-s" for a command-line option, "config.ini:12" for a caller's own file). */
 int ic_scene_set(ic_scene *sc, const char *section_key, const char *value);
+int ic_scene_set_origin(ic_scene *sc, const char *section_key, const char *value,
+                        const char *origin);
 /* The built-in default scene (the steel example). */
 int ic_scene_load_default(ic_scene *sc);
 /* Message of the last failure on this scene ("" if none). */
 const char *ic_scene_message(const ic_scene *sc);
 
 /* Add a sweep axis: section_key a numeric key, list "a,b,c", "start:stop:count" or
- * "start:stop:count:log".  The same as a line "section.key = list" in [sweep]. */
+ * "start:stop:count:log", or a choice key (surface.profile, solver.method, ...) and a
+ * list of its values "sine,triangle".  The same as a line "section.key = list" in
+ * [sweep].  Messages name the place as "ic_scene_add_sweep", or origin. */
 int ic_scene_add_sweep(ic_scene *sc, const char *section_key, const char *list);
+int ic_scene_add_sweep_origin(ic_scene *sc, const char *section_key, const char *list,
+                              const char *origin);
 /* Number of sweep axes ([sweep] lines and ic_scene_add_sweep calls). */
 size_t ic_scene_sweep_count(const ic_scene *sc);
 
 /* Known keys, for documentation and completion: i = 0, 1, ... until NULL. */
 const char *ic_scene_key_name(size_t i);   /* "section.key" */
 const char *ic_scene_key_help(size_t i);   /* one line: unit, default, range */
+const char *ic_scene_key_unit(size_t i);   /* SI unit ("Pa", "N/m", ...; "" dimensionless) */
+/* The values of a choice key (j = 0, 1, ... until NULL); NULL at once for other keys. */
+const char *ic_scene_key_choices(size_t i, size_t j);
 
 /* --------------------------------------------------------------- results */
 

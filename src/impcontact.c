@@ -30,7 +30,9 @@ static void usage(FILE *f) {
           "  -o, --output=FILE            write the report to FILE (atomically) instead of stdout\n"
           "      --convergence            table of n, error estimate, error and time per method\n"
           "      --sweep SECTION.KEY=LIST sweep a numeric key over LIST (a,b,c or start:stop:count\n"
-          "                               or start:stop:count:log); repeat for a grid\n"
+          "                               or start:stop:count:log), or a choice key over a list\n"
+          "                               of its values (surface.profile=sine,triangle);\n"
+          "                               repeat for a grid\n"
           "      --progress, --no-progress  force the sweep's progress bar on standard error on or\n"
           "                               off (default: on when standard error is a terminal)\n"
           "      --list-keys              list every scene key with its unit and range\n"
@@ -135,6 +137,14 @@ static int apply_assignments(ic_scene *sc, const strlist *l, const char *opt, co
   return IC_OK;
 }
 
+/* Messages about -s and --sweep items name the option, as a scene file's name its line. */
+static int set_cli(ic_scene *sc, const char *key, const char *value) {
+  return ic_scene_set_origin(sc, key, value, "-s");
+}
+static int sweep_cli(ic_scene *sc, const char *key, const char *list) {
+  return ic_scene_add_sweep_origin(sc, key, list, "--sweep");
+}
+
 /* A progress bar on standard error, redrawn in place. */
 static void show_progress(size_t done, size_t total, void *data) {
   (void)data;
@@ -176,8 +186,9 @@ static int run(int argc, char **argv, strlist sets, strlist sweeps) {
     case 'N': progress = 0; break;
     case 'q': quiet = 1; break;
     case 'L':
-      for (size_t i = 0; ic_scene_key_name(i); i++)
-        printf("%-24s %s\n", ic_scene_key_name(i), ic_scene_key_help(i));
+      for (size_t i = 0; ic_scene_key_name(i); i++) /* unit "-": dimensionless */
+        printf("%-24s %-5s %s\n", ic_scene_key_name(i),
+               *ic_scene_key_unit(i) ? ic_scene_key_unit(i) : "-", ic_scene_key_help(i));
       return 0;
     case 'h': usage(stdout); return 0;
     case 'V':
@@ -210,8 +221,8 @@ static int run(int argc, char **argv, strlist sets, strlist sweeps) {
   }
   int st = optind < argc ? ic_scene_read_file(sc, argv[optind]) : ic_scene_load_default(sc);
   int bad = 0;
-  if (st == IC_OK) st = apply_assignments(sc, &sets, "-s", "VALUE", ic_scene_set, &bad);
-  if (st == IC_OK && !bad) st = apply_assignments(sc, &sweeps, "--sweep", "LIST", ic_scene_add_sweep, &bad);
+  if (st == IC_OK) st = apply_assignments(sc, &sets, "-s", "VALUE", set_cli, &bad);
+  if (st == IC_OK && !bad) st = apply_assignments(sc, &sweeps, "--sweep", "LIST", sweep_cli, &bad);
   if (bad) {
     ic_scene_free(sc);
     return EXIT_USAGE;

@@ -135,16 +135,16 @@ static int mg_parse_number(char **pp, double *v, const char *path, size_t line,
 {
   char *p = mg_skip_space(*pp), *end;
   if (*p == '\0')
-    return mg_fail(msg, msglen, IC_EINVAL, "%s:%zu: missing %s (two columns expected: x1 value)",
+    return mg_fail(msg, msglen, IC_EINVAL, "%s:%zu: missing %s (two columns expected: x1 value, in metres)",
                    path, line, what);
-  size_t tok = strcspn(p, " \t\r\n\v\f");
+  size_t tok = strcspn(p, " \t\r\n\v\f,");
   int show = (int)(tok > 32 ? 32 : tok);
   errno = 0;
   *v = strtod(p, &end);
-  if (end == p || (*end != '\0' && !mg_is_space(*end)))
-    return mg_fail(msg, msglen, IC_EINVAL, "%s:%zu: %s is not a number: '%.*s'%s", path, line,
+  if (end == p || (*end != '\0' && !mg_is_space(*end) && *end != ','))
+    return mg_fail(msg, msglen, IC_EINVAL, "%s:%zu: %s is not a number (metres expected): '%.*s'%s", path, line,
                    what, show, p,
-                   end != p ? " (columns must be separated by blanks or tabs)" : "");
+                   end != p ? " (columns must be separated by blanks, tabs or a comma)" : "");
   if (!isfinite(*v) || (errno == ERANGE && fabs(*v) == HUGE_VAL))
     return mg_fail(msg, msglen, IC_EINVAL, "%s:%zu: %s '%.*s' is not a finite number", path,
                    line, what, show, p);
@@ -205,6 +205,34 @@ static long mg_read_line(FILE *f, char *buf)
   return nul ? -3 : (long)n;
 }
 
+/* For a length that is off by a power of ten from what it should be (ratio = given /
+ * expected): " (in micrometres? multiply by 1e-6)" and the like, else "". Tables are in
+ * metres, and a table copied from a profilometer is usually in micrometres. */
+static const char *mg_scale_hint(double ratio)
+{
+  static const struct {
+    double f;
+    const char *text;
+  } h[] = {{1e6, "; the table looks like micrometres: multiply its values by 1e-6?"},
+           {1e3, "; the table looks like millimetres: multiply its values by 1e-3?"},
+           {1e9, "; the table looks like nanometres: multiply its values by 1e-9?"}};
+  for (size_t i = 0; i < sizeof h / sizeof *h; i++)
+    if (ratio > h[i].f / 3.0 && ratio < h[i].f * 3.0)
+      return h[i].text;
+  return "";
+}
+
+/* A profile maximum above H: the scale (micrometres first, the usual unit of a
+ * profilometer) that would put it between 1e-4 H and H. */
+static const char *mg_depth_hint(double hmax, double H)
+{
+  static const double f[] = {1e-6, 1e-3, 1e-9};
+  for (size_t i = 0; i < sizeof f / sizeof *f; i++)
+    if (hmax * f[i] < H && hmax * f[i] > 1e-4 * H)
+      return mg_scale_hint(1.0 / f[i]);
+  return "";
+}
+
 int mg_table_read(const char *path, mg_table *out, char *msg, size_t msglen)
 {
   if (!out)
@@ -223,7 +251,7 @@ int mg_table_read(const char *path, mg_table *out, char *msg, size_t msglen)
   }
 
   char line[MG_LINE_MAX];
-  size_t cap = 0, lineno = 0, first_line = 0, last_line = 0;
+  size_t cap = 0, lineno = 0, first_line = 0, last_line = 0, header_line = 0;
   int st = IC_OK;
   for (;;) {
     errno = 0;
@@ -248,8 +276,21 @@ int mg_table_read(const char *path, mg_table *out, char *msg, size_t msglen)
     if (*p == '\0')
       continue;
     double x, y;
+    /* A first line that does not start with a number is a header ("x,h" or "x1 h0"), as
+     * spreadsheets and CSV writers put one; only one, and only before the data. */
+    if (out->n == 0 && !header_line) {
+      char *e;
+      (void)strtod(p, &e);
+      if (e == p) {
+        header_line = lineno;
+        continue;
+      }
+    }
     if ((st = mg_parse_number(&p, &x, path, lineno, "x1", msg, msglen)) != IC_OK)
       goto done;
+    p = mg_skip_space(p);
+    if (*p == ',') /* CSV: the comma is the separator, blanks around it are allowed */
+      p++;
     if ((st = mg_parse_number(&p, &y, path, lineno, "value", msg, msglen)) != IC_OK)
       goto done;
     p = mg_skip_space(p);
@@ -598,9 +639,10 @@ static int mg_geom_build(const mg_surface *s, mg_geom *G, char *msg, size_t msgl
     G->l = 1.0;
   if (G->has_prof && mg_rel_differ(G->prof.span, G->l, MG_PERIOD_RTOL)) {
     st = mg_fail(msg, msglen, IC_EINVAL,
-                 "surface.table: spans %.12g (x1 from %.12g to %.12g), but surface.period = "
-                 "%.12g; the table must cover exactly one period",
-                 G->prof.span, G->prof.x0, G->prof.x0 + G->prof.span, G->l);
+                 "surface.table: spans %.12g m (x1 from %.12g m to %.12g m), but surface.period = "
+                 "%.12g m; the table must cover exactly one period%s",
+                 G->prof.span, G->prof.x0, G->prof.x0 + G->prof.span, G->l,
+                 mg_scale_hint(G->prof.span / G->l));
     mg_geom_free(G);
     return st;
   }
@@ -635,8 +677,8 @@ static int mg_geom_build(const mg_surface *s, mg_geom *G, char *msg, size_t msgl
     if (!(G->H > G->hmax)) {
       mg_geom_free(G);
       return mg_fail(msg, msglen, IC_EINVAL,
-                     "surface.H = %g: layer depth must exceed the profile's maximum %g (2A)", G->H,
-                     G->hmax);
+                     "surface.H = %g m: layer depth must exceed the profile's maximum %g m (2A)",
+                     G->H, G->hmax);
     }
     break;
   case MG_PROFILE_TABLE: {
@@ -649,9 +691,9 @@ static int mg_geom_build(const mg_surface *s, mg_geom *G, char *msg, size_t msgl
     if (!(G->H > G->hmax)) {
       mg_geom_free(G);
       return mg_fail(msg, msglen, IC_EINVAL,
-                     "surface.H = %g: layer depth must exceed the profile's maximum %g (maximum "
-                     "of the surface.table spline)",
-                     G->H, G->hmax);
+                     "surface.H = %g m: layer depth must exceed the profile's maximum %g m "
+                     "(maximum of the surface.table spline; table values are in metres)%s",
+                     G->H, G->hmax, mg_depth_hint(G->hmax, G->H));
     }
     break;
   }

@@ -49,6 +49,28 @@ static int missing(const ic_scene *sc, char *msg, size_t len, ic_key k, const ch
   return ic_scene_fail(sc, msg, len, k, "missing key (%s)", why);
 }
 
+/* Missing keys are gathered and reported in one message, so a scene missing several
+ * is fixed in one round (one key keeps the single-key message). */
+typedef struct {
+  ic_key k[8];
+  const char *why[8];
+  int n;
+} missing_set;
+
+static void miss(missing_set *m, ic_key k, const char *why) {
+  if (m->n < 8) m->k[m->n] = k, m->why[m->n++] = why;
+}
+
+static int report_missing(const ic_scene *sc, char *msg, size_t len, const missing_set *m) {
+  if (m->n == 1) return missing(sc, msg, len, m->k[0], m->why[0]);
+  size_t n = (size_t)snprintf(msg, len, "%s%smissing keys:", sc->name ? sc->name : "",
+                              sc->name ? ": " : "");
+  for (int i = 0; i < m->n && n < len; i++)
+    n += (size_t)snprintf(msg + n, len - n, "%s %s (%s)", i ? ";" : "", ic_scene_name(m->k[i]),
+                          m->why[i]);
+  return IC_EINVAL;
+}
+
 static int conflict(const ic_scene *sc, char *msg, size_t len, ic_key k, ic_key other,
                     const char *why) {
   const ic_value *o = &sc->v[other];
@@ -137,8 +159,16 @@ int ic_plan_make(const ic_scene *sc, ic_plan *p, char *msg, size_t len) {
   p->physical = 1;
   if (active(&c, IC_K_MATERIAL_E) && active(&c, IC_K_MATERIAL_MU))
     return conflict(sc, msg, len, IC_K_MATERIAL_MU, IC_K_MATERIAL_E, "give E or mu, not both");
-  if (!active(&c, IC_K_MATERIAL_NU))
-    return missing(sc, msg, len, IC_K_MATERIAL_NU, "Poisson's ratio is needed in physical units");
+  {
+    missing_set m = {0};
+    if (!active(&c, IC_K_MATERIAL_NU)) miss(&m, IC_K_MATERIAL_NU, "Poisson's ratio is needed in physical units");
+    if (!active(&c, IC_K_MATERIAL_MU) && !active(&c, IC_K_MATERIAL_E))
+      miss(&m, IC_K_MATERIAL_E, "material.E or material.mu is needed");
+    if (!active(&c, IC_K_PUNCH_R)) miss(&m, IC_K_PUNCH_R, "the cylinder radius is needed in physical units");
+    if (!active(&c, IC_K_LOAD_A0) && !active(&c, IC_K_LOAD_P))
+      miss(&m, IC_K_LOAD_P, "load.P (full problem) or load.a0 (simplified)");
+    if (m.n) return report_missing(sc, msg, len, &m);
+  }
   p->nu = ic_scene_num(sc, IC_K_MATERIAL_NU);
   if (active(&c, IC_K_MATERIAL_MU)) {
     p->mu = ic_scene_num(sc, IC_K_MATERIAL_MU);
@@ -191,13 +221,15 @@ int ic_plan_make(const ic_scene *sc, ic_plan *p, char *msg, size_t len) {
       p->model = IC_MODEL_TWO_PARAMETER;
       s->profile = prof == IC_PROFILE_SINE ? MG_PROFILE_SINE
                    : prof == IC_PROFILE_TRIANGLE ? MG_PROFILE_TRIANGLE : MG_PROFILE_TABLE;
+      missing_set m = {0};
       if (prof != IC_PROFILE_TABLE) {
         if (!active(&c, IC_K_SURFACE_AMPLITUDE))
-          return missing(sc, msg, len, IC_K_SURFACE_AMPLITUDE, "the profile needs its amplitude A");
-        s->amplitude = ic_scene_num(sc, IC_K_SURFACE_AMPLITUDE);
-        if (!active(&c, IC_K_SURFACE_PERIOD))
-          return missing(sc, msg, len, IC_K_SURFACE_PERIOD, "the profile needs its period l");
+          miss(&m, IC_K_SURFACE_AMPLITUDE, "the profile needs its amplitude A");
+        if (!active(&c, IC_K_SURFACE_PERIOD)) miss(&m, IC_K_SURFACE_PERIOD, "the profile needs its period l");
       }
+      if (!active(&c, IC_K_SURFACE_H)) miss(&m, IC_K_SURFACE_H, "the layer depth H is needed");
+      if (m.n) return report_missing(sc, msg, len, &m);
+      if (prof != IC_PROFILE_TABLE) s->amplitude = ic_scene_num(sc, IC_K_SURFACE_AMPLITUDE);
       s->period = active(&c, IC_K_SURFACE_PERIOD) ? ic_scene_num(sc, IC_K_SURFACE_PERIOD) : 0.0;
       if (!active(&c, IC_K_SURFACE_H))
         return missing(sc, msg, len, IC_K_SURFACE_H, "the layer depth H is needed");
@@ -265,6 +297,35 @@ finish:
                          p->disc->name, p->disc->n_min, p->disc->n_max);
   }
   return IC_OK;
+}
+
+/* Keys the user set that this scene makes irrelevant: a warning each, not an error (a
+ * scene may keep them for the next run), but not silence either. */
+void ic_plan_warn_unused(const ic_scene *sc, const ic_plan *p, ic_result *r) {
+  int prof = ic_scene_has(sc, IC_K_SURFACE_PROFILE) ? ic_scene_choice(sc, IC_K_SURFACE_PROFILE) : IC_PROFILE_NONE;
+  for (int k = 0; k < IC_NKEYS; k++) {
+    if (!ic_scene_user_set(sc, (ic_key)k)) continue;
+    const char *why = NULL;
+    if (p->physical && !p->averaging && in_section((ic_key)k, "surface") && k != IC_K_SURFACE_PROFILE)
+      why = "the surface is plane (surface.profile = none)";
+    else if (p->averaging && k == IC_K_SURFACE_AMPLITUDE && prof == IC_PROFILE_TABLE)
+      why = "surface.profile = table takes h0 from surface.table";
+    else if (p->averaging && k == IC_K_SURFACE_TABLE && prof != IC_PROFILE_TABLE)
+      why = "surface.profile is not table";
+    else if (p->averaging && k == IC_K_SURFACE_SHAPE_TABLE && p->surface.shape != MG_SHAPE_TABLE)
+      why = "surface.shape is not table";
+    else if (p->averaging && k == IC_K_SURFACE_DECAY_GAMMA && p->surface.decay != MG_DECAY_SINH)
+      why = "surface.decay is not sinh";
+    else if (k == IC_K_OUTPUT_POINTS && !p->pressure)
+      why = "output.pressure is off";
+    else if (k == IC_K_SOLVER_N_MAX && p->n_fixed)
+      why = "solver.n fixes the resolution";
+    else if (k == IC_K_SOLVER_NONLINEAR && p->problem != IC_PROBLEM_FULL)
+      why = "only the full problem (load.P given) is nonlinear";
+    if (why)
+      ic_result_warn(r, "%s: %s = %s has no effect: %s", sc->v[k].where ? sc->v[k].where : "<scene>",
+                     ic_scene_name((ic_key)k), sc->v[k].text ? sc->v[k].text : "", why);
+  }
 }
 
 void ic_plan_release(ic_plan *p) {

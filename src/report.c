@@ -6,6 +6,7 @@
 #include <string.h>
 
 #include "result.h"
+#include "util.h"
 
 static const char *problem_name(const ic_result *r) {
   return r->plan.problem == IC_PROBLEM_FULL ? "full" : "simplified";
@@ -105,8 +106,9 @@ int ic_result_get(const ic_result *r, const char *name, double *value) {
 }
 
 static void json_num(FILE *f, double v) {
+  char buf[32];
   if (isfinite(v))
-    fprintf(f, "%.17g", v);
+    fputs(ic_format_double(buf, sizeof buf, v), f);
   else
     fputs("null", f);
 }
@@ -193,6 +195,23 @@ static void write_json(const ic_result *r, FILE *f) {
       fprintf(f, "%s[%.17g, %.17g]", i ? ", " : "", s, ps);
     }
     fputs("]", f);
+    if (r->plan.physical) { /* the same points in SI units, as the TSV table gives them */
+      fputs(",\n  \"pressure_physical\": {\"x_m\": [", f);
+      for (size_t i = 0; i < r->plan.points; i++) {
+        double s, ps;
+        pressure_point(r, i, &s, &ps);
+        fputs(i ? ", " : "", f);
+        json_num(f, s * r->a0);
+      }
+      fputs("], \"p_Pa\": [", f);
+      for (size_t i = 0; i < r->plan.points; i++) {
+        double s, ps;
+        pressure_point(r, i, &s, &ps);
+        fputs(i ? ", " : "", f);
+        json_num(f, ps * r->P / r->a0);
+      }
+      fputs("]}", f);
+    }
   }
   fputs("\n}\n", f);
 }
@@ -256,6 +275,8 @@ static void write_text(const ic_result *r, FILE *f) {
   if (r->have_nonlinear && p->bracket)
     fprintf(f, "  Brent            %d iterations\n", r->nl.bracket_iterations);
   fprintf(f, "  time             %.3g s\n", r->time_s);
+  /* the report stands on its own: a file written with -o keeps what stderr showed */
+  for (size_t i = 0; i < r->nwarnings; i++) fprintf(f, "  warning          %s\n", r->warnings[i]);
   if (p->pressure) {
     fputs(p->physical ? "  x (m)             p (Pa)\n" : "  s                 p*\n", f);
     for (size_t i = 0; i < p->points; i++) {

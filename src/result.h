@@ -95,6 +95,8 @@ size_t ic_result_collect(const ic_result *r, ic_named *out, size_t cap);
 /* Build the plan from the scene (validation of cross-key rules). */
 int ic_plan_make(const ic_scene *sc, ic_plan *plan, char *msg, size_t msglen);
 void ic_plan_release(ic_plan *plan);
+/* Warn (ic_result_warn) about keys the user set that the plan leaves unused. */
+void ic_plan_warn_unused(const ic_scene *sc, const ic_plan *plan, ic_result *r);
 /* Contact-assumption and model-premise checks after a solve (checks.c). */
 void ic_checks_run(ic_result *r);
 void ic_result_warn(ic_result *r, const char *fmt, ...)

@@ -14,6 +14,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <strings.h>
 
 #include "scene.h"
 #include "util.h"
@@ -104,6 +105,19 @@ const char *ic_scene_key_name(size_t i) { return i < IC_NKEYS ? keys[i].name : N
 
 const char *ic_scene_key_help(size_t i) { return i < IC_NKEYS ? keys[i].help : NULL; }
 
+const char *ic_scene_key_unit(size_t i) { return i < IC_NKEYS ? keys[i].unit : NULL; }
+
+const char *ic_scene_key_choices(size_t i, size_t j) {
+  if (i >= IC_NKEYS || !keys[i].choices) return NULL;
+  for (size_t c = 0; keys[i].choices[c]; c++)
+    if (c == j) return keys[i].choices[c];
+  return NULL;
+}
+
+const char *ic_scene_choice_name(ic_key k, int choice) {
+  return ic_scene_key_choices((size_t)k, (size_t)choice);
+}
+
 int ic_scene_new(ic_scene **out) {
   *out = calloc(1, sizeof **out);
   return *out ? IC_OK : IC_ENOMEM;
@@ -169,25 +183,57 @@ static size_t edit_distance(const char *a, const char *b) {
   return d[la][lb];
 }
 
-/* Closest known key, or NULL if nothing is near (within a third of the length). */
-static const char *suggest_key(const char *name) {
-  const char *best = NULL;
-  size_t bd = 99;
-  for (int k = 0; k < IC_NKEYS; k++) {
-    size_t d = edit_distance(name, keys[k].name);
-    /* also compare the part after the dot: "[model] alfa0" -> model.alpha0 */
-    const char *dot = strchr(keys[k].name, '.');
-    const char *ndot = strchr(name, '.');
-    if (dot && ndot) {
-      size_t d2 = edit_distance(ndot + 1, dot + 1) + 2;
+/* The likely keys for a misspelt name, written into buf as "a", "a or b" or "a, b or c"
+ * (empty: nothing near).  In order of trust: the part after the dot matching a key's
+ * exactly ("P" -> load.P: a key written without its section), a prefix of a key or
+ * of the part after its dot ("surface.amp" -> surface.amplitude; several when the
+ * prefix is ambiguous), then the nearest by edit distance, within a third of the length. */
+static const char *suggest_keys(const char *name, char *buf, size_t len) {
+  int cand[IC_NKEYS], nc = 0;
+  size_t nl = strlen(name);
+  const char *ndot = strchr(name, '.');
+  buf[0] = '\0';
+  if (!nl) return NULL;
+  for (int pass = 0; pass < 2 && nc == 0; pass++) /* exact tail, then prefixes */
+    for (int k = 0; k < IC_NKEYS; k++) {
+      const char *dot = strchr(keys[k].name, '.');
+      const char *tail = ndot ? ndot + 1 : name;
+      int sec_ok = !ndot || ((size_t)(dot - keys[k].name) == (size_t)(ndot - name) &&
+                             !strncasecmp(keys[k].name, name, (size_t)(ndot - name)));
+      int hit = pass == 0 ? sec_ok && !strcasecmp(dot + 1, tail)
+                          : *tail && sec_ok && !strncasecmp(dot + 1, tail, strlen(tail));
+      if (!ndot && pass == 1 && !hit) /* "materialE": a prefix of the whole name */
+        hit = !strncasecmp(keys[k].name, name, nl) && nl > 2;
+      if (hit && nc < 3) cand[nc++] = k;
+    }
+  if (nc == 0) {
+    size_t bd = 99;
+    int best = -1;
+    for (int k = 0; k < IC_NKEYS; k++) {
+      size_t d = edit_distance(name, keys[k].name);
+      /* also compare the part after the dot: "[model] alfa0" -> model.alpha0,
+       * and a name without a section against every key's tail */
+      const char *dot = strchr(keys[k].name, '.');
+      size_t d2 = ndot ? edit_distance(ndot + 1, dot + 1) + 2 : edit_distance(name, dot + 1);
       if (d2 < d) d = d2;
+      if (d < bd) bd = d, best = k;
     }
-    if (d < bd) {
-      bd = d;
-      best = keys[k].name;
-    }
+    size_t ref = ndot ? nl : nl + 2;
+    if (best >= 0 && bd <= ref / 3 + 1) cand[nc++] = best;
   }
-  return bd <= strlen(name) / 3 + 1 ? best : NULL;
+  size_t n = 0;
+  for (int i = 0; i < nc && n < len; i++)
+    n += (size_t)snprintf(buf + n, len - n, "%s%s", i == 0 ? "" : i + 1 < nc ? ", " : " or ",
+                          keys[cand[i]].name);
+  return nc ? buf : NULL;
+}
+
+/* " (did you mean X?)" or "" */
+static const char *did_you_mean(const char *name, char *buf, size_t len) {
+  char keysbuf[200];
+  if (!suggest_keys(name, keysbuf, sizeof keysbuf)) return "";
+  snprintf(buf, len, " (did you mean %s?)", keysbuf);
+  return buf;
 }
 
 static int find_key(const char *name) {
@@ -304,10 +350,12 @@ static int assign(ic_scene *sc, int k, const char *text, ic_origin origin, const
 
 static char *trim(char *s);
 
-int ic_scene_set(ic_scene *sc, const char *section_key, const char *value) {
+int ic_scene_set_origin(ic_scene *sc, const char *section_key, const char *value,
+                        const char *origin) {
   sc->msg[0] = '\0';
+  if (!origin || !*origin) origin = "ic_scene_set";
   /* Blanks around the key and the value are ignored, as in a scene file
-   * ("-s 'material.E = 210e9'"); messages read "-s: section.key = value: ...". */
+   * ("-s 'material.E = 210e9'"); messages read "ORIGIN: section.key = value: ...". */
   char *kbuf = ic_strdup(section_key), *vbuf = ic_strdup(value);
   if (!kbuf || !vbuf) {
     free(kbuf);
@@ -317,16 +365,21 @@ int ic_scene_set(ic_scene *sc, const char *section_key, const char *value) {
   const char *key = trim(kbuf), *val = trim(vbuf);
   int st = IC_EINVAL, k = find_key(key);
   if (k < 0) {
-    const char *s = suggest_key(key);
-    snprintf(sc->msg, sizeof sc->msg, "-s: %s = %s: unknown key%s%s%s", key, val,
-             s ? " (did you mean " : "", s ? s : "", s ? "?)" : "");
+    char dym[260];
+    snprintf(sc->msg, sizeof sc->msg, "%s: %s = %s: unknown key%s", origin, key, val,
+             did_you_mean(key, dym, sizeof dym));
   } else if (!*val)
-    snprintf(sc->msg, sizeof sc->msg, "-s: %s = : missing value", key);
+    snprintf(sc->msg, sizeof sc->msg, "%s: %s = : missing value", origin, key);
   else
-    st = assign(sc, k, val, IC_ORIGIN_OVERRIDE, "-s");
+    st = assign(sc, k, val, IC_ORIGIN_OVERRIDE, origin);
   free(kbuf);
   free(vbuf);
   return st;
+}
+
+/* A library caller is not the CLI's -s: its messages name the call. */
+int ic_scene_set(ic_scene *sc, const char *section_key, const char *value) {
+  return ic_scene_set_origin(sc, section_key, value, "ic_scene_set");
 }
 
 /* ----------------------------------------------------------------- sweeps */
@@ -370,6 +423,11 @@ static double *parse_list(const char *list, size_t *count, char *why, size_t why
     for (size_t i = 0; i < n; i++) {
       double t = n > 1 ? (double)i / (double)(n - 1) : 0.0;
       v[i] = logscale ? exp(log(a) + t * (log(b) - log(a))) : a + t * (b - a);
+      /* to 15 digits: 1e2:1e8:7:log gives 10000, not 10000.00000000001, and 0:2:41 gives
+       * 0.05 as the user would write it (a change of at most 5e-16 relative) */
+      char d[32];
+      snprintf(d, sizeof d, "%.15g", v[i]);
+      v[i] = strtod(d, NULL);
     }
     v[0] = a; /* the ends exactly, not by rounding */
     if (n > 1) v[n - 1] = b;
@@ -410,13 +468,51 @@ static double *parse_list(const char *list, size_t *count, char *why, size_t why
   return v;
 }
 
+/* A choice key's sweep list: words between commas, each one of the key's choices;
+ * the values are the choice indices. */
+static double *parse_words(const key_info *ki, const char *list, size_t *count, char *why,
+                           size_t whylen) {
+  char buf[1024];
+  if (strlen(list) >= sizeof buf) {
+    snprintf(why, whylen, "list too long");
+    return NULL;
+  }
+  if (strchr(list, ':')) {
+    snprintf(why, whylen, "a choice key is swept over a list of its values (a,b,c), not a range");
+    return NULL;
+  }
+  strcpy(buf, list);
+  size_t cap = 1;
+  for (const char *c = buf; *c; c++) cap += *c == ',';
+  double *v = malloc(cap * sizeof *v);
+  if (!v) return NULL;
+  *count = 0;
+  for (char *t = buf;;) {
+    char *comma = strchr(t, ',');
+    if (comma) *comma = '\0';
+    char *w = trim(t);
+    ic_value tmp = {0};
+    char r2[400];
+    if (!*w || convert(ki, w, &tmp, r2, sizeof r2)) {
+      snprintf(why, whylen, "'%s': %s", w, *w ? r2 : "empty item (expected a,b,c)");
+      free(v);
+      return NULL;
+    }
+    v[(*count)++] = tmp.choice;
+    if (!comma) break;
+    t = comma + 1;
+  }
+  return v;
+}
+
 static int add_sweep(ic_scene *sc, const char *key, const char *list, const char *where) {
   int k = find_key(key);
-  if (k < 0 || !ic_scene_key_numeric((ic_key)k)) {
-    const char *sug = k < 0 ? suggest_key(key) : NULL;
-    snprintf(sc->msg, sizeof sc->msg, "%s: sweep %s = %s: %s%s%s%s", where, key, list,
-             k < 0 ? "unknown key" : "not a numeric key", sug ? " (did you mean " : "",
-             sug ? sug : "", sug ? "?)" : "");
+  int choice = k >= 0 && keys[k].type == T_CHOICE;
+  if (k < 0 || (!ic_scene_key_numeric((ic_key)k) && !choice)) {
+    char dym[260];
+    snprintf(sc->msg, sizeof sc->msg, "%s: sweep %s = %s: %s%s", where, key, list,
+             k < 0 ? "unknown key" : "not a numeric or choice key",
+             k < 0 ? did_you_mean(key, dym, sizeof dym) : "");
     return IC_EINVAL;
   }
   for (size_t i = 0; i < sc->nsweeps; i++)
@@ -430,9 +526,10 @@ static int add_sweep(ic_scene *sc, const char *key, const char *list, const char
              IC_MAX_SWEEPS);
     return IC_EINVAL;
   }
-  char why[300] = "out of memory";
+  char why[600] = "out of memory";
   size_t count;
-  double *v = parse_list(list, &count, why, sizeof why);
+  double *v = choice ? parse_words(&keys[k], list, &count, why, sizeof why)
+                     : parse_list(list, &count, why, sizeof why);
   if (!v) {
     snprintf(sc->msg, sizeof sc->msg, "%s: sweep %s = %s: %s", where, key, list, why);
     return IC_EINVAL;
@@ -446,10 +543,10 @@ static int add_sweep(ic_scene *sc, const char *key, const char *list, const char
     return IC_EINVAL;
   }
   /* every value must pass the key's own validation */
-  for (size_t i = 0; i < count; i++) {
+  for (size_t i = 0; i < count && !choice; i++) {
     ic_value tmp = {0};
     char text[64], r2[400];
-    snprintf(text, sizeof text, "%.17g", v[i]);
+    ic_format_double(text, sizeof text, v[i]);
     if (convert(&keys[k], text, &tmp, r2, sizeof r2)) {
       snprintf(sc->msg, sizeof sc->msg, "%s: sweep %s = %s: value %s %s", where, key, list, text, r2);
       free(v);
@@ -458,6 +555,7 @@ static int add_sweep(ic_scene *sc, const char *key, const char *list, const char
   }
   ic_sweep_axis *ax = &sc->sweeps[sc->nsweeps];
   ax->key = (ic_key)k;
+  ax->choice = choice;
   ax->values = v;
   ax->count = count;
   if (!(ax->where = ic_strdup(where))) {
@@ -468,12 +566,18 @@ static int add_sweep(ic_scene *sc, const char *key, const char *list, const char
   return IC_OK;
 }
 
-int ic_scene_add_sweep(ic_scene *sc, const char *section_key, const char *list) {
+int ic_scene_add_sweep_origin(ic_scene *sc, const char *section_key, const char *list,
+                              const char *origin) {
   sc->msg[0] = '\0';
   char k[300], l[1024];
   snprintf(k, sizeof k, "%s", section_key);
   snprintf(l, sizeof l, "%s", list);
-  return add_sweep(sc, trim(k), trim(l), "--sweep"); /* blanks as in scene files */
+  /* blanks as in scene files */
+  return add_sweep(sc, trim(k), trim(l), origin && *origin ? origin : "ic_scene_add_sweep");
+}
+
+int ic_scene_add_sweep(ic_scene *sc, const char *section_key, const char *list) {
+  return ic_scene_add_sweep_origin(sc, section_key, list, "ic_scene_add_sweep");
 }
 
 size_t ic_scene_sweep_count(const ic_scene *sc) { return sc->nsweeps; }
@@ -612,9 +716,9 @@ static int parse_text(ic_scene *sc, const char *text, size_t len, const char *na
     }
     int k = find_key(full);
     if (k < 0) {
-      const char *sug = suggest_key(full);
-      snprintf(sc->msg, sizeof sc->msg, "%s:%zu: %s = %s: unknown key%s%s%s", name, lineno, full,
-               val, sug ? " (did you mean " : "", sug ? sug : "", sug ? "?)" : "");
+      char dym[260];
+      snprintf(sc->msg, sizeof sc->msg, "%s:%zu: %s = %s: unknown key%s", name, lineno, full,
+               val, did_you_mean(full, dym, sizeof dym));
       return IC_EINVAL;
     }
     if (seen[k]) {

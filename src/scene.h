@@ -59,6 +59,7 @@ typedef struct {
   ic_key key;
   double *values;
   size_t count;
+  int choice;  /* a choice key: values are indices into its choice list */
   char *where; /* "file:line" or "--sweep" */
 } ic_sweep_axis;
 
@@ -88,8 +89,10 @@ int ic_scene_fail(const ic_scene *sc, char *msg, size_t len, ic_key k, const cha
 
 /* A deep copy (sweeps included). */
 int ic_scene_clone(const ic_scene *sc, ic_scene **out);
-/* Is k a numeric key (can be swept)? */
+/* Is k a numeric key (can be swept over ranges)? */
 int ic_scene_key_numeric(ic_key k);
+/* The name of choice number `choice` of a choice key (NULL if none). */
+const char *ic_scene_choice_name(ic_key k, int choice);
 
 /* Choice lists (index = value of ic_scene_choice). */
 enum { IC_METHOD_AUTO = 0, IC_METHOD_SPECTRAL, IC_METHOD_PAPER, IC_METHOD_ENRICHED };

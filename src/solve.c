@@ -461,6 +461,7 @@ int ic_solve_hinted(const ic_scene *sc, const ic_hint *hint, ic_result **out) {
   int st = ic_plan_make(sc, p, r->msg, sizeof r->msg);
   r->stages |= IC_STAGE_SCENE | IC_STAGE_PARAMETERS;
   if (st) goto fail;
+  ic_plan_warn_unused(sc, p, r);
   if (p->averaging) {
     double ta = ic_clock();
     char why[700] = "";

@@ -28,6 +28,45 @@ static void free_rows(row *rows, size_t n) {
   free(rows);
 }
 
+/* A swept value as the user would write it: a choice's word, or the shortest decimal
+ * that reads back as the same number. */
+static const char *swept_text(const ic_sweep_axis *ax, double v, char *buf, size_t len) {
+  if (ax->choice) {
+    const char *w = ic_scene_choice_name(ax->key, (int)v);
+    snprintf(buf, len, "%s", w ? w : "?");
+  } else
+    ic_format_double(buf, len, v);
+  return buf;
+}
+
+/* SI units of the named values (the rest are dimensionless or carry theirs: time_s). */
+static const char *value_unit(const char *name) {
+  static const struct {
+    const char *name, *unit;
+  } u[] = {{"a0", "m"},      {"a_H", "m"},       {"P", "N/m"},     {"P_H", "N/m"},
+           {"p_max", "Pa"},  {"p_H_max", "Pa"},  {"t", "N/m"},     {"k", "Pa/m"},
+           {"ell", "m"},     {"mu", "Pa"},       {"lambda", "Pa"}, {"E", "Pa"},
+           {"R", "m"}};
+  for (size_t i = 0; i < sizeof u / sizeof *u; i++)
+    if (!strcmp(u[i].name, name)) return u[i].unit;
+  return "";
+}
+
+/* A column header: the name with its unit appended, "/" spelt "_per_" so that the
+ * header stays one word for awk, gnuplot and R ("P_N_per_m", "k_Pa_per_m"). */
+static const char *header_name(const char *name, const char *unit, char *buf, size_t len) {
+  size_t n = (size_t)snprintf(buf, len, "%s", name);
+  if (!*unit) return buf;
+  const char *u = unit;
+  if (!strncmp(u, "1/", 2)) u++; /* "1/m": "_per_m" */
+  else if (n < len) n += (size_t)snprintf(buf + n, len - n, "_");
+  for (; *u && n < len; u++)
+    n += (size_t)snprintf(buf + n, len - n, "%s", *u == '/' ? "_per_" : (char[]){*u, '\0'});
+  return buf;
+}
+
+static const char *key_unit(ic_key k) { return ic_scene_key_unit((size_t)k); }
+
 static int solve_point(const ic_scene *sc, size_t idx, const ic_hint *hint, row *rw,
                        ic_result **res, char *msg, size_t msglen) {
   ic_scene *c;
@@ -44,8 +83,8 @@ static int solve_point(const ic_scene *sc, size_t idx, const ic_hint *hint, row 
   }
   for (size_t a = 0; a < sc->nsweeps && st == IC_OK; a++) {
     char text[64];
-    snprintf(text, sizeof text, "%.17g", rw->swept[a]);
-    st = ic_scene_set(c, ic_scene_name(sc->sweeps[a].key), text);
+    swept_text(&sc->sweeps[a], rw->swept[a], text, sizeof text);
+    st = ic_scene_set_origin(c, ic_scene_name(sc->sweeps[a].key), text, sc->sweeps[a].where);
     if (wl < sizeof where)
       wl += (size_t)snprintf(where + wl, sizeof where - wl, "%s%s = %s", a ? ", " : "",
                              ic_scene_name(sc->sweeps[a].key), text);
@@ -109,10 +148,21 @@ static void sample_pressure(const ic_result *r, row *rw) {
 }
 
 static void put_num(FILE *f, double v, int json) {
+  char buf[32];
   if (isfinite(v))
-    fprintf(f, "%.17g", v);
+    fputs(ic_format_double(buf, sizeof buf, v), f);
   else
     fputs(json ? "null" : "NA", f);
+}
+
+static void put_swept(FILE *f, const ic_sweep_axis *ax, double v, int json) {
+  char buf[64];
+  if (ax->choice && json)
+    fprintf(f, "\"%s\"", swept_text(ax, v, buf, sizeof buf));
+  else if (ax->choice)
+    fputs(swept_text(ax, v, buf, sizeof buf), f);
+  else
+    put_num(f, v, json);
 }
 
 int ic_sweep_write(const ic_scene *sc, FILE *f, ic_format format, ic_progress_fn progress,
@@ -163,7 +213,7 @@ int ic_sweep_write(const ic_scene *sc, FILE *f, ic_format format, ic_progress_fn
       fputs("  {", f);
       for (size_t a = 0; a < sc->nsweeps; a++) {
         fprintf(f, "%s\"%s\": ", a ? ", " : "", ic_scene_name(sc->sweeps[a].key));
-        put_num(f, rows[i].swept[a], 1);
+        put_swept(f, &sc->sweeps[a], rows[i].swept[a], 1);
       }
       for (size_t c = 0; c < ncols; c++)
         if (rows[i].vals[c].present) {
@@ -187,9 +237,12 @@ int ic_sweep_write(const ic_scene *sc, FILE *f, ic_format format, ic_progress_fn
     }
     fputs("]}\n", f);
   } else if (format == IC_FORMAT_TSV) {
-    for (size_t a = 0; a < sc->nsweeps; a++) fprintf(f, "%s%s", a ? "\t" : "", ic_scene_name(sc->sweeps[a].key));
+    char hb[96];
+    for (size_t a = 0; a < sc->nsweeps; a++)
+      fprintf(f, "%s%s", a ? "\t" : "",
+              header_name(ic_scene_name(sc->sweeps[a].key), key_unit(sc->sweeps[a].key), hb, sizeof hb));
     for (size_t c = 0; c < ncols; c++)
-      if (used[c]) fprintf(f, "\t%s", names[c].name);
+      if (used[c]) fprintf(f, "\t%s", header_name(names[c].name, value_unit(names[c].name), hb, sizeof hb));
     fputs("\twarnings", f);
     if (pressure) fputs(physical ? "\tx_m\tp_Pa\tp_hertz_Pa" : "\ts\tp_star\tp_star_hertz", f);
     fputc('\n', f);
@@ -197,7 +250,7 @@ int ic_sweep_write(const ic_scene *sc, FILE *f, ic_format format, ic_progress_fn
       for (size_t k = 0; k < (pressure ? points : 1); k++) {
         for (size_t a = 0; a < sc->nsweeps; a++) {
           if (a) fputc('\t', f);
-          put_num(f, rows[i].swept[a], 0);
+          put_swept(f, &sc->sweeps[a], rows[i].swept[a], 0);
         }
         for (size_t c = 0; c < ncols; c++)
           if (used[c]) {
@@ -209,25 +262,42 @@ int ic_sweep_write(const ic_scene *sc, FILE *f, ic_format format, ic_progress_fn
         fputc('\n', f);
       }
   } else {
-    static const char *const show[] = {"lam", "P_over_PH", "a0_over_aH", "a0", "p_max", "n",
-                                       "error_estimate.lam", "time_s"};
+    /* one format per column: fixed decimals for the ratios, a fixed number of
+     * significant digits in exponent form for dimensional values, estimates and times */
+    static const struct {
+      const char *name, *fmt;
+    } show[] = {{"lam", "%-16.12f "},   {"P_over_PH", "%-16.12f "}, {"a0_over_aH", "%-16.12f "},
+                {"a0", "%-18.10e "},    {"p_max", "%-18.10e "},     {"n", "%-5.0f "},
+                {"error_estimate.lam", "%-18.1e "}, {"time_s", "%-8.2e "}};
+    static const int width[] = {16, 16, 16, 18, 18, 5, 18, 8};
+    char hb[96], vb[64];
+    size_t aw[IC_MAX_SWEEPS];
+    for (size_t a = 0; a < sc->nsweeps; a++) { /* swept columns as wide as their longest entry */
+      aw[a] = strlen(header_name(ic_scene_name(sc->sweeps[a].key), key_unit(sc->sweeps[a].key), hb, sizeof hb));
+      for (size_t i = 0; i < total; i++) {
+        size_t l = strlen(swept_text(&sc->sweeps[a], rows[i].swept[a], vb, sizeof vb));
+        if (l > aw[a]) aw[a] = l;
+      }
+    }
     fprintf(f, "impcontact: sweep of %zu points, %s problem\n", total, problem);
-    for (size_t a = 0; a < sc->nsweeps; a++) fprintf(f, "%-16s ", ic_scene_name(sc->sweeps[a].key));
+    for (size_t a = 0; a < sc->nsweeps; a++)
+      fprintf(f, "%-*s ", (int)aw[a],
+              header_name(ic_scene_name(sc->sweeps[a].key), key_unit(sc->sweeps[a].key), hb, sizeof hb));
     for (size_t k = 0; k < sizeof show / sizeof *show; k++)
       for (size_t c = 0; c < ncols; c++)
-        if (used[c] && !strcmp(names[c].name, show[k])) fprintf(f, "%-19s ", show[k]);
+        if (used[c] && !strcmp(names[c].name, show[k].name))
+          fprintf(f, "%-*s ", width[k], header_name(show[k].name, value_unit(show[k].name), hb, sizeof hb));
     fputc('\n', f);
     for (size_t i = 0; i < total; i++) {
-      for (size_t a = 0; a < sc->nsweeps; a++) fprintf(f, "%-16.9g ", rows[i].swept[a]);
+      for (size_t a = 0; a < sc->nsweeps; a++)
+        fprintf(f, "%-*s ", (int)aw[a], swept_text(&sc->sweeps[a], rows[i].swept[a], vb, sizeof vb));
       for (size_t k = 0; k < sizeof show / sizeof *show; k++)
         for (size_t c = 0; c < ncols; c++)
-          if (used[c] && !strcmp(names[c].name, show[k])) {
+          if (used[c] && !strcmp(names[c].name, show[k].name)) {
             if (!rows[i].vals[c].present)
-              fprintf(f, "%-19s ", "-");
-            else if (!strcmp(show[k], "n"))
-              fprintf(f, "%-19.0f ", rows[i].vals[c].value);
+              fprintf(f, "%-*s ", width[k], "-");
             else
-              fprintf(f, "%-19.12g ", rows[i].vals[c].value);
+              fprintf(f, show[k].fmt, rows[i].vals[c].value);
           }
       fputc('\n', f);
     }
