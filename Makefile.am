@@ -37,7 +37,7 @@ src_impcontact_LDADD = libimpcontact.la
 TEST_LIBS = libimpcontact.la $(SUNDIALS_LIBS) $(UMFPACK_LIBS) $(GSL_LIBS) -lm
 check_PROGRAMS = tests/test_microgeometry tests/test_winkler tests/test_schemes tests/test_full \
 	tests/test_checks tests/test_stress \
-	tests/test_threads
+	tests/test_threads tests/test_messages
 tests_test_microgeometry_SOURCES = tests/test_microgeometry.c
 tests_test_microgeometry_LDFLAGS = -static
 tests_test_microgeometry_LDADD = $(TEST_LIBS)
@@ -60,9 +60,11 @@ tests_test_threads_SOURCES = tests/test_threads.c tests/tap.h
 tests_test_threads_CFLAGS = $(AM_CFLAGS) -pthread
 tests_test_threads_LDFLAGS = -static -pthread
 tests_test_threads_LDADD = $(TEST_LIBS)
+tests_test_messages_SOURCES = tests/test_messages.c tests/tap.h
+tests_test_messages_LDADD = libimpcontact.la
 
 TESTS = $(check_PROGRAMS) tests/cli.sh tests/man.sh tests/bad-inputs.sh tests/install.sh tests/sweep.sh \
-	tests/fuzz-replay.sh
+	tests/fuzz-replay.sh tests/ux.sh tests/completion.sh tests/docs-check.sh tests/install-docs.sh
 LOG_DRIVER = env AM_TAP_AWK='$(AWK)' $(SHELL) $(top_srcdir)/build-aux/tap-driver.sh
 TESTS_ENVIRONMENT = IMPCONTACT=$(abs_top_builddir)/src/impcontact srcdir=$(abs_top_srcdir) \
 	TOP_BUILDDIR=$(abs_top_builddir) MAKE='$(MAKE)'; export IMPCONTACT srcdir TOP_BUILDDIR MAKE;
@@ -70,6 +72,23 @@ dist_man_MANS = man/impcontact.1 man/impcontact.5 man/libimpcontact.3
 EXTRA_DIST = tests/cli.sh tests/man.sh examples/api-example.c impcontact.pc.in README.md \
 	tests/bad-inputs.sh tests/bad-inputs.tsv tests/bad \
 	tests/install.sh tests/sweep.sh quickstart.sh bench/fig2-sweep.sh
+
+# ------------------------------------------------ theory, completion, docs-check
+# doc/theory.md goes to $(docdir); the bash completion to bash-completion's directory
+# (configure: --with-bash-completion-dir).
+dist_doc_DATA = doc/theory.md
+dist_bashcompletion_DATA = completion/impcontact
+EXTRA_DIST += tests/ux.sh tests/completion.sh tests/docs-check.sh tests/docs-table.sh \
+	tests/install-docs.sh
+# `make docs-check`: rerun every marked example output of README.md and the man pages and
+# compare (also part of `make check`); `make docs-update`: rewrite them from fresh runs.
+docs-check: src/impcontact$(EXEEXT) examples/api-example$(EXEEXT)
+	IMPCONTACT=$(abs_top_builddir)/src/impcontact srcdir=$(abs_top_srcdir) \
+	  TOP_BUILDDIR=$(abs_top_builddir) $(SHELL) $(top_srcdir)/tests/docs-check.sh
+docs-update: src/impcontact$(EXEEXT) examples/api-example$(EXEEXT)
+	IMPCONTACT=$(abs_top_builddir)/src/impcontact srcdir=$(abs_top_srcdir) \
+	  TOP_BUILDDIR=$(abs_top_builddir) $(SHELL) $(top_srcdir)/tests/docs-check.sh --update
+.PHONY: docs-check docs-update
 
 # Benchmarks are programs, not tests: `make bench` builds and runs them.
 EXTRA_PROGRAMS = bench/bench

@@ -77,5 +77,18 @@ AC_SUBST([SAN_LDFLAGS])
 WARN_CFLAGS="-Wall -Wextra -Wpedantic -Wshadow -Wstrict-prototypes -Wmissing-prototypes"
 AC_SUBST([WARN_CFLAGS])
 
+# Bash completion: where bash-completion.pc says (made relative to our prefix, so that
+# `make distcheck` and non-/usr prefixes install inside the prefix), else Debian's place.
+AC_ARG_WITH([bash-completion-dir],
+  [AS_HELP_STRING([--with-bash-completion-dir=DIR],
+    [install the bash completion into DIR (default: completionsdir of bash-completion.pc,
+     else DATADIR/bash-completion/completions)])],
+  [], [with_bash_completion_dir=yes])
+AS_IF([test "x$with_bash_completion_dir" = xyes],
+  [bashcompletiondir=`$PKG_CONFIG --define-variable=prefix='${prefix}' --define-variable=datadir='${datadir}' --variable=completionsdir bash-completion 2>/dev/null`
+   AS_IF([test -z "$bashcompletiondir"], [bashcompletiondir='${datadir}/bash-completion/completions'])],
+  [bashcompletiondir=$with_bash_completion_dir])
+AC_SUBST([bashcompletiondir])
+
 AC_CONFIG_FILES([Makefile impcontact.pc])
 AC_OUTPUT

@@ -4,7 +4,7 @@
  *  - p* >= 0 inside the contact (a tensile contact pressure means the
  *    assumed contact region is wrong);
  *  - no interpenetration just outside it: with -u2'(x) the operator of the
- *    integral equation (MATH.md §2), the gap between punch and surface obeys
+ *    integral equation (doc/theory.md §2), the gap between punch and surface obeys
  *      g'(s) = (2/pi) lam s - LHS[p*](s),  g(1) = 0,
  *    and must stay >= 0 on 1 < s <= 2 (in the units of eq. (23));
  *  - the averaged model's premises: the period l small against a0 and H.

@@ -12,10 +12,10 @@
  *   s_m   = cos((2m-1) pi/(2n+2))   (the paper prints the argument without pi).
  *
  * The paper writes the Cauchy term with the opposite sign to the right-hand
- * side; shared/MATH.md §2 checks the sign against Hertz (beta0 = 0 must give
+ * side; doc/theory.md §2 checks the sign against Hertz (beta0 = 0 must give
  * lam = 1, p* = (2/pi) sqrt(1-s^2)), which this form satisfies exactly.
  * The exponential kernel jumps at e = s, so the plain sum converges like
- * n^-2 (MATH.md §4).  Kept unchanged as the baseline.
+ * n^-2 (doc/theory.md §4).  Kept unchanged as the baseline.
  *
  * Unknown layout: x[0..n-1] = phi_k, x[n] = gamma0n, x[n+1] = lam.
  */

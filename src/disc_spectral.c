@@ -3,7 +3,7 @@
  * reduced by the problem's symmetry.
  *
  * The punch is symmetric, so p* is even: p*(s) = sqrt(1-s^2) sum_{k<K} c_k U_{2k}(s)
- * (the odd coefficients, and the paper's regularising gamma0n, vanish; MATH.md §4).
+ * (the odd coefficients, and the paper's regularising gamma0n, vanish; doc/theory.md §4).
  * With s = cos(th), p*(cos th) = sum_k c_k sin((2k+1) th), and
  *
  *   (1/pi) PV int sqrt(1-e^2) U_j(e)/(s-e) de = T_{j+1}(s)      (exact),
@@ -36,12 +36,12 @@
  * are integrated by 12-point Gauss–Legendre
  * (gsl_integration_glfixed), graded geometrically towards both ends when
  * alpha0 is below the panel's width (the kernel is then a boundary layer of
- * width alpha0, MATH.md §4).  Every factor is at most 1, so the sweeps are
+ * width alpha0, doc/theory.md §4).  Every factor is at most 1, so the sweeps are
  * stable for any alpha0, and the assembly costs O(K^2) nodes-times-modes
  * instead of O(K^3) for integrating every row separately.  Every panel's
  * integrand is analytic, so the quadrature error is at rounding level; what
  * limits the convergence is the solution itself: phi = p* / sqrt(1-s^2)
- * carries (1-s) log(1-s) terms at the edges (MATH.md §4), so lam converges
+ * carries (1-s) log(1-s) terms at the edges (doc/theory.md §4), so lam converges
  * like K^-4 (tests/test_schemes.c).
  *
  * The enriched scheme (ic_disc_enriched) adds three edge-singular functions

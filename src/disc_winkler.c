@@ -1,6 +1,6 @@
 /* src/disc_winkler.c — Winkler layer (t = 0): Chebyshev-T collocation of the integrated equation.
  *
- * The problem (shared/MATH.md §2, Winkler limit; the paper's model (18),
+ * The problem (doc/theory.md §2, Winkler limit; the paper's model (18),
  * W = p/k, with (24) and (25)):
  *
  *   (1/pi) PV int_{-1}^{1} p*(e)/(s-e) de - 2 kappa p*'(s) = (2/pi) lam s,   |s| < 1,
@@ -24,7 +24,7 @@
  * (25) that the symmetric punch makes redundant, so both edge conditions are
  * imposed as equations and the system is square for every n (without g a
  * symmetric collocation set leaves even n singular).  For the symmetric punch
- * g = 0 to rounding, like the paper's gamma0n (MATH.md §4): it is a check,
+ * g = 0 to rounding, like the paper's gamma0n (doc/theory.md §4): it is a check,
  * not an error estimate.  The kernel is integrable, (W) holds on the closed
  * interval and no PV is needed.
  *

@@ -2,7 +2,7 @@
  * equation implements (GSL style: one small table of functions per method,
  * selected by solver.method; adding a method is adding a file).
  *
- * Every method turns the simplified problem (shared/MATH.md §2–3)
+ * Every method turns the simplified problem (doc/theory.md §2–3)
  *
  *   (1/pi) PV int p*(e)/(s-e) de + coef * [kernel term] = (2/pi) lam s,
  *   int p* = 1 (24),  p*(+-1) = 0 (25)

@@ -1,6 +1,6 @@
 /* src/microgeometry.c — cell averages of the boundary micro-geometry and the layer parameters t, k (eq. 15).
  *
- * What is computed (shared/MATH.md §1, paper Sec. 3):
+ * What is computed (doc/theory.md §1, paper Sec. 3):
  *
  *   a(x1)   = int_{h0(x1)}^{H} d(x2)^2  dx2,     a33(x1) = int_{h0(x1)}^{H} d'(x2)^2 dx2
  *   <a>, <a h'>, <a h'^2>, <a33>                 (cell averages over one period l)

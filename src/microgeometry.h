@@ -1,7 +1,7 @@
 /* src/microgeometry.h — boundary micro-geometry: cell averages and the
  * microgeometry parameters t, k of the two-parameter layer (paper Sec. 3, eq. 15).
  *
- * Conventions are those of shared/MATH.md §1:
+ * Conventions are those of doc/theory.md §1:
  *   profile sine      h0(x1) = A (1 - cos(2 pi x1 / l))          (peaks on x2 = 0, valleys at 2A)
  *   profile triangle  h0 = 0 at x1 = 0, rising linearly to 2A at l/2, back to 0 at l
  *   shape sine        h(x1)  = (l / 2 pi) sin(2 pi x1 / l),  h' = cos(2 pi x1 / l)

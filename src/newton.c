@@ -1,6 +1,6 @@
 /* src/newton.c — the full problem (load given, a0 unknown) at one resolution level.
  *
- * Unknowns u = (x_0 .. x_{m-2}, rho), rho = a0/a_H; lam = rho^2 (MATH.md §3).
+ * Unknowns u = (x_0 .. x_{m-2}, rho), rho = a0/a_H; lam = rho^2 (doc/theory.md §3).
  * The layer parameters follow rho: alpha0 = Ahat/rho and coef = Chat rho^cpow
  * (beta0 = Bhat rho, or kappa = Khat/rho for Winkler), so
  *
@@ -421,7 +421,7 @@ static int solve_bracket_from(ic_level *L, const ic_scaling *sc, double rho0, do
 }
 
 /* The independent path: lam >= 1 whenever the layer adds compliance and lam -> 1
- * as rho -> 0 or inf (MATH.md §2), so a bracket grows from rho = 1. */
+ * as rho -> 0 or inf (doc/theory.md §2), so a bracket grows from rho = 1. */
 static int solve_bracket(ic_level *L, const ic_scaling *sc, double *rho_io,
                          ic_nonlinear_stats *stats, char *msg, size_t msglen) {
   return solve_bracket_from(L, sc, 1.0, 1.0, rho_io, stats, msg, msglen);

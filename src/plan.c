@@ -149,7 +149,7 @@ int ic_plan_make(const ic_scene *sc, ic_plan *p, char *msg, size_t len) {
         return missing(sc, msg, len, IC_K_MODEL_BETA0, "model.alpha0 needs model.beta0");
       p->alpha0 = ic_scene_num(sc, IC_K_MODEL_ALPHA0);
       p->beta0 = ic_scene_num(sc, IC_K_MODEL_BETA0);
-      /* beta0 = 0: no layer; alpha0 = 0: the layer term vanishes (MATH.md §2) */
+      /* beta0 = 0: no layer; alpha0 = 0: the layer term vanishes (doc/theory.md §2) */
       p->model = (p->beta0 == 0 || p->alpha0 == 0) ? IC_MODEL_HERTZ : IC_MODEL_TWO_PARAMETER;
     }
     goto finish;
@@ -316,8 +316,6 @@ void ic_plan_warn_unused(const ic_scene *sc, const ic_plan *p, ic_result *r) {
       why = "surface.shape is not table";
     else if (p->averaging && k == IC_K_SURFACE_DECAY_GAMMA && p->surface.decay != MG_DECAY_SINH)
       why = "surface.decay is not sinh";
-    else if (k == IC_K_OUTPUT_POINTS && !p->pressure)
-      why = "output.pressure is off";
     else if (k == IC_K_SOLVER_N_MAX && p->n_fixed)
       why = "solver.n fixes the resolution";
     else if (k == IC_K_SOLVER_NONLINEAR && p->problem != IC_PROBLEM_FULL)

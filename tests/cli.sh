@@ -51,7 +51,7 @@ awk -v l="$lam" 'BEGIN{d=(l-1.77027555755)/1.77027555755; if(d<0)d=-d; exit !(d<
 "$IMPCONTACT" --format=json -s model.alpha0=0.1 -s model.beta0=0.5 -s solver.tol=1e-10 > "$tmp/j3" 2>&1
 lam=$(sed -n 's/^  "lam": \([0-9.e+-]*\).*/\1/p' "$tmp/j3"); p0=$(sed -n 's/^  "pstar_max": \([0-9.e+-]*\).*/\1/p' "$tmp/j3")
 awk -v l="$lam" -v p="$p0" 'BEGIN{d=(l-1.01873168696)/1.01873168696; if(d<0)d=-d; e=(p-0.63841754834)/0.63841754834; if(e<0)e=-e; exit !(d<1e-10 && e<1e-10)}'
-ok $? "solver.tol=1e-10: (0.1, 0.5) lam $lam and p*(0) $p0 reproduce MATH.md 5 to 1e-10"
+ok $? "solver.tol=1e-10: (0.1, 0.5) lam $lam and p*(0) $p0 reproduce doc/theory.md 5 to 1e-10"
 
 # ---- -o FILE writes atomically: complete on success, untouched on failure
 "$IMPCONTACT" -o "$tmp/out.json" --format=json -s model.alpha0=0.5 -s model.beta0=2 > "$tmp/stdout"; rc=$?

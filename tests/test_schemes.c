@@ -1,6 +1,6 @@
 /* tests/test_schemes.c — the discretisations of the simplified problem:
  * nodes and weights, Hertz exactness, observed orders, published check values
- * (shared/MATH.md §5), agreement of the methods, honesty of the estimate, and
+ * (doc/theory.md §5), agreement of the methods, honesty of the estimate, and
  * which scheme solver.method = auto settles on (enriched, else spectral). */
 #include "config.h"
 
@@ -123,7 +123,7 @@ int main(void) {
       ic_level_free(&L);
     }
   }
-  /* Published check values (MATH.md §5), within each scheme's error at its n. */
+  /* Published check values (doc/theory.md §5), within each scheme's error at its n. */
   {
     double ref1 = 1.77027555755, ref2 = 1.01873168696, p0;
     double l = lam_at(&ic_disc_paper, 1023, 0.5, 2.0, &p0);
@@ -247,7 +247,7 @@ int main(void) {
       tap_ok(!bad[m], "%s tol %g, 12 scenes: estimate / true error from %.3g at %s to %.3g at %s (>= 1; <= 100 "
              "above a floor of %g)", runs[m].method, runs[m].tol, lo[m], lo_at[m], hi[m], hi_at[m], runs[m].floor_);
   }
-  /* The default (auto = enriched) at solver.tol = 1e-10 reproduces MATH.md §5. */
+  /* The default (auto = enriched) at solver.tol = 1e-10 reproduces doc/theory.md §5. */
   {
     const double rows[][4] = {{0.5, 2.0, 1.77027555755, 0.61458540266}, {0.1, 0.5, 1.01873168696, 0.63841754834}};
     for (size_t i = 0; i < 2; i++) {

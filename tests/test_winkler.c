@@ -5,7 +5,7 @@
  *   gcc -std=c11 -Wall -Wextra -Iinclude -Isrc tests/test_winkler.c src/disc_winkler.c \
  *       $(pkg-config --cflags --libs gsl) -lm
  *
- * The equation (shared/MATH.md §2, Winkler limit):
+ * The equation (doc/theory.md §2, Winkler limit):
  *   (1/pi) PV int p*(e)/(s-e) de - 2 kappa p*'(s) = (2/pi) lam s,  int p* = 1,  p*(+-1) = 0.
  *
  * Reference facts used below, derived here so the tests stand on their own.
