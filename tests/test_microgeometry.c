@@ -637,7 +637,7 @@ static void test_validation(void)
   {
     char m[512];
     mg_surface_check(&s, m, sizeof m);
-    ok(strcmp(m, "surface.H = 1e-06: layer depth must exceed the profile's maximum 2e-06 (2A)") ==
+    ok(strcmp(m, "surface.H = 1e-06 m: layer depth must exceed the profile's maximum 2e-06 m (2A)") ==
            0,
        "H <= 2A message says what is expected");
   }
@@ -763,8 +763,15 @@ static void test_table_read(void)
       {"0 0\n1 1\n2 1e999\n3 1\n4 0\n", ":3:", "an overflowing number"},
       {"# c\n0 0\n1 1\n2 0\n", ":4:", "too few rows"},
       {"0 0\n1 1\n2 1\n3 1\n\n4 0.5\n", ":6:", "a last row not repeating the first"},
-      {"0,0\n1,1\n2,1\n3,1\n4,0\n", ":1:", "comma separators"},
+      {"0;0\n1;1\n2;1\n3;1\n4;0\n", ":1:", "semicolon separators"},
+      {"x h\n0 0\n1 1\nx h\n3 1\n4 0\n", ":4:", "a second header line"},
   };
+  /* CSV (a comma between the columns, blanks around it) and one header line read the same. */
+  st = read_text("# from a spreadsheet\nx1_m,h0_m\n0,0\n1, 1\n2 ,0.5\n3,-1\n4,0\n", &t, msg, sizeof msg,
+                 path, sizeof path);
+  ok(st == IC_OK && t.n == 5 && t.x[1] == 1.0 && t.y[2] == 0.5 && t.y[3] == -1.0 && t.x[4] == 4.0,
+     "mg_table_read reads CSV with a header line (%s)", msg);
+  mg_table_free(&t);
   for (size_t i = 0; i < sizeof bad / sizeof bad[0]; i++) {
     st = read_text(bad[i].text, &t, msg, sizeof msg, path, sizeof path);
     char loc[600];
