@@ -208,7 +208,17 @@ int ic_sweep_write(const ic_scene *sc, FILE *f, ic_format format, ic_progress_fn
   for (size_t i = 0; i < total; i++)
     for (size_t c = 0; c < rows[i].nvals && c < ncols; c++) used[c] |= rows[i].vals[c].present;
   if (format == IC_FORMAT_JSON) {
-    fprintf(f, "{\"problem\": \"%s\", \"rows\": [\n", problem);
+    /* JSON keys stay the names of ic_result_get; their units are listed once */
+    fprintf(f, "{\"problem\": \"%s\", \"units\": {", problem);
+    int nu = 0;
+    for (size_t a = 0; a < sc->nsweeps; a++)
+      if (*key_unit(sc->sweeps[a].key))
+        fprintf(f, "%s\"%s\": \"%s\"", nu++ ? ", " : "", ic_scene_name(sc->sweeps[a].key),
+                key_unit(sc->sweeps[a].key));
+    for (size_t c = 0; c < ncols; c++)
+      if (used[c] && *value_unit(names[c].name))
+        fprintf(f, "%s\"%s\": \"%s\"", nu++ ? ", " : "", names[c].name, value_unit(names[c].name));
+    fputs("}, \"rows\": [\n", f);
     for (size_t i = 0; i < total; i++) {
       fputs("  {", f);
       for (size_t a = 0; a < sc->nsweeps; a++) {

@@ -13,9 +13,10 @@
 # "$ cc ..." lines are not rerun (the build compiled that program).
 #
 # What may differ: run times (the numbers after "time", "time_s" and
-# "time_microgeometry_s") and blank space (man pages wrap long messages); numbers below
-# 1e-12 in magnitude (errors at the rounding level) compare only by their exponent's
-# sign.  Everything else — digits, n, KINSOL's iteration counts, messages — must match.
+# "time_microgeometry_s") and blank space (man pages wrap long messages); two numbers
+# both below 1e-12 in magnitude (errors at the rounding level, which differ between
+# compilers and libraries) count as equal.  Everything else — digits, n, KINSOL's
+# iteration counts, messages — must match.
 #
 # Environment: IMPCONTACT (the program), srcdir (the source tree), TOP_BUILDDIR.
 set -u

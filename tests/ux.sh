@@ -38,6 +38,10 @@ awk 'NR == 2 { for (i = 1; i <= NF; i++) c[$i] = i }
      END { if (bad != "") { print bad; exit 1 } }' "$tmp/p.txt" > "$tmp/bad"
 ok $? "text sweep table: one number format per column $(cat "$tmp/bad")"
 
+"$IMPCONTACT" -q -f json --sweep load.P=1e3,1e5 > "$tmp/u.json"
+grep -q '^{"problem": "full", "units": {"load.P": "N/m", "a0": "m", .*"p_max": "Pa"' "$tmp/u.json"
+ok $? "JSON sweep lists the units of its keys once"
+
 # ---- JSON pressure in physical units beside p* for physical scenes
 "$IMPCONTACT" -q -f json -s output.pressure=yes -s output.points=5 > "$tmp/j"
 "$IMPCONTACT" -q -f tsv -s output.points=5 | awk 'NR > 1 { print $1 }' > "$tmp/x.tsv"
