@@ -158,7 +158,8 @@ check_file() {
   fi
 }
 
-for f in README.md man/impcontact.1 man/impcontact.5 man/libimpcontact.3; do
+# DOCS_FILES (relative to srcdir) narrows the files, for the checker's own test (tests/ux.sh).
+for f in ${DOCS_FILES:-README.md man/impcontact.1 man/impcontact.5 man/libimpcontact.3}; do
   case $f in *.md) k=md ;; *) k=man ;; esac
   check_file "$srcdir/$f" $k
 done

@@ -89,5 +89,21 @@ ok $? "surface.amplitude with profile = table: a warning in JSON"
 "$IMPCONTACT" -s surface.amplitude=1e-6 > /dev/null 2> "$tmp/e"
 ! grep -q 'no effect' "$tmp/e"; ok $? "no such warning when the key is used"
 
+# ---- the docs checker itself: a stale block fails, times and wrapping do not
+mkdir -p "$tmp/doc/man"
+ver=$("$IMPCONTACT" -V)
+printf '<!-- docs-check -->\n```\n$ impcontact -V\n%s\n```\n' "$ver" > "$tmp/doc/README.md"
+printf '.\\" docs-check\n.EX\n$ impcontact \\-s model.alfa0=1\nimpcontact: \\-s: model.alfa0 = 1:\nunknown key (did you mean\nmodel.alpha0?)\n.EE\n' > "$tmp/doc/man/x.1"
+DOCS_FILES="README.md man/x.1" srcdir="$tmp/doc" TOP_BUILDDIR="${TOP_BUILDDIR:-..}" sh "$srcdir/tests/docs-check.sh" > "$tmp/dc" 2>&1
+ok $? "docs-check passes current output (wrapped roff included): $(grep -c '^ok' "$tmp/dc") ok"
+printf '<!-- docs-check -->\n```\n$ impcontact -s model.alpha0=0.5 -s model.beta0=2\nimpcontact: simplified problem\n```\n' > "$tmp/doc/README.md"
+DOCS_FILES=README.md srcdir="$tmp/doc" TOP_BUILDDIR="${TOP_BUILDDIR:-..}" sh "$srcdir/tests/docs-check.sh" > "$tmp/dc" 2>&1
+[ $? != 0 ] && grep -q '^not ok 1 .*stale' "$tmp/dc"; ok $? "docs-check fails on a stale block"
+cp "$tmp/doc/README.md" "$tmp/doc/stale.md"
+DOCS_FILES=README.md srcdir="$tmp/doc" TOP_BUILDDIR="${TOP_BUILDDIR:-..}" sh "$srcdir/tests/docs-check.sh" --update > /dev/null 2>&1
+grep -q '^  lam = P_H/P  ' "$tmp/doc/README.md" && DOCS_FILES=README.md srcdir="$tmp/doc" \
+  TOP_BUILDDIR="${TOP_BUILDDIR:-..}" sh "$srcdir/tests/docs-check.sh" > /dev/null 2>&1
+ok $? "docs-check --update rewrites the stale block, which then passes"
+
 echo "1..$n"
 [ $failed = 0 ]
