@@ -40,7 +40,7 @@ FAILED=0
 # The output of one "$ COMMAND" (as written in the document, unescaped).
 run_cmd() {
   case $1 in cc\ *|gnuplot\ *) return 0 ;; esac
-  (cd "$tmp/run" && sh -c "$1" 2>&1)
+  (cd "$tmp/run" && sh -c "$1" 2>&1 < /dev/null)
 }
 
 # Normalised text: roff escapes undone (man), times masked, blank space collapsed.
