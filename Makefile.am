@@ -19,8 +19,9 @@ libimpcontact_la_SOURCES = \
 	src/linsolve.c src/linsolve.h \
 	src/solver.c src/solver.h src/newton.c \
 	src/solve.c src/checks.c src/report.c src/convergence.c src/sweep.c \
+	src/batch.c src/batch.h \
 	src/util.c src/util.h
-libimpcontact_la_LIBADD = $(SUNDIALS_LIBS) $(UMFPACK_LIBS) $(GSL_LIBS) -lm
+libimpcontact_la_LIBADD = $(SUNDIALS_LIBS) $(UMFPACK_LIBS) $(GSL_LIBS) -lm -lpthread
 libimpcontact_la_LDFLAGS = -version-info $(IC_LT_VERSION) -export-symbols-regex '^ic_[a-z]' $(AM_LDFLAGS)
 
 bin_PROGRAMS = src/impcontact

@@ -111,6 +111,99 @@ typedef void (*ic_progress_fn)(size_t done, size_t total, void *data);
 int ic_sweep_write(const ic_scene *sc, FILE *f, ic_format format, ic_progress_fn progress,
                    void *data, char *msg, size_t msglen);
 
+/* ------------------------------------------------------------- batches */
+
+/* One set of overrides for the base scene: n pairs "section.key" = value
+ * (text, as for ic_scene_set).  id is the caller's name for the set, passed
+ * back untouched (may be NULL).  where (may be NULL) names the set in
+ * messages instead of "-s", e.g. "study.jsonl:7".  error, if not NULL, marks
+ * a set the caller could not read: it is not solved but reported, in its
+ * place, with status IC_EINVAL and that message. */
+typedef struct {
+  const char *id;
+  const char *where;
+  size_t n;
+  const char *const *keys;
+  const char *const *values;
+  const char *error;
+} ic_batch_item;
+
+/* Fill *item and return 1; return 0 at the end of the input, or -1 to stop
+ * the batch (ic_batch_run then returns IC_EIO).  The item's strings need only
+ * live until the next call: the engine copies them. */
+typedef int (*ic_batch_next_fn)(void *data, ic_batch_item *item);
+
+/* One finished set, handed back in input order. */
+typedef struct {
+  size_t index;             /* 0, 1, ...: position among the sets next gave */
+  const char *id;           /* the item's id (NULL if it had none) */
+  int status;               /* IC_OK, or why there is no answer (ic_status_is_input_error) */
+  const ic_result *result;  /* the solve when status is IC_OK, else NULL; valid during the call */
+  const char *message;      /* "" on success, else what failed (key, value, reason) */
+} ic_batch_outcome;
+
+/* Return IC_OK to go on; any other status stops the batch and ic_batch_run
+ * returns it. */
+typedef int (*ic_batch_result_fn)(void *data, const ic_batch_outcome *outcome);
+
+typedef struct {
+  int jobs;      /* solver threads: 1 solves in the calling thread; 0: one per available core */
+  size_t queue;  /* sets in flight at most (read, solving or waiting for their turn); 0: 4 * jobs */
+} ic_batch_options;
+
+/* Solve the base scene with each override set from next, on opt->jobs threads
+ * (opt NULL: one), and call on_result once per set, in input order, always
+ * from the calling thread (next too), one call at a time.  Each set starts
+ * from a fresh copy of base and a cold solve, so the outcomes do not depend
+ * on jobs.  A failing set does not stop the batch.  Returns IC_OK when the
+ * input was used up, IC_EINVAL for bad arguments (a base with sweep axes),
+ * IC_ENOMEM, IC_EIO when next returned -1, or the status on_result stopped
+ * with; msg says why. */
+int ic_batch_run(const ic_scene *base, ic_batch_next_fn next, void *next_data,
+                 ic_batch_result_fn on_result, void *result_data, const ic_batch_options *opt,
+                 char *msg, size_t msglen);
+
+/* JSON Lines on top of ic_batch_run (impcontact --batch): each input line is
+ * one flat JSON object {"id": ..., "section.key": value, ...}; each output line
+ * {"id": ..., <the members of the JSON report>} or {"id": ..., "error": "...",
+ * "status": 1|2}; or, for IC_FORMAT_TSV, a header and one row per line. */
+typedef struct ic_batch_idset ic_batch_idset;
+
+/* Called with each whole output line (ending in a newline) in input order;
+ * outcome is NULL for the TSV header.  Return IC_OK to go on. */
+typedef int (*ic_batch_write_fn)(void *data, const char *text, size_t len,
+                                 const ic_batch_outcome *outcome);
+
+typedef struct {
+  int jobs;                    /* as in ic_batch_options */
+  ic_format format;            /* IC_FORMAT_JSON (JSON Lines) or IC_FORMAT_TSV */
+  size_t shard_k, shard_n;     /* shard_n > 0: only input lines shard_k, shard_k + shard_n, ... (1-based) */
+  const ic_batch_idset *skip;  /* ids already done (ic_batch_scan_output), or NULL */
+  int no_header;               /* IC_FORMAT_TSV: leave the header out */
+} ic_batch_jsonl_options;
+
+typedef struct {
+  size_t lines;     /* input lines read (all shards) */
+  size_t solved;    /* lines of this shard with an answer */
+  size_t failed;    /* ... without a trustworthy answer (status 1) */
+  size_t invalid;   /* ... with an input error (status 2) */
+  size_t skipped;   /* ... whose id was in opt->skip */
+} ic_batch_counts;
+
+/* Run the JSON Lines batch from in (named name in messages).  Returns as
+ * ic_batch_run; counts (may be NULL) are filled in either way. */
+int ic_batch_jsonl(const ic_scene *base, FILE *in, const char *name, ic_batch_write_fn write,
+                   void *write_data, const ic_batch_jsonl_options *opt, ic_batch_counts *counts,
+                   char *msg, size_t msglen);
+
+/* Read an earlier JSON Lines output: the ids of its complete lines (a last
+ * line without its newline is torn and does not count) into *ids, and in
+ * *keep the length in bytes of those complete lines. */
+int ic_batch_scan_output(FILE *prev, ic_batch_idset **ids, long long *keep, char *msg,
+                         size_t msglen);
+size_t ic_batch_idset_count(const ic_batch_idset *ids);
+void ic_batch_idset_free(ic_batch_idset *ids);
+
 /* ---------------------------------------------------- convergence study */
 
 /* Table of n, error estimate, error against the finest solve and time for

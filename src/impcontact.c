@@ -6,10 +6,12 @@
 #include "config.h"
 
 #include <errno.h>
+#include <fcntl.h>
 #include <getopt.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/file.h>
 #include <unistd.h>
 
 #include "impcontact.h"
@@ -33,13 +35,19 @@ static void usage(FILE *f) {
           "                               or start:stop:count:log); repeat for a grid\n"
           "      --progress, --no-progress  force the sweep's progress bar on standard error on or\n"
           "                               off (default: on when standard error is a terminal)\n"
+          "      --batch FILE             solve one line of JSON overrides per line of FILE ('-':\n"
+          "                               standard input) on the scene; write JSON Lines (or TSV)\n"
+          "      --jobs N                 batch: solve on N threads (0: one per core; default 1)\n"
+          "      --shard K/N              batch: take only lines K, K+N, K+2N, ... (1 <= K <= N)\n"
+          "      --resume OUT             batch: skip ids already in OUT, append the rest to OUT\n"
           "      --list-keys              list every scene key with its unit and range\n"
           "  -q, --quiet                  do not repeat warnings on standard error\n"
           "  -h, --help                   show this help and exit\n"
           "  -V, --version                show the version and exit\n"
           "\n"
           "Exit status: 0 success; 1 no trustworthy answer (solver failure, tolerance not met,\n"
-          "ill-conditioned system); 2 usage or input error.\n"
+          "ill-conditioned system); 2 usage or input error.  A batch runs every line and exits\n"
+          "0 if all succeeded, else 2 if any line had an input error, else 1.\n"
           "See impcontact(1) and the scene format in impcontact(5).\n",
           prog);
 }
@@ -145,6 +153,198 @@ static void show_progress(size_t done, size_t total, void *data) {
   fflush(stderr);
 }
 
+/* ------------------------------------------------------------------ batch */
+
+typedef struct {
+  const char *input;  /* --batch FILE */
+  int jobs;
+  size_t shard_k, shard_n;
+  const char *resume; /* --resume OUT */
+} batch_args;
+
+static int batch_option(batch_args *b, int c, const char *arg) {
+  char *end;
+  errno = 0;
+  if (c == 'J') {
+    long v = strtol(arg, &end, 10);
+    if (end == arg || *end || errno || v < 0 || v > 1024) {
+      fprintf(stderr, "%s: --jobs %s: expected a number of threads, 0 to 1024 (0: one per core)\n",
+              prog, arg);
+      return -1;
+    }
+    b->jobs = (int)v;
+  } else if (c == 'K') {
+    unsigned long k = strtoul(arg, &end, 10), n = 0;
+    int ok = end != arg && *end == '/' && arg[0] != '-' && !errno;
+    if (ok) {
+      const char *t = end + 1;
+      n = strtoul(t, &end, 10);
+      ok = end != t && !*end && *t != '-' && !errno && k >= 1 && k <= n;
+    }
+    if (!ok) {
+      fprintf(stderr, "%s: --shard %s: expected K/N with 1 <= K <= N (e.g. 2/8)\n", prog, arg);
+      return -1;
+    }
+    b->shard_k = k, b->shard_n = n;
+  } else
+    b->resume = arg;
+  return 0;
+}
+
+/* Option combinations with --batch, checked before any input is read. */
+static int batch_check(const batch_args *b, ic_format fmt, int have_format, const char *outpath,
+                       int grid, const char *scene) {
+  const char *bad = NULL;
+  if (!b->input) {
+    if (b->jobs != 1 || b->shard_n || b->resume)
+      bad = "--jobs, --shard and --resume need --batch";
+  } else if (grid)
+    bad = "--batch cannot be combined with --sweep or --convergence";
+  else if (have_format && fmt == IC_FORMAT_TEXT)
+    bad = "--batch writes JSON Lines (--format=json, the default) or TSV (--format=tsv)";
+  else if (b->resume && outpath)
+    bad = "--resume OUT already names the output: leave out -o";
+  else if (b->resume && fmt == IC_FORMAT_TSV)
+    bad = "--resume needs JSON Lines output (leave out --format=tsv)";
+  else if (!strcmp(b->input, "-") && scene && !strcmp(scene, "-"))
+    bad = "the batch and the scene cannot both be standard input";
+  else if (b->resume && !strcmp(b->resume, "-"))
+    bad = "--resume needs a file (not standard output)";
+  if (bad) {
+    fprintf(stderr, "%s: %s\n", prog, bad);
+    fprintf(stderr, "Try '%s --help' for more information.\n", prog);
+  }
+  return bad ? -1 : 0;
+}
+
+/* Where batch lines go: a descriptor written one whole line per write()
+ * (standard output, or the --resume file: a job killed mid-batch leaves no
+ * torn line but the one being written), or the -o file, renamed into place
+ * at the end. */
+typedef struct {
+  int fd;         /* -1: use out.f */
+  output out;
+  size_t lines;
+  int quiet;
+} batch_sink;
+
+static int write_all(int fd, const char *p, size_t n) {
+  while (n > 0) {
+    ssize_t w = write(fd, p, n);
+    if (w < 0 && errno == EINTR) continue;
+    if (w <= 0) return -1;
+    p += w, n -= (size_t)w;
+  }
+  return 0;
+}
+
+static int batch_write(void *data, const char *text, size_t len, const ic_batch_outcome *o) {
+  batch_sink *k = data;
+  if (o && o->status && !k->quiet) fprintf(stderr, "%s: %s\n", prog, o->message);
+  if (k->fd >= 0) {
+    if (write_all(k->fd, text, len)) {
+      fprintf(stderr, "%s: write error: %s\n", prog, strerror(errno));
+      return IC_EIO;
+    }
+    if (++k->lines % 1024 == 0) fsync(k->fd); /* bounds the loss on a crash of the machine */
+  } else if (fwrite(text, 1, len, k->out.f) != len)
+    return IC_EIO;
+  return IC_OK;
+}
+
+/* Open --resume OUT: the ids of its complete lines are skipped, a torn last
+ * line is cut away, and new lines are appended. */
+static int resume_open(const char *path, batch_sink *k, ic_batch_idset **done) {
+  int fd = open(path, O_RDWR | O_CREAT, 0666);
+  if (fd < 0) {
+    fprintf(stderr, "%s: %s: cannot open: %s\n", prog, path, strerror(errno));
+    return -1;
+  }
+  if (flock(fd, LOCK_EX | LOCK_NB) != 0) {
+    fprintf(stderr, "%s: %s: in use by another impcontact --resume\n", prog, path);
+    close(fd);
+    return -1;
+  }
+  int rd = dup(fd);
+  FILE *f = rd >= 0 ? fdopen(rd, "r") : NULL;
+  if (!f) {
+    fprintf(stderr, "%s: %s: %s\n", prog, path, strerror(errno));
+    if (rd >= 0) close(rd);
+    close(fd);
+    return -1;
+  }
+  char msg[1024];
+  long long keep = 0;
+  int st = ic_batch_scan_output(f, done, &keep, msg, sizeof msg);
+  fclose(f);
+  if (st) {
+    fprintf(stderr, "%s: %s: %s\n", prog, path, msg);
+    close(fd);
+    return -1;
+  }
+  if (ftruncate(fd, (off_t)keep) != 0 || lseek(fd, 0, SEEK_END) < 0) {
+    fprintf(stderr, "%s: %s: %s\n", prog, path, strerror(errno));
+    ic_batch_idset_free(*done);
+    close(fd);
+    return -1;
+  }
+  k->fd = fd;
+  return 0;
+}
+
+static int run_batch(const ic_scene *sc, const batch_args *b, ic_format fmt, const char *outpath,
+                     int quiet) {
+  ic_batch_jsonl_options opt = {.jobs = b->jobs,
+                                .format = fmt == IC_FORMAT_TSV ? IC_FORMAT_TSV : IC_FORMAT_JSON,
+                                .shard_k = b->shard_k,
+                                .shard_n = b->shard_n};
+  batch_sink k = {.fd = -1, .quiet = quiet};
+  ic_batch_idset *done = NULL;
+  int stdin_input = !strcmp(b->input, "-");
+  FILE *in = stdin_input ? stdin : fopen(b->input, "r");
+  if (!in) {
+    fprintf(stderr, "%s: %s: cannot open: %s\n", prog, b->input, strerror(errno));
+    return EXIT_USAGE;
+  }
+  int rc = 0;
+  if (b->resume)
+    rc = resume_open(b->resume, &k, &done);
+  else if (outpath && strcmp(outpath, "-"))
+    rc = output_open(&k.out, outpath);
+  else {
+    fflush(stdout);
+    k.fd = STDOUT_FILENO;
+  }
+  if (rc) {
+    if (!stdin_input) fclose(in);
+    return EXIT_USAGE;
+  }
+  opt.skip = done;
+  char msg[1024] = "";
+  ic_batch_counts n;
+  int st = ic_batch_jsonl(sc, in, stdin_input ? "<stdin>" : b->input, batch_write, &k, &opt, &n,
+                          msg, sizeof msg);
+  if (!stdin_input) fclose(in);
+  if (k.fd >= 0 && k.fd != STDOUT_FILENO) {
+    if (fsync(k.fd) != 0 && st == IC_OK) st = IC_EIO, snprintf(msg, sizeof msg, "%s: %s", b->resume, strerror(errno));
+    close(k.fd);
+  } else if (k.fd < 0 && output_close(&k.out, st == IC_OK))
+    st = st ? st : IC_EIO;
+  ic_batch_idset_free(done);
+  if (st) {
+    fprintf(stderr, "%s: batch stopped: %s\n", prog, msg[0] ? msg : ic_strerror(st));
+    return ic_status_is_input_error(st) ? EXIT_USAGE : EXIT_SOLVER;
+  }
+  if (!quiet || n.failed || n.invalid) {
+    fprintf(stderr, "%s: batch: %zu line%s solved, %zu without a trustworthy answer, %zu with an "
+            "input error", prog, n.solved, n.solved == 1 ? "" : "s", n.failed, n.invalid);
+    if (b->shard_n) fprintf(stderr, "; shard %zu/%zu of %zu lines", b->shard_k, b->shard_n, n.lines);
+    if (b->resume) fprintf(stderr, "; %zu skipped (already in %s)", n.skipped, b->resume);
+    fputc('\n', stderr);
+  }
+  return n.invalid ? EXIT_USAGE : n.failed ? EXIT_SOLVER : 0;
+}
+
 /* Everything after the option lists are allocated; main frees them on every path. */
 static int run(int argc, char **argv, strlist sets, strlist sweeps) {
   static const struct option longopts[] = {
@@ -153,11 +353,14 @@ static int run(int argc, char **argv, strlist sets, strlist sweeps) {
       {"list-keys", no_argument, NULL, 'L'},      {"quiet", no_argument, NULL, 'q'},
       {"sweep", required_argument, NULL, 'W'},    {"progress", no_argument, NULL, 'P'},
       {"no-progress", no_argument, NULL, 'N'},
+      {"batch", required_argument, NULL, 'B'},    {"jobs", required_argument, NULL, 'J'},
+      {"shard", required_argument, NULL, 'K'},    {"resume", required_argument, NULL, 'R'},
       {"help", no_argument, NULL, 'h'},           {"version", no_argument, NULL, 'V'},
       {NULL, 0, NULL, 0}};
   ic_format fmt = IC_FORMAT_TEXT;
   const char *outpath = NULL;
-  int convergence = 0, quiet = 0, c;
+  int convergence = 0, quiet = 0, c, have_format = 0;
+  batch_args ba = {.jobs = 1};
   int progress = isatty(STDERR_FILENO);
   opterr = 0; /* our own messages: getopt's would name the libtool wrapper's path */
   while ((c = getopt_long(argc, argv, ":s:f:o:qhV", longopts, NULL)) != -1) {
@@ -168,8 +371,15 @@ static int run(int argc, char **argv, strlist sets, strlist sweeps) {
         fprintf(stderr, "%s: --format=%s: unknown format (expected text, json or tsv)\n", prog, optarg);
         return EXIT_USAGE;
       }
+      have_format = 1;
       break;
     case 'o': outpath = optarg; break;
+    case 'B': ba.input = optarg; break;
+    case 'J':
+    case 'K':
+    case 'R':
+      if (batch_option(&ba, c, optarg)) return EXIT_USAGE;
+      break;
     case 'C': convergence = 1; break;
     case 'W': sweeps.items[sweeps.n++] = optarg; break;
     case 'P': progress = 1; break;
@@ -203,6 +413,9 @@ static int run(int argc, char **argv, strlist sets, strlist sweeps) {
     fprintf(stderr, "%s: more than one scene given (%s, %s)\n", prog, argv[optind], argv[optind + 1]);
     return EXIT_USAGE;
   }
+  if (batch_check(&ba, fmt, have_format, outpath, convergence || sweeps.n,
+                  optind < argc ? argv[optind] : NULL))
+    return EXIT_USAGE;
   ic_scene *sc = NULL;
   if (ic_scene_new(&sc)) {
     fprintf(stderr, "%s: out of memory\n", prog);
@@ -220,6 +433,12 @@ static int run(int argc, char **argv, strlist sets, strlist sweeps) {
     fprintf(stderr, "%s: %s\n", prog, ic_scene_message(sc));
     ic_scene_free(sc);
     return ic_status_is_input_error(st) ? EXIT_USAGE : EXIT_SOLVER;
+  }
+
+  if (ba.input) {
+    int rc = run_batch(sc, &ba, fmt, outpath, quiet);
+    ic_scene_free(sc);
+    return rc;
   }
 
   if (ic_scene_sweep_count(sc) > 0 || convergence) {

@@ -3,9 +3,11 @@
 
 #include <math.h>
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 
 #include "result.h"
+#include "batch.h"
 
 static const char *problem_name(const ic_result *r) {
   return r->plan.problem == IC_PROBLEM_FULL ? "full" : "simplified";
@@ -276,5 +278,41 @@ int ic_result_write(const ic_result *r, FILE *f, ic_format format) {
   case IC_FORMAT_TSV: write_tsv(r, f); break;
   default: write_text(r, f); break;
   }
+  return ferror(f) ? IC_EIO : IC_OK;
+}
+
+/* Batch mode's output line: write_json's report, its layout newlines dropped
+ * (strings hold none: json_str escapes them), so every key and value is
+ * exactly that of --format=json. */
+int ic_report_json_line(const ic_result *r, FILE *f, const char *lead) {
+  if (r->status) return r->status;
+  char *buf = NULL;
+  size_t len = 0;
+  FILE *m = open_memstream(&buf, &len);
+  if (!m) return IC_ENOMEM;
+  write_json(r, m);
+  if (fclose(m) != 0 || len < 4) {
+    free(buf);
+    return IC_ENOMEM;
+  }
+  fprintf(f, "{%s, ", lead);
+  size_t i = 1;
+  while (i < len && (buf[i] == '\n' || buf[i] == ' ')) i++; /* write_json's "{\n  " */
+  for (int instr = 0; i < len; i++) {
+    char c = buf[i];
+    if (instr) {
+      if (c == '\\') fputc(c, f), c = buf[++i];
+      else if (c == '"') instr = 0;
+    } else if (c == '"')
+      instr = 1;
+    else if (c == '\n') { /* ",\n  " becomes ", " */
+      if (buf[i - 1] == ',') fputc(' ', f);
+      while (i + 1 < len && buf[i + 1] == ' ') i++;
+      continue;
+    }
+    fputc(c, f);
+  }
+  fputc('\n', f);
+  free(buf);
   return ferror(f) ? IC_EIO : IC_OK;
 }
