@@ -63,14 +63,15 @@ tests_test_threads_LDFLAGS = -static -pthread
 tests_test_threads_LDADD = $(TEST_LIBS)
 
 TESTS = $(check_PROGRAMS) tests/cli.sh tests/man.sh tests/bad-inputs.sh tests/install.sh tests/sweep.sh \
-	tests/fuzz-replay.sh
+	tests/fuzz-replay.sh tests/batch.sh
 LOG_DRIVER = env AM_TAP_AWK='$(AWK)' $(SHELL) $(top_srcdir)/build-aux/tap-driver.sh
 TESTS_ENVIRONMENT = IMPCONTACT=$(abs_top_builddir)/src/impcontact srcdir=$(abs_top_srcdir) \
 	TOP_BUILDDIR=$(abs_top_builddir) MAKE='$(MAKE)'; export IMPCONTACT srcdir TOP_BUILDDIR MAKE;
 dist_man_MANS = man/impcontact.1 man/impcontact.5 man/libimpcontact.3
 EXTRA_DIST = tests/cli.sh tests/man.sh examples/api-example.c impcontact.pc.in README.md \
 	tests/bad-inputs.sh tests/bad-inputs.tsv tests/bad \
-	tests/install.sh tests/sweep.sh quickstart.sh bench/fig2-sweep.sh
+	tests/install.sh tests/sweep.sh quickstart.sh bench/fig2-sweep.sh \
+	tests/batch.sh
 
 # Benchmarks are programs, not tests: `make bench` builds and runs them.
 EXTRA_PROGRAMS = bench/bench
@@ -92,7 +93,8 @@ FIGURE_SCENES = fig2 fig3 load-width
 EXAMPLE_FILES = examples/README.md examples/fig2.scene examples/fig3.scene \
 	examples/steel.scene examples/measured.scene examples/measured.tab examples/winkler.scene \
 	examples/load-width.scene examples/fig2.gp examples/fig3.gp examples/load-width.gp \
-	examples/pressure.gp examples/work-precision.gp
+	examples/pressure.gp examples/work-precision.gp \
+	examples/batch-study.sh examples/batch-slurm.sh examples/batch-parallel.sh
 EXTRA_DIST += $(EXAMPLE_FILES) doc/fig2.png doc/fig3.png doc/load-width.png \
 	doc/pressure.png doc/work-precision.png
 

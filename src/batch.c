@@ -915,6 +915,31 @@ int ic_batch_jsonl(const ic_scene *base, FILE *in, const char *name, ic_batch_wr
   return st;
 }
 
+/* The id of a line batch mode wrote: {"id": <number or string>, ...}.  Only
+ * the start is read (the rest holds nested report members). */
+static int output_id(const char *s, size_t len, jobject *o, char *id, size_t idlen) {
+  char err[300];
+  if (o->cap < 2 * len + 16) {
+    char *nb = realloc(o->buf, 2 * len + 16);
+    if (!nb) return -1;
+    o->buf = nb, o->cap = 2 * len + 16;
+  }
+  jparser p = {s, len, 0, o->buf, err, sizeof err};
+  if (len < 2 || s[len - 1] != '}' || !word(&p, "{\"id\":")) return -1;
+  jws(&p);
+  o->n = 1;
+  o->key[0] = "id";
+  if (p.pos < len && s[p.pos] == '"') {
+    o->kind[0] = V_STRING;
+    if (jstring(&p, &o->val[0])) return -1;
+  } else {
+    o->kind[0] = V_NUMBER;
+    if (jnumber(&p, &o->val[0])) return -1;
+  }
+  if (p.pos >= len || (s[p.pos] != ',' && s[p.pos] != '}')) return -1;
+  return id_text(o, 0, id, idlen, err, sizeof err);
+}
+
 int ic_batch_scan_output(FILE *prev, ic_batch_idset **ids, long long *keep, char *msg,
                          size_t msglen) {
   char dummy[1];
@@ -937,17 +962,9 @@ int ic_batch_scan_output(FILE *prev, ic_batch_idset **ids, long long *keep, char
     }
     if (k == 0 || !rd.complete) break; /* a torn last line is not kept */
     line++;
-    char err[900], id[ID_MAX + 2];
-    size_t idm = SIZE_MAX;
-    if (rd.too_long || rd.nul || parse_object(rd.buf, rd.len, &o, err, sizeof err)) {
-      snprintf(msg, msglen, "line %zu: not a batch output line (JSON Lines, one object with an id)", line);
-      st = IC_EINVAL;
-      break;
-    }
-    for (size_t i = 0; i < o.n; i++)
-      if (!strcmp(o.key[i], "id")) idm = i;
-    if (idm == SIZE_MAX || id_text(&o, idm, id, sizeof id, err, sizeof err)) {
-      snprintf(msg, msglen, "line %zu: no id", line);
+    char id[ID_MAX + 2];
+    if (rd.too_long || rd.nul || output_id(rd.buf, rd.len, &o, id, sizeof id)) {
+      snprintf(msg, msglen, "line %zu: not a batch output line (JSON Lines, each {\"id\": ...})", line);
       st = IC_EINVAL;
       break;
     }

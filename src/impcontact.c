@@ -13,6 +13,9 @@
 #include <string.h>
 #include <sys/file.h>
 #include <unistd.h>
+#ifdef __GLIBC__
+#include <malloc.h>
+#endif
 
 #include "impcontact.h"
 
@@ -320,6 +323,12 @@ static int run_batch(const ic_scene *sc, const batch_args *b, ic_format fmt, con
     return EXIT_USAGE;
   }
   opt.skip = done;
+#ifdef M_TRIM_THRESHOLD
+  /* Every solve frees its factorisation; by default glibc would then hand the
+   * top of the heap back to the kernel, one brk call and TLB flush per line:
+   * a third of a batch's time on small scenes. */
+  mallopt(M_TRIM_THRESHOLD, 64 << 20);
+#endif
   char msg[1024] = "";
   ic_batch_counts n;
   int st = ic_batch_jsonl(sc, in, stdin_input ? "<stdin>" : b->input, batch_write, &k, &opt, &n,

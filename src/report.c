@@ -295,23 +295,24 @@ int ic_report_json_line(const ic_result *r, FILE *f, const char *lead) {
     free(buf);
     return IC_ENOMEM;
   }
-  fprintf(f, "{%s, ", lead);
-  size_t i = 1;
+  size_t i = 1, o = 0; /* compacted in place: the text only shrinks */
   while (i < len && (buf[i] == '\n' || buf[i] == ' ')) i++; /* write_json's "{\n  " */
-  for (int instr = 0; i < len; i++) {
+  for (int instr = 0, prev = 0; i < len; prev = buf[i++]) {
     char c = buf[i];
     if (instr) {
-      if (c == '\\') fputc(c, f), c = buf[++i];
+      if (c == '\\') buf[o++] = c, c = buf[++i]; /* the escaped character, even a quote */
       else if (c == '"') instr = 0;
     } else if (c == '"')
       instr = 1;
     else if (c == '\n') { /* ",\n  " becomes ", " */
-      if (buf[i - 1] == ',') fputc(' ', f);
+      if (prev == ',') buf[o++] = ' ';
       while (i + 1 < len && buf[i + 1] == ' ') i++;
       continue;
     }
-    fputc(c, f);
+    buf[o++] = c;
   }
+  fprintf(f, "{%s, ", lead);
+  fwrite(buf, 1, o, f);
   fputc('\n', f);
   free(buf);
   return ferror(f) ? IC_EIO : IC_OK;
