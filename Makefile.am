@@ -78,15 +78,19 @@ EXTRA_DIST = tests/cli.sh tests/man.sh examples/api-example.c impcontact.pc.in R
 	tests/batch.sh
 
 # Benchmarks are programs, not tests: `make bench` builds and runs them.
-EXTRA_PROGRAMS = bench/bench
+EXTRA_PROGRAMS = bench/bench bench/batch
 bench_bench_SOURCES = bench/bench.c
 bench_bench_LDADD = libimpcontact.la
+bench_batch_SOURCES = bench/batch.c
 CLEANFILES = $(EXTRA_PROGRAMS)
 
-bench: bench/bench$(EXEEXT) src/impcontact$(EXEEXT)
+bench: bench/bench$(EXEEXT) bench/batch$(EXEEXT) src/impcontact$(EXEEXT)
 	./bench/bench$(EXEEXT)
 	IMPCONTACT=./src/impcontact$(EXEEXT) $(SHELL) $(srcdir)/bench/fig2-sweep.sh $(srcdir)/examples/fig2.scene
+	./bench/batch$(EXEEXT) ./src/impcontact$(EXEEXT) $(srcdir)/examples/batch-study.sh $(BATCH_LINES)
 
+# `make bench BATCH_LINES=20000` for a quicker batch-throughput run (default 100000 lines).
+BATCH_LINES = 100000
 .PHONY: bench
 
 # ------------------------------------------------------- figures and report
