@@ -26,9 +26,11 @@ libimpcontact_la_LDFLAGS = -version-info $(IC_LT_VERSION) -export-symbols-regex 
 
 bin_PROGRAMS = src/impcontact
 # Built with every build so the documented example keeps compiling.
-noinst_PROGRAMS = examples/api-example
+noinst_PROGRAMS = examples/api-example examples/batch-example
 examples_api_example_SOURCES = examples/api-example.c
 examples_api_example_LDADD = libimpcontact.la
+examples_batch_example_SOURCES = examples/batch-example.c
+examples_batch_example_LDADD = libimpcontact.la
 src_impcontact_SOURCES = src/impcontact.c
 src_impcontact_LDADD = libimpcontact.la
 

@@ -147,6 +147,19 @@ printf '[model]\nalpha0 = 0.5\nbeta0 = 2\n[sweep]\nmodel.alpha0 = 0:1:3\n' > "$t
 [ $rc = 2 ] && [ ! -s "$tmp/o" ] && grep -q 'sweep axes' "$tmp/e"; ok $? "a base scene with a [sweep] section: exit 2"
 "$IMPCONTACT" --help | grep -q -- '--batch FILE'; ok $? "--help lists --batch"
 
+# the library example: in libimpcontact(3) verbatim, and it runs in order on two threads
+sed -n '/^\.\\" BEGIN examples\/batch-example\.c/,/^\.\\" END examples\/batch-example\.c/p' "$srcdir/man/libimpcontact.3" |
+  sed -e '1d' -e '$d' | sed -e 's/\\-/-/g' -e 's/^\\&//' -e 's/\\e/\\/g' > "$tmp/example.c"
+cmp -s "$tmp/example.c" "$ex/batch-example.c"; ok $? "libimpcontact.3 shows examples/batch-example.c verbatim"
+if [ -x "${TOP_BUILDDIR:-..}/examples/batch-example" ]; then
+  "${TOP_BUILDDIR:-..}/examples/batch-example" > "$tmp/bx"; rc=$?
+  [ $rc = 0 ] && [ "$(wc -l < "$tmp/bx")" = 10 ] && [ "$(cut -c10-13 "$tmp/bx" | tr -d ' ' | tr '\n' ,)" = "0.2,0.4,0.6,0.8,1,1.2,1.4,1.6,1.8,2," ] &&
+    [ "$(sed -n 5p "$tmp/bx")" = "alpha0 = 1    lam = 2.4459160972" ]
+  ok $? "examples/batch-example: ten lines in input order"
+else
+  n=$((n+1)); echo "ok $n - # SKIP examples/batch-example not built"
+fi
+
 # the Slurm array script, with the array's environment as Slurm sets it
 for k in 1 2 3; do
   SLURM_ARRAY_TASK_ID=$k SLURM_ARRAY_TASK_COUNT=3 SLURM_CPUS_PER_TASK=2 OUT_DIR="$tmp/slurm" IMPCONTACT=$IMPCONTACT \
