@@ -277,8 +277,8 @@ int ic_batch_run(const ic_scene *base, ic_batch_next_fn next, void *next_data,
 /* ================================================================ ids */
 
 /* Ids seen so far (duplicates) or done earlier (resume), as their canonical
- * JSON text, with the line they came from.  This set is the one thing that
- * grows with the input: about 40 bytes per line. */
+ * JSON text, with the line they came from and how often they occurred.  This
+ * set is the one thing that grows with the input: about 40 bytes per line. */
 typedef struct chunk {
   struct chunk *next;
   size_t used, cap;
@@ -288,7 +288,8 @@ typedef struct chunk {
 typedef struct {
   uint64_t h;
   const char *s;
-  size_t line;
+  size_t line; /* where it was first seen */
+  size_t n;    /* how often */
 } id_entry;
 
 struct ic_batch_idset {
@@ -324,20 +325,26 @@ void ic_batch_idset_free(ic_batch_idset *d) {
 
 size_t ic_batch_idset_count(const ic_batch_idset *d) { return d ? d->count : 0; }
 
-/* The line the id was first seen on, or 0. */
-static size_t ids_find(const ic_batch_idset *d, const char *s) {
-  if (!d) return 0;
+static id_entry *ids_find(const ic_batch_idset *d, const char *s) {
+  if (!d) return NULL;
   uint64_t h = hash(s);
   for (size_t i = h & (d->cap - 1); d->t[i].s; i = (i + 1) & (d->cap - 1))
-    if (d->t[i].h == h && !strcmp(d->t[i].s, s)) return d->t[i].line;
-  return 0;
+    if (d->t[i].h == h && !strcmp(d->t[i].s, s)) return &d->t[i];
+  return NULL;
 }
 
-static int ids_add(ic_batch_idset *d, const char *s, size_t line) {
+/* Count one more occurrence of s (first seen on line); NULL when out of memory.
+ * The entry is valid until the next ids_add. */
+static id_entry *ids_add(ic_batch_idset *d, const char *s, size_t line) {
+  id_entry *e = ids_find(d, s);
+  if (e) {
+    e->n++;
+    return e;
+  }
   if (2 * (d->count + 1) > d->cap) {
     size_t nc = 2 * d->cap;
     id_entry *nt = calloc(nc, sizeof *nt);
-    if (!nt) return IC_ENOMEM;
+    if (!nt) return NULL;
     for (size_t i = 0; i < d->cap; i++)
       if (d->t[i].s) {
         size_t j = d->t[i].h & (nc - 1);
@@ -351,7 +358,7 @@ static int ids_add(ic_batch_idset *d, const char *s, size_t line) {
   if (!d->arena || d->arena->used + n > d->arena->cap) {
     size_t cap = n > 65536 ? n : 65536;
     chunk *c = malloc(sizeof *c + cap);
-    if (!c) return IC_ENOMEM;
+    if (!c) return NULL;
     c->next = d->arena, c->used = 0, c->cap = cap;
     d->arena = c;
   }
@@ -361,9 +368,9 @@ static int ids_add(ic_batch_idset *d, const char *s, size_t line) {
   uint64_t h = hash(s);
   size_t i = h & (d->cap - 1);
   while (d->t[i].s) i = (i + 1) & (d->cap - 1);
-  d->t[i].h = h, d->t[i].s = copy, d->t[i].line = line;
+  d->t[i].h = h, d->t[i].s = copy, d->t[i].line = line, d->t[i].n = 1;
   d->count++;
-  return IC_OK;
+  return &d->t[i];
 }
 
 /* ================================================================ JSON */
@@ -703,7 +710,7 @@ typedef struct {
   const ic_batch_jsonl_options *opt;
   size_t line;
   jobject obj;
-  ic_batch_idset *seen;
+  ic_batch_idset *seen, *taken; /* ids of all lines; of skipped ones */
   char id[ID_MAX + 2], where[600], error[1200];
   const char *keys[MAX_MEMBERS], *vals[MAX_MEMBERS];
   /* output */
@@ -730,8 +737,8 @@ static int jsonl_next(void *data, ic_batch_item *it) {
     j->line++;
     j->counts->lines++;
     const ic_batch_jsonl_options *o = j->opt;
-    if (o->shard_n && (j->line - 1) % o->shard_n != o->shard_k - 1) continue;
-
+    /* Every line is parsed for its id, also those of other shards: a duplicate
+     * id is then the same error in every shard as in the unsharded run. */
     char err[900] = "";
     int bad = 0;
     size_t idm = SIZE_MAX;
@@ -749,17 +756,29 @@ static int jsonl_next(void *data, ic_batch_item *it) {
       bad = 1;
       snprintf(j->id, sizeof j->id, "%zu", j->line);
     }
-    if (ids_find(o->skip, j->id)) {
-      j->counts->skipped++;
-      continue;
-    }
-    size_t first = ids_find(j->seen, j->id);
-    if (!bad && first)
-      snprintf(err, sizeof err, "duplicate id %s (first on line %zu)", j->id, first), bad = 1;
-    if (!first && ids_add(j->seen, j->id, j->line)) {
+    id_entry *e = ids_add(j->seen, j->id, j->line);
+    if (!e) {
       snprintf(j->msg, j->msglen, "out of memory");
       return -1;
     }
+    size_t first = e->n > 1 ? e->line : 0;
+    if (o->shard_n && (j->line - 1) % o->shard_n != o->shard_k - 1) continue;
+    /* Resume: the earlier output holds each id as often as the lines with it
+     * that were done (a duplicate's error line included); skip that many. */
+    id_entry *done = ids_find(o->skip, j->id);
+    if (done) {
+      id_entry *t = ids_add(j->taken, j->id, j->line);
+      if (!t) {
+        snprintf(j->msg, j->msglen, "out of memory");
+        return -1;
+      }
+      if (t->n <= done->n) {
+        j->counts->skipped++;
+        continue;
+      }
+    }
+    if (!bad && first)
+      snprintf(err, sizeof err, "duplicate id %s (first on line %zu)", j->id, first), bad = 1;
     snprintf(j->where, sizeof j->where, "%s:%zu", j->name, j->line);
     memset(it, 0, sizeof *it);
     it->id = j->id;
@@ -893,6 +912,7 @@ int ic_batch_jsonl(const ic_scene *base, FILE *in, const char *name, ic_batch_wr
   jsonl j = {.rd = {.f = in}, .name = name ? name : "<batch>", .opt = opt, .write = write,
              .write_data = write_data, .counts = counts, .msg = msg, .msglen = msglen};
   int st = ids_new(&j.seen);
+  if (st == IC_OK) st = ids_new(&j.taken);
   if (st == IC_OK && !(j.mem = open_memstream(&j.out, &j.outlen))) st = IC_ENOMEM;
   if (st == IC_OK && opt->format == IC_FORMAT_TSV && !opt->no_header) {
     ic_named v[40];
@@ -912,6 +932,7 @@ int ic_batch_jsonl(const ic_scene *base, FILE *in, const char *name, ic_batch_wr
   free(j.rd.buf);
   free(j.obj.buf);
   ic_batch_idset_free(j.seen);
+  ic_batch_idset_free(j.taken);
   return st;
 }
 
@@ -968,7 +989,10 @@ int ic_batch_scan_output(FILE *prev, ic_batch_idset **ids, long long *keep, char
       st = IC_EINVAL;
       break;
     }
-    if (!ids_find(d, id) && (st = ids_add(d, id, line))) break;
+    if (!ids_add(d, id, line)) {
+      st = IC_ENOMEM;
+      break;
+    }
     *keep += (long long)rd.len + 1;
   }
   free(rd.buf);

@@ -116,6 +116,18 @@ ok $? "12 bad lines, each named on stderr with its line"
 grep -q 'batch: 4 lines solved, 0 without a trustworthy answer, 12 with an input error' "$tmp/err"; ok $? "summary counts 4 + 12"
 ! grep -q '"pressure"' "$tmp/nd1"; ok $? "no pressure unless output.pressure is asked for"
 
+# shards and resume keep their promises with bad lines and a duplicate id (lines 1 and 5)
+notime "$tmp/mo" > "$tmp/mo.n"
+for k in 1 2 3; do "$IMPCONTACT" -q --batch "$tmp/mixed.jsonl" --shard $k/3 2> /dev/null; done | notime | sort > "$tmp/msh"
+sort "$tmp/mo.n" | cmp -s - "$tmp/msh"; ok $? "malformed lines, shards 1/3..3/3 sorted = unsharded sorted (the duplicate id is caught across shards)"
+head -3 "$tmp/mo" > "$tmp/mres"; printf '{"id": "d", "err' >> "$tmp/mres"
+"$IMPCONTACT" -q --batch "$tmp/mixed.jsonl" --resume "$tmp/mres" 2> /dev/null
+notime "$tmp/mres" | cmp -s - "$tmp/mo.n"; ok $? "malformed lines, resumed after line 3 = the whole run"
+head -4 "$tmp/mo" > "$tmp/mres"
+"$IMPCONTACT" -q --batch "$tmp/mixed.jsonl" --resume "$tmp/mres" 2> /dev/null
+"$IMPCONTACT" -q --batch "$tmp/mixed.jsonl" --resume "$tmp/mres" 2> /dev/null
+notime "$tmp/mres" | cmp -s - "$tmp/mo.n"; ok $? "malformed lines, resumed after line 4 and again = the whole run (duplicate id reported once)"
+
 # a line without a trustworthy answer: status 1, exit 1 (no input error)
 printf '{"id": 1, "model.alpha0": 0.5, "model.beta0": 2}\n{"id": 2, "model.alpha0": 0.5, "model.beta0": 2, "solver.tol": 1e-15, "solver.n_max": 8}\n' > "$tmp/tol.jsonl"
 "$IMPCONTACT" -q --batch "$tmp/tol.jsonl" > "$tmp/to" 2> "$tmp/err"; rc=$?
