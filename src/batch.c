@@ -256,7 +256,9 @@ int ic_batch_run(const ic_scene *base, ic_batch_next_fn next, void *next_data,
     st = hand_back(h, on_result, result_data);
     if (st && !msg[0]) snprintf(msg, msglen, "the batch was stopped: %s", ic_strerror(st));
     slot_clear(h);
+    if (jobs > 1) pthread_mutex_lock(&e.mu); /* the workers read head to know whom to wake */
     e.head++;
+    if (jobs > 1) pthread_mutex_unlock(&e.mu);
   }
   if (jobs > 1) {
     pthread_mutex_lock(&e.mu);
