@@ -163,10 +163,12 @@ typedef struct {
   int jobs;
   size_t shard_k, shard_n;
   const char *resume; /* --resume OUT */
+  int given;          /* any of --jobs, --shard, --resume */
 } batch_args;
 
 static int batch_option(batch_args *b, int c, const char *arg) {
   char *end;
+  b->given = 1;
   errno = 0;
   if (c == 'J') {
     long v = strtol(arg, &end, 10);
@@ -199,7 +201,7 @@ static int batch_check(const batch_args *b, ic_format fmt, int have_format, cons
                        int grid, const char *scene) {
   const char *bad = NULL;
   if (!b->input) {
-    if (b->jobs != 1 || b->shard_n || b->resume)
+    if (b->given)
       bad = "--jobs, --shard and --resume need --batch";
   } else if (grid)
     bad = "--batch cannot be combined with --sweep or --convergence";

@@ -145,7 +145,7 @@ ok $? "--format=tsv: rows as wide as the header; id, status, error, values"
 notime "$tmp/o.jsonl" | cmp -s - "$tmp/nd1.n" && [ -z "$(ls "$tmp" | grep 'o.jsonl.tmp')" ]; ok $? "-o FILE: the same lines, written whole at the end"
 
 # option errors: exit 2 before anything runs
-for args in "--jobs 2" "--shard 1/2" "--batch x --shard 0/2" "--batch x --shard 3/2" "--batch x --shard 1/" \
+for args in "--jobs 2" "--jobs 1" "--shard 1/2" "--resume y" "--batch x --shard 0/2" "--batch x --shard 3/2" "--batch x --shard 1/" \
             "--batch x --jobs -1" "--batch x --jobs two" "--batch x --resume y -o z" "--batch x --format=text" \
             "--batch x --sweep model.alpha0=1,2" "--batch x --convergence" "--batch x --format=tsv --resume y"; do
   # shellcheck disable=SC2086
