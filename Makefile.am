@@ -104,7 +104,8 @@ EXAMPLE_FILES = examples/README.md examples/fig2.scene examples/fig3.scene \
 	examples/steel.scene examples/measured.scene examples/measured.tab examples/winkler.scene \
 	examples/load-width.scene examples/fig2.gp examples/fig3.gp examples/load-width.gp \
 	examples/pressure.gp examples/work-precision.gp \
-	examples/batch-study.sh examples/batch-slurm.sh examples/batch-parallel.sh
+	examples/batch-study.sh examples/batch-slurm.sh examples/batch-parallel.sh \
+	examples/batch-example.c
 EXTRA_DIST += $(EXAMPLE_FILES) doc/fig2.png doc/fig3.png doc/load-width.png \
 	doc/pressure.png doc/work-precision.png
 
