@@ -216,49 +216,57 @@ int ic_batch_run(const ic_scene *base, ic_batch_next_fn next, void *next_data,
     }
   }
   while (st == IC_OK) {
-    /* Fill the ring; the calling thread is idle otherwise, the workers solve meanwhile. */
-    while (!eof && e.tail - e.head < e.q) {
-      ic_batch_item it = {0};
-      int k = next(next_data, &it);
-      if (k == 0) {
-        eof = 1;
-        break;
-      }
-      if (k < 0) {
-        if (!msg[0]) snprintf(msg, msglen, "the batch input failed");
-        st = IC_EIO;
-        break;
-      }
-      slot *s = &e.slots[e.tail % e.q];
-      if ((st = slot_fill(s, &it, e.tail))) {
-        snprintf(msg, msglen, "out of memory");
-        break;
-      }
-      if (jobs == 1) {
-        slot_solve(base, s);
-        s->state = SLOT_DONE;
-        e.tail++;
-      } else {
+    /* Hand back the head as soon as it is done, so results flow out even
+     * while the input is slow; wait for it only when the ring is full or
+     * the input has ended.  Otherwise read the next set. */
+    if (e.head != e.tail) {
+      slot *h = &e.slots[e.head % e.q];
+      int ready = 1;
+      if (jobs > 1) {
         pthread_mutex_lock(&e.mu);
-        s->state = SLOT_READY;
-        e.tail++;
-        pthread_cond_signal(&e.work);
+        if (eof || e.tail - e.head == e.q)
+          while (h->state != SLOT_DONE) pthread_cond_wait(&e.done, &e.mu);
+        ready = h->state == SLOT_DONE;
         pthread_mutex_unlock(&e.mu);
       }
+      if (ready) {
+        st = hand_back(h, on_result, result_data);
+        if (st && !msg[0]) snprintf(msg, msglen, "the batch was stopped: %s", ic_strerror(st));
+        slot_clear(h);
+        if (jobs > 1) pthread_mutex_lock(&e.mu); /* the workers read head to know whom to wake */
+        e.head++;
+        if (jobs > 1) pthread_mutex_unlock(&e.mu);
+        continue;
+      }
+    } else if (eof)
+      break;
+    ic_batch_item it = {0};
+    int k = next(next_data, &it);
+    if (k == 0) {
+      eof = 1;
+      continue;
     }
-    if (st || e.head == e.tail) break;
-    slot *h = &e.slots[e.head % e.q];
-    if (jobs > 1) {
+    if (k < 0) {
+      if (!msg[0]) snprintf(msg, msglen, "the batch input failed");
+      st = IC_EIO;
+      break;
+    }
+    slot *s = &e.slots[e.tail % e.q];
+    if ((st = slot_fill(s, &it, e.tail))) {
+      snprintf(msg, msglen, "out of memory");
+      break;
+    }
+    if (jobs == 1) {
+      slot_solve(base, s);
+      s->state = SLOT_DONE;
+      e.tail++;
+    } else {
       pthread_mutex_lock(&e.mu);
-      while (h->state != SLOT_DONE) pthread_cond_wait(&e.done, &e.mu);
+      s->state = SLOT_READY;
+      e.tail++;
+      pthread_cond_signal(&e.work);
       pthread_mutex_unlock(&e.mu);
     }
-    st = hand_back(h, on_result, result_data);
-    if (st && !msg[0]) snprintf(msg, msglen, "the batch was stopped: %s", ic_strerror(st));
-    slot_clear(h);
-    if (jobs > 1) pthread_mutex_lock(&e.mu); /* the workers read head to know whom to wake */
-    e.head++;
-    if (jobs > 1) pthread_mutex_unlock(&e.mu);
   }
   if (jobs > 1) {
     pthread_mutex_lock(&e.mu);
