@@ -287,8 +287,11 @@ int ic_batch_run(const ic_scene *base, ic_batch_next_fn next, void *next_data,
 /* ================================================================ ids */
 
 /* Ids seen so far (duplicates) or done earlier (resume), as their canonical
- * JSON text, with the line they came from and how often they occurred.  This
- * set is the one thing that grows with the input: about 40 bytes per line. */
+ * JSON text, with how often each occurred.  This set is the one thing that
+ * grows with the input, so whole-number ids (what generators write, and the
+ * line numbers standing in for missing ids) that are dense enough take one
+ * bit each; other ids (strings, sparse numbers) and repeated ones go to a
+ * hash table, some 50 bytes each. */
 typedef struct chunk {
   struct chunk *next;
   size_t used, cap;
@@ -298,14 +301,15 @@ typedef struct chunk {
 typedef struct {
   uint64_t h;
   const char *s;
-  size_t line; /* where it was first seen */
-  size_t n;    /* how often */
+  size_t n; /* how often */
 } id_entry;
 
 struct ic_batch_idset {
-  size_t cap, count;
+  size_t cap, count; /* hash table: slots, entries */
   id_entry *t;
   chunk *arena;
+  unsigned char *bits; /* whole numbers seen (once, or more: then also in t) */
+  size_t nbytes, nbits_set;
 };
 
 static uint64_t hash(const char *s) {
@@ -317,7 +321,7 @@ static uint64_t hash(const char *s) {
 static int ids_new(ic_batch_idset **out) {
   ic_batch_idset *d = calloc(1, sizeof *d);
   if (!d) return IC_ENOMEM;
-  d->cap = 1024;
+  d->cap = 64;
   if (!(d->t = calloc(d->cap, sizeof *d->t))) {
     free(d);
     return IC_ENOMEM;
@@ -330,27 +334,43 @@ void ic_batch_idset_free(ic_batch_idset *d) {
   if (!d) return;
   for (chunk *c = d->arena, *n; c; c = n) n = c->next, free(c);
   free(d->t);
+  free(d->bits);
   free(d);
 }
 
-size_t ic_batch_idset_count(const ic_batch_idset *d) { return d ? d->count : 0; }
+size_t ic_batch_idset_count(const ic_batch_idset *d) { return d ? d->nbits_set + d->count : 0; }
 
-static id_entry *ids_find(const ic_batch_idset *d, const char *s) {
-  if (!d) return NULL;
-  uint64_t h = hash(s);
+/* The id as a whole number 0 <= v < 2^40 written canonically ("7", not "07"
+ * or "7.0"), else -1. */
+static long long whole(const char *s) {
+  if (!*s || (s[0] == '0' && s[1]) || strlen(s) > 12) return -1;
+  long long v = 0;
+  for (; *s; s++) {
+    if (*s < '0' || *s > '9') return -1;
+    v = 10 * v + (*s - '0');
+  }
+  return v < (1ll << 40) ? v : -1;
+}
+
+static id_entry *table_find(const ic_batch_idset *d, const char *s, uint64_t h) {
   for (size_t i = h & (d->cap - 1); d->t[i].s; i = (i + 1) & (d->cap - 1))
     if (d->t[i].h == h && !strcmp(d->t[i].s, s)) return &d->t[i];
   return NULL;
 }
 
-/* Count one more occurrence of s (first seen on line); NULL when out of memory.
- * The entry is valid until the next ids_add. */
-static id_entry *ids_add(ic_batch_idset *d, const char *s, size_t line) {
-  id_entry *e = ids_find(d, s);
-  if (e) {
-    e->n++;
-    return e;
-  }
+static int bit_get(const ic_batch_idset *d, long long v) {
+  return v >= 0 && (size_t)(v >> 3) < d->nbytes && (d->bits[v >> 3] >> (v & 7) & 1);
+}
+
+/* How often s occurred (0: never). */
+static size_t ids_find(const ic_batch_idset *d, const char *s) {
+  if (!d) return 0;
+  id_entry *e = table_find(d, s, hash(s));
+  if (e) return e->n;
+  return bit_get(d, whole(s)) ? 1 : 0;
+}
+
+static id_entry *table_add(ic_batch_idset *d, const char *s, uint64_t h, size_t n) {
   if (2 * (d->count + 1) > d->cap) {
     size_t nc = 2 * d->cap;
     id_entry *nt = calloc(nc, sizeof *nt);
@@ -364,23 +384,47 @@ static id_entry *ids_add(ic_batch_idset *d, const char *s, size_t line) {
     free(d->t);
     d->t = nt, d->cap = nc;
   }
-  size_t n = strlen(s) + 1;
-  if (!d->arena || d->arena->used + n > d->arena->cap) {
-    size_t cap = n > 65536 ? n : 65536;
+  size_t len = strlen(s) + 1;
+  if (!d->arena || d->arena->used + len > d->arena->cap) {
+    size_t cap = len > 16384 ? len : 16384;
     chunk *c = malloc(sizeof *c + cap);
     if (!c) return NULL;
     c->next = d->arena, c->used = 0, c->cap = cap;
     d->arena = c;
   }
   char *copy = d->arena->data + d->arena->used;
-  memcpy(copy, s, n);
-  d->arena->used += n;
-  uint64_t h = hash(s);
+  memcpy(copy, s, len);
+  d->arena->used += len;
   size_t i = h & (d->cap - 1);
   while (d->t[i].s) i = (i + 1) & (d->cap - 1);
-  d->t[i].h = h, d->t[i].s = copy, d->t[i].line = line, d->t[i].n = 1;
+  d->t[i].h = h, d->t[i].s = copy, d->t[i].n = n;
   d->count++;
   return &d->t[i];
+}
+
+/* Count one more occurrence of s; the new count, or 0 when out of memory. */
+static size_t ids_add(ic_batch_idset *d, const char *s) {
+  uint64_t h = hash(s);
+  id_entry *e = table_find(d, s, h);
+  if (e) return ++e->n;
+  long long v = whole(s);
+  if (bit_get(d, v)) return table_add(d, s, h, 2) ? 2 : 0; /* the second time */
+  /* the bitmap stays under 64 KiB plus a byte per id seen: sparse ids go to the table */
+  if (v >= 0 && (size_t)(v >> 3) < 65536 + (d->nbits_set + d->count)) {
+    size_t need = (size_t)(v >> 3) + 1;
+    if (need > d->nbytes) {
+      size_t nb = d->nbytes ? d->nbytes : 4096;
+      while (nb < need) nb *= 2;
+      unsigned char *bits = realloc(d->bits, nb);
+      if (!bits) return 0;
+      memset(bits + d->nbytes, 0, nb - d->nbytes);
+      d->bits = bits, d->nbytes = nb;
+    }
+    d->bits[v >> 3] |= (unsigned char)(1u << (v & 7));
+    d->nbits_set++;
+    return 1;
+  }
+  return table_add(d, s, h, 1) ? 1 : 0;
 }
 
 /* ================================================================ JSON */
@@ -766,29 +810,28 @@ static int jsonl_next(void *data, ic_batch_item *it) {
       bad = 1;
       snprintf(j->id, sizeof j->id, "%zu", j->line);
     }
-    id_entry *e = ids_add(j->seen, j->id, j->line);
-    if (!e) {
+    size_t times = ids_add(j->seen, j->id);
+    if (!times) {
       snprintf(j->msg, j->msglen, "out of memory");
       return -1;
     }
-    size_t first = e->n > 1 ? e->line : 0;
     if (o->shard_n && (j->line - 1) % o->shard_n != o->shard_k - 1) continue;
     /* Resume: the earlier output holds each id as often as the lines with it
      * that were done (a duplicate's error line included); skip that many. */
-    id_entry *done = ids_find(o->skip, j->id);
+    size_t done = ids_find(o->skip, j->id);
     if (done) {
-      id_entry *t = ids_add(j->taken, j->id, j->line);
+      size_t t = ids_add(j->taken, j->id);
       if (!t) {
         snprintf(j->msg, j->msglen, "out of memory");
         return -1;
       }
-      if (t->n <= done->n) {
+      if (t <= done) {
         j->counts->skipped++;
         continue;
       }
     }
-    if (!bad && first)
-      snprintf(err, sizeof err, "duplicate id %s (first on line %zu)", j->id, first), bad = 1;
+    if (!bad && times > 1)
+      snprintf(err, sizeof err, "duplicate id %s (an earlier line has it)", j->id), bad = 1;
     snprintf(j->where, sizeof j->where, "%s:%zu", j->name, j->line);
     memset(it, 0, sizeof *it);
     it->id = j->id;
@@ -999,7 +1042,7 @@ int ic_batch_scan_output(FILE *prev, ic_batch_idset **ids, long long *keep, char
       st = IC_EINVAL;
       break;
     }
-    if (!ids_add(d, id, line)) {
+    if (!ids_add(d, id)) {
       st = IC_ENOMEM;
       break;
     }

@@ -99,7 +99,7 @@ expect 1 '"a"' '"problem": "simplified"'
 expect 2 2 "\"error\": \".*mixed.jsonl:2: bad JSON: expected ',' or '}' at column 50\", \"status\": 2}"
 expect 3 '"c"' '"error": ".*mixed.jsonl:3: model.alfa0 = 0.5: unknown key (did you mean model.alpha0?)", "status": 2}'
 expect 4 '"d"' '"error": ".*mixed.jsonl:4: model.alpha0 = -1: out of range.*", "status": 2}'
-expect 5 '"a"' '"error": ".*mixed.jsonl:5: duplicate id \\"a\\" (first on line 1)", "status": 2}'
+expect 5 '"a"' '"error": ".*mixed.jsonl:5: duplicate id \\"a\\" (an earlier line has it)", "status": 2}'
 expect 6 6 '"error": ".*mixed.jsonl:6: empty line", "status": 2}'
 expect 7 '"f"' '"problem": "simplified".*"pressure": \[\[-1, 0\], \[-0.5, '
 expect 8 8 '"error": ".*mixed.jsonl:8: model.alpha0: duplicate key", "status": 2}'
