@@ -41,6 +41,7 @@ typedef struct {
   size_t n;
   int status;
   ic_result *r;
+  size_t worker; /* the thread that solved it: it frees the result too */
   char message[1200];
 } slot;
 
@@ -49,10 +50,24 @@ typedef struct {
   slot *slots;
   size_t q;
   size_t head, tail, take; /* next to hand back, next to fill, next to solve */
+  size_t ndone;            /* slots solved and not yet handed back */
+  size_t want;             /* the calling thread sleeps until the head and this many are done */
   int stop;
+  /* Results handed back, waiting for the thread that made them to free them:
+   * glibc gives each thread its own arena, and a free from another thread
+   * takes that arena's lock, which the owner holds in every malloc of its
+   * solve (two futex calls a set at two threads, most of the system time). */
+  ic_result **spent; /* jobs lists of q */
+  size_t *nspent;
+  size_t nworkers;
   pthread_mutex_t mu;
   pthread_cond_t work, done;
 } engine;
+
+typedef struct {
+  engine *e;
+  size_t id;
+} worker_arg;
 
 static size_t slen(const char *s) { return s ? strlen(s) + 1 : 0; }
 
@@ -145,18 +160,27 @@ static void slot_solve(const ic_scene *base, slot *s) {
 }
 
 static void *worker(void *arg) {
-  engine *e = arg;
+  engine *e = ((worker_arg *)arg)->e;
+  size_t me = ((worker_arg *)arg)->id;
+  ic_result **mine = e->spent + me * e->q, *drop[64];
   pthread_mutex_lock(&e->mu);
   for (;;) {
     while (!e->stop && e->take == e->tail) pthread_cond_wait(&e->work, &e->mu);
     if (e->stop) break;
     slot *s = &e->slots[e->take++ % e->q];
     s->state = SLOT_RUNNING;
+    s->worker = me;
+    size_t nd = e->nspent[me] < 64 ? e->nspent[me] : 64;
+    e->nspent[me] -= nd;
+    memcpy(drop, mine + e->nspent[me], nd * sizeof *drop);
     pthread_mutex_unlock(&e->mu);
+    for (size_t i = 0; i < nd; i++) ic_result_free(drop[i]);
     slot_solve(e->base, s);
     pthread_mutex_lock(&e->mu);
     s->state = SLOT_DONE;
-    if (s == &e->slots[e->head % e->q]) pthread_cond_signal(&e->done);
+    e->ndone++;
+    if (e->want && e->ndone >= e->want && e->slots[e->head % e->q].state == SLOT_DONE)
+      pthread_cond_signal(&e->done);
   }
   pthread_mutex_unlock(&e->mu);
   return NULL;
@@ -199,16 +223,24 @@ int ic_batch_run(const ic_scene *base, ic_batch_next_fn next, void *next_data,
   e.slots = calloc(e.q, sizeof *e.slots);
   if (!e.slots) return IC_ENOMEM;
   pthread_t *th = NULL;
+  worker_arg *wa = NULL;
   long started = 0;
   int st = IC_OK, eof = 0;
   if (jobs > 1) {
     th = calloc((size_t)jobs, sizeof *th);
-    if (!th || pthread_mutex_init(&e.mu, NULL) || pthread_cond_init(&e.work, NULL) ||
-        pthread_cond_init(&e.done, NULL)) {
-      free(th), free(e.slots);
+    wa = calloc((size_t)jobs, sizeof *wa);
+    e.spent = calloc((size_t)jobs * e.q, sizeof *e.spent);
+    e.nspent = calloc((size_t)jobs, sizeof *e.nspent);
+    e.nworkers = (size_t)jobs;
+    if (!th || !wa || !e.spent || !e.nspent || pthread_mutex_init(&e.mu, NULL) ||
+        pthread_cond_init(&e.work, NULL) || pthread_cond_init(&e.done, NULL)) {
+      free(th), free(wa), free(e.spent), free(e.nspent), free(e.slots);
       return IC_ENOMEM;
     }
-    while (started < jobs && pthread_create(&th[started], NULL, worker, &e) == 0) started++;
+    for (; started < jobs; started++) {
+      wa[started] = (worker_arg){&e, (size_t)started};
+      if (pthread_create(&th[started], NULL, worker, &wa[started]) != 0) break;
+    }
     if (started == 0) {
       snprintf(msg, msglen, "cannot start solver threads");
       st = IC_ENOMEM;
@@ -216,26 +248,47 @@ int ic_batch_run(const ic_scene *base, ic_batch_next_fn next, void *next_data,
     }
   }
   while (st == IC_OK) {
-    /* Hand back the head as soon as it is done, so results flow out even
-     * while the input is slow; wait for it only when the ring is full or
-     * the input has ended.  Otherwise read the next set. */
+    /* Hand back the sets done at the head as soon as they are, so results
+     * flow out even while the input is slow; wait for them only when the
+     * ring is full or the input has ended.  Otherwise read the next set. */
     if (e.head != e.tail) {
-      slot *h = &e.slots[e.head % e.q];
-      int ready = 1;
+      size_t k = 1; /* jobs == 1: the one slot, solved when read */
       if (jobs > 1) {
         pthread_mutex_lock(&e.mu);
-        if (eof || e.tail - e.head == e.q)
-          while (h->state != SLOT_DONE) pthread_cond_wait(&e.done, &e.mu);
-        ready = h->state == SLOT_DONE;
+        slot *h = &e.slots[e.head % e.q];
+        if (eof || e.tail - e.head == e.q) {
+          /* Sleep until half the ring is done, not just the head: one wake-up
+           * per q/2 sets instead of one per set (a futex and an IPI each). */
+          size_t f = e.tail - e.head;
+          e.want = eof ? 1 : f / 2 > 0 ? f / 2 : 1;
+          while (h->state != SLOT_DONE || e.ndone < e.want) pthread_cond_wait(&e.done, &e.mu);
+          e.want = 0;
+        }
+        for (k = 0; e.head + k < e.tail && e.slots[(e.head + k) % e.q].state == SLOT_DONE;) k++;
         pthread_mutex_unlock(&e.mu);
       }
-      if (ready) {
-        st = hand_back(h, on_result, result_data);
-        if (st && !msg[0]) snprintf(msg, msglen, "the batch was stopped: %s", ic_strerror(st));
-        slot_clear(h);
-        if (jobs > 1) pthread_mutex_lock(&e.mu); /* the workers read head to know whom to wake */
-        e.head++;
-        if (jobs > 1) pthread_mutex_unlock(&e.mu);
+      if (k) {
+        size_t i = 0;
+        while (i < k && st == IC_OK) {
+          st = hand_back(&e.slots[(e.head + i++) % e.q], on_result, result_data);
+          if (st && !msg[0]) snprintf(msg, msglen, "the batch was stopped: %s", ic_strerror(st));
+        }
+        if (jobs > 1) {
+          pthread_mutex_lock(&e.mu); /* the workers read head and ndone */
+          for (size_t j = 0; j < i; j++) {
+            slot *h = &e.slots[(e.head + j) % e.q];
+            if (h->r && e.nspent[h->worker] < e.q) { /* (a list never holds more than q) */
+              e.spent[h->worker * e.q + e.nspent[h->worker]++] = h->r;
+              h->r = NULL;
+            }
+          }
+          e.ndone -= i;
+          e.head += i;
+          pthread_mutex_unlock(&e.mu);
+        } else
+          e.head += i;
+        /* the workers never touch slots behind the head: clear them unlocked */
+        for (size_t j = i; j-- > 0;) slot_clear(&e.slots[(e.head - 1 - j) % e.q]);
         continue;
       }
     } else if (eof)
@@ -274,6 +327,8 @@ int ic_batch_run(const ic_scene *base, ic_batch_next_fn next, void *next_data,
     pthread_cond_broadcast(&e.work);
     pthread_mutex_unlock(&e.mu);
     for (long i = 0; i < started; i++) pthread_join(th[i], NULL);
+    for (size_t w = 0; w < e.nworkers; w++)
+      for (size_t i = 0; i < e.nspent[w]; i++) ic_result_free(e.spent[w * e.q + i]);
     pthread_cond_destroy(&e.done);
     pthread_cond_destroy(&e.work);
     pthread_mutex_destroy(&e.mu);
@@ -281,6 +336,9 @@ int ic_batch_run(const ic_scene *base, ic_batch_next_fn next, void *next_data,
   for (size_t i = 0; i < e.q; i++) slot_clear(&e.slots[i]);
   free(e.slots);
   free(th);
+  free(wa);
+  free(e.spent);
+  free(e.nspent);
   return st;
 }
 
