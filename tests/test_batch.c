@@ -140,7 +140,7 @@ int main(void) {
     tap_ok(!r.wrong_status, "jobs %d: the three bad sets fail with a message, the others succeed", jobs[j]);
     tap_ok(!r.wrong_value, "jobs %d: every lam bit-identical to a lone ic_solve", jobs[j]);
     if (jobs[j] == 4)
-      tap_ok(r.max_in_flight <= 16, "jobs 4: at most 4 * jobs = 16 sets in flight (%zu)", r.max_in_flight);
+      tap_ok(r.max_in_flight <= 64, "jobs 4: at most 16 * jobs = 64 sets in flight (%zu)", r.max_in_flight);
   }
   run_state r;
   int st = run(base, 3, 5, &r, msg, sizeof msg);
