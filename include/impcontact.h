@@ -148,7 +148,8 @@ typedef int (*ic_batch_result_fn)(void *data, const ic_batch_outcome *outcome);
 
 typedef struct {
   int jobs;      /* solver threads: 1 solves in the calling thread; 0: one per available core */
-  size_t queue;  /* sets in flight at most (read, solving or waiting for their turn); 0: 16 * jobs */
+  size_t queue;  /* sets in flight at most (read, solving or waiting for their turn);
+                    0: 16 * jobs, at most 256 (or 2 * jobs) */
 } ic_batch_options;
 
 /* Solve the base scene with each override set from next, on opt->jobs threads

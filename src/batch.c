@@ -1,7 +1,7 @@
 /* src/batch.c — batch mode: many override sets on one base scene, solved on threads, handed back in input order.
  *
  * Two layers.  ic_batch_run is the engine: a bounded ring of in-flight sets
- * (queue = 16 * jobs by default) that the calling thread fills from the
+ * (queue = 16 * jobs by default, capped) that the calling thread fills from the
  * caller's iterator and empties in input order (the ring is the reorder
  * buffer), while worker threads take the sets in order and solve each on a
  * fresh copy of the base scene.  Memory is bounded by the ring whatever the
@@ -216,7 +216,12 @@ int ic_batch_run(const ic_scene *base, ic_batch_next_fn next, void *next_data,
     if (jobs < 1) jobs = 1;
   }
   if (jobs > 1024) jobs = 1024;
-  size_t q = opt && opt->queue ? opt->queue : 16 * (size_t)jobs;
+  /* A deep ring keeps the workers busy behind a slow head and lets the
+   * calling thread sleep through half of it; each queued result holds some
+   * 0.3 MB, hence the cap. */
+  size_t q = 16 * (size_t)jobs;
+  if (q > 256) q = 2 * (size_t)jobs > 256 ? 2 * (size_t)jobs : 256;
+  if (opt && opt->queue) q = opt->queue;
   if (q < (size_t)jobs) q = (size_t)jobs;
 
   engine e = {.base = base, .q = jobs > 1 ? q : 1};
