@@ -7,7 +7,9 @@
  * Studies (examples/batch-study.sh, seeded): LINES nondimensional lines, alpha0 in [0.05, 2]
  * and beta0 in [0.5, 5] with solver.tol = 1e-8; LINES / 10 physical full-problem lines of the
  * default scene, load.P in [1e4, 3e5] N/m and surface.amplitude in [0.5, 1.5] um.
- * Targets: >= 2000 lines/s per thread, --jobs 2 >= 1.8x --jobs 1 (on two idle cores).
+ * Targets: >= 2000 lines/s per thread, --jobs 2 >= 1.8x --jobs 1 (on two idle cores).  On a
+ * shared machine the wall-clock ratio shows the cores other processes leave free; the CPU-time
+ * figures (lines per CPU-second of the process) show what idle cores would give.
  */
 #define _GNU_SOURCE
 #include <fcntl.h>
@@ -105,11 +107,18 @@ int main(int argc, char **argv) {
   report("nondimensional, --jobs 1 (memory check)", lines / 10, &s, 1);
   run_info a = run(prog, nd, "1", 1);
   report("nondimensional, --jobs 1", lines, &a, 1);
+  run_info s2 = run(prog, nd10, "2", 1);
+  report("nondimensional, --jobs 2 (memory check)", lines / 10, &s2, 2);
   run_info b = run(prog, nd, "2", 1);
   report("nondimensional, --jobs 2", lines, &b, 2);
   printf("# nondimensional: --jobs 2 / --jobs 1 = %.2fx (target >= 1.8x); per thread %.0f lines/s at "
-         "--jobs 1 (target >= 2000); max RSS %ld KB for %ld lines, %ld KB for %ld lines\n",
-         a.wall / b.wall, (double)lines / a.wall, s.maxrss_kb, lines / 10, a.maxrss_kb, lines);
+         "--jobs 1 (target >= 2000); max RSS %ld KB for %ld lines, %ld KB for %ld lines (--jobs 1), "
+         "%ld and %ld KB (--jobs 2)\n",
+         a.wall / b.wall, (double)lines / a.wall, s.maxrss_kb, lines / 10, a.maxrss_kb, lines,
+         s2.maxrss_kb, b.maxrss_kb);
+  printf("# nondimensional by CPU time (what idle cores would give): %.0f lines per CPU-second at --jobs 1, "
+         "%.0f per thread at --jobs 2, ratio 2 x %.2f = %.2fx\n",
+         (double)lines / a.cpu, (double)lines / b.cpu, a.cpu / b.cpu, 2 * a.cpu / b.cpu);
   run_info c = run(prog, ph, "1", 0);
   report("physical full problem, --jobs 1", lines / 10, &c, 1);
   run_info d = run(prog, ph, "2", 0);
@@ -117,6 +126,9 @@ int main(int argc, char **argv) {
   printf("# physical: --jobs 2 / --jobs 1 = %.2fx (target >= 1.8x); per thread %.0f lines/s at --jobs 1 "
          "(target >= 2000)\n",
          c.wall / d.wall, (double)(lines / 10) / c.wall);
+  printf("# physical by CPU time: %.0f lines per CPU-second at --jobs 1, %.0f per thread at --jobs 2, "
+         "ratio 2 x %.2f = %.2fx\n",
+         (double)(lines / 10) / c.cpu, (double)(lines / 10) / d.cpu, c.cpu / d.cpu, 2 * c.cpu / d.cpu);
   unlink(nd), unlink(nd10), unlink(ph), rmdir(dir);
-  return a.status || b.status || c.status || d.status || s.status;
+  return a.status || b.status || c.status || d.status || s.status || s2.status;
 }
