@@ -19,15 +19,18 @@ libimpcontact_la_SOURCES = \
 	src/linsolve.c src/linsolve.h \
 	src/solver.c src/solver.h src/newton.c \
 	src/solve.c src/checks.c src/report.c src/convergence.c src/sweep.c \
+	src/batch.c src/batch.h \
 	src/util.c src/util.h
-libimpcontact_la_LIBADD = $(SUNDIALS_LIBS) $(UMFPACK_LIBS) $(GSL_LIBS) -lm
+libimpcontact_la_LIBADD = $(SUNDIALS_LIBS) $(UMFPACK_LIBS) $(GSL_LIBS) -lm -lpthread
 libimpcontact_la_LDFLAGS = -version-info $(IC_LT_VERSION) -export-symbols-regex '^ic_[a-z]' $(AM_LDFLAGS)
 
 bin_PROGRAMS = src/impcontact
 # Built with every build so the documented example keeps compiling.
-noinst_PROGRAMS = examples/api-example
+noinst_PROGRAMS = examples/api-example examples/batch-example
 examples_api_example_SOURCES = examples/api-example.c
 examples_api_example_LDADD = libimpcontact.la
+examples_batch_example_SOURCES = examples/batch-example.c
+examples_batch_example_LDADD = libimpcontact.la
 src_impcontact_SOURCES = src/impcontact.c
 src_impcontact_LDADD = libimpcontact.la
 
@@ -37,7 +40,7 @@ src_impcontact_LDADD = libimpcontact.la
 TEST_LIBS = libimpcontact.la $(SUNDIALS_LIBS) $(UMFPACK_LIBS) $(GSL_LIBS) -lm
 check_PROGRAMS = tests/test_microgeometry tests/test_winkler tests/test_schemes tests/test_full \
 	tests/test_checks tests/test_stress \
-	tests/test_threads tests/test_honesty tests/test_messages
+	tests/test_threads tests/test_honesty tests/test_messages tests/test_batch
 tests_test_microgeometry_SOURCES = tests/test_microgeometry.c
 tests_test_microgeometry_LDFLAGS = -static
 tests_test_microgeometry_LDADD = $(TEST_LIBS)
@@ -65,10 +68,14 @@ tests_test_threads_LDFLAGS = -static -pthread
 tests_test_threads_LDADD = $(TEST_LIBS)
 tests_test_messages_SOURCES = tests/test_messages.c tests/tap.h
 tests_test_messages_LDADD = libimpcontact.la
+tests_test_batch_SOURCES = tests/test_batch.c tests/tap.h
+tests_test_batch_CFLAGS = $(AM_CFLAGS) -pthread
+tests_test_batch_LDFLAGS = -static -pthread
+tests_test_batch_LDADD = $(TEST_LIBS)
 
 TESTS = $(check_PROGRAMS) tests/cli.sh tests/man.sh tests/bad-inputs.sh tests/install.sh tests/sweep.sh \
 	tests/fuzz-replay.sh tests/output.sh tests/premises.sh tests/terminal.sh \
-	tests/ux.sh tests/completion.sh tests/docs-check.sh tests/install-docs.sh
+	tests/ux.sh tests/completion.sh tests/docs-check.sh tests/install-docs.sh tests/batch.sh
 LOG_DRIVER = env AM_TAP_AWK='$(AWK)' $(SHELL) $(top_srcdir)/build-aux/tap-driver.sh
 TESTS_ENVIRONMENT = IMPCONTACT=$(abs_top_builddir)/src/impcontact srcdir=$(abs_top_srcdir) \
 	TOP_BUILDDIR=$(abs_top_builddir) MAKE='$(MAKE)'; export IMPCONTACT srcdir TOP_BUILDDIR MAKE;
@@ -76,7 +83,8 @@ dist_man_MANS = man/impcontact.1 man/impcontact.5 man/libimpcontact.3
 EXTRA_DIST = tests/cli.sh tests/man.sh examples/api-example.c impcontact.pc.in README.md \
 	tests/bad-inputs.sh tests/bad-inputs.tsv tests/bad \
 	tests/install.sh tests/sweep.sh quickstart.sh bench/fig2-sweep.sh \
-	tests/output.sh tests/premises.sh tests/terminal.sh
+	tests/output.sh tests/premises.sh tests/terminal.sh \
+	tests/batch.sh
 
 # ------------------------------------------------ theory, completion, docs-check
 # doc/theory.md goes to $(docdir); the bash completion to bash-completion's directory
@@ -96,15 +104,19 @@ docs-update: src/impcontact$(EXEEXT) examples/api-example$(EXEEXT)
 .PHONY: docs-check docs-update
 
 # Benchmarks are programs, not tests: `make bench` builds and runs them.
-EXTRA_PROGRAMS = bench/bench
+EXTRA_PROGRAMS = bench/bench bench/batch
 bench_bench_SOURCES = bench/bench.c
 bench_bench_LDADD = libimpcontact.la
+bench_batch_SOURCES = bench/batch.c
 CLEANFILES = $(EXTRA_PROGRAMS)
 
-bench: bench/bench$(EXEEXT) src/impcontact$(EXEEXT)
+bench: bench/bench$(EXEEXT) bench/batch$(EXEEXT) src/impcontact$(EXEEXT)
 	./bench/bench$(EXEEXT)
 	IMPCONTACT=./src/impcontact$(EXEEXT) $(SHELL) $(srcdir)/bench/fig2-sweep.sh $(srcdir)/examples/fig2.scene
+	./bench/batch$(EXEEXT) ./src/impcontact$(EXEEXT) $(srcdir)/examples/batch-study.sh $(BATCH_LINES)
 
+# `make bench BATCH_LINES=20000` for a quicker batch-throughput run (default 100000 lines).
+BATCH_LINES = 100000
 .PHONY: bench
 
 # ------------------------------------------------------- figures and report
@@ -115,7 +127,9 @@ FIGURE_SCENES = fig2 fig3 load-width
 EXAMPLE_FILES = examples/README.md examples/fig2.scene examples/fig3.scene \
 	examples/steel.scene examples/measured.scene examples/measured.tab examples/winkler.scene \
 	examples/load-width.scene examples/fig2.gp examples/fig3.gp examples/load-width.gp \
-	examples/pressure.gp examples/work-precision.gp
+	examples/pressure.gp examples/work-precision.gp \
+	examples/batch-study.sh examples/batch-slurm.sh examples/batch-parallel.sh \
+	examples/batch-example.c
 EXTRA_DIST += $(EXAMPLE_FILES) doc/fig2.png doc/fig3.png doc/load-width.png \
 	doc/pressure.png doc/work-precision.png
 
