@@ -1,6 +1,9 @@
 dnl configure.ac — autoconf input for impcontact
 AC_PREREQ([2.69])
-AC_INIT([impcontact], [0.1.0], [impcontact-maintainers@users.noreply.example], [impcontact])
+dnl The version comes from IC_VERSION_* in include/impcontact.h, the one place it is set.
+AC_INIT([impcontact],
+  m4_esyscmd_s([awk '/^#define IC_VERSION_(MAJOR|MINOR|PATCH) /{v = v s $3; s = "."} END{printf "%s", v}' include/impcontact.h]),
+  [impcontact-maintainers@users.noreply.example], [impcontact])
 AC_CONFIG_SRCDIR([include/impcontact.h])
 AC_CONFIG_AUX_DIR([build-aux])
 AC_CONFIG_MACRO_DIR([m4])
@@ -14,48 +17,175 @@ AM_PROG_AR
 LT_INIT
 PKG_PROG_PKG_CONFIG
 
-dnl libtool interface version current:revision:age (not the package version)
-AC_SUBST([IC_LT_VERSION], [0:0:0])
+dnl libtool interface version current:revision:age (not the package version); the rule is
+dnl in NEWS ("Library versioning").  0.2.0 added ic_result_method: current and age up one.
+AC_SUBST([IC_LT_VERSION], [1:0:1])
 
 AC_SEARCH_LIBS([cos], [m])
 
+dnl Only the functions marked IC_API in include/impcontact.h leave the shared library.
+IC_VISIBILITY_CFLAGS=
+AC_MSG_CHECKING([whether $CC accepts -fvisibility=hidden])
+ic_save_CFLAGS=$CFLAGS
+CFLAGS="$CFLAGS -fvisibility=hidden -Werror"
+AC_COMPILE_IFELSE([AC_LANG_PROGRAM([[__attribute__((visibility("default"))) int f(void);]], [[]])],
+  [IC_VISIBILITY_CFLAGS=-fvisibility=hidden; AC_MSG_RESULT([yes])], [AC_MSG_RESULT([no])])
+CFLAGS=$ic_save_CFLAGS
+AC_SUBST([IC_VISIBILITY_CFLAGS])
+
+dnl Where the messages send people: the package names are the same on Debian 12 and 13.
+m4_define([IC_DEB_SUNDIALS], [install libsundials-dev (Debian 12 and 13: apt-get install libsundials-dev)])
+m4_define([IC_DEB_SUITESPARSE], [install libsuitesparse-dev (Debian 12 and 13: apt-get install libsuitesparse-dev)])
+m4_define([IC_DEB_MPI], [install the MPI development files (Debian 12 and 13: apt-get install mpi-default-dev, which brings libopenmpi-dev), or pass MPI_CFLAGS and MPI_LIBS to configure])
+
 dnl ---- GSL (pkg-config)
 PKG_CHECK_MODULES([GSL], [gsl >= 2.5], [],
-  [AC_MSG_ERROR([GSL not found: install the Debian package libgsl-dev (apt-get install libgsl-dev)])])
+  [AC_MSG_ERROR([GSL >= 2.5 not found by pkg-config ($GSL_PKG_ERRORS): install libgsl-dev (Debian 12 and 13: apt-get install libgsl-dev)])])
+ic_gsl_version=`$PKG_CONFIG --modversion gsl`
 
-dnl ---- SUNDIALS: no pkg-config file on Debian; check headers and libraries.
-AC_CHECK_HEADER([kinsol/kinsol.h], [],
-  [AC_MSG_ERROR([SUNDIALS KINSOL headers not found: install the Debian package libsundials-dev])])
-AC_CHECK_HEADER([nvector/nvector_serial.h], [],
-  [AC_MSG_ERROR([SUNDIALS serial N_Vector header not found: install the Debian package libsundials-dev])])
-AC_CHECK_HEADER([sunlinsol/sunlinsol_spgmr.h], [],
-  [AC_MSG_ERROR([SUNDIALS SPGMR header not found: install the Debian package libsundials-dev])])
-ic_save_LIBS=$LIBS
-AC_CHECK_LIB([sundials_nvecserial], [N_VNew_Serial], [],
-  [AC_MSG_ERROR([libsundials_nvecserial not found: install the Debian package libsundials-dev])])
-AC_CHECK_LIB([sundials_sunlinsolspgmr], [SUNLinSol_SPGMR], [],
-  [AC_MSG_ERROR([libsundials_sunlinsolspgmr not found: install the Debian package libsundials-dev])])
-AC_CHECK_LIB([sundials_kinsol], [KINCreate], [],
-  [AC_MSG_ERROR([libsundials_kinsol not found: install the Debian package libsundials-dev])])
-SUNDIALS_LIBS="-lsundials_kinsol -lsundials_sunlinsolspgmr -lsundials_nvecserial"
-LIBS=$ic_save_LIBS
-AC_MSG_CHECKING([SUNDIALS major version])
+dnl ---- SUNDIALS: no pkg-config file (Debian 12: 6.4, Debian 13: 7.1).  The version and
+dnl whether it was built with MPI come from sundials/sundials_config.h.
+AC_ARG_VAR([SUNDIALS_CFLAGS], [C preprocessor flags for SUNDIALS (e.g. -I/opt/sundials/include)])
+AC_ARG_VAR([MPI_CFLAGS], [C preprocessor flags for MPI when SUNDIALS is built with MPI (found by pkg-config or mpicc if unset)])
+AC_ARG_VAR([MPI_LIBS], [linker flags for MPI when SUNDIALS is built with MPI])
+AC_ARG_VAR([MPICC], [MPI compiler wrapper asked for MPI flags when pkg-config has no MPI module])
+ic_save_CPPFLAGS=$CPPFLAGS
+CPPFLAGS="$CPPFLAGS $SUNDIALS_CFLAGS"
+AC_CHECK_HEADER([sundials/sundials_config.h], [],
+  [AC_MSG_ERROR([SUNDIALS header sundials/sundials_config.h not found: IC_DEB_SUNDIALS])])
+AC_MSG_CHECKING([SUNDIALS version])
 AC_COMPUTE_INT([ic_sundials_major], [SUNDIALS_VERSION_MAJOR], [#include <sundials/sundials_config.h>],
-  [AC_MSG_ERROR([cannot read SUNDIALS_VERSION_MAJOR: install the Debian package libsundials-dev])])
-AC_MSG_RESULT([$ic_sundials_major])
-AS_IF([test "$ic_sundials_major" -lt 6],
-  [AC_MSG_ERROR([SUNDIALS >= 6 is required (found $ic_sundials_major): install libsundials-dev from Debian 12 or later])])
-AC_SUBST([SUNDIALS_LIBS])
+  [AC_MSG_ERROR([cannot read SUNDIALS_VERSION_MAJOR from sundials/sundials_config.h: IC_DEB_SUNDIALS])])
+AC_COMPUTE_INT([ic_sundials_minor], [SUNDIALS_VERSION_MINOR], [#include <sundials/sundials_config.h>],
+  [ic_sundials_minor=0])
+ic_sundials_version=$ic_sundials_major.$ic_sundials_minor
+AC_MSG_RESULT([$ic_sundials_version])
+AS_IF([test "$ic_sundials_major" -lt 6 || { test "$ic_sundials_major" = 6 && test "$ic_sundials_minor" -lt 4; }],
+  [AC_MSG_ERROR([SUNDIALS >= 6.4 is required (found $ic_sundials_version): IC_DEB_SUNDIALS])])
+AC_MSG_CHECKING([whether SUNDIALS is built with MPI])
+AC_COMPUTE_INT([ic_sundials_mpi], [SUNDIALS_MPI_ENABLED], [#include <sundials/sundials_config.h>],
+  [ic_sundials_mpi=0])
+AS_IF([test "$ic_sundials_mpi" = 1], [ic_sundials_mpi=yes], [ic_sundials_mpi=no])
+AC_MSG_RESULT([$ic_sundials_mpi])
 
-dnl ---- SuiteSparse UMFPACK: headers live under suitesparse/ on Debian.
-AC_CHECK_HEADER([suitesparse/umfpack.h], [],
-  [AC_MSG_ERROR([UMFPACK header suitesparse/umfpack.h not found: install the Debian package libsuitesparse-dev])])
+dnl With MPI, SUNDIALS 7's sundials_types.h includes <mpi.h> (SUNComm is MPI_Comm) and
+dnl SUN_COMM_NULL names an MPI object, so the library then compiles and links with MPI.
+dnl SUNDIALS 6 headers do not need it; its static libraries may, hence Libs.private.
+ic_mpi_source=none
+ic_mpi_needed=no
+AS_IF([test "$ic_sundials_mpi" = yes], [
+  AC_MSG_CHECKING([for MPI C flags])
+  AS_IF([test -n "$MPI_CFLAGS$MPI_LIBS"], [ic_mpi_source="MPI_CFLAGS/MPI_LIBS"], [
+    for ic_m in mpi-c ompi-c mpich; do
+      AS_IF([test -n "$PKG_CONFIG" && $PKG_CONFIG --exists $ic_m 2>/dev/null], [
+        MPI_CFLAGS=`$PKG_CONFIG --cflags $ic_m`
+        MPI_LIBS=`$PKG_CONFIG --libs $ic_m`
+        ic_mpi_source="pkg-config $ic_m"
+        break])
+    done
+    AS_IF([test "$ic_mpi_source" = none], [
+      AS_IF([test -z "$MPICC"], [AC_PATH_PROGS([MPICC], [mpicc], [])])
+      AS_IF([test -n "$MPICC" && ic_c=`$MPICC -showme:compile 2>/dev/null` &&
+             ic_l=`$MPICC -showme:link 2>/dev/null`], [
+        MPI_CFLAGS=$ic_c; MPI_LIBS=$ic_l; ic_mpi_source="$MPICC -showme"],
+        [AS_IF([test -n "$MPICC" && ic_s=`$MPICC -show 2>/dev/null`], [
+          dnl MPICH: the whole compiler command line; keep -I/-D for CFLAGS, -L/-l/-Wl for LIBS.
+          MPI_CFLAGS=; MPI_LIBS=
+          for ic_w in $ic_s; do
+            case $ic_w in
+              -I*|-D*) MPI_CFLAGS="$MPI_CFLAGS $ic_w" ;;
+              -L*|-l*|-Wl,*) MPI_LIBS="$MPI_LIBS $ic_w" ;;
+            esac
+          done
+          ic_mpi_source="$MPICC -show"])])])])
+  AC_MSG_RESULT([$ic_mpi_source])
+  AC_MSG_CHECKING([whether the SUNDIALS headers need the MPI flags])
+  AC_COMPILE_IFELSE([AC_LANG_PROGRAM([[#include <sundials/sundials_types.h>]], [[]])],
+    [AC_MSG_RESULT([no])],
+    [CPPFLAGS="$CPPFLAGS $MPI_CFLAGS"
+     AC_COMPILE_IFELSE([AC_LANG_PROGRAM([[#include <sundials/sundials_types.h>]], [[]])],
+       [AC_MSG_RESULT([yes]); ic_mpi_needed=yes],
+       [AS_IF([test "$ic_mpi_source" = none],
+          [AC_MSG_ERROR([SUNDIALS $ic_sundials_version is built with MPI and its sundials/sundials_types.h needs <mpi.h>, but no MPI flags were found (no pkg-config module mpi-c, ompi-c or mpich; no mpicc): IC_DEB_MPI])],
+          [AC_MSG_ERROR([SUNDIALS $ic_sundials_version is built with MPI; sundials/sundials_types.h does not compile with the MPI flags from $ic_mpi_source ($MPI_CFLAGS): see config.log; IC_DEB_MPI])])])])
+])
+
+AC_CHECK_HEADER([kinsol/kinsol.h], [],
+  [AC_MSG_ERROR([SUNDIALS KINSOL header kinsol/kinsol.h not found or not compilable (see config.log): IC_DEB_SUNDIALS])])
+AC_CHECK_HEADER([nvector/nvector_serial.h], [],
+  [AC_MSG_ERROR([SUNDIALS serial N_Vector header nvector/nvector_serial.h not found: IC_DEB_SUNDIALS])])
+AC_CHECK_HEADER([sunlinsol/sunlinsol_spgmr.h], [],
+  [AC_MSG_ERROR([SUNDIALS SPGMR header sunlinsol/sunlinsol_spgmr.h not found: IC_DEB_SUNDIALS])])
+
+dnl The libraries.  sundials_core (SUNDIALS 7) carries the context and error handling that
+dnl SUNDIALS 6 compiled into every package library; link it where it exists.
+AS_IF([test "$ic_mpi_needed" = yes], [ic_mpi_link=$MPI_LIBS], [ic_mpi_link=])
 ic_save_LIBS=$LIBS
-AC_CHECK_LIB([umfpack], [umfpack_di_symbolic], [],
-  [AC_MSG_ERROR([libumfpack not found: install the Debian package libsuitesparse-dev])])
+LIBS="$ic_mpi_link $LIBS"
+ic_sundials_core=
+AC_CHECK_LIB([sundials_core], [SUNContext_Create], [ic_sundials_core=-lsundials_core],
+  [AS_IF([test "$ic_sundials_major" -ge 7],
+    [AC_MSG_ERROR([libsundials_core not found (SUNDIALS $ic_sundials_version needs it): IC_DEB_SUNDIALS])])])
+AC_CHECK_LIB([sundials_nvecserial], [N_VNew_Serial], [:],
+  [AC_MSG_ERROR([library libsundials_nvecserial not found: IC_DEB_SUNDIALS])], [$ic_sundials_core])
+AC_CHECK_LIB([sundials_sunlinsolspgmr], [SUNLinSol_SPGMR], [:],
+  [AC_MSG_ERROR([library libsundials_sunlinsolspgmr not found: IC_DEB_SUNDIALS])], [$ic_sundials_core])
+AC_CHECK_LIB([sundials_kinsol], [KINCreate], [:],
+  [AC_MSG_ERROR([library libsundials_kinsol not found: IC_DEB_SUNDIALS])], [$ic_sundials_core])
 LIBS=$ic_save_LIBS
-UMFPACK_LIBS="-lumfpack"
-AC_SUBST([UMFPACK_LIBS])
+SUNDIALS_LIBS="-lsundials_kinsol -lsundials_sunlinsolspgmr -lsundials_nvecserial $ic_sundials_core"
+AS_IF([test "$ic_mpi_needed" = yes], [
+  SUNDIALS_CFLAGS="$SUNDIALS_CFLAGS $MPI_CFLAGS"
+  SUNDIALS_LIBS="$SUNDIALS_LIBS $MPI_LIBS"])
+dnl For a static link: what the static SUNDIALS libraries may need besides (MPI with MPI).
+SUNDIALS_LIBS_PRIVATE=
+AS_IF([test "$ic_sundials_mpi" = yes && test "$ic_mpi_needed" = no], [SUNDIALS_LIBS_PRIVATE=$MPI_LIBS])
+CPPFLAGS=$ic_save_CPPFLAGS
+AC_SUBST([SUNDIALS_LIBS])
+AC_SUBST([SUNDIALS_LIBS_PRIVATE])
+AC_SUBST([SUNDIALS_CFLAGS])
+
+dnl ---- SuiteSparse UMFPACK: SuiteSparse 7 ships UMFPACK.pc (Debian 13: 7.10); 5.x has no
+dnl pkg-config file (Debian 12: 5.12), so probe the header and the library there.  Debian puts
+dnl the headers under suitesparse/ in both.
+ic_umfpack_source=
+PKG_CHECK_MODULES([UMFPACK], [UMFPACK], [ic_umfpack_source="pkg-config UMFPACK"], [:])
+ic_save_CPPFLAGS=$CPPFLAGS
+CPPFLAGS="$CPPFLAGS $UMFPACK_CFLAGS"
+AC_CHECK_HEADERS([suitesparse/umfpack.h], [],
+  [AC_CHECK_HEADERS([umfpack.h], [],
+    [AC_MSG_ERROR([UMFPACK header (suitesparse/umfpack.h or umfpack.h) not found: IC_DEB_SUITESPARSE])])])
+CPPFLAGS=$ic_save_CPPFLAGS
+AS_IF([test -z "$ic_umfpack_source"], [
+  ic_umfpack_source="header and library probe"
+  ic_save_LIBS=$LIBS
+  AC_CHECK_LIB([umfpack], [umfpack_di_symbolic], [:],
+    [AC_MSG_ERROR([library libumfpack not found: IC_DEB_SUITESPARSE])])
+  LIBS=$ic_save_LIBS
+  UMFPACK_LIBS="-lumfpack"
+  dnl What libumfpack.a needs in a static link (SuiteSparse 5: AMD, CHOLMOD for the
+  dnl orderings, their helpers, BLAS); only the ones present.
+  UMFPACK_LIBS_PRIVATE=
+  for ic_l in cholmod amd camd colamd ccolamd suitesparseconfig lapack blas; do
+    AC_CHECK_LIB([$ic_l], [main], [UMFPACK_LIBS_PRIVATE="$UMFPACK_LIBS_PRIVATE -l$ic_l"])
+  done
+  UMFPACK_REQUIRES_PRIVATE=], [
+  UMFPACK_LIBS_PRIVATE=
+  UMFPACK_REQUIRES_PRIVATE=UMFPACK])
+dnl impcontact.pc: UMFPACK by its own module where it has one, by -l flags elsewhere.
+AS_IF([test -n "$UMFPACK_REQUIRES_PRIVATE"], [UMFPACK_PC_LIBS=],
+  [UMFPACK_PC_LIBS="$UMFPACK_LIBS$UMFPACK_LIBS_PRIVATE"])
+AC_SUBST([UMFPACK_PC_LIBS])
+AC_SUBST([UMFPACK_REQUIRES_PRIVATE])
+ic_umfpack_version=`$PKG_CONFIG --modversion UMFPACK 2>/dev/null`
+AS_IF([test -z "$ic_umfpack_version"], [
+  AC_COMPUTE_INT([ic_ss_major], [SUITESPARSE_MAIN_VERSION],
+    [#ifdef HAVE_SUITESPARSE_UMFPACK_H
+#include <suitesparse/umfpack.h>
+#else
+#include <umfpack.h>
+#endif], [ic_ss_major=unknown])
+  ic_umfpack_version="SuiteSparse $ic_ss_major"], [ic_umfpack_version="UMFPACK $ic_umfpack_version"])
 
 dnl ---- optional tools
 AC_PATH_PROG([GNUPLOT], [gnuplot], [no])
@@ -79,3 +209,21 @@ AC_SUBST([WARN_CFLAGS])
 
 AC_CONFIG_FILES([Makefile impcontact.pc])
 AC_OUTPUT
+
+dnl The summary is printed even with --quiet: it says which dependency versions and which MPI
+dnl flags the build uses, the first thing to look at when a build differs between systems.
+AS_IF([test -n "$IC_VISIBILITY_CFLAGS"], [ic_exports="the IC_API functions of impcontact.h ($IC_VISIBILITY_CFLAGS)"],
+  [ic_exports="every ic_* function (the compiler has no -fvisibility=hidden)"])
+AS_CASE([$ic_sundials_mpi/$ic_mpi_needed],
+  [yes/yes], [ic_mpi_use="compiles and links the library (the SUNDIALS headers include <mpi.h>)"],
+  [yes/no], [ic_mpi_use="only in impcontact.pc's Libs.private (the SUNDIALS headers do not need <mpi.h>)"],
+  [ic_mpi_use="not used (SUNDIALS without MPI)"])
+cat <<_IC_EOF
+impcontact $PACKAGE_VERSION (libtool $IC_LT_VERSION), prefix $prefix
+  GSL       $ic_gsl_version (pkg-config gsl)
+  SUNDIALS  $ic_sundials_version, sundials_core: ${ic_sundials_core:-no (SUNDIALS 6)}, built with MPI: $ic_sundials_mpi
+  MPI       $ic_mpi_use
+            flags from $ic_mpi_source: `echo $MPI_CFLAGS $MPI_LIBS`
+  UMFPACK   $ic_umfpack_version ($ic_umfpack_source)
+  exports   $ic_exports
+_IC_EOF

@@ -5,7 +5,12 @@
 #include <stdlib.h>
 #include <string.h>
 
+/* Debian (SuiteSparse 5 and 7) has it under suitesparse/; UMFPACK.pc elsewhere points at it. */
+#ifdef HAVE_SUITESPARSE_UMFPACK_H
 #include <suitesparse/umfpack.h>
+#else
+#include <umfpack.h>
+#endif
 
 #include "impcontact.h"
 #include "linsolve.h"
