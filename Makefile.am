@@ -2,10 +2,15 @@
 ACLOCAL_AMFLAGS = -I m4
 
 AM_CPPFLAGS = -I$(top_srcdir)/include -I$(top_srcdir)/src
-AM_CFLAGS = -std=c11 $(WARN_CFLAGS) $(GSL_CFLAGS) $(SAN_CFLAGS)
+AM_CFLAGS = -std=c11 $(WARN_CFLAGS) $(GSL_CFLAGS) $(SUNDIALS_CFLAGS) $(UMFPACK_CFLAGS) $(SAN_CFLAGS) \
+	$(IC_VISIBILITY_CFLAGS)
 AM_LDFLAGS = $(SAN_LDFLAGS)
 
 include_HEADERS = include/impcontact.h
+# The examples (scenes, the measured table, gnuplot scripts, the API example), so that a user
+# of an installed copy can run them: $(docdir)/examples.
+exampledir = $(docdir)/examples
+example_DATA = $(EXAMPLE_FILES) examples/api-example.c
 pkgconfigdir = $(libdir)/pkgconfig
 pkgconfig_DATA = impcontact.pc
 
@@ -21,9 +26,31 @@ libimpcontact_la_SOURCES = \
 	src/solve.c src/checks.c src/report.c src/convergence.c src/sweep.c \
 	src/util.c src/util.h
 libimpcontact_la_LIBADD = $(SUNDIALS_LIBS) $(UMFPACK_LIBS) $(GSL_LIBS) -lm
+# The ABI is the IC_API functions of impcontact.h (-fvisibility=hidden); the regex only keeps
+# a compiler without visibility support from exporting non-ic_ names.
 libimpcontact_la_LDFLAGS = -version-info $(IC_LT_VERSION) -export-symbols-regex '^ic_[a-z]' $(AM_LDFLAGS)
 
 bin_PROGRAMS = src/impcontact
+# Relink the library and the program when libdir changes (./configure --prefix=... after an
+# earlier build): libtool decides at link time whether the installed program needs a run
+# path to libdir, and `make install` reuses that decision.  The stamp changes only with libdir.
+EXTRA_libimpcontact_la_DEPENDENCIES = ic-libdir.stamp
+EXTRA_src_impcontact_DEPENDENCIES = ic-libdir.stamp
+ic-libdir.stamp: Makefile
+	@echo '$(libdir)' > $@.tmp; if cmp -s $@.tmp $@; then rm -f $@.tmp; else mv -f $@.tmp $@; fi
+DISTCLEANFILES = ic-libdir.stamp
+# After a real install (no DESTDIR) the installed program must start.  Into a directory of
+# the dynamic loader's search path (/usr/local/lib) its cache needs `ldconfig` (run here
+# when root); anywhere else the program carries a run path, or the message says what to do.
+install-exec-hook:
+	@if test -z '$(DESTDIR)' && ! '$(bindir)/impcontact$(EXEEXT)' --version > /dev/null 2>&1; then \
+	  if test "`id -u 2>/dev/null`" = 0 && command -v ldconfig > /dev/null 2>&1; then \
+	    echo "ldconfig  (so that $(bindir)/impcontact finds libimpcontact in $(libdir))"; ldconfig; fi; \
+	  '$(bindir)/impcontact$(EXEEXT)' --version > /dev/null 2>&1 || { \
+	    echo "*** $(bindir)/impcontact does not find libimpcontact.so.0 in $(libdir)."; \
+	    echo "*** As root run ldconfig (for a directory listed in /etc/ld.so.conf.d), or run it with"; \
+	    echo "*** LD_LIBRARY_PATH=$(libdir) in the environment."; }; \
+	fi
 # Built with every build so the documented example keeps compiling.
 noinst_PROGRAMS = examples/api-example
 examples_api_example_SOURCES = examples/api-example.c
@@ -62,14 +89,15 @@ tests_test_threads_LDFLAGS = -static -pthread
 tests_test_threads_LDADD = $(TEST_LIBS)
 
 TESTS = $(check_PROGRAMS) tests/cli.sh tests/man.sh tests/bad-inputs.sh tests/install.sh tests/sweep.sh \
-	tests/fuzz-replay.sh
+	tests/fuzz-replay.sh tests/abi.sh tests/version.sh
 LOG_DRIVER = env AM_TAP_AWK='$(AWK)' $(SHELL) $(top_srcdir)/build-aux/tap-driver.sh
 TESTS_ENVIRONMENT = IMPCONTACT=$(abs_top_builddir)/src/impcontact srcdir=$(abs_top_srcdir) \
 	TOP_BUILDDIR=$(abs_top_builddir) MAKE='$(MAKE)'; export IMPCONTACT srcdir TOP_BUILDDIR MAKE;
 dist_man_MANS = man/impcontact.1 man/impcontact.5 man/libimpcontact.3
 EXTRA_DIST = tests/cli.sh tests/man.sh examples/api-example.c impcontact.pc.in README.md \
 	tests/bad-inputs.sh tests/bad-inputs.tsv tests/bad \
-	tests/install.sh tests/sweep.sh quickstart.sh bench/fig2-sweep.sh
+	tests/install.sh tests/sweep.sh quickstart.sh bench/fig2-sweep.sh \
+	tests/abi.sh tests/version.sh tests/header-functions.sh
 
 # Benchmarks are programs, not tests: `make bench` builds and runs them.
 EXTRA_PROGRAMS = bench/bench
@@ -82,6 +110,12 @@ bench: bench/bench$(EXEEXT) src/impcontact$(EXEEXT)
 	IMPCONTACT=./src/impcontact$(EXEEXT) $(SHELL) $(srcdir)/bench/fig2-sweep.sh $(srcdir)/examples/fig2.scene
 
 .PHONY: bench
+
+# `make symbols`: rewrite debian/libimpcontact0.symbols from include/impcontact.h after a
+# public function was added (tests/abi.sh fails until the two agree).
+symbols:
+	$(SHELL) $(srcdir)/debian/update-symbols
+.PHONY: symbols
 
 # ------------------------------------------------------- figures and report
 # `make figures`: the paper's figures, the load-width curve and a physical
@@ -137,7 +171,7 @@ fuzz:
 	@srcs=; for f in $(libimpcontact_la_SOURCES); do \
 	  case $$f in *.c) srcs="$$srcs $(abs_top_srcdir)/$$f";; esac; done; \
 	FUZZ_CC='$(FUZZ_CC)' FUZZ_CFLAGS='$(FUZZ_CFLAGS)' FUZZ_SECONDS='$(FUZZ_SECONDS)' \
-	FUZZ_CPPFLAGS='-I$(abs_top_builddir) -I$(abs_top_srcdir)/include -I$(abs_top_srcdir)/src $(GSL_CFLAGS)' \
+	FUZZ_CPPFLAGS='-I$(abs_top_builddir) -I$(abs_top_srcdir)/include -I$(abs_top_srcdir)/src $(GSL_CFLAGS) $(SUNDIALS_CFLAGS) $(UMFPACK_CFLAGS)' \
 	FUZZ_LIBS='$(SUNDIALS_LIBS) $(UMFPACK_LIBS) $(GSL_LIBS) -lm' FUZZ_SOURCES="$$srcs" \
 	FUZZ_SRCDIR='$(abs_top_srcdir)' FUZZ_OUTDIR='$(abs_top_builddir)/tests/fuzz' \
 	$(SHELL) $(top_srcdir)/tests/fuzz/run.sh

@@ -2,7 +2,8 @@
 # tests/install.sh - install the built tree into a staging directory (DESTDIR) and
 # use it the way a client would: pkg-config finds the library, the documented
 # example builds and runs against the staged copy, the header is accepted by a
-# C++ compiler, the shared library exports only ic_* symbols, and
+# C++ compiler, the shared library exports exactly the header's functions, the examples
+# are installed under the documentation directory, and
 # `make uninstall` leaves nothing but empty directories.  TAP output.
 #
 # Environment: TOP_BUILDDIR  the configured build directory (default: .)
@@ -64,6 +65,14 @@ for page in man1/impcontact.1 man5/impcontact.5 man3/libimpcontact.3; do
   [ -n "$(find "$dest" -path "*/man/$page" -type f)" ]; ok $? "manual page $page installed"
 done
 [ -n "$(find "$dest" -path '*/bin/impcontact' -type f)" ]; ok $? "program impcontact installed"
+# The examples, for users of an installed copy: under the documentation directory.
+exdir=$(find "$dest" -type d -path '*/share/doc/*/examples' | sed -n 1p)
+missing=
+for f in README.md fig2.scene steel.scene measured.scene measured.tab fig2.gp pressure.gp api-example.c; do
+  [ -n "$exdir" ] && [ -f "$exdir/$f" ] || missing="$missing $f"
+done
+[ -n "$exdir" ] && [ -z "$missing" ]
+ok $? "examples installed under the documentation directory (${exdir#"$dest"})${missing:+, missing:$missing}"
 
 # ---- pkg-config against the staged tree (system directories kept in the output,
 # since a --prefix=/usr build stages into $dest/usr/lib/...)
@@ -155,30 +164,19 @@ else
   skip "C++ program links (extern \"C\")" "no $CXX"
 fi
 
-# ---- exported symbols: only ic_* (functions and data)
+# ---- exported symbols: exactly the functions of impcontact.h (tests/abi.sh checks the
+# built copy the same way; this is the installed one)
 if command -v nm > /dev/null 2>&1 && [ -n "$so" ] && [ -f "$so" ]; then
   nm -D --defined-only "$so" > "$tmp/nm" 2>&1; rc=$?
   # Type letters: A absolute (version nodes), T/W text, D/B/R/G/S/V data.
-  awk 'NF >= 3 { print $3 }' "$tmp/nm" | sed 's/@.*//' | sort -u > "$tmp/exported"
-  grep -v '^ic_[a-z]' "$tmp/exported" > "$tmp/foreign"
-  [ $rc = 0 ] && [ -s "$tmp/exported" ] && [ ! -s "$tmp/foreign" ]
-  ok $? "nm -D --defined-only: every exported symbol is ic_* ($(wc -l < "$tmp/exported") symbols)"
-  sed 's/^/not ic_*: /' "$tmp/foreign" | diag
-  # Every function of the public header is exported ...
-  sed -n 's/^[a-z].*[ *]\(ic_[a-z_0-9]*\)(.*/\1/p' "$header" | sort -u > "$tmp/public"
-  comm -23 "$tmp/public" "$tmp/exported" > "$tmp/missing"
-  [ -s "$tmp/public" ] && [ ! -s "$tmp/missing" ]
-  ok $? "every function declared in impcontact.h is exported ($(wc -l < "$tmp/public") functions)"
-  sed 's/^/not exported: /' "$tmp/missing" | diag
-  # ... and the internal ic_* names exported besides them are listed, for the record.
-  comm -13 "$tmp/public" "$tmp/exported" > "$tmp/internal"
-  if [ -s "$tmp/internal" ]; then
-    echo "$(wc -l < "$tmp/internal") exported ic_* symbols are not in impcontact.h:" \
-      "$(tr '\n' ' ' < "$tmp/internal")" | diag
-  fi
+  awk 'NF >= 3 { print $3 }' "$tmp/nm" | sed 's/@.*//' | LC_ALL=C sort -u > "$tmp/exported"
+  sh "$srcdir/tests/header-functions.sh" "$header" > "$tmp/public"
+  [ $rc = 0 ] && [ -s "$tmp/public" ] && cmp -s "$tmp/public" "$tmp/exported"
+  ok $? "nm -D --defined-only: the installed library exports exactly the $(wc -l < "$tmp/public") functions of impcontact.h ($(wc -l < "$tmp/exported") exported)"
+  comm -13 "$tmp/public" "$tmp/exported" | sed 's/^/exported, not in impcontact.h: /' | diag
+  comm -23 "$tmp/public" "$tmp/exported" | sed 's/^/in impcontact.h, not exported: /' | diag
 else
-  skip "exported symbols are ic_*" "no nm or no shared library"
-  skip "public functions are exported" "no nm or no shared library"
+  skip "the installed library exports exactly the functions of impcontact.h" "no nm or no shared library"
 fi
 
 # ---- uninstall: nothing but empty directories left
