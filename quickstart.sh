@@ -1,13 +1,28 @@
 #!/bin/sh
-# quickstart.sh — install the build dependencies (Debian 12, as root), build, and solve the
+# quickstart.sh — install the build dependencies (Debian 12 or 13, as root), build, and solve the
 # built-in default scene.  Used by the README's first quick-start command and by .ci/run.
 set -eu
 cd "$(dirname "$0")"
 export DEBIAN_FRONTEND=noninteractive
+# Tested on Debian 12 (SUNDIALS 6.4, SuiteSparse 5.12) and 13 (SUNDIALS 7.1, SuiteSparse 7.10);
+# elsewhere the same packages may exist, so carry on after saying so.
+if [ -r /etc/os-release ]; then
+  os=$(. /etc/os-release && echo "${ID:-}:${VERSION_ID:-}:${PRETTY_NAME:-}")
+  case $os in
+    debian:12:*|debian:13:*) ;;
+    *) echo "quickstart.sh: tested on Debian 12 and 13, this is ${os##*:}; trying anyway" >&2 ;;
+  esac
+fi
 apt-get update -qq
 apt-get install -y -qq --no-install-recommends \
   build-essential autoconf automake libtool pkg-config \
   libsundials-dev libsuitesparse-dev libgsl-dev gnuplot-nox mandoc >/dev/null
+# A SUNDIALS built with MPI (Debian's) needs the MPI compile flags once its headers include
+# <mpi.h> (SUNDIALS 7, Debian 13): configure takes them from the MPI development package's
+# pkg-config module.  libsundials-dev pulls that package in today; do not rely on it.
+if grep -q '^#define SUNDIALS_MPI_ENABLED 1' /usr/include/sundials/sundials_config.h 2>/dev/null; then
+  apt-get install -y -qq --no-install-recommends mpi-default-dev >/dev/null
+fi
 autoreconf -fi
 ./configure --quiet
 make -j"$(nproc)"

@@ -75,10 +75,16 @@ done
 ok $? "examples installed under the documentation directory (${exdir#"$dest"})${missing:+, missing:$missing}"
 
 # ---- pkg-config against the staged tree (system directories kept in the output,
-# since a --prefix=/usr build stages into $dest/usr/lib/...)
+# since a --prefix=/usr build stages into $dest/usr/lib/...).  A copy of the staged
+# impcontact.pc with its absolute directories moved into $dest, rather than
+# PKG_CONFIG_SYSROOT_DIR: that would move the dependencies' absolute library paths
+# (SuiteSparse 7's CHOLMOD.pc lists /usr/lib/.../libgomp.so) into $dest as well.
 if command -v pkg-config > /dev/null 2>&1; then
+  mkdir "$tmp/pc"
+  sed -e "s#^prefix=/#prefix=$dest/#" -e "s#^exec_prefix=/#exec_prefix=$dest/#" \
+    -e "s#^libdir=/#libdir=$dest/#" -e "s#^includedir=/#includedir=$dest/#" "$pc" > "$tmp/pc/impcontact.pc"
   pkgc() {
-    env PKG_CONFIG_PATH="$pcdir${PKG_CONFIG_PATH:+:$PKG_CONFIG_PATH}" PKG_CONFIG_SYSROOT_DIR="$dest" \
+    env PKG_CONFIG_PATH="$tmp/pc${PKG_CONFIG_PATH:+:$PKG_CONFIG_PATH}" \
       PKG_CONFIG_ALLOW_SYSTEM_CFLAGS=1 PKG_CONFIG_ALLOW_SYSTEM_LIBS=1 pkg-config "$@"
   }
   mv=$(pkgc --modversion impcontact 2>&1)
@@ -118,6 +124,7 @@ if command -v pkg-config > /dev/null 2>&1; then
   if [ -f "$libdir/libimpcontact.a" ]; then
     sflags=$(pkgc --static --libs impcontact | sed "s|-limpcontact||")
     cflags=$(pkgc --cflags impcontact)
+    echo "pkg-config --static --libs, less -limpcontact: $sflags" | diag
     # shellcheck disable=SC2086
     $CC -std=c11 $san_cflags $cflags "$example" -o "$tmp/api-example-static" \
       "$libdir/libimpcontact.a" $sflags $san_ldflags > "$tmp/cc.log" 2>&1; rc=$?
