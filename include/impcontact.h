@@ -19,9 +19,22 @@
 extern "C" {
 #endif
 
+/* The package version; configure.ac's AC_INIT reads it from here (the one
+ * place to change it), and tests/version.sh checks NEWS and debian/changelog
+ * against it. */
 #define IC_VERSION_MAJOR 0
-#define IC_VERSION_MINOR 1
+#define IC_VERSION_MINOR 2
 #define IC_VERSION_PATCH 0
+
+/* The shared library is built with -fvisibility=hidden: exactly the functions
+ * declared with IC_API below are its ABI.  A new public function needs IC_API
+ * (tests/abi.sh fails otherwise) and an entry in debian/libimpcontact0.symbols
+ * (make symbols). */
+#if defined(__GNUC__) && __GNUC__ >= 4
+#define IC_API __attribute__((visibility("default")))
+#else
+#define IC_API
+#endif
 
 enum {
   IC_OK = 0,
@@ -36,44 +49,44 @@ enum {
   IC_ENOTFOUND = 9 /* no such key or value */
 };
 
-const char *ic_strerror(int status);
-const char *ic_version(void);
+IC_API const char *ic_strerror(int status);
+IC_API const char *ic_version(void);
 
 /* Input/usage errors versus "no trustworthy answer": helps map to exit codes. */
-int ic_status_is_input_error(int status);
+IC_API int ic_status_is_input_error(int status);
 
 /* ---------------------------------------------------------------- scenes */
 
 typedef struct ic_scene ic_scene;
 
-int ic_scene_new(ic_scene **out);
-void ic_scene_free(ic_scene *sc);
+IC_API int ic_scene_new(ic_scene **out);
+IC_API void ic_scene_free(ic_scene *sc);
 
 /* Parse an INI scene file ("-" reads standard input).  Keys given earlier by
  * ic_scene_set are not overridden by the file; later ones override it. */
-int ic_scene_read_file(ic_scene *sc, const char *path);
+IC_API int ic_scene_read_file(ic_scene *sc, const char *path);
 /* Parse scene text; name is used in messages (e.g. "<builtin>"). */
-int ic_scene_read_string(ic_scene *sc, const char *text, const char *name);
+IC_API int ic_scene_read_string(ic_scene *sc, const char *text, const char *name);
 /* Set "section.key" to value (as if written in a scene file; overrides).
  * Messages name the place as "ic_scene_set"; ic_scene_set_origin names it origin
  * (e.g. "-s" for a command-line option, "config.ini:12" for a caller's own file). */
-int ic_scene_set(ic_scene *sc, const char *section_key, const char *value);
-int ic_scene_set_origin(ic_scene *sc, const char *section_key, const char *value,
-                        const char *origin);
+IC_API int ic_scene_set(ic_scene *sc, const char *section_key, const char *value);
+IC_API int ic_scene_set_origin(ic_scene *sc, const char *section_key, const char *value,
+                               const char *origin);
 /* The built-in default scene (the steel example). */
-int ic_scene_load_default(ic_scene *sc);
+IC_API int ic_scene_load_default(ic_scene *sc);
 /* Message of the last failure on this scene ("" if none). */
-const char *ic_scene_message(const ic_scene *sc);
+IC_API const char *ic_scene_message(const ic_scene *sc);
 
 /* Add a sweep axis: section_key a numeric key, list "a,b,c", "start:stop:count" or
  * "start:stop:count:log", or a choice key (surface.profile, solver.method, ...) and a
  * list of its values "sine,triangle".  The same as a line "section.key = list" in
  * [sweep].  Messages name the place as "ic_scene_add_sweep", or origin. */
-int ic_scene_add_sweep(ic_scene *sc, const char *section_key, const char *list);
-int ic_scene_add_sweep_origin(ic_scene *sc, const char *section_key, const char *list,
-                              const char *origin);
+IC_API int ic_scene_add_sweep(ic_scene *sc, const char *section_key, const char *list);
+IC_API int ic_scene_add_sweep_origin(ic_scene *sc, const char *section_key, const char *list,
+                                     const char *origin);
 /* Number of sweep axes ([sweep] lines and ic_scene_add_sweep calls). */
-size_t ic_scene_sweep_count(const ic_scene *sc);
+IC_API size_t ic_scene_sweep_count(const ic_scene *sc);
 
 /* Warnings that the scene's own values raise before any solve: an elastic
  * modulus or a load many orders of magnitude from anything physical.  fn is
@@ -81,14 +94,14 @@ size_t ic_scene_sweep_count(const ic_scene *sc);
  * warnings); returns their count, 0 also for an invalid scene (ic_solve
  * reports its error).  Lets a caller warn before a solve that such values
  * can make long. */
-size_t ic_scene_premises(const ic_scene *sc, void (*fn)(const char *warning, void *data), void *data);
+IC_API size_t ic_scene_premises(const ic_scene *sc, void (*fn)(const char *warning, void *data), void *data);
 
 /* Known keys, for documentation and completion: i = 0, 1, ... until NULL. */
-const char *ic_scene_key_name(size_t i);   /* "section.key" */
-const char *ic_scene_key_help(size_t i);   /* one line: unit, default, range */
-const char *ic_scene_key_unit(size_t i);   /* SI unit ("Pa", "N/m", ...; "" dimensionless) */
-/* The values of a choice key (j = 0, 1, ... until NULL); NULL at once for other keys. */
-const char *ic_scene_key_choices(size_t i, size_t j);
+IC_API const char *ic_scene_key_name(size_t i);   /* "section.key" */
+                                     IC_API const char *ic_scene_key_help(size_t i);   /* one line: unit, default, range */
+                                     IC_API const char *ic_scene_key_unit(size_t i);   /* SI unit ("Pa", "N/m", ...; "" dimensionless) */
+                                     /* The values of a choice key (j = 0, 1, ... until NULL); NULL at once for other keys. */
+                                     IC_API const char *ic_scene_key_choices(size_t i, size_t j);
 
 /* --------------------------------------------------------------- results */
 
@@ -96,26 +109,26 @@ typedef struct ic_result ic_result;
 
 /* Solve the scene.  *out is allocated even on failure (except IC_ENOMEM),
  * carrying the failure message; free it with ic_result_free. */
-int ic_solve(const ic_scene *sc, ic_result **out);
-void ic_result_free(ic_result *r);
-const char *ic_result_message(const ic_result *r);
+IC_API int ic_solve(const ic_scene *sc, ic_result **out);
+IC_API void ic_result_free(ic_result *r);
+IC_API const char *ic_result_message(const ic_result *r);
 /* The scheme that produced the answer ("enriched", "spectral", "paper",
  * "winkler", "closed-form"); the one solver.method = auto settled on. */
-const char *ic_result_method(const ic_result *r);
+IC_API const char *ic_result_method(const ic_result *r);
 
 /* Named scalar results ("lam", "a0", "alpha0", "time_s", ...).
  * IC_ENOTFOUND when the scene did not produce that value. */
-int ic_result_get(const ic_result *r, const char *name, double *value);
+IC_API int ic_result_get(const ic_result *r, const char *name, double *value);
 /* Dimensionless pressure p*(s), |s| <= 1 (zero outside). */
-int ic_result_pressure(const ic_result *r, double s, double *p);
+IC_API int ic_result_pressure(const ic_result *r, double s, double *p);
 /* Number and text of warnings (contact-assumption checks, model premises). */
-size_t ic_result_warning_count(const ic_result *r);
-const char *ic_result_warning(const ic_result *r, size_t i);
+IC_API size_t ic_result_warning_count(const ic_result *r);
+IC_API const char *ic_result_warning(const ic_result *r, size_t i);
 
 typedef enum { IC_FORMAT_TEXT = 0, IC_FORMAT_JSON = 1, IC_FORMAT_TSV = 2 } ic_format;
 
 /* Write the report of a successful solve to the stream the caller owns. */
-int ic_result_write(const ic_result *r, FILE *f, ic_format format);
+IC_API int ic_result_write(const ic_result *r, FILE *f, ic_format format);
 
 /* ------------------------------------------------------------- sweeps */
 
@@ -127,8 +140,8 @@ typedef void (*ic_progress_fn)(size_t done, size_t total, void *data);
  * table: TSV with a header line, JSON {"rows": [...]}, or aligned text.
  * Nothing is written unless every point succeeds.  On success msg is empty, or
  * summarises the points that raised warnings (each row counts its own). */
-int ic_sweep_write(const ic_scene *sc, FILE *f, ic_format format, ic_progress_fn progress,
-                   void *data, char *msg, size_t msglen);
+IC_API int ic_sweep_write(const ic_scene *sc, FILE *f, ic_format format, ic_progress_fn progress,
+                          void *data, char *msg, size_t msglen);
 
 /* ------------------------------------------------------------- batches */
 
@@ -179,9 +192,9 @@ typedef struct {
  * input was used up, IC_EINVAL for bad arguments (a base with sweep axes),
  * IC_ENOMEM, IC_EIO when next returned -1, or the status on_result stopped
  * with; msg says why. */
-int ic_batch_run(const ic_scene *base, ic_batch_next_fn next, void *next_data,
-                 ic_batch_result_fn on_result, void *result_data, const ic_batch_options *opt,
-                 char *msg, size_t msglen);
+IC_API int ic_batch_run(const ic_scene *base, ic_batch_next_fn next, void *next_data,
+                        ic_batch_result_fn on_result, void *result_data, const ic_batch_options *opt,
+                        char *msg, size_t msglen);
 
 /* JSON Lines on top of ic_batch_run (impcontact --batch): each input line is
  * one flat JSON object {"id": ..., "section.key": value, ...}; each output line
@@ -212,24 +225,24 @@ typedef struct {
 
 /* Run the JSON Lines batch from in (named name in messages).  Returns as
  * ic_batch_run; counts (may be NULL) are filled in either way. */
-int ic_batch_jsonl(const ic_scene *base, FILE *in, const char *name, ic_batch_write_fn write,
-                   void *write_data, const ic_batch_jsonl_options *opt, ic_batch_counts *counts,
-                   char *msg, size_t msglen);
+IC_API int ic_batch_jsonl(const ic_scene *base, FILE *in, const char *name, ic_batch_write_fn write,
+                          void *write_data, const ic_batch_jsonl_options *opt, ic_batch_counts *counts,
+                          char *msg, size_t msglen);
 
 /* Read an earlier JSON Lines output: the ids of its complete lines (a last
  * line without its newline is torn and does not count) into *ids, and in
  * *keep the length in bytes of those complete lines. */
-int ic_batch_scan_output(FILE *prev, ic_batch_idset **ids, long long *keep, char *msg,
-                         size_t msglen);
-size_t ic_batch_idset_count(const ic_batch_idset *ids);
-void ic_batch_idset_free(ic_batch_idset *ids);
+IC_API int ic_batch_scan_output(FILE *prev, ic_batch_idset **ids, long long *keep, char *msg,
+                                size_t msglen);
+IC_API size_t ic_batch_idset_count(const ic_batch_idset *ids);
+IC_API void ic_batch_idset_free(ic_batch_idset *ids);
 
 /* ---------------------------------------------------- convergence study */
 
 /* Table of n, error estimate, error against the finest solve and time for
  * every method; written in the given format. */
-int ic_convergence_write(const ic_scene *sc, FILE *f, ic_format format, char *msg,
-                         size_t msglen);
+IC_API int ic_convergence_write(const ic_scene *sc, FILE *f, ic_format format, char *msg,
+                                size_t msglen);
 
 #ifdef __cplusplus
 }
