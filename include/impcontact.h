@@ -98,10 +98,10 @@ IC_API size_t ic_scene_premises(const ic_scene *sc, void (*fn)(const char *warni
 
 /* Known keys, for documentation and completion: i = 0, 1, ... until NULL. */
 IC_API const char *ic_scene_key_name(size_t i);   /* "section.key" */
-                                     IC_API const char *ic_scene_key_help(size_t i);   /* one line: unit, default, range */
-                                     IC_API const char *ic_scene_key_unit(size_t i);   /* SI unit ("Pa", "N/m", ...; "" dimensionless) */
-                                     /* The values of a choice key (j = 0, 1, ... until NULL); NULL at once for other keys. */
-                                     IC_API const char *ic_scene_key_choices(size_t i, size_t j);
+IC_API const char *ic_scene_key_help(size_t i);   /* one line: unit, default, range */
+IC_API const char *ic_scene_key_unit(size_t i);   /* SI unit ("Pa", "N/m", ...; "" dimensionless) */
+/* The values of a choice key (j = 0, 1, ... until NULL); NULL at once for other keys. */
+IC_API const char *ic_scene_key_choices(size_t i, size_t j);
 
 /* --------------------------------------------------------------- results */
 
