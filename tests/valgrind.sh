@@ -114,6 +114,13 @@ if [ -x "$IMPCONTACT" ]; then
     -s load.P=2e10 -o "$logdir/link"
   unset IMPCONTACT_PROGRESS_DELAY
   printf '[model]\nalpha0 = 0.5\nbeta0 = 2\nbogus = 1\n' > "$logdir/bad.scene"
+  check "impcontact fixed n below the resolution floor (estimate against a resolved solve)" 0 \
+    "$IMPCONTACT" -s model.alpha0=0.01 -s model.beta0=5 -s solver.n=11
+  check "impcontact sweep with the method column" 0 "$IMPCONTACT" --format=tsv \
+    -s model.alpha0=0.0365 --sweep model.beta0=50,3.65 -s solver.tol=1e-4
+  printf '{"id": 1, "model.alpha0": 0.5, "model.beta0": 2}\n{"id": 2, "model.alfa0": 1}\n' > "$logdir/b.jsonl"
+  check "impcontact --batch on two threads, a bad line" 2 "$IMPCONTACT" -s model.alpha0=1 -s model.beta0=1 \
+    --batch "$logdir/b.jsonl" --jobs 2
   check "impcontact on a bad scene (error path)" 2 "$IMPCONTACT" "$logdir/bad.scene"
   check "impcontact tolerance not met (exit 1 path)" 1 "$IMPCONTACT" -s solver.tol=1e-15 -s solver.n_max=16
   check "impcontact missing table file (error path)" 2 "$IMPCONTACT" -s surface.profile=table \
