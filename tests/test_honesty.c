@@ -96,8 +96,9 @@ static void random_grid(void) {
       }
     }
     tap_ok(bad == 0, "random grid, %zu cells, tol %s: estimate >= true error everywhere "
-                     "(worst error/estimate %.3f; %zu failures, the first at alpha0 = %.4g, beta0 = %.4g)",
-           (size_t)NPTS, tols[k], worst, bad, bad ? A[first] : 0, bad ? B[first] : 0);
+                     "(worst error/estimate %.3f; %zu failures)",
+           (size_t)NPTS, tols[k], worst, bad);
+    if (bad) printf("# the first at alpha0 = %.6g, beta0 = %.6g\n", A[first], B[first]);
   }
 }
 
