@@ -13,10 +13,14 @@
 # "$ cc ..." lines are not rerun (the build compiled that program).
 #
 # What may differ: run times (the numbers after "time", "time_s" and
-# "time_microgeometry_s") and blank space (man pages wrap long messages); two numbers
-# both below 1e-12 in magnitude (errors at the rounding level, which differ between
-# compilers and libraries) count as equal.  Everything else — digits, n, KINSOL's
-# iteration counts, messages — must match.
+# "time_microgeometry_s") and blank space (man pages wrap long messages); and what
+# compilers and libraries (Debian 12 against 13: SUNDIALS, SuiteSparse, GSL, libm) change
+# in the last digits: two numbers both below 5e-12 in magnitude (errors at the rounding
+# level), figures of one or two significant digits (estimates, errors) and the JSON
+# error_estimate and rcond members within 20 %, other
+# non-integers within 1e-11 relative (the answers themselves differ by about 1e-13; a
+# stale answer, 1.770275557654 for 1.770275557542, is 6e-11 off).  Integers (n, KINSOL's
+# iteration counts) and messages must match exactly.
 #
 # Environment: IMPCONTACT (the program), srcdir (the source tree), TOP_BUILDDIR.
 set -u
@@ -64,14 +68,33 @@ same() {
       if (s != "") out[++n] = "T" s
       return n
     }
+    function sig(t,   m) { # significant digits of a number as printed
+      m = t; sub(/[eE].*/, "", m); gsub(/[^0-9]/, "", m); sub(/^0+/, "", m)
+      return length(m)
+    }
     BEGIN {
       na = split_nums(a, x); nb = split_nums(b, y)
       if (na != nb) exit 1
+      est = 0
       for (i = 1; i <= na; i++) {
+        # JSON error figures printed to 17 digits: within the estimates ("error_estimate": {...})
+        # and rcond, which rounding moves in their fifth digit
+        if (substr(x[i], 1, 1) == "T") {
+          if (x[i] ~ /error_estimate/) est = 1
+          else if (x[i] ~ /}/) est = 0
+          fig = est || x[i] ~ /"rcond": *$/
+        }
         if (x[i] == y[i]) continue
         if (substr(x[i], 1, 1) != "N" || substr(y[i], 1, 1) != "N") exit 1
-        u = substr(x[i], 2) + 0; v = substr(y[i], 2) + 0
-        if ((u < 0 ? -u : u) < 1e-12 && (v < 0 ? -v : v) < 1e-12) continue
+        p = substr(x[i], 2); q = substr(y[i], 2)
+        if (p !~ /[.eE]/ || q !~ /[.eE]/) exit 1 # integers (n, counts) match exactly
+        u = p + 0; v = q + 0; au = u < 0 ? -u : u; av = v < 0 ? -v : v
+        if (au < 5e-12 && av < 5e-12) continue # errors at the rounding level
+        if (u * v <= 0) exit 1
+        d = au > av ? au - av : av - au; m = au > av ? au : av
+        # a figure of one or two significant digits (an estimate, an error) within 25 %
+        if ((sig(p) <= 2 && sig(q) <= 2) || fig) { if (d <= 0.2 * m) continue; exit 1 }
+        if (d <= 1e-11 * m) continue # a value: the last digits a library may change
         exit 1
       }
     }'

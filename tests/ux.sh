@@ -105,5 +105,18 @@ grep -q '^  lam = P_H/P  ' "$tmp/doc/README.md" && DOCS_FILES=README.md srcdir="
   TOP_BUILDDIR="${TOP_BUILDDIR:-..}" sh "$srcdir/tests/docs-check.sh" > /dev/null 2>&1
 ok $? "docs-check --update rewrites the stale block, which then passes"
 
+# the digits a library may move pass, a stale answer (6e-11 relative, the issue's
+# 1.770275557654 for 1.770275557542) fails
+c='impcontact -s model.alpha0=0.5 -s model.beta0=2 -s solver.tol=1e-10 | grep "lam ="'
+got=$("$IMPCONTACT" -s model.alpha0=0.5 -s model.beta0=2 -s solver.tol=1e-10 | grep "lam =")
+for f in 1.0000000000001 1.00000000006; do
+  bumped=$(printf '%s\n' "$got" | awk -v f=$f '{ k = index($0, $NF); print substr($0, 1, k - 1) sprintf("%.15g", $NF * f) }')
+  printf '<!-- docs-check -->\n```\n$ %s\n%s\n```\n' "$c" "$bumped" > "$tmp/doc/README.md"
+  DOCS_FILES=README.md srcdir="$tmp/doc" TOP_BUILDDIR="${TOP_BUILDDIR:-..}" sh "$srcdir/tests/docs-check.sh" > "$tmp/dc" 2>&1
+  echo "$? $f" >> "$tmp/dcs"
+done
+[ "$(cat "$tmp/dcs")" = "0 1.0000000000001
+1 1.00000000006" ]; ok $? "docs-check: a value 1e-13 off passes, one 6e-11 off is stale ($(tr '\n' ' ' < "$tmp/dcs"))"
+
 echo "1..$n"
 [ $failed = 0 ]
