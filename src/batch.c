@@ -478,20 +478,6 @@ static size_t ids_add(ic_batch_idset *d, const char *s) {
 
 /* ================================================================ JSON */
 
-/* A JSON string, for ids and messages: the escapes of report.c's json_str. */
-static void json_text(FILE *f, const char *s) {
-  fputc('"', f);
-  for (; *s; s++) {
-    unsigned char c = (unsigned char)*s;
-    if (c == '"' || c == '\\')
-      fprintf(f, "\\%c", c);
-    else if (c < 0x20)
-      fprintf(f, "\\u%04x", c);
-    else
-      fputc(c, f);
-  }
-  fputc('"', f);
-}
 
 enum { V_STRING, V_NUMBER, V_TRUE, V_FALSE, V_NULL };
 
@@ -976,7 +962,7 @@ static int jsonl_result(void *data, const ic_batch_outcome *o) {
     }
   } else if (o->status) {
     fprintf(f, "{\"id\": %s, \"error\": ", o->id);
-    json_text(f, o->message);
+    ic_json_string(f, o->message);
     fprintf(f, ", \"status\": %d}\n", input ? 2 : 1);
   } else {
     char lead[ID_MAX + 16];

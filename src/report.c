@@ -115,19 +115,6 @@ static void json_num(FILE *f, double v) {
     fputs("null", f);
 }
 
-static void json_str(FILE *f, const char *s) {
-  fputc('"', f);
-  for (; *s; s++) {
-    unsigned char c = (unsigned char)*s;
-    if (c == '"' || c == '\\')
-      fprintf(f, "\\%c", c);
-    else if (c < 0x20)
-      fprintf(f, "\\u%04x", c);
-    else
-      fputc(c, f);
-  }
-  fputc('"', f);
-}
 
 static void pressure_point(const ic_result *r, size_t i, double *s, double *ps) {
   size_t npts = r->plan.points;
@@ -186,7 +173,7 @@ static void write_json(const ic_result *r, FILE *f) {
   fputs("],\n  \"warnings\": [", f);
   for (size_t i = 0; i < r->nwarnings; i++) {
     if (i) fputs(", ", f);
-    json_str(f, r->warnings[i]);
+    ic_json_string(f, r->warnings[i]);
   }
   fputs("]", f);
   if (r->plan.pressure) {
@@ -303,7 +290,7 @@ int ic_result_write(const ic_result *r, FILE *f, ic_format format) {
 }
 
 /* Batch mode's output line: write_json's report, its layout newlines dropped
- * (strings hold none: json_str escapes them), so every key and value is
+ * (strings hold none: ic_json_string escapes them), so every key and value is
  * exactly that of --format=json. */
 int ic_report_json_line(const ic_result *r, FILE *f, const char *lead) {
   if (r->status) return r->status;

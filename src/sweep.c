@@ -234,11 +234,8 @@ int ic_sweep_write(const ic_scene *sc, FILE *f, ic_format format, ic_progress_fn
         }
       fprintf(f, ", \"method\": \"%s\", \"warnings\": %zu", rows[i].method, rows[i].nwarnings);
       if (rows[i].warnings) {
-        fputs(", \"warning\": \"", f);
-        for (const char *c = rows[i].warnings; *c; c++)
-          if (*c == '"' || *c == '\\') fprintf(f, "\\%c", *c);
-          else if ((unsigned char)*c >= 0x20) fputc(*c, f);
-        fputc('"', f);
+        fputs(", \"warning\": ", f);
+        ic_json_string(f, rows[i].warnings);
       }
       if (pressure && rows[i].s) {
         fputs(", \"pressure\": [", f);

@@ -3,6 +3,7 @@
 #define IC_UTIL_H
 
 #include <stddef.h>
+#include <stdio.h>
 
 char *ic_strdup(const char *s);
 /* Directory part of path ("." if none); malloc'd. */
@@ -17,5 +18,8 @@ double ic_clock(void);
 /* The shortest of %.15g, %.16g, %.17g that reads back as the same double (0.05, not
  * 0.050000000000000003); "nan"/"inf" as printf writes them.  Returns buf. */
 char *ic_format_double(char *buf, size_t len, double v);
+/* s as a JSON string, quotes included: '"' and '\\' escaped, control characters as \\u00XX.
+ * The one escaper of every JSON writer (reports, sweeps, batch lines). */
+void ic_json_string(FILE *f, const char *s);
 
 #endif
