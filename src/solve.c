@@ -231,8 +231,9 @@ static int ladder_level(ladder *ld, size_t n, level_values *out, int keep) {
   if (st) return st;
   level_values v = {.rho = ld->rho_guess};
   st = solve_level(r, &L, &v);
-  r->rcond = L.rcond;
+  double rcond = L.rcond;
   if (st) {
+    r->rcond = rcond;
     if (st == IC_ESING && !r->msg[0])
       snprintf(r->msg, sizeof r->msg,
                "the %s system at n = %zu is singular or too ill-conditioned (rcond = %.3g); "
@@ -241,14 +242,49 @@ static int ladder_level(ladder *ld, size_t n, level_values *out, int keep) {
     ic_level_free(&L);
     return st;
   }
-  if (r->have_level) ic_level_free(&r->level);
-  r->level = L;
-  r->have_level = 1;
+  if (keep || !r->have_level) { /* a partner's matrices are not kept over the answer's */
+    if (r->have_level) ic_level_free(&r->level);
+    r->level = L;
+    r->have_level = 1;
+    r->rcond = rcond;
+  } else
+    ic_level_free(&L);
   if (!cached && ld->nrec < sizeof ld->rec / sizeof *ld->rec)
-    ld->rec[ld->nrec++] = (level_record){n, v, L.rcond};
-  ld->rho_guess = v.rho;
+    ld->rec[ld->nrec++] = (level_record){n, v, rcond};
+  /* the next level starts from this one's a0, unless it is a partner solved after a
+   * finer level (the guard of a pair) */
+  if (r->level.d.n <= n) ld->rho_guess = v.rho;
   *out = v;
   return IC_OK;
+}
+
+/* The enriched scheme's estimate of the pair nc < n: the difference to the next coarser
+ * level, checked against the level before it where the ladder has one (diff_estimate),
+ * never below the rounding level. */
+static void pair_estimate(ladder *ld, size_t n, size_t nc, const level_values *b, const level_values *c) {
+  ic_result *r = ld->r;
+  const ic_plan *p = &r->plan;
+  const ic_disc_type *t = p->disc;
+  size_t m = r->level.m;
+  const level_record *prev = NULL;
+  for (size_t i = 0; i < ld->nrec; i++)
+    if (ld->rec[i].n < nc && (!prev || ld->rec[i].n > prev->n)) prev = &ld->rec[i];
+  double f = t->est_factor, q = t->order;
+  size_t na = prev ? prev->n : 0;
+  level_values pv = prev ? prev->v : *b;
+  r->est_lam = diff_estimate(c->lam, b->lam, pv.lam, na, nc, n, q, f, m);
+  r->est_a0 = diff_estimate(c->rho, b->rho, pv.rho, na, nc, n, q, f, m);
+  r->est_pmax = diff_estimate(c->pmax / c->rho, b->pmax / b->rho, pv.pmax / pv.rho, na, nc, n, q, f, m);
+  /* The edge functions are nearly dependent on the polynomial modes, more
+   * so as n grows: rounding moves lam by up to ~1e-14 n^2 (measured over the
+   * accuracy grid at n <= 47: 1.6e-11 at n = 43), which no difference of
+   * levels reveals; more at large beta0 (3.6e-11 at beta0 = 10, n = 47, where
+   * 1e-14 n^2 is 2.2e-11), the edge coefficients being larger. */
+  double beta = p->problem == IC_PROBLEM_FULL ? p->scaling.Chat * c->rho : p->beta0;
+  double floor_n = 1e-14 * (double)n * (double)n * (1.0 + beta / 2.0);
+  r->est_lam = fmax(r->est_lam, floor_n);
+  r->est_a0 = fmax(r->est_a0, floor_n);
+  r->est_pmax = fmax(r->est_pmax, floor_n);
 }
 
 /* Solve the triple n_cc < n_c < n (ratios 1.5 for the spectral schemes, 2 for the
@@ -269,15 +305,16 @@ static int ladder_triple(ladder *ld, size_t n) {
     r->lam = c.lam, r->rho = c.rho, r->pstar_max = c.pmax, r->s_max = c.smax;
     return IC_OK;
   }
-  /* A pair's estimate is checked against the level before it (diff_estimate): solve that
-   * level too when the ladder has not (the first pair, a fixed n, a warm start); without
-   * it a pre-asymptotic pair can agree by accident (alpha0 = 0.01, beta0 = 9.7 at n = 15:
-   * the pair alone gave 3.0e-6 against a true error of 1.2e-5). */
+  /* A pair's estimate is checked against the level before it (diff_estimate): that
+   * level is solved too where the ladder has none (the first pair, a fixed n, a warm
+   * start) and the pair would be accepted; without it a pre-asymptotic pair can agree by
+   * accident (alpha0 = 0.01, beta0 = 9.7 at n = 15: the pair alone gave 3.0e-6 against
+   * a true error of 1.2e-5). */
   int guard = pair && ncc < nc && ncc >= t->n_min;
   for (size_t i = 0; guard && i < ld->nrec; i++)
     if (ld->rec[i].n < nc) guard = 0; /* the ladder has one already */
   /* the finest level is the one kept for the pressure curve */
-  if (((!pair || guard) && (st = ladder_level(ld, ncc, &a, 0))) || (st = ladder_level(ld, nc, &b, 0)) ||
+  if ((!pair && (st = ladder_level(ld, ncc, &a, 0))) || (st = ladder_level(ld, nc, &b, 0)) ||
       (st = ladder_level(ld, n, &c, 1)))
     return st;
   double rr = ratio(t, n, nc), rp = ratio(t, nc, ncc), q = t->order;
@@ -297,28 +334,13 @@ static int ladder_triple(ladder *ld, size_t n) {
     r->est_lam = 3.0 * rel_diff(ex.lam, lam2, m);
     r->est_a0 = 3.0 * rel_diff(ex.rho, rho2, m);
     r->est_pmax = 3.0 * rel_diff(ex.pmax / ex.rho, pmax2 / rho2, m);
-  } else if (t->est_factor > 0) {
-    /* The difference to the next coarser level, checked against the one
-     * before it (diff_estimate). */
-    const level_record *prev = NULL;
-    for (size_t i = 0; i < ld->nrec; i++)
-      if (ld->rec[i].n < nc && (!prev || ld->rec[i].n > prev->n)) prev = &ld->rec[i];
-    double f = t->est_factor;
-    size_t na = prev ? prev->n : 0;
-    level_values pv = prev ? prev->v : b;
-    r->est_lam = diff_estimate(c.lam, b.lam, pv.lam, na, nc, n, q, f, m);
-    r->est_a0 = diff_estimate(c.rho, b.rho, pv.rho, na, nc, n, q, f, m);
-    r->est_pmax = diff_estimate(c.pmax / c.rho, b.pmax / b.rho, pv.pmax / pv.rho, na, nc, n, q, f, m);
-    /* The edge functions are nearly dependent on the polynomial modes, more
-     * so as n grows: rounding moves lam by up to ~1e-14 n^2 (measured over the
-     * accuracy grid at n <= 47: 1.6e-11 at n = 43), which no difference of
-     * levels reveals; more at large beta0 (3.6e-11 at beta0 = 10, n = 47, where
-     * 1e-14 n^2 is 2.2e-11), the edge coefficients being larger. */
-    double beta = p->problem == IC_PROBLEM_FULL ? p->scaling.Chat * c.rho : p->beta0;
-    double floor_n = 1e-14 * (double)n * (double)n * (1.0 + beta / 2.0);
-    r->est_lam = fmax(r->est_lam, floor_n);
-    r->est_a0 = fmax(r->est_a0, floor_n);
-    r->est_pmax = fmax(r->est_pmax, floor_n);
+  } else if (pair) {
+    pair_estimate(ld, n, nc, &b, &c);
+    if (guard && (p->n_fixed || fmax(r->est_lam, fmax(r->est_a0, r->est_pmax)) <= p->tol)) {
+      /* about to be accepted: check it against the level before after all */
+      if ((st = ladder_level(ld, ncc, &a, 0))) return st;
+      pair_estimate(ld, n, nc, &b, &c);
+    }
   } else {
     r->est_lam = estimate(c.lam, b.lam, a.lam, 1, rr, rp, q, m);
     r->est_a0 = estimate(c.rho, b.rho, a.rho, 1, rr, rp, q, m);
