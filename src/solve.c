@@ -260,8 +260,8 @@ static int ladder_level(ladder *ld, size_t n, level_values *out, int keep) {
 
 /* The enriched scheme's estimate of the pair nc < n: the difference to the next coarser
  * level, checked against the level before it where the ladder has one (diff_estimate),
- * never below the rounding level. */
-static void pair_estimate(ladder *ld, size_t n, size_t nc, const level_values *b, const level_values *c) {
+ * never below the rounding level.  Returns whether it had that level. */
+static int pair_estimate(ladder *ld, size_t n, size_t nc, const level_values *b, const level_values *c) {
   ic_result *r = ld->r;
   const ic_plan *p = &r->plan;
   const ic_disc_type *t = p->disc;
@@ -285,6 +285,7 @@ static void pair_estimate(ladder *ld, size_t n, size_t nc, const level_values *b
   r->est_lam = fmax(r->est_lam, floor_n);
   r->est_a0 = fmax(r->est_a0, floor_n);
   r->est_pmax = fmax(r->est_pmax, floor_n);
+  return prev != NULL;
 }
 
 /* Solve the triple n_cc < n_c < n (ratios 1.5 for the spectral schemes, 2 for the
@@ -310,9 +311,6 @@ static int ladder_triple(ladder *ld, size_t n) {
    * start) and the pair would be accepted; without it a pre-asymptotic pair can agree by
    * accident (alpha0 = 0.01, beta0 = 9.7 at n = 15: the pair alone gave 3.0e-6 against
    * a true error of 1.2e-5). */
-  int guard = pair && ncc < nc && ncc >= t->n_min;
-  for (size_t i = 0; guard && i < ld->nrec; i++)
-    if (ld->rec[i].n < nc) guard = 0; /* the ladder has one already */
   /* the finest level is the one kept for the pressure curve */
   if ((!pair && (st = ladder_level(ld, ncc, &a, 0))) || (st = ladder_level(ld, nc, &b, 0)) ||
       (st = ladder_level(ld, n, &c, 1)))
@@ -335,8 +333,9 @@ static int ladder_triple(ladder *ld, size_t n) {
     r->est_a0 = 3.0 * rel_diff(ex.rho, rho2, m);
     r->est_pmax = 3.0 * rel_diff(ex.pmax / ex.rho, pmax2 / rho2, m);
   } else if (pair) {
-    pair_estimate(ld, n, nc, &b, &c);
-    if (guard && (p->n_fixed || fmax(r->est_lam, fmax(r->est_a0, r->est_pmax)) <= p->tol)) {
+    int guarded = pair_estimate(ld, n, nc, &b, &c);
+    if (!guarded && ncc < nc && ncc >= t->n_min &&
+        (p->n_fixed || fmax(r->est_lam, fmax(r->est_a0, r->est_pmax)) <= p->tol)) {
       /* about to be accepted: check it against the level before after all */
       if ((st = ladder_level(ld, ncc, &a, 0))) return st;
       pair_estimate(ld, n, nc, &b, &c);
@@ -362,6 +361,12 @@ static int ladder_triple(ladder *ld, size_t n) {
  * out to 1 - s ~ alpha0 (the kernel's range), that is within theta ~ 1/sqrt(beta0) and
  * sqrt(2 alpha0) of the ends.  Levels that do not resolve it agree with one another
  * and with Hertz, and the differences of levels say nothing of the error. */
+/* alpha0 and beta0 of the scene at rho = a0/a_H (the full problem's follow a0). */
+static void layer_at(const ic_plan *p, double rho, double *alpha, double *beta) {
+  *alpha = p->alpha0, *beta = p->beta0;
+  if (p->problem == IC_PROBLEM_FULL) *alpha = p->scaling.Ahat / rho, *beta = p->scaling.Chat * rho;
+}
+
 static double edge_width(double alpha0, double beta0) {
   double w = 1.0;
   if (alpha0 > 0 && alpha0 < 0.5) w = sqrt(2.0 * alpha0);
@@ -378,8 +383,8 @@ static double edge_width(double alpha0, double beta0) {
  * node spacing (about pi/n at the centre) below alpha0. */
 static size_t resolve_n(const ic_plan *p, const ic_disc_type *t, double rho) {
   if (p->model != IC_MODEL_TWO_PARAMETER) return 0;
-  double alpha = p->alpha0, beta = p->beta0;
-  if (p->problem == IC_PROBLEM_FULL) alpha = p->scaling.Ahat / rho, beta = p->scaling.Chat * rho;
+  double alpha, beta;
+  layer_at(p, rho, &alpha, &beta);
   double need = t->resolve > 0 ? t->resolve / edge_width(alpha, beta) : 0.0;
   if (t->samples_kernel && M_PI / alpha > need) need = M_PI / alpha;
   if ((double)t->n_trust > need) need = (double)t->n_trust;
@@ -389,8 +394,8 @@ static size_t resolve_n(const ic_plan *p, const ic_disc_type *t, double rho) {
 /* No level up to n_max resolves the scene's layers: refuse, naming the regime. */
 static int unresolved(ic_result *r, size_t n_res, size_t n_max, double rho) {
   const ic_plan *p = &r->plan;
-  double alpha = p->alpha0, beta = p->beta0;
-  if (p->problem == IC_PROBLEM_FULL) alpha = p->scaling.Ahat / rho, beta = p->scaling.Chat * rho;
+  double alpha, beta;
+  layer_at(p, rho, &alpha, &beta);
   snprintf(r->msg, sizeof r->msg,
            "the %s scheme needs n >= %zu to resolve %s at alpha0 = %.3g, beta0 = %.3g, beyond its "
            "largest n = %zu; regime: %s; %s",
@@ -413,7 +418,8 @@ static int run_fixed(ladder *ld, size_t n_resolve, size_t n_max) {
   const ic_plan *p = &r->plan;
   const ic_disc_type *t = p->disc;
   size_t n = p->n_fixed;
-  double alpha = p->problem == IC_PROBLEM_FULL ? p->scaling.Ahat / ld->rho_guess : p->alpha0;
+  double alpha, beta;
+  layer_at(p, ld->rho_guess, &alpha, &beta);
   if (t->samples_kernel && p->model == IC_MODEL_TWO_PARAMETER && (double)n < M_PI / alpha)
     ic_result_warn(r, "the %s scheme samples the kernel exp(-|s-e|/alpha0) at its nodes: at n = %zu "
                       "they do not resolve alpha0 = %.3g (n >= %.0f needed); the answer is not "
