@@ -103,7 +103,7 @@ tests_test_batch_LDADD = $(TEST_LIBS)
 TESTS = $(check_PROGRAMS) tests/cli.sh tests/man.sh tests/bad-inputs.sh tests/install.sh tests/sweep.sh \
 	tests/fuzz-replay.sh tests/output.sh tests/premises.sh tests/terminal.sh \
 	tests/ux.sh tests/completion.sh tests/docs-check.sh tests/install-docs.sh tests/batch.sh \
-	tests/abi.sh tests/version.sh
+	tests/abi.sh tests/version.sh tests/corpus.sh
 LOG_DRIVER = env AM_TAP_AWK='$(AWK)' $(SHELL) $(top_srcdir)/build-aux/tap-driver.sh
 TESTS_ENVIRONMENT = IMPCONTACT=$(abs_top_builddir)/src/impcontact srcdir=$(abs_top_srcdir) \
 	TOP_BUILDDIR=$(abs_top_builddir) MAKE='$(MAKE)'; export IMPCONTACT srcdir TOP_BUILDDIR MAKE;
@@ -113,7 +113,8 @@ EXTRA_DIST = tests/cli.sh tests/man.sh examples/api-example.c impcontact.pc.in R
 	tests/install.sh tests/sweep.sh quickstart.sh bench/fig2-sweep.sh \
 	tests/output.sh tests/premises.sh tests/terminal.sh \
 	tests/batch.sh \
-	tests/abi.sh tests/version.sh tests/header-functions.sh
+	tests/abi.sh tests/version.sh tests/header-functions.sh \
+	tests/corpus.sh tests/corpus
 
 # ------------------------------------------------ theory, completion, docs-check
 # doc/theory.md goes to $(docdir); the bash completion to bash-completion's directory

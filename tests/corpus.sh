@@ -1,0 +1,123 @@
+#!/bin/sh
+# tests/corpus.sh — the regression corpus: every problem, model, scheme and output format
+# of impcontact, run and compared with the outputs recorded in tests/corpus/expected/.
+#
+#   corpus.sh            TAP: one test per case of tests/corpus/cases.txt (`make check`)
+#   corpus.sh --update   record fresh outputs (after a change that is meant to change them)
+#
+# A case's record is its standard output, its standard error and its exit status.  Run
+# times are masked (the numbers after "time", the "time*_s" members and columns, the
+# convergence table's last column).  On the platform that recorded the corpus
+# (tests/corpus/expected/PLATFORM: the architecture and the versions of the compiler,
+# SUNDIALS, SuiteSparse and GSL) every other number must agree to the last printed digit
+# or within 1e-14 relative (a changed summation order); elsewhere, where the libraries
+# themselves move the last digits, with the tolerance of tests/docs-check.sh.  Integers
+# (n, iteration counts), words and messages must match exactly everywhere.
+#
+# Environment: IMPCONTACT (the program), srcdir (the source tree).
+set -u
+srcdir=${srcdir:-.}
+top=${TOP_BUILDDIR:-.}
+IMPCONTACT=${IMPCONTACT:-$top/src/impcontact}
+dir=$srcdir/tests/corpus
+update=0
+[ "${1:-}" = --update ] && update=1
+tmp=$(mktemp -d) || exit 1
+trap 'rm -rf "$tmp"' EXIT INT TERM
+mkdir "$tmp/run"
+ln -s "$(cd "$srcdir" && pwd)/examples" "$tmp/run/examples"
+ln -s "$(cd "$dir" && pwd)" "$tmp/run/corpus"
+
+platform() {
+  printf 'arch %s\n' "$(uname -m)"
+  printf 'cc %s\n' "$(${CC:-cc} -dumpfullversion 2> /dev/null || echo unknown)"
+  for p in libsundials-dev libsuitesparse-dev libgsl-dev; do
+    printf '%s %s\n' "$p" "$(dpkg-query -W -f '${Version}' "$p" 2> /dev/null || echo unknown)"
+  done
+}
+
+run_case() { # NAME ARGS: the record of one case on standard output
+  (cd "$tmp/run" && eval "set -- $2" && "$IMPCONTACT" --no-progress "$@" > "$tmp/o" 2> "$tmp/e" < /dev/null
+   echo "--- exit $?" > "$tmp/x")
+  cat "$tmp/o"; echo "--- stderr"; cat "$tmp/e"; cat "$tmp/x"
+}
+
+# Times masked: "time 0.0018 s", "time_s": x, a time_s column of a TSV table, the last
+# column of the text convergence table.
+mask() {
+  sed -e 's/\(time  *\)[0-9.e+-]*\( s\)/\1T\2/g' \
+      -e 's/\("time[a-z_]*_s": *\)[0-9.e+-]*/\1T/g' |
+  awk -F '\t' -v OFS='\t' '
+    /^method +n +value/ { conv = 1; print; next }
+    conv && NF == 1 && $0 ~ /^[a-z]+ +[0-9]+ / { sub(/[^ ]+$/, "T"); print; next }
+    NF > 1 { for (i = 1; i <= NF; i++) if ($i ~ /^time[a-z_]*_s$/) tc[i] = 1; else if (i in tc && $i ~ /^[-+0-9.eE]+$/) $i = "T" }
+    { print }'
+}
+
+same() { # EXPECTED GOT STRICT
+  awk -v strict="$3" '
+    function split_nums(s, out,   n, re) {
+      n = 0; re = "[-+]?[0-9]+([.][0-9]*)?([eE][-+]?[0-9]+)?"
+      while (match(s, re)) {
+        if (RSTART > 1) out[++n] = "T" substr(s, 1, RSTART - 1)
+        out[++n] = "N" substr(s, RSTART, RLENGTH)
+        s = substr(s, RSTART + RLENGTH)
+      }
+      if (s != "") out[++n] = "T" s
+      return n
+    }
+    function sig(t,   m) { m = t; sub(/[eE].*/, "", m); gsub(/[^0-9]/, "", m); sub(/^0+/, "", m); return length(m) }
+    FNR == NR { a[FNR] = $0; na = FNR; next }
+    { b[FNR] = $0; nb = FNR }
+    END {
+      if (na != nb) { print "# " na " lines expected, " nb " got"; exit 1 }
+      for (l = 1; l <= na; l++) {
+        if (a[l] == b[l]) continue
+        nx = split_nums(a[l], x); ny = split_nums(b[l], y)
+        if (nx != ny) { print "# line " l ": " a[l] " | " b[l]; exit 1 }
+        est = 0
+        for (i = 1; i <= nx; i++) {
+          if (substr(x[i], 1, 1) == "T") { if (x[i] ~ /error_estimate|estimate/) est = 1; fig = est || x[i] ~ /rcond/ }
+          if (x[i] == y[i]) continue
+          bad = 1
+          if (substr(x[i], 1, 1) == "N" && substr(y[i], 1, 1) == "N") {
+            p = substr(x[i], 2); q = substr(y[i], 2)
+            if (p ~ /[.eE]/ && q ~ /[.eE]/) {
+              u = p + 0; v = q + 0; au = u < 0 ? -u : u; av = v < 0 ? -v : v
+              d = au > av ? au - av : av - au; m = au > av ? au : av
+              if (u * v > 0 && d <= 1e-14 * m) bad = 0
+              else if (!strict) {
+                if (au < 5e-12 && av < 5e-12) bad = 0
+                else if (u * v > 0 && (((sig(p) <= 2 && sig(q) <= 2) || fig) ? d <= 0.2 * m : d <= 1e-11 * m)) bad = 0
+              }
+            }
+          }
+          if (bad) { print "# line " l ": " x[i] " expected, " y[i] " got"; print "# - " a[l]; print "# + " b[l]; exit 1 }
+        }
+      }
+    }' "$1" "$2"
+}
+
+strict=0
+platform > "$tmp/platform"
+if [ $update = 1 ]; then cp "$tmp/platform" "$dir/expected/PLATFORM"
+elif cmp -s "$tmp/platform" "$dir/expected/PLATFORM"; then strict=1; fi
+[ $update = 1 ] || echo "# $( [ $strict = 1 ] && echo 'the recording platform: last digit or 1e-14' || echo 'another platform: the docs-check tolerance')"
+T=0
+FAILED=0
+while IFS='	' read -r name args || [ -n "$name" ]; do
+  case $name in ''|'#'*) continue ;; esac
+  run_case "$name" "$args" | mask > "$tmp/got"
+  if [ $update = 1 ]; then cp "$tmp/got" "$dir/expected/$name.out"; continue; fi
+  T=$((T + 1))
+  if [ ! -f "$dir/expected/$name.out" ]; then
+    echo "not ok $T - $name: no recorded output"; FAILED=1
+  elif same "$dir/expected/$name.out" "$tmp/got" $strict > "$tmp/why"; then
+    echo "ok $T - $name"
+  else
+    echo "not ok $T - $name: impcontact $args"; cat "$tmp/why"; FAILED=1
+  fi
+done < "$dir/cases.txt"
+[ $update = 1 ] && exit 0
+echo "1..$T"
+exit $FAILED
