@@ -21,7 +21,6 @@ struct ic_lu {
   double *Ax;
   void *symbolic, *numeric;
   double control[UMFPACK_CONTROL], control_plain[UMFPACK_CONTROL]; /* the latter: no refinement */
-  size_t symbolic_count;
 };
 
 int ic_lu_new(ic_lu **out, size_t m) {
@@ -69,7 +68,6 @@ void ic_lu_free(ic_lu *lu) {
   free(lu->Ap), free(lu->Ai), free(lu->Ax), free(lu);
 }
 
-size_t ic_lu_symbolic_count(const ic_lu *lu) { return lu->symbolic_count; }
 
 int ic_lu_factor(ic_lu *lu, const double *A, double *rcond) {
   size_t m = lu->m;
@@ -81,7 +79,6 @@ int ic_lu_factor(ic_lu *lu, const double *A, double *rcond) {
     int st = umfpack_di_symbolic((int)m, (int)m, lu->Ap, lu->Ai, lu->Ax, &lu->symbolic,
                                  lu->control, info);
     if (st != UMFPACK_OK) return st == UMFPACK_ERROR_out_of_memory ? IC_ENOMEM : IC_ESING;
-    lu->symbolic_count++;
   }
   if (lu->numeric) umfpack_di_free_numeric(&lu->numeric);
   int st = umfpack_di_numeric(lu->Ap, lu->Ai, lu->Ax, lu->symbolic, &lu->numeric, lu->control,

@@ -21,6 +21,5 @@ int ic_lu_solve(ic_lu *lu, const double *b, double *x);
 /* The same without UMFPACK's iterative refinement: for preconditioning, where
  * the factorised matrix is itself only an approximation. */
 int ic_lu_solve_unrefined(ic_lu *lu, const double *b, double *x);
-size_t ic_lu_symbolic_count(const ic_lu *lu);
 
 #endif

@@ -302,7 +302,7 @@ finish:
 /* Keys the user set that this scene makes irrelevant: a warning each, not an error (a
  * scene may keep them for the next run), but not silence either. */
 void ic_plan_warn_unused(const ic_scene *sc, const ic_plan *p, ic_result *r) {
-  int prof = ic_scene_has(sc, IC_K_SURFACE_PROFILE) ? ic_scene_choice(sc, IC_K_SURFACE_PROFILE) : IC_PROFILE_NONE;
+  int prof = sc->v[IC_K_SURFACE_PROFILE].origin != IC_ORIGIN_UNSET ? ic_scene_choice(sc, IC_K_SURFACE_PROFILE) : IC_PROFILE_NONE;
   for (int k = 0; k < IC_NKEYS; k++) {
     if (!ic_scene_user_set(sc, (ic_key)k)) continue;
     const char *why = NULL;

@@ -140,7 +140,6 @@ void ic_scene_free(ic_scene *sc) {
 
 const char *ic_scene_message(const ic_scene *sc) { return sc ? sc->msg : ""; }
 
-int ic_scene_has(const ic_scene *sc, ic_key k) { return sc->v[k].origin != IC_ORIGIN_UNSET; }
 
 int ic_scene_user_set(const ic_scene *sc, ic_key k) {
   return sc->v[k].origin == IC_ORIGIN_FILE || sc->v[k].origin == IC_ORIGIN_OVERRIDE;

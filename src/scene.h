@@ -73,7 +73,6 @@ struct ic_scene {
 };
 
 /* Is the key set by any origin / set by the user (file or override)? */
-int ic_scene_has(const ic_scene *sc, ic_key k);
 int ic_scene_user_set(const ic_scene *sc, ic_key k);
 double ic_scene_num(const ic_scene *sc, ic_key k);
 int ic_scene_choice(const ic_scene *sc, ic_key k);
