@@ -51,6 +51,19 @@ mask() {
     /^method +n +value/ { conv = 1; print; next }
     conv && NF == 1 && $0 ~ /^[a-z]+ +[0-9]+ / { sub(/[^ ]+$/, "T"); print; next }
     NF > 1 { for (i = 1; i <= NF; i++) if ($i ~ /^time[a-z_]*_s$/) tc[i] = 1; else if (i in tc && $i ~ /^[-+0-9.eE]+$/) $i = "T" }
+    NF == 1 { # a text table: blank-separated columns, one of them time_s
+      nw = split($0, w, / +/)
+      for (i = 1; i <= nw; i++) if (w[i] == "time_s") { tw = i; tn = nw }
+      if (tw && nw == tn && w[tw] ~ /^[-+0-9.eE]+$/) {
+        line = ""; rest = $0
+        for (i = 1; i <= nw; i++) {
+          match(rest, /^ */); lead = substr(rest, 1, RLENGTH); rest = substr(rest, RLENGTH + 1)
+          match(rest, /^[^ ]+/); word = substr(rest, 1, RLENGTH); rest = substr(rest, RLENGTH + 1)
+          line = line lead (i == tw ? "T" : word)
+        }
+        $0 = line rest
+      }
+    }
     { print }'
 }
 
