@@ -23,7 +23,8 @@ libimpcontact_la_SOURCES = \
 	src/disc_paper.c src/disc_spectral.c src/disc_winkler.c \
 	src/linsolve.c src/linsolve.h \
 	src/solver.c src/solver.h src/newton.c \
-	src/solve.c src/checks.c src/report.c src/convergence.c src/sweep.c \
+	src/pipeline.c src/ladder.c src/ladder.h src/result.c \
+	src/checks.c src/report.c src/convergence.c src/sweep.c \
 	src/batch.c src/batch.h \
 	src/util.c src/util.h
 libimpcontact_la_LIBADD = $(SUNDIALS_LIBS) $(UMFPACK_LIBS) $(GSL_LIBS) -lm -lpthread

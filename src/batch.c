@@ -948,9 +948,9 @@ static int jsonl_result(void *data, const ic_batch_outcome *o) {
       fputs("\tNA\n", f);
     } else {
       const ic_result *r = o->result;
-      fprintf(f, "\t%s\t%s\t%s", r->plan.problem == IC_PROBLEM_FULL ? "full" : "simplified",
-              r->plan.model == IC_MODEL_HERTZ     ? "hertz"
-              : r->plan.model == IC_MODEL_WINKLER ? "winkler"
+      fprintf(f, "\t%s\t%s\t%s", r->plan->problem == IC_PROBLEM_FULL ? "full" : "simplified",
+              r->plan->model == IC_MODEL_HERTZ     ? "hertz"
+              : r->plan->model == IC_MODEL_WINKLER ? "winkler"
                                                   : "two-parameter",
               ic_result_method(r));
       size_t n = ic_result_collect(r, v, 40);

@@ -1,6 +1,7 @@
 /* src/checks.c — after every solve: are the contact assumptions and the model's premises met?
  *
- * Violations become warnings (in "warnings" and on stderr), never silence:
+ * Violations become findings, which the pipeline turns into warnings (in "warnings" and
+ * on stderr), never silence:
  *  - p* >= 0 inside the contact (a tensile contact pressure means the
  *    assumed contact region is wrong);
  *  - no interpenetration just outside it: with -u2'(x) the operator of the
@@ -16,6 +17,7 @@
 #include "config.h"
 
 #include <math.h>
+#include <stdarg.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -40,7 +42,7 @@ static double edge_weight(double th, void *data) {
 
 /* Smallest gap on (1, 2] relative to its largest magnitude; +1 if none computed. */
 static double gap_min(const ic_result *r, double *s_at) {
-  const ic_plan *p = &r->plan;
+  const ic_plan *p = r->plan;
   const ic_level *L = &r->level;
   gsl_integration_glfixed_table *gl = gsl_integration_glfixed_table_alloc(GAP_THETA);
   gsl_integration_glfixed_table *g4 = gsl_integration_glfixed_table_alloc(GAP_GL);
@@ -101,12 +103,21 @@ done:
 /* A continuum contact narrower than a nanometre is a few atoms wide. */
 #define PREMISE_A_MIN 1e-9
 
-enum { PREMISE_MAX = 4, PREMISE_LEN = 512 };
+static void find(ic_findings *f, const char *fmt, ...)
+#if defined(__GNUC__)
+    __attribute__((format(printf, 2, 3)))
+#endif
+    ;
+static void find(ic_findings *f, const char *fmt, ...) {
+  if (f->n >= IC_MAX_WARNINGS) return;
+  va_list ap;
+  va_start(ap, fmt);
+  vsnprintf(f->text[f->n++], sizeof f->text[0], fmt, ap);
+  va_end(ap);
+}
 
-/* Warnings that the plan alone raises (no solve needed); returns their count. */
-static size_t plan_premises(const ic_plan *p, char out[][PREMISE_LEN]) {
-  size_t n = 0;
-  if (!p->physical) return 0;
+void ic_plan_premises(const ic_plan *p, ic_findings *f) {
+  if (!p->physical) return;
   int e_ok = p->E >= PREMISE_E_MIN && p->E <= PREMISE_E_MAX;
   if (p->E < PREMISE_E_MIN) {
     char guess[200] = "";
@@ -116,13 +127,11 @@ static size_t plan_premises(const ic_plan *p, char out[][PREMISE_LEN]) {
       snprintf(guess, sizeof guess, ": did you mean %g GPa (%g Pa) or %g MPa (%g Pa)?", p->E, g, p->E, m);
     else if (gi || mi)
       snprintf(guess, sizeof guess, ": did you mean %g %s (%g Pa)?", p->E, gi ? "GPa" : "MPa", gi ? g : m);
-    snprintf(out[n++], PREMISE_LEN,
-             "the elastic modulus E = %g Pa is many orders of magnitude below that of any solid "
+    find(f, "the elastic modulus E = %g Pa is many orders of magnitude below that of any solid "
              "(soft rubber about 1e6 Pa, steel 2.1e11 Pa)%s material.E and material.mu are in Pa",
              p->E, guess[0] ? guess : ":");
   } else if (p->E > PREMISE_E_MAX) {
-    snprintf(out[n++], PREMISE_LEN,
-             "the elastic modulus E = %g Pa is orders of magnitude above that of any solid (diamond "
+    find(f, "the elastic modulus E = %g Pa is orders of magnitude above that of any solid (diamond "
              "about 1.2e12 Pa): material.E and material.mu are in Pa",
              p->E);
   }
@@ -132,91 +141,84 @@ static size_t plan_premises(const ic_plan *p, char out[][PREMISE_LEN]) {
    * or an E typed in the wrong unit would be blamed on the load. */
   if (e_ok && p->problem == IC_PROBLEM_FULL && p->P > p->E * p->R) {
     double pH = 2.0 * p->P / (M_PI * p->a_H);
-    snprintf(out[n++], PREMISE_LEN,
-             "the load P = %g N/m is %.3g times E R = %g N/m, beyond what any solid carries "
+    find(f, "the load P = %g N/m is %.3g times E R = %g N/m, beyond what any solid carries "
              "elastically (the Hertz contact would be %.3g R wide, its peak pressure %.3g E): check "
              "load.P, a force per metre of the cylinder's length",
              p->P, p->P / (p->E * p->R), p->E * p->R, 2.0 * p->a_H / p->R, pH / p->E);
   }
   if (e_ok && p->a_H > 0 && p->a_H < PREMISE_A_MIN) {
     if (p->problem == IC_PROBLEM_FULL)
-      snprintf(out[n++], PREMISE_LEN,
-               "the load P = %g N/m gives a Hertz half-width a_H = %.3g m, below atomic dimensions "
+      find(f,   "the load P = %g N/m gives a Hertz half-width a_H = %.3g m, below atomic dimensions "
                "(1 nm), where a continuum model does not apply: check load.P (N/m) and punch.R (m)",
                p->P, p->a_H);
     else
-      snprintf(out[n++], PREMISE_LEN,
-               "the contact half-width load.a0 = %g m is below atomic dimensions (1 nm), where a "
+      find(f,   "the contact half-width load.a0 = %g m is below atomic dimensions (1 nm), where a "
                "continuum model does not apply: load.a0 is in m",
                p->a_H);
   }
-  return n;
 }
 
 size_t ic_scene_premises(const ic_scene *sc, void (*fn)(const char *warning, void *data), void *data) {
-  ic_plan p;
-  char msg[1024], out[PREMISE_MAX][PREMISE_LEN];
-  memset(&p, 0, sizeof p);
-  if (ic_plan_make(sc, &p, msg, sizeof msg) != IC_OK) {
-    ic_plan_release(&p);
+  ic_plan *p;
+  char msg[1024];
+  if (ic_plan_prepare(sc, NULL, 1, &p, NULL, msg, sizeof msg) != IC_OK)
     return 0; /* ic_solve reports the scene's error */
-  }
-  size_t n = plan_premises(&p, out);
-  ic_plan_release(&p);
-  for (size_t i = 0; i < n; i++)
-    if (fn) fn(out[i], data);
-  return n;
+  ic_findings f = {.n = 0};
+  ic_plan_premises(p, &f);
+  ic_plan_unref(p);
+  for (size_t i = 0; i < f.n; i++)
+    if (fn) fn(f.text[i], data);
+  return f.n;
 }
 
-void ic_checks_run(ic_result *r) {
-  const ic_plan *p = &r->plan;
-  r->stages |= IC_STAGE_CHECKS;
-  if (r->have_level) {
-    /* Equal steps in the angle of s = cos(angle), 8 per mode of the level's
-     * expansion (between 200 and 999): they resolve its finest features,
-     * which crowd towards the edges as the Chebyshev nodes do. */
-    enum { SIGN_MAX = 999 };
-    size_t ns = 8 * r->level.d.n + 1;
-    ns = ns < 200 ? 200 : ns > SIGN_MAX ? SIGN_MAX : ns;
-    double worst = 0.0, s_at = 0.0, ss[SIGN_MAX], ps[SIGN_MAX];
-    for (size_t i = 0; i < ns; i++) ss[i] = cos(M_PI * (double)(i + 1) / (double)(ns + 1));
-    ic_level_pressure_many(&r->level, ss, ps, ns);
-    for (size_t i = 0; i < ns; i++)
-      if (ps[i] < worst) worst = ps[i], s_at = ss[i];
-    if (worst < -10.0 * fmax(r->est_pmax, 1e-12) * r->pstar_max)
-      ic_result_warn(r, "contact pressure is negative inside the contact (p* = %.3g at s = %.3f): "
-                        "the contact assumption fails for these parameters",
-                     worst, s_at);
-    double sg = 0.0;
-    double gm = gap_min(r, &sg);
-    if (gm < -1e-6)
-      ic_result_warn(r, "the surface penetrates the punch just outside the contact (gap %.3g of its "
-                        "range at s = %.2f): the contact width is not consistent",
-                     gm, sg);
-  }
+/* Is the pressure of the final level compressive, and the gap outside the contact open? */
+static void contact_checks(const ic_result *r, ic_findings *f) {
+  /* Equal steps in the angle of s = cos(angle), 8 per mode of the level's
+   * expansion (between 200 and 999): they resolve its finest features,
+   * which crowd towards the edges as the Chebyshev nodes do. */
+  enum { SIGN_MAX = 999 };
+  size_t ns = 8 * r->level.d.n + 1;
+  ns = ns < 200 ? 200 : ns > SIGN_MAX ? SIGN_MAX : ns;
+  double worst = 0.0, s_at = 0.0, ss[SIGN_MAX], ps[SIGN_MAX];
+  for (size_t i = 0; i < ns; i++) ss[i] = cos(M_PI * (double)(i + 1) / (double)(ns + 1));
+  ic_level_pressure_many(&r->level, ss, ps, ns);
+  for (size_t i = 0; i < ns; i++)
+    if (ps[i] < worst) worst = ps[i], s_at = ss[i];
+  if (worst < -10.0 * fmax(r->est_pmax, 1e-12) * r->pstar_max)
+    find(f, "contact pressure is negative inside the contact (p* = %.3g at s = %.3f): "
+                      "the contact assumption fails for these parameters",
+                   worst, s_at);
+  double sg = 0.0;
+  double gm = gap_min(r, &sg);
+  if (gm < -1e-6)
+    find(f, "the surface penetrates the punch just outside the contact (gap %.3g of its "
+                      "range at s = %.2f): the contact width is not consistent",
+                   gm, sg);
+}
+
+void ic_checks_run(const ic_result *r, ic_findings *f) {
+  const ic_plan *p = r->plan;
+  if (r->have_level) contact_checks(r, f);
   if (p->averaging) {
-    double l = p->surface.period > 0 ? p->surface.period
-               : p->profile_table.n ? p->profile_table.x[p->profile_table.n - 1] - p->profile_table.x[0]
-                                    : 0.0;
+    const mg_table *pt = p->surface.profile_table;
+    double l = p->surface.period > 0 ? p->surface.period : pt && pt->n ? pt->x[pt->n - 1] - pt->x[0] : 0.0;
     if (l > 0 && p->physical && l > r->a0 / 5.0)
-      ic_result_warn(r, "period l = %g m is not small against the contact half-width a0 = %g m "
+      find(f, "period l = %g m is not small against the contact half-width a0 = %g m "
                         "(l > a0/5): the averaged model's premise l << a0 is violated",
                      l, r->a0);
     if (l > 0 && l > p->surface.H / 5.0)
-      ic_result_warn(r, "period l = %g m is not small against the layer depth H = %g m (l > H/5): "
+      find(f, "period l = %g m is not small against the layer depth H = %g m (l > H/5): "
                         "the averaged model's premise l << H is violated",
                      l, p->surface.H);
   }
   if (p->physical) {
-    char out[PREMISE_MAX][PREMISE_LEN];
-    size_t n = plan_premises(p, out);
-    for (size_t i = 0; i < n; i++) ic_result_warn(r, "%s", out[i]);
+    ic_plan_premises(p, f);
     /* The half-space and the parabolic punch are expansions in
      * a0/R: at a0 = R/10 the punch's profile departs from its parabola by
      * 0.25 % and the surface slope is 0.1; beyond, the model's answer no
      * longer describes a cylinder. */
     if (r->a0 > p->R / 10.0)
-      ic_result_warn(r, "the contact half-width a0 = %.3g m is not small against the cylinder radius "
+      find(f, "the contact half-width a0 = %.3g m is not small against the cylinder radius "
                         "R = %g m (a0 > R/10): the premises of a half-space and of a shallow "
                         "parabolic punch (a0 << R) are violated",
                      r->a0, p->R);
@@ -224,7 +226,7 @@ void ic_checks_run(ic_result *r) {
      * the neglected terms are as large as the model's other simplifications,
      * and metals have yielded long before (yield strains 0.1 to 1 %). */
     if (r->p_max > p->E / 100.0)
-      ic_result_warn(r, "the peak pressure p_max = %.3g Pa is not small against the modulus E = %.3g Pa "
+      find(f, "the peak pressure p_max = %.3g Pa is not small against the modulus E = %.3g Pa "
                         "(p_max > E/100): strains of order p_max/E beyond 1 %% leave linear "
                         "elasticity, and most solids yield well before",
                      r->p_max, p->E);

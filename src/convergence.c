@@ -44,14 +44,14 @@ static int solve_at(const ic_scene *sc, const char *method, size_t n, row *rw, i
   ic_result *r = NULL;
   st = ic_solve(c, &r);
   if (st == IC_OK) {
-    const char *q = r->plan.problem == IC_PROBLEM_FULL ? "a0_over_aH" : "lam";
-    const char *e = r->plan.problem == IC_PROBLEM_FULL ? "error_estimate.a0" : "error_estimate.lam";
+    const char *q = r->plan->problem == IC_PROBLEM_FULL ? "a0_over_aH" : "lam";
+    const char *e = r->plan->problem == IC_PROBLEM_FULL ? "error_estimate.a0" : "error_estimate.lam";
     ic_result_get(r, q, &rw->value);
     if (ic_result_get(r, e, &rw->estimate)) rw->estimate = NAN;
     rw->time = r->time_s;
     snprintf(rw->method, sizeof rw->method, "%s", ic_result_method(r));
     rw->n = n;
-    *model = r->plan.model;
+    *model = r->plan->model;
     /* Sub-millisecond solves are timed again (up to 10 runs, 10 ms in all) and
      * the shortest run is reported, so that one-time costs of the process (the
      * enriched scheme's integrals, first touches of memory) and scheduling

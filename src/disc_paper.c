@@ -116,15 +116,35 @@ static double paper_pressure(const ic_disc *d, const double *x, double s) {
   return (2.0 / M_PI) * sum;
 }
 
+/* The nodes nest when n doubles: n -> 2n + 1, the partner (n - 1)/2, the ratio of the
+ * node spacings (n + 1)/(nc + 1). */
+static size_t paper_next(size_t n) { return 2 * n + 1; }
+static size_t paper_coarse(size_t n) { return (n - 1) / 2; }
+static double paper_ratio(size_t n, size_t nc) { return (double)(n + 1) / (double)(nc + 1); }
+static const size_t paper_study[] = {15, 31, 63, 127, 255, 511, 1023, 0};
+
 const ic_disc_type ic_disc_paper = {
     .name = "paper",
-    .order = 2.0,
-    .samples_kernel = 1,
-    .n_min = 2,
-    .n_max = 8191,
     .init = paper_init,
     .release = paper_release,
     .constant_part = paper_constant,
     .kernel_part = paper_kernel,
     .pressure = paper_pressure,
+    .models = IC_DISC_KERNEL,
+    .winkler_form = NULL, /* the ansatz sqrt(1-s^2) phi has no Winkler form */
+    .n_min = 2,
+    .n_max = 8191,
+    .n_max_default = 4095,
+    .n_first = 31,
+    .next_n = paper_next,
+    .coarse_n = paper_coarse,
+    .ratio = paper_ratio,
+    .levels = 3,
+    .estimate = ic_estimate_order,
+    .order = 2.0,
+    .samples_kernel = 1,
+    .rate = 1.5, /* 0.75 of the order, with a margin of 10 %, at most 4x ahead */
+    .margin = 1.1,
+    .cap = 4.0,
+    .study_n = paper_study,
 };

@@ -55,6 +55,7 @@
 #include "config.h"
 
 #include <math.h>
+#include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 #include <threads.h>
@@ -474,35 +475,100 @@ static void spec_pressure_many(const ic_disc *d, const double *x, const double *
   for (; i < count; i++) p[i] = spec_pressure(d, x, s[i]);
 }
 
+static const size_t spectral_study[] = {8, 12, 16, 24, 32, 48, 64, 96, 128, 192, 256, 0};
+
 const ic_disc_type ic_disc_spectral = {
     .name = "spectral",
-    .order = 4.0,
-    .extrapolate = 1,
-    .resolve = 6.0,
-    .n_trust = 8,
-    .n_min = 2,
-    .n_max = 4096,
     .init = spec_init,
     .release = spec_release,
     .constant_part = spec_constant,
     .kernel_part = spec_kernel,
     .pressure = spec_pressure,
     .pressure_many = spec_pressure_many,
+    .models = IC_DISC_KERNEL,
+    .winkler_form = &ic_disc_winkler,
+    .automatic = 1,
+    .n_min = 2,
+    .n_max = 4096,
+    .n_first = 8,
+    .next_n = ic_seq_growth_next,
+    .coarse_n = ic_seq_growth_coarse,
+    .ratio = ic_seq_ratio,
+    .levels = 3,
+    /* lam_n = lam + c n^-4 + smaller (ratios 15.5-15.7 per doubling over n = 8..256) */
+    .estimate = ic_estimate_richardson,
+    .order = 4.0,
+    .resolve = 6.0,
+    .n_trust = 8,
+    .rate = 5.0, /* the extrapolated values converge like n^-6 */
+    .margin = 1.1,
+    .cap = 4.0,
+    .study_n = spectral_study,
 };
+
+/* The enriched scheme converges fast enough (about n^-7) that steps of 3/2 would make the
+ * difference estimate needlessly pessimistic: 8, 11, 15, 19, 23, ... (+4), the partner
+ * the sequence's previous member (n - 4 off the sequence). */
+static size_t enriched_step(size_t k) { return k + (k < 11 ? 3 : 4); }
+static size_t enriched_next(size_t n) { return ic_seq_next_in(8, enriched_step, n); }
+static size_t enriched_coarse(size_t n) {
+  size_t c = ic_seq_prev_in(8, enriched_step, n);
+  return c ? c : n > 4 ? n - 4 : 0;
+}
+
+/* Where the enriched scheme's estimate has been checked (tests/test_stress.c,
+ * tests/test_schemes.c): below alpha0 = 0.01 its n <= 47 cannot resolve the
+ * kernel's boundary layer at the edges, and above beta0 = 10 the edge layer
+ * of large beta0 needs more edge terms than it has (errors stall at 1e-9 to
+ * 1e-7, and rounding, amplified by the large edge coefficients, takes over).
+ * For the full problem alpha0 = Ahat/rho and beta0 = Chat rho with rho =
+ * a0/a_H in about [1, 1.3] (the pipeline passes the extremes). */
+#define ENRICHED_ALPHA_MIN 0.01
+#define ENRICHED_BETA_MAX 10.0
+static int enriched_applicable(const ic_disc_regime *g, char *why, size_t len) {
+  if (!g->kernel || (g->alpha_lo >= ENRICHED_ALPHA_MIN && g->beta_hi <= ENRICHED_BETA_MAX)) return 1;
+  snprintf(why, len,
+           "alpha0 = %.3g, beta0 = %.3g is outside the enriched scheme's range "
+           "(alpha0 >= %g, beta0 <= %g): its edge functions do not carry the kernel's "
+           "boundary layer or the large-beta0 edge layer, and its estimate may be "
+           "too small; use solver.method = auto",
+           g->alpha0, g->beta0, ENRICHED_ALPHA_MIN, ENRICHED_BETA_MAX);
+  return 0;
+}
+
+static const size_t enriched_study[] = {11, 15, 19, 23, 27, 31, 35, 39, 43, 47, 0}; /* its whole range */
 
 const ic_disc_type ic_disc_enriched = {
     .name = "enriched",
-    .order = 7.0,
-    .extrapolate = 0,
-    .est_factor = 3.0,
-    .resolve = 3.0,
-    .n_trust = 15,
-    .n_min = N_ENRICH + 3,
-    .n_max = 47,
     .init = spec_init,
     .release = spec_release,
     .constant_part = spec_constant,
     .kernel_part = spec_kernel,
     .pressure = spec_pressure,
     .pressure_many = spec_pressure_many,
+    .models = IC_DISC_KERNEL,
+    .winkler_form = &ic_disc_winkler,
+    .automatic = 1, /* first: it reaches 1e-10 at n ~ 20-45 */
+    .n_min = N_ENRICH + 3,
+    .n_max = 47, /* beyond, the edge functions become numerically dependent on the modes */
+    .n_first = 15, /* the pair 11, 15 */
+    .next_n = enriched_next,
+    .coarse_n = enriched_coarse,
+    .ratio = ic_seq_ratio,
+    .levels = 2,
+    .estimate = ic_estimate_pair,
+    .order = 7.0,
+    .est_factor = 3.0,
+    .resolve = 3.0,
+    .n_trust = 15,
+    /* The estimate carries its safety factor 3, and the scheme converges faster than its
+     * nominal order between n = 15 and 47 (about n^-8): aim at that, without a margin.
+     * A short aim costs one more level (the pair reuses the finer one), a long aim two
+     * expensive ones. */
+    .rate = 8.0,
+    .margin = 1.0,
+    .cap = 2.0,
+    .one_step = 1,
+    .applicable = enriched_applicable,
+    .study_n = enriched_study,
 };

@@ -228,14 +228,29 @@ static double winkler_pressure(const ic_disc *d, const double *x, double s) {
   return s * b1 - b2 + x[0];
 }
 
+static const size_t winkler_study[] = {8, 12, 16, 24, 32, 48, 64, 96, 128, 192, 256, 0};
+
 const ic_disc_type ic_disc_winkler = {
     .name = "winkler",
-    .order = 5.0,
-    .n_min = 4,
-    .n_max = 4096,
     .init = winkler_init,
     .release = winkler_release,
     .constant_part = winkler_constant,
     .kernel_part = winkler_kernel,
     .pressure = winkler_pressure,
+    .models = IC_DISC_WINKLER,
+    .winkler_form = &ic_disc_winkler,
+    .automatic = 1,
+    .n_min = 4,
+    .n_max = 4096,
+    .n_first = 12,
+    .next_n = ic_seq_growth_next,
+    .coarse_n = ic_seq_growth_coarse,
+    .ratio = ic_seq_ratio,
+    .levels = 3,
+    .estimate = ic_estimate_order,
+    .order = 5.0,
+    .rate = 3.75, /* 0.75 of the order, with a margin of 10 %, at most 4x ahead */
+    .margin = 1.1,
+    .cap = 4.0,
+    .study_n = winkler_study,
 };

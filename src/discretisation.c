@@ -1,10 +1,20 @@
-/* src/discretisation.c — allocation of a discretisation of any type. */
+/* src/discretisation.c — allocation of a discretisation of any type, the list of schemes,
+ * and the resolution sequences they share. */
 #include "config.h"
 
 #include <string.h>
 
 #include "discretisation.h"
 #include "impcontact.h"
+
+const ic_disc_type *const ic_schemes[] = {&ic_disc_enriched, &ic_disc_spectral, &ic_disc_paper,
+                                          &ic_disc_winkler, NULL};
+
+const ic_disc_type *ic_scheme_by_name(const char *name) {
+  for (size_t i = 0; ic_schemes[i]; i++)
+    if (!strcmp(ic_schemes[i]->name, name)) return ic_schemes[i];
+  return NULL;
+}
 
 int ic_disc_init(ic_disc *d, const ic_disc_type *type, size_t n) {
   memset(d, 0, sizeof *d);
@@ -18,3 +28,27 @@ void ic_disc_release(ic_disc *d) {
   if (d->type && d->state) d->type->release(d);
   d->state = NULL;
 }
+
+size_t ic_seq_next_in(size_t start, size_t (*step)(size_t), size_t n) {
+  size_t k = start;
+  while (k <= n) k = step(k);
+  return k;
+}
+
+size_t ic_seq_prev_in(size_t start, size_t (*step)(size_t), size_t n) {
+  size_t k = start, prev = k;
+  while (k < n) prev = k, k = step(k);
+  return k == n && prev < n ? prev : 0;
+}
+
+/* Growth by 3/2 keeps the triple's ratios at 1.5: 2, 3, 5, 8, 12, 18, 27, 41, 62, 93, ... */
+static size_t grow(size_t k) { return (3 * k + 1) / 2; }
+
+size_t ic_seq_growth_next(size_t n) { return ic_seq_next_in(2, grow, n); }
+
+size_t ic_seq_growth_coarse(size_t n) {
+  size_t c = ic_seq_prev_in(2, grow, n);
+  return c ? c : (2 * n) / 3;
+}
+
+double ic_seq_ratio(size_t n, size_t nc) { return (double)n / (double)nc; }

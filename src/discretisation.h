@@ -1,6 +1,8 @@
 /* src/discretisation.h — the interface every discretisation of the contact
  * equation implements (GSL style: one small table of functions per method,
- * selected by solver.method; adding a method is adding a file).
+ * selected by solver.method; adding a method is adding a file and a line in ic_schemes).
+ * A table carries the scheme's numerics and its policy: which n to try, how to estimate
+ * the error from several n, and where that estimate holds.
  *
  * Every method turns the simplified problem (doc/theory.md §2–3)
  *
@@ -23,16 +25,22 @@
 #include <stddef.h>
 
 typedef struct ic_disc ic_disc;
+typedef struct ic_ladder ic_ladder; /* ladder.h: the levels a solve has climbed */
+struct ic_level_values;             /* ladder.h: lam, a0/a_H, max p* of one level */
 
+/* What a scheme may judge the scene by (its applicable() below). */
 typedef struct {
+  int kernel;               /* two-parameter model: the exponential kernel is present */
+  int full;                 /* full problem: alpha0, beta0 follow the unknown a0 */
+  double alpha0, beta0;     /* as the scene states them (full problem: at a0 = a_H) */
+  double alpha_lo, beta_hi; /* their extremes over the a0 the solve may reach */
+} ic_disc_regime;
+
+enum { IC_DISC_KERNEL = 1 << 0, IC_DISC_WINKLER = 1 << 1 }; /* ic_disc_type.models */
+
+typedef struct ic_disc_type {
   const char *name;   /* value of solver.method */
-  double order;       /* order of convergence in n that the error estimate may rely on */
-  int extrapolate;    /* the error expansion is clean enough for Richardson extrapolation */
-  int samples_kernel; /* the kernel is only sampled at the nodes: needs node spacing <= alpha0 */
-  double est_factor;  /* > 0: the estimate is est_factor |q_n - q_nc| (no order assumed) */
-  double resolve;     /* levels are trusted only for n * theta_edge >= resolve (solve.c) */
-  size_t n_trust;     /* and only from this n on (the first triple or pair that is asymptotic) */
-  size_t n_min, n_max;/* accepted n */
+  /* ---- numerics */
   /* Allocate d->state for resolution d->n and set d->m. */
   int (*init)(ic_disc *d);
   void (*release)(ic_disc *d);
@@ -44,6 +52,36 @@ typedef struct {
   double (*pressure)(const ic_disc *d, const double *x, double s);
   /* Optional: p*(s[i]) for i < count at once (NULL: pressure() point by point). */
   void (*pressure_many)(const ic_disc *d, const double *x, const double *s, double *p, size_t count);
+
+  /* ---- policy: how the adaptive solve (ladder.c) uses the scheme */
+  unsigned models;    /* IC_DISC_KERNEL and/or IC_DISC_WINKLER: the layer models it solves */
+  /* The scheme that takes its place for the Winkler model (t = 0); NULL: none (refused). */
+  const struct ic_disc_type *winkler_form;
+  int automatic;      /* a candidate of solver.method = auto (tried in ic_schemes order) */
+  size_t n_min, n_max;/* accepted n */
+  size_t n_max_default; /* solver.n_max when the scene names this scheme (0: 2048) */
+  size_t n_first;     /* where the automatic ladder starts */
+  size_t (*next_n)(size_t n);   /* the ladder's next resolution above n */
+  size_t (*coarse_n)(size_t n); /* the partner below n (clamped to n_min by the ladder) */
+  double (*ratio)(size_t n, size_t nc); /* resolution ratio of the order-based estimates */
+  int levels;         /* levels an estimate needs: 2 (a pair) or 3 (a triple) */
+  /* Solve the levels n_cc < n_c < n (a pair: n_c < n) through the ladder, set the result's
+   * error estimates and the values to report (ladder.c: ic_estimate_order,
+   * ic_estimate_richardson, ic_estimate_pair). */
+  int (*estimate)(ic_ladder *ld, size_t n, size_t nc, size_t ncc, struct ic_level_values *reported);
+  double order;       /* order of convergence in n that the error estimate may rely on */
+  double est_factor;  /* safety factor of a difference estimate (ic_estimate_pair) */
+  int samples_kernel; /* the kernel is only sampled at the nodes: needs node spacing <= alpha0 */
+  double resolve;     /* levels are trusted only for n * theta_edge >= resolve (ladder.c) */
+  size_t n_trust;     /* and only from this n on (the first triple or pair that is asymptotic) */
+  /* The next n: n (e/tol)^(1/rate) times margin, at most cap n; one_step: never skip a
+   * level (a pair's partner is the level below it). */
+  double rate, margin, cap;
+  int one_step;
+  /* NULL or: does the scheme's estimate hold for this scene?  0 with the reason in why
+   * (solver.method = auto then tries the next candidate; named, it warns). */
+  int (*applicable)(const ic_disc_regime *g, char *why, size_t len);
+  const size_t *study_n; /* the rows of the convergence study (--convergence), 0-terminated */
 } ic_disc_type;
 
 struct ic_disc {
@@ -57,6 +95,32 @@ extern const ic_disc_type ic_disc_paper;     /* Gauss–Chebyshev, paper eqs (27
 extern const ic_disc_type ic_disc_spectral;  /* Chebyshev-U collocation, exact Cauchy part */
 extern const ic_disc_type ic_disc_enriched;  /* the same, enriched with the edge-singular terms */
 extern const ic_disc_type ic_disc_winkler;   /* Winkler layer (t = 0) */
+
+/* The estimators a table may name (ladder.c).  Order-based: |q_n - q_nc| / (r^(0.75 p) - 1),
+ * or the plain difference where three levels show the sequence is not yet asymptotic. */
+int ic_estimate_order(ic_ladder *ld, size_t n, size_t nc, size_t ncc, struct ic_level_values *reported);
+/* Richardson-extrapolated values of the last two levels, estimated (times 3) against the
+ * extrapolation one level down. */
+int ic_estimate_richardson(ic_ladder *ld, size_t n, size_t nc, size_t ncc,
+                           struct ic_level_values *reported);
+/* A pair's difference times est_factor, checked against the level before it. */
+int ic_estimate_pair(ic_ladder *ld, size_t n, size_t nc, size_t ncc, struct ic_level_values *reported);
+
+/* Every scheme, NULL-terminated, in the order solver.method = auto tries its candidates
+ * and the convergence study lists them.  Adding a scheme: its file, and a line here. */
+extern const ic_disc_type *const ic_schemes[];
+/* The scheme named name (solver.method), or NULL. */
+const ic_disc_type *ic_scheme_by_name(const char *name);
+/* Resolution sequences the schemes share: n -> (3n+1)/2 along 2, 3, 5, 8, 12, 18, 27, ...
+ * (a triple's coarse levels are the sequence's previous members, reused as the ladder
+ * moves up), its predecessor as the partner (2n/3 off the sequence), ratio n/nc. */
+size_t ic_seq_growth_next(size_t n);
+size_t ic_seq_growth_coarse(size_t n);
+double ic_seq_ratio(size_t n, size_t nc);
+/* The sequence start, step(start), step(step(start)), ...: its first member above n, and
+ * the member before n if n is one (else 0). */
+size_t ic_seq_next_in(size_t start, size_t (*step)(size_t), size_t n);
+size_t ic_seq_prev_in(size_t start, size_t (*step)(size_t), size_t n);
 
 /* Allocate and initialise (d->type, d->n set by the caller). */
 int ic_disc_init(ic_disc *d, const ic_disc_type *type, size_t n);

@@ -1,13 +1,19 @@
-/* src/plan.c — model parameters: which problem a scene poses and with which numbers.
+/* src/plan.c — the plan: which problem a scene poses, with which numbers, by which schemes.
  *
  * Cross-key rules live here (per-key rules are in scene.c): nondimensional
  * [model] keys against physical ones, load.a0 against load.P, [layer] t, k
  * against a [surface] description, E against mu.  Keys that came from the
  * built-in default scene give way to whatever the user set instead.
+ *
+ * FFTW's idea: the plan is prepared once — tables read (through a cache that a sweep
+ * shares), cell averages and the layer parameters t, k computed (eq. 15), alpha0 and
+ * beta0 (eq. 23) or the full problem's scaling derived, the candidate schemes chosen —
+ * and then executed any number of times without being changed (pipeline.c).
  */
 #include "config.h"
 
 #include <math.h>
+#include <stdarg.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -78,230 +84,338 @@ static int conflict(const ic_scene *sc, char *msg, size_t len, ic_key k, ic_key 
                        o->text ? o->text : "", o->where ? o->where : "?", why);
 }
 
-static int load_table(const ic_scene *sc, ic_key k, mg_table *t, char *msg, size_t len) {
-  char *path = ic_path_join(sc->dir, ic_scene_text(sc, k));
-  if (!path) return IC_ENOMEM;
-  char why[700];
-  int st = mg_table_read(path, t, why, sizeof why);
-  free(path);
-  if (st) ic_scene_fail(sc, msg, len, k, "%s", why);
-  return st;
+/* ---------------------------------------------------------------- the cache */
+
+enum { CACHE_TABLES = 8 };
+
+struct ic_plan_cache {
+  atomic_int refs;
+  struct {
+    char *path;
+    mg_table table;
+  } tables[CACHE_TABLES];
+  size_t ntables, reads;
+  int have_avg; /* the averages of surface (tables compared by identity) */
+  mg_surface surface;
+  mg_averages avg;
+  double time_s;
+};
+
+int ic_plan_cache_new(ic_plan_cache **out) {
+  ic_plan_cache *c = calloc(1, sizeof *c);
+  *out = c;
+  if (!c) return IC_ENOMEM;
+  atomic_init(&c->refs, 1);
+  return IC_OK;
 }
 
-int ic_plan_make(const ic_scene *sc, ic_plan *p, char *msg, size_t len) {
-  memset(p, 0, sizeof *p);
-  ctx c = {.sc = sc};
-  for (int k = 0; k < IC_NKEYS; k++) {
-    if (!ic_scene_user_set(sc, (ic_key)k)) continue;
-    if (in_section((ic_key)k, "model")) c.user_model = 1;
-    if (in_section((ic_key)k, "surface")) c.user_surface = 1;
-    if (in_section((ic_key)k, "material") || in_section((ic_key)k, "punch") ||
-        in_section((ic_key)k, "load") || in_section((ic_key)k, "layer") ||
-        in_section((ic_key)k, "surface"))
-      c.user_physical = (int)k + 1;
+void ic_plan_cache_unref(ic_plan_cache *c) {
+  if (!c || atomic_fetch_sub(&c->refs, 1) > 1) return;
+  for (size_t i = 0; i < c->ntables; i++) {
+    free(c->tables[i].path);
+    mg_table_free(&c->tables[i].table);
   }
-  c.user_a0 = ic_scene_user_set(sc, IC_K_LOAD_A0);
-  c.user_P = ic_scene_user_set(sc, IC_K_LOAD_P);
-  c.user_layer = ic_scene_user_set(sc, IC_K_LAYER_T) || ic_scene_user_set(sc, IC_K_LAYER_K);
-  c.user_mu = ic_scene_user_set(sc, IC_K_MATERIAL_MU);
-  c.user_E = ic_scene_user_set(sc, IC_K_MATERIAL_E);
+  free(c);
+}
 
-  /* ---- solver and output keys (apply to every problem) */
-  p->method = active(&c, IC_K_SOLVER_METHOD) ? ic_scene_choice(sc, IC_K_SOLVER_METHOD) : IC_METHOD_AUTO;
-  p->n_fixed = active(&c, IC_K_SOLVER_N) ? (size_t)ic_scene_num(sc, IC_K_SOLVER_N) : 0;
-  /* auto: the enriched scheme, which reaches 1e-10 at n ~ 20-45; beyond its
-   * range of n (its edge functions then become numerically dependent on the
-   * polynomial modes) the plain spectral scheme, also when the enriched
-   * ladder fails to meet solver.tol (solve.c) */
-  p->disc = p->method == IC_METHOD_PAPER      ? &ic_disc_paper
-            : p->method == IC_METHOD_SPECTRAL ? &ic_disc_spectral
-                                              : &ic_disc_enriched;
-  if (p->method == IC_METHOD_AUTO && p->n_fixed &&
-      (p->n_fixed < ic_disc_enriched.n_min || p->n_fixed > ic_disc_enriched.n_max))
-    p->disc = &ic_disc_spectral;
-  p->tol = active(&c, IC_K_SOLVER_TOL) ? ic_scene_num(sc, IC_K_SOLVER_TOL) : 1e-8;
-  p->n_max = active(&c, IC_K_SOLVER_N_MAX) ? (size_t)ic_scene_num(sc, IC_K_SOLVER_N_MAX)
-                                           : (p->method == IC_METHOD_PAPER ? 4095 : 2048);
-  p->bracket = active(&c, IC_K_SOLVER_NONLINEAR) &&
+size_t ic_plan_cache_reads(const ic_plan_cache *c) { return c ? c->reads : 0; }
+
+/* The table of key k, read once per cache (a full cache reads again, into a table the
+ * plan then owns through the cache as well). */
+static int load_table(const ic_scene *sc, ic_key k, ic_plan_cache *c, const mg_table **t,
+                      char *msg, size_t len) {
+  char *path = ic_path_join(sc->dir, ic_scene_text(sc, k));
+  if (!path) return IC_ENOMEM;
+  for (size_t i = 0; i < c->ntables; i++)
+    if (!strcmp(c->tables[i].path, path)) {
+      free(path);
+      *t = &c->tables[i].table;
+      return IC_OK;
+    }
+  if (c->ntables == CACHE_TABLES) {
+    free(path);
+    return ic_scene_fail(sc, msg, len, k, "more than %d table files in one study", CACHE_TABLES);
+  }
+  char why[700];
+  mg_table tab;
+  int st = mg_table_read(path, &tab, why, sizeof why);
+  c->reads++;
+  if (st) {
+    free(path);
+    return ic_scene_fail(sc, msg, len, k, "%s", why);
+  }
+  c->tables[c->ntables].path = path;
+  c->tables[c->ntables].table = tab;
+  *t = &c->tables[c->ntables++].table;
+  return IC_OK;
+}
+
+/* ---------------------------------------------------------------- scene -> plan */
+
+static void solver_keys(const ctx *c, ic_plan *p) {
+  const ic_scene *sc = c->sc;
+  p->method = active(c, IC_K_SOLVER_METHOD) ? ic_scene_choice(sc, IC_K_SOLVER_METHOD) : IC_METHOD_AUTO;
+  p->n_fixed = active(c, IC_K_SOLVER_N) ? (size_t)ic_scene_num(sc, IC_K_SOLVER_N) : 0;
+  p->tol = active(c, IC_K_SOLVER_TOL) ? ic_scene_num(sc, IC_K_SOLVER_TOL) : 1e-8;
+  const ic_disc_type *named =
+      p->method == IC_METHOD_AUTO ? NULL : ic_scheme_by_name(ic_scene_choice_name(IC_K_SOLVER_METHOD, p->method));
+  size_t n_max = named && named->n_max_default ? named->n_max_default : 2048;
+  /* p->n_max stays the user's: the ladder applies each scheme's own limit */
+  p->n_max = active(c, IC_K_SOLVER_N_MAX) ? (size_t)ic_scene_num(sc, IC_K_SOLVER_N_MAX) : n_max;
+  p->bracket = active(c, IC_K_SOLVER_NONLINEAR) &&
                ic_scene_choice(sc, IC_K_SOLVER_NONLINEAR) == IC_NONLINEAR_BRACKET;
-  p->pressure = active(&c, IC_K_OUTPUT_PRESSURE) && ic_scene_num(sc, IC_K_OUTPUT_PRESSURE) != 0;
-  p->points = active(&c, IC_K_OUTPUT_POINTS) ? (size_t)ic_scene_num(sc, IC_K_OUTPUT_POINTS) : 41;
-  /* ---- nondimensional scenes */
-  if (c.user_model) {
-    if (c.user_physical) {
-      ic_key mk = IC_K_MODEL_ALPHA0; /* name the [model] key the user actually set */
-      while (!ic_scene_user_set(sc, mk) && mk < IC_K_MODEL_KAPPA) mk = (ic_key)(mk + 1);
-      return conflict(sc, msg, len, mk, (ic_key)(c.user_physical - 1),
-                      "[model] gives the nondimensional problem; leave out the physical keys");
-    }
-    p->problem = IC_PROBLEM_SIMPLIFIED;
-    if (active(&c, IC_K_MODEL_KAPPA)) {
-      if (active(&c, IC_K_MODEL_ALPHA0) || active(&c, IC_K_MODEL_BETA0))
-        return conflict(sc, msg, len, IC_K_MODEL_KAPPA,
-                        active(&c, IC_K_MODEL_ALPHA0) ? IC_K_MODEL_ALPHA0 : IC_K_MODEL_BETA0,
-                        "kappa selects the Winkler model, alpha0 and beta0 the two-parameter one");
-      p->kappa = ic_scene_num(sc, IC_K_MODEL_KAPPA);
-      p->model = p->kappa == 0 ? IC_MODEL_HERTZ : IC_MODEL_WINKLER;
-    } else {
-      if (!active(&c, IC_K_MODEL_ALPHA0))
-        return missing(sc, msg, len, IC_K_MODEL_ALPHA0, "model.beta0 needs model.alpha0");
-      if (!active(&c, IC_K_MODEL_BETA0))
-        return missing(sc, msg, len, IC_K_MODEL_BETA0, "model.alpha0 needs model.beta0");
-      p->alpha0 = ic_scene_num(sc, IC_K_MODEL_ALPHA0);
-      p->beta0 = ic_scene_num(sc, IC_K_MODEL_BETA0);
-      /* beta0 = 0: no layer; alpha0 = 0: the layer term vanishes (doc/theory.md §2) */
-      p->model = (p->beta0 == 0 || p->alpha0 == 0) ? IC_MODEL_HERTZ : IC_MODEL_TWO_PARAMETER;
-    }
-    goto finish;
-  }
+  p->pressure = active(c, IC_K_OUTPUT_PRESSURE) && ic_scene_num(sc, IC_K_OUTPUT_PRESSURE) != 0;
+  p->points = active(c, IC_K_OUTPUT_POINTS) ? (size_t)ic_scene_num(sc, IC_K_OUTPUT_POINTS) : 41;
+}
 
-  /* ---- physical scenes */
-  p->physical = 1;
-  if (active(&c, IC_K_MATERIAL_E) && active(&c, IC_K_MATERIAL_MU))
-    return conflict(sc, msg, len, IC_K_MATERIAL_MU, IC_K_MATERIAL_E, "give E or mu, not both");
-  {
-    missing_set m = {0};
-    if (!active(&c, IC_K_MATERIAL_NU)) miss(&m, IC_K_MATERIAL_NU, "Poisson's ratio is needed in physical units");
-    if (!active(&c, IC_K_MATERIAL_MU) && !active(&c, IC_K_MATERIAL_E))
-      miss(&m, IC_K_MATERIAL_E, "material.E or material.mu is needed");
-    if (!active(&c, IC_K_PUNCH_R)) miss(&m, IC_K_PUNCH_R, "the cylinder radius is needed in physical units");
-    if (!active(&c, IC_K_LOAD_A0) && !active(&c, IC_K_LOAD_P))
-      miss(&m, IC_K_LOAD_P, "load.P (full problem) or load.a0 (simplified)");
-    if (m.n) return report_missing(sc, msg, len, &m);
+/* [model]: the nondimensional simplified problem. */
+static int model_keys(const ctx *c, ic_plan *p, char *msg, size_t len) {
+  const ic_scene *sc = c->sc;
+  if (c->user_physical) {
+    ic_key mk = IC_K_MODEL_ALPHA0; /* name the [model] key the user actually set */
+    while (!ic_scene_user_set(sc, mk) && mk < IC_K_MODEL_KAPPA) mk = (ic_key)(mk + 1);
+    return conflict(sc, msg, len, mk, (ic_key)(c->user_physical - 1),
+                    "[model] gives the nondimensional problem; leave out the physical keys");
   }
+  p->problem = IC_PROBLEM_SIMPLIFIED;
+  if (active(c, IC_K_MODEL_KAPPA)) {
+    if (active(c, IC_K_MODEL_ALPHA0) || active(c, IC_K_MODEL_BETA0))
+      return conflict(sc, msg, len, IC_K_MODEL_KAPPA,
+                      active(c, IC_K_MODEL_ALPHA0) ? IC_K_MODEL_ALPHA0 : IC_K_MODEL_BETA0,
+                      "kappa selects the Winkler model, alpha0 and beta0 the two-parameter one");
+    p->kappa = ic_scene_num(sc, IC_K_MODEL_KAPPA);
+    p->model = p->kappa == 0 ? IC_MODEL_HERTZ : IC_MODEL_WINKLER;
+    return IC_OK;
+  }
+  if (!active(c, IC_K_MODEL_ALPHA0))
+    return missing(sc, msg, len, IC_K_MODEL_ALPHA0, "model.beta0 needs model.alpha0");
+  if (!active(c, IC_K_MODEL_BETA0))
+    return missing(sc, msg, len, IC_K_MODEL_BETA0, "model.alpha0 needs model.beta0");
+  p->alpha0 = ic_scene_num(sc, IC_K_MODEL_ALPHA0);
+  p->beta0 = ic_scene_num(sc, IC_K_MODEL_BETA0);
+  /* beta0 = 0: no layer; alpha0 = 0: the layer term vanishes (doc/theory.md §2) */
+  p->model = (p->beta0 == 0 || p->alpha0 == 0) ? IC_MODEL_HERTZ : IC_MODEL_TWO_PARAMETER;
+  return IC_OK;
+}
+
+/* [material], [punch], [load]: the physical problem's solid, cylinder and load. */
+static int material_and_load(const ctx *c, ic_plan *p, char *msg, size_t len) {
+  const ic_scene *sc = c->sc;
+  if (active(c, IC_K_MATERIAL_E) && active(c, IC_K_MATERIAL_MU))
+    return conflict(sc, msg, len, IC_K_MATERIAL_MU, IC_K_MATERIAL_E, "give E or mu, not both");
+  missing_set m = {0};
+  if (!active(c, IC_K_MATERIAL_NU)) miss(&m, IC_K_MATERIAL_NU, "Poisson's ratio is needed in physical units");
+  if (!active(c, IC_K_MATERIAL_MU) && !active(c, IC_K_MATERIAL_E))
+    miss(&m, IC_K_MATERIAL_E, "material.E or material.mu is needed");
+  if (!active(c, IC_K_PUNCH_R)) miss(&m, IC_K_PUNCH_R, "the cylinder radius is needed in physical units");
+  if (!active(c, IC_K_LOAD_A0) && !active(c, IC_K_LOAD_P))
+    miss(&m, IC_K_LOAD_P, "load.P (full problem) or load.a0 (simplified)");
+  if (m.n) return report_missing(sc, msg, len, &m);
   p->nu = ic_scene_num(sc, IC_K_MATERIAL_NU);
-  if (active(&c, IC_K_MATERIAL_MU)) {
+  if (active(c, IC_K_MATERIAL_MU)) {
     p->mu = ic_scene_num(sc, IC_K_MATERIAL_MU);
     p->E = 2.0 * p->mu * (1.0 + p->nu);
-  } else if (active(&c, IC_K_MATERIAL_E)) {
+  } else {
     p->E = ic_scene_num(sc, IC_K_MATERIAL_E);
     p->mu = p->E / (2.0 * (1.0 + p->nu));
-  } else
-    return missing(sc, msg, len, IC_K_MATERIAL_E, "material.E or material.mu is needed");
+  }
   p->lambda = 2.0 * p->mu * p->nu / (1.0 - 2.0 * p->nu);
-  if (!active(&c, IC_K_PUNCH_R))
-    return missing(sc, msg, len, IC_K_PUNCH_R, "the cylinder radius is needed in physical units");
   p->R = ic_scene_num(sc, IC_K_PUNCH_R);
-  if (active(&c, IC_K_LOAD_A0) && active(&c, IC_K_LOAD_P))
+  if (active(c, IC_K_LOAD_A0) && active(c, IC_K_LOAD_P))
     return conflict(sc, msg, len, IC_K_LOAD_P, IC_K_LOAD_A0,
                     "load.a0 prescribes the half-width (simplified problem), load.P the load "
                     "(full problem): give one");
-  if (active(&c, IC_K_LOAD_A0)) {
+  if (active(c, IC_K_LOAD_A0)) {
     p->problem = IC_PROBLEM_SIMPLIFIED;
     p->a0_given = ic_scene_num(sc, IC_K_LOAD_A0);
     p->a_H = p->a0_given;
-  } else if (active(&c, IC_K_LOAD_P)) {
+  } else {
     p->problem = IC_PROBLEM_FULL;
     p->P = ic_scene_num(sc, IC_K_LOAD_P);
     p->a_H = sqrt(2.0 * p->P * p->R * (1.0 - p->nu) / (M_PI * p->mu));
-  } else
-    return missing(sc, msg, len, IC_K_LOAD_P, "load.P (full problem) or load.a0 (simplified)");
-
-  int have_t = active(&c, IC_K_LAYER_T), have_k = active(&c, IC_K_LAYER_K);
-  if (have_t || have_k) {
-    if (!have_t) return missing(sc, msg, len, IC_K_LAYER_T, "layer.k needs layer.t");
-    if (!have_k) return missing(sc, msg, len, IC_K_LAYER_K, "layer.t needs layer.k");
-    if (c.user_surface) {
-      for (int k = 0; k < IC_NKEYS; k++)
-        if (in_section((ic_key)k, "surface") && ic_scene_user_set(sc, (ic_key)k))
-          return conflict(sc, msg, len, (ic_key)k, IC_K_LAYER_T,
-                          "t and k given directly replace the surface description");
-    }
-    p->t = ic_scene_num(sc, IC_K_LAYER_T);
-    p->k = ic_scene_num(sc, IC_K_LAYER_K);
-    p->model = p->t == 0 ? IC_MODEL_WINKLER : IC_MODEL_TWO_PARAMETER;
-  } else {
-    int prof = active(&c, IC_K_SURFACE_PROFILE) ? ic_scene_choice(sc, IC_K_SURFACE_PROFILE)
-                                                : IC_PROFILE_NONE;
-    if (prof == IC_PROFILE_NONE) {
-      p->model = IC_MODEL_HERTZ;
-    } else {
-      mg_surface *s = &p->surface;
-      p->averaging = 1;
-      p->model = IC_MODEL_TWO_PARAMETER;
-      s->profile = prof == IC_PROFILE_SINE ? MG_PROFILE_SINE
-                   : prof == IC_PROFILE_TRIANGLE ? MG_PROFILE_TRIANGLE : MG_PROFILE_TABLE;
-      missing_set m = {0};
-      if (prof != IC_PROFILE_TABLE) {
-        if (!active(&c, IC_K_SURFACE_AMPLITUDE))
-          miss(&m, IC_K_SURFACE_AMPLITUDE, "the profile needs its amplitude A");
-        if (!active(&c, IC_K_SURFACE_PERIOD)) miss(&m, IC_K_SURFACE_PERIOD, "the profile needs its period l");
-      }
-      if (!active(&c, IC_K_SURFACE_H)) miss(&m, IC_K_SURFACE_H, "the layer depth H is needed");
-      if (m.n) return report_missing(sc, msg, len, &m);
-      if (prof != IC_PROFILE_TABLE) s->amplitude = ic_scene_num(sc, IC_K_SURFACE_AMPLITUDE);
-      s->period = active(&c, IC_K_SURFACE_PERIOD) ? ic_scene_num(sc, IC_K_SURFACE_PERIOD) : 0.0;
-      if (!active(&c, IC_K_SURFACE_H))
-        return missing(sc, msg, len, IC_K_SURFACE_H, "the layer depth H is needed");
-      s->H = ic_scene_num(sc, IC_K_SURFACE_H);
-      int shape = active(&c, IC_K_SURFACE_SHAPE) ? ic_scene_choice(sc, IC_K_SURFACE_SHAPE) : IC_SHAPE_SINE;
-      s->shape = shape == IC_SHAPE_SINE ? MG_SHAPE_SINE
-                 : shape == IC_SHAPE_SAWTOOTH ? MG_SHAPE_SAWTOOTH : MG_SHAPE_TABLE;
-      int decay = active(&c, IC_K_SURFACE_DECAY) ? ic_scene_choice(sc, IC_K_SURFACE_DECAY) : IC_DECAY_LINEAR;
-      s->decay = decay == IC_DECAY_LINEAR ? MG_DECAY_LINEAR
-                 : decay == IC_DECAY_QUADRATIC ? MG_DECAY_QUADRATIC : MG_DECAY_SINH;
-      if (s->decay == MG_DECAY_SINH) {
-        if (!active(&c, IC_K_SURFACE_DECAY_GAMMA))
-          return missing(sc, msg, len, IC_K_SURFACE_DECAY_GAMMA, "decay = sinh needs its rate");
-        s->decay_gamma = ic_scene_num(sc, IC_K_SURFACE_DECAY_GAMMA);
-      }
-      int st;
-      if (prof == IC_PROFILE_TABLE) {
-        if (!active(&c, IC_K_SURFACE_TABLE))
-          return missing(sc, msg, len, IC_K_SURFACE_TABLE, "profile = table needs the table file");
-        if ((st = load_table(sc, IC_K_SURFACE_TABLE, &p->profile_table, msg, len))) return st;
-        s->profile_table = &p->profile_table;
-      }
-      if (s->shape == MG_SHAPE_TABLE) {
-        if (!active(&c, IC_K_SURFACE_SHAPE_TABLE)) {
-          ic_plan_release(p);
-          return missing(sc, msg, len, IC_K_SURFACE_SHAPE_TABLE, "shape = table needs the table file");
-        }
-        if ((st = load_table(sc, IC_K_SURFACE_SHAPE_TABLE, &p->shape_table, msg, len))) {
-          ic_plan_release(p);
-          return st;
-        }
-        s->shape_table = &p->shape_table;
-      }
-      char why[700];
-      if ((st = mg_surface_check(s, why, sizeof why))) {
-        /* the message names "surface.KEY"; prefix the scene position of that key */
-        ic_key named = IC_K_SURFACE_PROFILE;
-        for (int k = 0; k < IC_NKEYS; k++)
-          if (in_section((ic_key)k, "surface") && strstr(why, ic_scene_name((ic_key)k)) &&
-              active(&c, (ic_key)k)) {
-            named = (ic_key)k;
-            if (strstr(why, ic_scene_name((ic_key)k))[strlen(ic_scene_name((ic_key)k))] != '_') break;
-          }
-        const ic_value *v = &sc->v[named];
-        snprintf(msg, len, "%s: %s", v->where ? v->where : "<scene>", why);
-        ic_plan_release(p);
-        return st;
-      }
-    }
-  }
-  if (p->model == IC_MODEL_WINKLER && p->method == IC_METHOD_PAPER)
-    return ic_scene_fail(sc, msg, len, IC_K_SOLVER_METHOD,
-                         "the paper's scheme has no Winkler form (t = 0); use solver.method = auto");
-finish:
-  if (p->model == IC_MODEL_WINKLER) {
-    if (p->method == IC_METHOD_PAPER)
-      return ic_scene_fail(sc, msg, len, IC_K_SOLVER_METHOD,
-                           "the paper's scheme has no Winkler form; use solver.method = auto");
-    p->disc = &ic_disc_winkler;
-  }
-  /* p->n_max stays the user's: solve.c applies each scheme's own limit */
-  if (p->n_fixed && (p->n_fixed < p->disc->n_min || p->n_fixed > p->disc->n_max)) {
-    ic_plan_release(p);
-    return ic_scene_fail(sc, msg, len, IC_K_SOLVER_N, "out of range for the %s scheme (expected %zu..%zu)",
-                         p->disc->name, p->disc->n_min, p->disc->n_max);
   }
   return IC_OK;
 }
 
+/* A surface check's message names "surface.KEY": prefix the scene position of that key. */
+static int surface_failed(const ctx *c, const char *why, char *msg, size_t len) {
+  const ic_scene *sc = c->sc;
+  ic_key named = IC_K_SURFACE_PROFILE;
+  for (int k = 0; k < IC_NKEYS; k++)
+    if (in_section((ic_key)k, "surface") && strstr(why, ic_scene_name((ic_key)k)) && active(c, (ic_key)k)) {
+      named = (ic_key)k;
+      if (strstr(why, ic_scene_name((ic_key)k))[strlen(ic_scene_name((ic_key)k))] != '_') break;
+    }
+  const ic_value *v = &sc->v[named];
+  snprintf(msg, len, "%s: %s", v->where ? v->where : "<scene>", why);
+  return IC_EINVAL;
+}
+
+/* [surface]: the micro-geometry that the averages of eq. (15) are taken over. */
+static int surface_keys(const ctx *c, ic_plan *p, int prof, char *msg, size_t len) {
+  const ic_scene *sc = c->sc;
+  mg_surface *s = &p->surface;
+  s->profile = prof == IC_PROFILE_SINE ? MG_PROFILE_SINE
+               : prof == IC_PROFILE_TRIANGLE ? MG_PROFILE_TRIANGLE : MG_PROFILE_TABLE;
+  missing_set m = {0};
+  if (prof != IC_PROFILE_TABLE) {
+    if (!active(c, IC_K_SURFACE_AMPLITUDE)) miss(&m, IC_K_SURFACE_AMPLITUDE, "the profile needs its amplitude A");
+    if (!active(c, IC_K_SURFACE_PERIOD)) miss(&m, IC_K_SURFACE_PERIOD, "the profile needs its period l");
+  }
+  if (!active(c, IC_K_SURFACE_H)) miss(&m, IC_K_SURFACE_H, "the layer depth H is needed");
+  if (m.n) return report_missing(sc, msg, len, &m);
+  if (prof != IC_PROFILE_TABLE) s->amplitude = ic_scene_num(sc, IC_K_SURFACE_AMPLITUDE);
+  s->period = active(c, IC_K_SURFACE_PERIOD) ? ic_scene_num(sc, IC_K_SURFACE_PERIOD) : 0.0;
+  s->H = ic_scene_num(sc, IC_K_SURFACE_H);
+  int shape = active(c, IC_K_SURFACE_SHAPE) ? ic_scene_choice(sc, IC_K_SURFACE_SHAPE) : IC_SHAPE_SINE;
+  s->shape = shape == IC_SHAPE_SINE ? MG_SHAPE_SINE : shape == IC_SHAPE_SAWTOOTH ? MG_SHAPE_SAWTOOTH : MG_SHAPE_TABLE;
+  int decay = active(c, IC_K_SURFACE_DECAY) ? ic_scene_choice(sc, IC_K_SURFACE_DECAY) : IC_DECAY_LINEAR;
+  s->decay = decay == IC_DECAY_LINEAR ? MG_DECAY_LINEAR : decay == IC_DECAY_QUADRATIC ? MG_DECAY_QUADRATIC : MG_DECAY_SINH;
+  if (s->decay == MG_DECAY_SINH) {
+    if (!active(c, IC_K_SURFACE_DECAY_GAMMA))
+      return missing(sc, msg, len, IC_K_SURFACE_DECAY_GAMMA, "decay = sinh needs its rate");
+    s->decay_gamma = ic_scene_num(sc, IC_K_SURFACE_DECAY_GAMMA);
+  }
+  int st;
+  if (prof == IC_PROFILE_TABLE) {
+    if (!active(c, IC_K_SURFACE_TABLE))
+      return missing(sc, msg, len, IC_K_SURFACE_TABLE, "profile = table needs the table file");
+    if ((st = load_table(sc, IC_K_SURFACE_TABLE, p->cache, &s->profile_table, msg, len))) return st;
+  }
+  if (s->shape == MG_SHAPE_TABLE) {
+    if (!active(c, IC_K_SURFACE_SHAPE_TABLE))
+      return missing(sc, msg, len, IC_K_SURFACE_SHAPE_TABLE, "shape = table needs the table file");
+    if ((st = load_table(sc, IC_K_SURFACE_SHAPE_TABLE, p->cache, &s->shape_table, msg, len))) return st;
+  }
+  char why[700];
+  if (mg_surface_check(s, why, sizeof why)) return surface_failed(c, why, msg, len);
+  p->averaging = 1;
+  return IC_OK;
+}
+
+/* [layer] t, k given, or a [surface] to average over, or neither (a plane: Hertz). */
+static int layer_keys(const ctx *c, ic_plan *p, char *msg, size_t len) {
+  const ic_scene *sc = c->sc;
+  int have_t = active(c, IC_K_LAYER_T), have_k = active(c, IC_K_LAYER_K);
+  if (have_t || have_k) {
+    if (!have_t) return missing(sc, msg, len, IC_K_LAYER_T, "layer.k needs layer.t");
+    if (!have_k) return missing(sc, msg, len, IC_K_LAYER_K, "layer.t needs layer.k");
+    if (c->user_surface)
+      for (int k = 0; k < IC_NKEYS; k++)
+        if (in_section((ic_key)k, "surface") && ic_scene_user_set(sc, (ic_key)k))
+          return conflict(sc, msg, len, (ic_key)k, IC_K_LAYER_T,
+                          "t and k given directly replace the surface description");
+    p->t = ic_scene_num(sc, IC_K_LAYER_T);
+    p->k = ic_scene_num(sc, IC_K_LAYER_K);
+    p->model = p->t == 0 ? IC_MODEL_WINKLER : IC_MODEL_TWO_PARAMETER;
+    return IC_OK;
+  }
+  int prof = active(c, IC_K_SURFACE_PROFILE) ? ic_scene_choice(sc, IC_K_SURFACE_PROFILE) : IC_PROFILE_NONE;
+  if (prof == IC_PROFILE_NONE) {
+    p->model = IC_MODEL_HERTZ;
+    return IC_OK;
+  }
+  p->model = IC_MODEL_TWO_PARAMETER;
+  return surface_keys(c, p, prof, msg, len);
+}
+
+/* The cell averages and t, k of eq. (15), from the cache when its surface is this one. */
+static int microgeometry(ic_plan *p, char *msg, size_t len) {
+  ic_plan_cache *c = p->cache;
+  char why[700] = "";
+  int st = IC_OK;
+  if (!(c->have_avg && !memcmp(&c->surface, &p->surface, sizeof p->surface))) {
+    double ta = ic_clock();
+    c->have_avg = 0;
+    st = mg_averages_compute(&p->surface, &c->avg, why, sizeof why);
+    c->time_s = ic_clock() - ta;
+    if (st == IC_OK) c->surface = p->surface, c->have_avg = 1;
+  }
+  p->time_microgeometry_s = c->time_s;
+  if (st == IC_OK) {
+    p->avg = c->avg;
+    st = mg_parameters(&p->avg, p->mu, p->lambda, &p->t, &p->k, why, sizeof why);
+  }
+  if (st) snprintf(msg, len, "micro-geometry: %s", why);
+  return st;
+}
+
+/* alpha0, beta0 (eq. 23) or kappa of the physical scene, and the full problem's scaling in
+ * rho = a0/a_H; a layer without shear stiffness (t = 0) is the Winkler model. */
+static void layer_parameters(ic_plan *p) {
+  if (!p->physical || p->model == IC_MODEL_HERTZ) return;
+  if (p->model == IC_MODEL_TWO_PARAMETER && !(p->t > 0)) p->model = IC_MODEL_WINKLER;
+  if (p->model == IC_MODEL_TWO_PARAMETER) {
+    p->ell = sqrt(2.0 * p->t / p->k);
+    double c = p->mu / (4.0 * p->t * (1.0 - p->nu));
+    p->alpha0 = p->ell / p->a_H;
+    p->beta0 = p->a_H * c;
+    p->scaling = (ic_scaling){.Ahat = p->ell / p->a_H, .Chat = p->a_H * c, .cpow = 1.0};
+  } else {
+    double c = p->mu / (2.0 * p->k * (1.0 - p->nu));
+    p->kappa = c / p->a_H;
+    p->scaling = (ic_scaling){.Ahat = 0.0, .Chat = c / p->a_H, .cpow = -1.0};
+  }
+}
+
+/* The schemes to try, in order, and the regime they judge by.  solver.method = auto: every
+ * automatic scheme of the model whose range of n holds solver.n; a named scheme: itself,
+ * or the scheme that takes its place for the Winkler model. */
+static int candidates(const ctx *c, ic_plan *p, char *msg, size_t len) {
+  const ic_scene *sc = c->sc;
+  unsigned want = p->model == IC_MODEL_WINKLER ? IC_DISC_WINKLER : IC_DISC_KERNEL;
+  const ic_disc_type *last = NULL;
+  p->ncandidates = 0;
+  if (p->method == IC_METHOD_AUTO) {
+    for (size_t i = 0; ic_schemes[i] && p->ncandidates < IC_MAX_CANDIDATES; i++) {
+      const ic_disc_type *t = ic_schemes[i];
+      if (!t->automatic || !(t->models & want)) continue;
+      last = t;
+      if (!p->n_fixed || (p->n_fixed >= t->n_min && p->n_fixed <= t->n_max)) p->candidates[p->ncandidates++] = t;
+    }
+  } else {
+    const ic_disc_type *t = ic_scheme_by_name(ic_scene_choice_name(IC_K_SOLVER_METHOD, p->method));
+    if (t && !(t->models & want)) t = t->winkler_form;
+    if (!t)
+      return ic_scene_fail(sc, msg, len, IC_K_SOLVER_METHOD, "the paper's scheme has no Winkler form%s; use solver.method = auto",
+                           p->physical ? " (t = 0)" : "");
+    p->candidates[p->ncandidates++] = last = t;
+  }
+  if (p->n_fixed && (!p->ncandidates || p->n_fixed < p->candidates[0]->n_min || p->n_fixed > p->candidates[0]->n_max))
+    return ic_scene_fail(sc, msg, len, IC_K_SOLVER_N, "out of range for the %s scheme (expected %zu..%zu)",
+                         last->name, last->n_min, last->n_max);
+  int full = p->problem == IC_PROBLEM_FULL;
+  p->regime = (ic_disc_regime){
+      .kernel = p->model == IC_MODEL_TWO_PARAMETER,
+      .full = full,
+      .alpha0 = full ? p->scaling.Ahat : p->alpha0,
+      .beta0 = full ? p->scaling.Chat : p->beta0,
+      /* the full problem's rho = a0/a_H stays in about [1, 1.3] */
+      .alpha_lo = full ? p->scaling.Ahat / 1.3 : p->alpha0,
+      .beta_hi = full ? p->scaling.Chat * 1.3 : p->beta0,
+  };
+  return IC_OK;
+}
+
+static void plan_warn(ic_plan *p, const char *fmt, ...)
+#if defined(__GNUC__)
+    __attribute__((format(printf, 2, 3)))
+#endif
+    ;
+static void plan_warn(ic_plan *p, const char *fmt, ...) {
+  if (p->nwarnings >= IC_MAX_WARNINGS) return;
+  char buf[512];
+  va_list ap;
+  va_start(ap, fmt);
+  vsnprintf(buf, sizeof buf, fmt, ap);
+  va_end(ap);
+  char *w = ic_strdup(buf);
+  if (w) p->warnings[p->nwarnings++] = w;
+}
+
 /* Keys the user set that this scene makes irrelevant: a warning each, not an error (a
  * scene may keep them for the next run), but not silence either. */
-void ic_plan_warn_unused(const ic_scene *sc, const ic_plan *p, ic_result *r) {
+static void warn_unused(const ic_scene *sc, ic_plan *p) {
   int prof = sc->v[IC_K_SURFACE_PROFILE].origin != IC_ORIGIN_UNSET ? ic_scene_choice(sc, IC_K_SURFACE_PROFILE) : IC_PROFILE_NONE;
   for (int k = 0; k < IC_NKEYS; k++) {
     if (!ic_scene_user_set(sc, (ic_key)k)) continue;
@@ -321,12 +435,89 @@ void ic_plan_warn_unused(const ic_scene *sc, const ic_plan *p, ic_result *r) {
     else if (k == IC_K_SOLVER_NONLINEAR && p->problem != IC_PROBLEM_FULL)
       why = "only the full problem (load.P given) is nonlinear";
     if (why)
-      ic_result_warn(r, "%s: %s = %s has no effect: %s", sc->v[k].where ? sc->v[k].where : "<scene>",
-                     ic_scene_name((ic_key)k), sc->v[k].text ? sc->v[k].text : "", why);
+      plan_warn(p, "%s: %s = %s has no effect: %s", sc->v[k].where ? sc->v[k].where : "<scene>",
+                ic_scene_name((ic_key)k), sc->v[k].text ? sc->v[k].text : "", why);
   }
 }
 
-void ic_plan_release(ic_plan *p) {
-  mg_table_free(&p->profile_table);
-  mg_table_free(&p->shape_table);
+static void user_keys(ctx *c) {
+  const ic_scene *sc = c->sc;
+  for (int k = 0; k < IC_NKEYS; k++) {
+    if (!ic_scene_user_set(sc, (ic_key)k)) continue;
+    if (in_section((ic_key)k, "model")) c->user_model = 1;
+    if (in_section((ic_key)k, "surface")) c->user_surface = 1;
+    if (in_section((ic_key)k, "material") || in_section((ic_key)k, "punch") ||
+        in_section((ic_key)k, "load") || in_section((ic_key)k, "layer") ||
+        in_section((ic_key)k, "surface"))
+      c->user_physical = (int)k + 1;
+  }
+  c->user_a0 = ic_scene_user_set(sc, IC_K_LOAD_A0);
+  c->user_P = ic_scene_user_set(sc, IC_K_LOAD_P);
+  c->user_layer = ic_scene_user_set(sc, IC_K_LAYER_T) || ic_scene_user_set(sc, IC_K_LAYER_K);
+  c->user_mu = ic_scene_user_set(sc, IC_K_MATERIAL_MU);
+  c->user_E = ic_scene_user_set(sc, IC_K_MATERIAL_E);
+}
+
+/* The scene's keys into p, then (unless numbers_only) the micro-geometry stage, the layer
+ * parameters and the schemes.  *ran gets the stages that ran. */
+static int prepare(const ic_scene *sc, ic_plan *p, int numbers_only, unsigned *ran, char *msg, size_t len) {
+  ctx c = {.sc = sc};
+  user_keys(&c);
+  solver_keys(&c, p);
+  int st;
+  if (c.user_model)
+    st = model_keys(&c, p, msg, len);
+  else {
+    p->physical = 1;
+    if (!(st = material_and_load(&c, p, msg, len))) st = layer_keys(&c, p, msg, len);
+  }
+  if (st || numbers_only) return st;
+  /* a scheme without a Winkler form is refused before the averages are computed */
+  if (p->model == IC_MODEL_WINKLER && (st = candidates(&c, p, msg, len))) return st;
+  warn_unused(sc, p);
+  if (p->averaging) {
+    *ran |= IC_STAGE_MICROGEOMETRY;
+    if ((st = microgeometry(p, msg, len))) return st;
+  }
+  layer_parameters(p);
+  return candidates(&c, p, msg, len);
+}
+
+int ic_plan_prepare(const ic_scene *sc, ic_plan_cache *cache, int numbers_only, ic_plan **out,
+                    unsigned *stages, char *msg, size_t len) {
+  unsigned ran = IC_STAGE_SCENE | IC_STAGE_PARAMETERS;
+  *out = NULL;
+  ic_gsl_quiet(); /* the averages and the solves report GSL's errors as codes */
+  ic_plan *p = calloc(1, sizeof *p);
+  int st = p ? IC_OK : IC_ENOMEM;
+  if (p) {
+    atomic_init(&p->refs, 1);
+    if (cache) {
+      atomic_fetch_add(&cache->refs, 1);
+      p->cache = cache;
+    } else
+      st = ic_plan_cache_new(&p->cache);
+  }
+  if (!st) st = prepare(sc, p, numbers_only, &ran, msg, len);
+  if (stages) *stages = ran;
+  if (st) {
+    ic_plan_unref(p);
+    return st;
+  }
+  *out = p;
+  return IC_OK;
+}
+
+/* Results may be freed on any thread: the count is atomic. */
+const ic_plan *ic_plan_ref(const ic_plan *p) {
+  if (p) atomic_fetch_add(&((ic_plan *)p)->refs, 1); /* the count is not the plan's content */
+  return p;
+}
+
+void ic_plan_unref(const ic_plan *cp) {
+  ic_plan *p = (ic_plan *)cp;
+  if (!p || atomic_fetch_sub(&p->refs, 1) > 1) return;
+  for (size_t i = 0; i < p->nwarnings; i++) free(p->warnings[i]);
+  ic_plan_cache_unref(p->cache);
+  free(p);
 }

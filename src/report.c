@@ -11,11 +11,11 @@
 #include "batch.h"
 
 static const char *problem_name(const ic_result *r) {
-  return r->plan.problem == IC_PROBLEM_FULL ? "full" : "simplified";
+  return r->plan->problem == IC_PROBLEM_FULL ? "full" : "simplified";
 }
 
 static const char *model_name(const ic_result *r) {
-  switch (r->plan.model) {
+  switch (r->plan->model) {
   case IC_MODEL_HERTZ: return "hertz";
   case IC_MODEL_WINKLER: return "winkler";
   default: return "two-parameter";
@@ -44,7 +44,8 @@ typedef ic_named named;
 
 /* Every scalar a result can carry, with whether this scene produced it. */
 static size_t collect(const ic_result *r, named *out) {
-  const ic_plan *p = &r->plan;
+  static const ic_plan unplanned; /* a result without a plan: the names, nothing present */
+  const ic_plan *p = r->plan ? r->plan : &unplanned;
   int phys = p->physical, full = p->problem == IC_PROBLEM_FULL;
   int disc = r->have_level, layer2 = p->model == IC_MODEL_TWO_PARAMETER;
   int tk = phys && p->model != IC_MODEL_HERTZ;
@@ -100,7 +101,7 @@ int ic_result_get(const ic_result *r, const char *name, double *value) {
       *value = v[i].value;
       return IC_OK;
     }
-  if (!strcmp(name, "kinsol.nonlinear_iterations") && r->have_nonlinear && !r->plan.bracket) {
+  if (!strcmp(name, "kinsol.nonlinear_iterations") && r->have_nonlinear && !r->plan->bracket) {
     *value = (double)r->nl.nni;
     return IC_OK;
   }
@@ -117,7 +118,7 @@ static void json_num(FILE *f, double v) {
 
 
 static void pressure_point(const ic_result *r, size_t i, double *s, double *ps) {
-  size_t npts = r->plan.points;
+  size_t npts = r->plan->points;
   *s = -1.0 + 2.0 * (double)i / (double)(npts - 1);
   ic_result_pressure(r, *s, ps);
 }
@@ -140,7 +141,7 @@ static void write_json(const ic_result *r, FILE *f) {
   if (r->have_estimate) {
     fputs("{\"lam\": ", f);
     json_num(f, r->est_lam);
-    if (r->plan.problem == IC_PROBLEM_FULL) {
+    if (r->plan->problem == IC_PROBLEM_FULL) {
       fputs(", \"a0\": ", f);
       json_num(f, r->est_a0);
     }
@@ -149,10 +150,10 @@ static void write_json(const ic_result *r, FILE *f) {
     fputs("}", f);
   } else
     fputs("null", f);
-  if (r->plan.averaging)
+  if (r->plan->averaging)
     fprintf(f, ",\n  \"averages\": {\"a\": %.17g, \"a_hp\": %.17g, \"a_hp2\": %.17g, \"a33\": %.17g}",
             r->avg.a, r->avg.a_hp, r->avg.a_hp2, r->avg.a33);
-  if (r->have_nonlinear && !r->plan.bracket)
+  if (r->have_nonlinear && !r->plan->bracket)
     fprintf(f,
             ",\n  \"kinsol\": {\"nonlinear_iterations\": %ld, \"linear_iterations\": %ld, "
             "\"preconditioner_setups\": %ld, \"function_evaluations\": %ld, \"residual_norm\": "
@@ -161,7 +162,7 @@ static void write_json(const ic_result *r, FILE *f) {
             r->nl.nni, r->nl.nli, r->nl.npe, r->nl.nfe, r->nl.fnorm, r->nl.flag,
             r->nl.continuation_steps ? "true" : "false", r->nl.continuation_steps,
             r->nl.polished ? "true" : "false");
-  if (r->have_nonlinear && r->plan.bracket)
+  if (r->have_nonlinear && r->plan->bracket)
     fprintf(f, ",\n  \"bracket\": {\"iterations\": %d}", r->nl.bracket_iterations);
   fputs(",\n  \"stages\": [", f);
   int first = 1;
@@ -176,24 +177,24 @@ static void write_json(const ic_result *r, FILE *f) {
     ic_json_string(f, r->warnings[i]);
   }
   fputs("]", f);
-  if (r->plan.pressure) {
+  if (r->plan->pressure) {
     fputs(",\n  \"pressure\": [", f);
-    for (size_t i = 0; i < r->plan.points; i++) {
+    for (size_t i = 0; i < r->plan->points; i++) {
       double s, ps;
       pressure_point(r, i, &s, &ps);
       fprintf(f, "%s[%.17g, %.17g]", i ? ", " : "", s, ps);
     }
     fputs("]", f);
-    if (r->plan.physical) { /* the same points in SI units, as the TSV table gives them */
+    if (r->plan->physical) { /* the same points in SI units, as the TSV table gives them */
       fputs(",\n  \"pressure_physical\": {\"x_m\": [", f);
-      for (size_t i = 0; i < r->plan.points; i++) {
+      for (size_t i = 0; i < r->plan->points; i++) {
         double s, ps;
         pressure_point(r, i, &s, &ps);
         fputs(i ? ", " : "", f);
         json_num(f, s * r->a0);
       }
       fputs("], \"p_Pa\": [", f);
-      for (size_t i = 0; i < r->plan.points; i++) {
+      for (size_t i = 0; i < r->plan->points; i++) {
         double s, ps;
         pressure_point(r, i, &s, &ps);
         fputs(i ? ", " : "", f);
@@ -206,10 +207,10 @@ static void write_json(const ic_result *r, FILE *f) {
 }
 
 static void write_tsv(const ic_result *r, FILE *f) {
-  int phys = r->plan.physical;
+  int phys = r->plan->physical;
   /* the third column: Hertz's pressure for the same load, beside it */
   fputs(phys ? "x_m\tp_Pa\tp_hertz_Pa\n" : "s\tp_star\tp_star_hertz\n", f);
-  for (size_t i = 0; i < r->plan.points; i++) {
+  for (size_t i = 0; i < r->plan->points; i++) {
     double s, ps;
     pressure_point(r, i, &s, &ps);
     if (phys) {
@@ -222,7 +223,7 @@ static void write_tsv(const ic_result *r, FILE *f) {
 }
 
 static void write_text(const ic_result *r, FILE *f) {
-  const ic_plan *p = &r->plan;
+  const ic_plan *p = r->plan;
   fprintf(f, "impcontact: %s problem, %s model", problem_name(r), model_name(r));
   if (r->have_level) fprintf(f, ", %s scheme, n = %zu", method_name(r), r->n);
   fputc('\n', f);

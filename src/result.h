@@ -7,6 +7,7 @@
 #ifndef IC_RESULT_H
 #define IC_RESULT_H
 
+#include <stdatomic.h>
 #include <stddef.h>
 
 #include "impcontact.h"
@@ -31,23 +32,48 @@ enum {
   IC_STAGE_REPORT = 1 << 9
 };
 
-typedef struct {
+#define IC_MAX_WARNINGS 16
+#define IC_MAX_CANDIDATES 4
+
+/* Loaded tables and the last cell averages, shared by the plans of a sweep, a
+ * convergence study or a batch line's repeats: each table file is read once, and the
+ * averages are computed again only when the surface changes.  Counted references: a
+ * plan keeps its cache alive.  One thread at a time. */
+typedef struct ic_plan_cache ic_plan_cache;
+int ic_plan_cache_new(ic_plan_cache **out);
+void ic_plan_cache_unref(ic_plan_cache *c);
+/* How many table files the cache has read (tests: a sweep reads each once). */
+size_t ic_plan_cache_reads(const ic_plan_cache *c);
+
+/* The plan: what a scene asks and with which numbers, micro-geometry included, prepared
+ * once (ic_plan_prepare) and never changed by executing it (ic_plan_execute); every
+ * result holds a counted reference to its plan. */
+typedef struct ic_plan {
+  atomic_int refs;
+  ic_plan_cache *cache; /* owns the tables surface points to */
   int problem, model, physical;
-  int averaging; /* run the microgeometry stage */
+  int averaging; /* the microgeometry stage ran (or its cached averages were reused) */
   mg_surface surface;
-  mg_table profile_table, shape_table;
+  mg_averages avg;
+  double time_microgeometry_s;
   double E, nu, mu, lambda, R, a0_given, P;
-  double t, k;
+  double t, k, ell;
   double alpha0, beta0, kappa; /* simplified problem */
   ic_scaling scaling;          /* full problem */
   double a_H;
   int method;
-  const ic_disc_type *disc;
+  /* The schemes to try in order (solver.method = auto: every automatic one that solves
+   * the model; else the named one, or its Winkler form) and what they judge by. */
+  const ic_disc_type *candidates[IC_MAX_CANDIDATES];
+  size_t ncandidates;
+  ic_disc_regime regime;
   size_t n_fixed, n_max;
   double tol;
   int bracket;
   int pressure;
   size_t points;
+  char *warnings[IC_MAX_WARNINGS]; /* keys the scene sets to no effect */
+  size_t nwarnings;
 } ic_plan;
 
 /* Warm start for a solve (sweeps: from the neighbouring point).  It may save work, never
@@ -64,7 +90,8 @@ typedef struct {
 struct ic_result {
   int status;
   char msg[1024];
-  ic_plan plan;
+  const ic_plan *plan; /* NULL when the scene could not be planned */
+  const ic_disc_type *scheme; /* the scheme that produced (or last tried) the answer */
   unsigned stages;
   mg_averages avg;
   double ell;
@@ -85,7 +112,9 @@ struct ic_result {
   size_t nwarnings;
 };
 
-int ic_solve_hinted(const ic_scene *sc, const ic_hint *hint, ic_result **out);
+/* Solve a scene: prepare its plan (tables through cache, or a private one if NULL), then
+ * execute it from the warm start hint (may be NULL). */
+int ic_solve_hinted(const ic_scene *sc, const ic_hint *hint, ic_plan_cache *cache, ic_result **out);
 /* Named scalar results, in report order; returns the count. */
 typedef struct {
   const char *name;
@@ -94,13 +123,27 @@ typedef struct {
 } ic_named;
 size_t ic_result_collect(const ic_result *r, ic_named *out, size_t cap);
 
-/* Build the plan from the scene (validation of cross-key rules). */
-int ic_plan_make(const ic_scene *sc, ic_plan *plan, char *msg, size_t msglen);
-void ic_plan_release(ic_plan *plan);
-/* Warn (ic_result_warn) about keys the user set that the plan leaves unused. */
-void ic_plan_warn_unused(const ic_scene *sc, const ic_plan *plan, ic_result *r);
-/* Contact-assumption and model-premise checks after a solve (checks.c). */
-void ic_checks_run(ic_result *r);
+/* Prepare the plan of a scene (cross-key rules, tables, micro-geometry, model
+ * parameters, candidate schemes).  On failure *out is NULL, msg says why, and *stages
+ * (may be NULL) the stages that ran.  numbers_only: stop after reading the scene's numbers
+ * (the premises need no more). */
+int ic_plan_prepare(const ic_scene *sc, ic_plan_cache *cache, int numbers_only, ic_plan **out,
+                    unsigned *stages, char *msg, size_t msglen);
+const ic_plan *ic_plan_ref(const ic_plan *p);
+void ic_plan_unref(const ic_plan *p);
+/* Execute a prepared plan from the warm start hint (may be NULL). */
+int ic_plan_execute(const ic_plan *p, const ic_hint *hint, ic_result **out);
+
+/* Findings of the checks after a solve (checks.c): warnings, in order. */
+typedef struct {
+  char text[IC_MAX_WARNINGS][512];
+  size_t n;
+} ic_findings;
+void ic_checks_run(const ic_result *r, ic_findings *f);
+/* Premise warnings the plan alone raises (no solve needed), into f. */
+void ic_plan_premises(const ic_plan *p, ic_findings *f);
+
+/* Add a warning to the result (result.c). */
 void ic_result_warn(ic_result *r, const char *fmt, ...)
 #if defined(__GNUC__)
     __attribute__((format(printf, 2, 3)))

@@ -96,11 +96,11 @@ static int solve_point(const ic_scene *sc, size_t idx, const ic_hint *hint, row 
     return st;
   }
   ic_result *r = NULL;
-  st = ic_solve_hinted(c, hint, &r);
+  st = ic_solve_hinted(c, hint, NULL, &r);
   if (st && st != IC_ENOMEM && hint) { /* the neighbour's start may mislead: start afresh */
     ic_result_free(r);
     r = NULL;
-    st = ic_solve_hinted(c, NULL, &r);
+    st = ic_solve_hinted(c, NULL, NULL, &r);
   }
   ic_scene_free(c);
   if (st) {
@@ -128,7 +128,7 @@ static int solve_point(const ic_scene *sc, size_t idx, const ic_hint *hint, row 
 }
 
 static void sample_pressure(const ic_result *r, row *rw) {
-  size_t np = r->plan.points;
+  size_t np = r->plan->points;
   rw->s = malloc(np * sizeof(double));
   rw->p = malloc(np * sizeof(double));
   rw->ph = malloc(np * sizeof(double));
@@ -136,7 +136,7 @@ static void sample_pressure(const ic_result *r, row *rw) {
   for (size_t i = 0; i < np; i++) {
     double s = -1.0 + 2.0 * (double)i / (double)(np - 1), ps;
     ic_result_pressure(r, s, &ps);
-    if (r->plan.physical) {
+    if (r->plan->physical) {
       double x = s * r->a0, u = x / r->aH_load;
       rw->s[i] = x;
       rw->p[i] = ps * r->P / r->a0;
@@ -187,14 +187,14 @@ int ic_sweep_write(const ic_scene *sc, FILE *f, ic_format format, ic_progress_fn
     if (st) break;
     hint.rho = r->rho;
     hint.n = r->have_level ? r->n_prev : 0; /* one step below: n may also decrease */
-    hint.disc = r->plan.disc;
+    hint.disc = r->scheme;
     have_hint = 1;
     if (i == 0) {
-      pressure = r->plan.pressure, physical = r->plan.physical, points = r->plan.points;
-      snprintf(problem, sizeof problem, "%s", r->plan.problem == IC_PROBLEM_FULL ? "full" : "simplified");
+      pressure = r->plan->pressure, physical = r->plan->physical, points = r->plan->points;
+      snprintf(problem, sizeof problem, "%s", r->plan->problem == IC_PROBLEM_FULL ? "full" : "simplified");
     }
     snprintf(model, sizeof model, "%s",
-             r->plan.model == IC_MODEL_HERTZ ? "hertz" : r->plan.model == IC_MODEL_WINKLER ? "winkler" : "two-parameter");
+             r->plan->model == IC_MODEL_HERTZ ? "hertz" : r->plan->model == IC_MODEL_WINKLER ? "winkler" : "two-parameter");
     if (pressure) sample_pressure(r, &rows[i]);
     ic_result_free(r);
     if (progress) progress(i + 1, total, data);

@@ -7,7 +7,10 @@
 #include <stdlib.h>
 #include <string.h>
 #include <sys/stat.h>
+#include <threads.h>
 #include <time.h>
+
+#include <gsl/gsl_errno.h>
 
 #include "impcontact.h"
 #include "util.h"
@@ -124,3 +127,10 @@ void ic_json_string(FILE *f, const char *s) {
   }
   fputc('"', f);
 }
+
+/* GSL's error handler is one process-global pointer: switch it off once, not on every call
+ * (an unsynchronised write that races with the solves of other threads).  Library errors
+ * then come back as codes, never abort(). */
+static once_flag gsl_once = ONCE_FLAG_INIT;
+static void gsl_off(void) { gsl_set_error_handler_off(); }
+void ic_gsl_quiet(void) { call_once(&gsl_once, gsl_off); }

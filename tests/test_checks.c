@@ -12,9 +12,11 @@
 #include "tap.h"
 
 /* A hand-made result: spectral level with p* = (2/pi) sqrt(1-s^2) (c_0 = 2/pi) plus c_1 U_2. */
+static ic_plan hertz_plan = {.model = IC_MODEL_HERTZ};
+static ic_findings found;
 static void make(ic_result *r, double lam, double c1) {
   memset(r, 0, sizeof *r);
-  r->plan.model = IC_MODEL_HERTZ;
+  r->plan = &hertz_plan;
   ic_level_init(&r->level, &ic_disc_spectral, 8);
   r->have_level = 1;
   r->level.x[0] = 2.0 / M_PI;
@@ -23,10 +25,21 @@ static void make(ic_result *r, double lam, double c1) {
   r->pstar_max = 2.0 / M_PI;
 }
 
-static int has_warning(const ic_result *r, const char *frag) {
-  for (size_t i = 0; i < r->nwarnings; i++)
-    if (strstr(r->warnings[i], frag)) return 1;
+static int has_warning(const ic_findings *f, const char *frag) {
+  for (size_t i = 0; i < f->n; i++)
+    if (strstr(f->text[i], frag)) return 1;
   return 0;
+}
+
+static int result_has(const ic_result *r, const char *frag) {
+  for (size_t i = 0; i < ic_result_warning_count(r); i++)
+    if (strstr(ic_result_warning(r, i), frag)) return 1;
+  return 0;
+}
+
+static void check(const ic_result *r) {
+  found.n = 0;
+  ic_checks_run(r, &found);
 }
 
 static char first_warning[512];
@@ -43,18 +56,18 @@ static void release(ic_result *r) {
 int main(void) {
   ic_result r;
   make(&r, 1.0, 0.0);
-  ic_checks_run(&r);
-  tap_ok(r.nwarnings == 0, "Hertz pressure with lam = 1: no warning (%zu)", r.nwarnings);
+  check(&r);
+  tap_ok(found.n == 0, "Hertz pressure with lam = 1: no warning (%zu)", found.n);
   release(&r);
 
   make(&r, 0.5, 0.0); /* too small a load for this width: the surface rises into the punch */
-  ic_checks_run(&r);
-  tap_ok(has_warning(&r, "penetrates"), "Hertz pressure with lam = 0.5: interpenetration flagged");
+  check(&r);
+  tap_ok(has_warning(&found, "penetrates"), "Hertz pressure with lam = 0.5: interpenetration flagged");
   release(&r);
 
   make(&r, 1.0, -1.0); /* p* = sqrt(1-s^2)(2/pi - U_2(s)) < 0 near s = +-1 */
-  ic_checks_run(&r);
-  tap_ok(has_warning(&r, "negative inside the contact"), "tensile pressure flagged");
+  check(&r);
+  tap_ok(has_warning(&found, "negative inside the contact"), "tensile pressure flagged");
   release(&r);
 
   /* Through the public path: a consistent solve raises none. */
@@ -88,8 +101,8 @@ int main(void) {
   tap_ok(early == 1 && strstr(first_warning, "did you mean 70 GPa"),
          "E = 70 Pa: one warning before the solve, naming 70 GPa (%zu: %s)", early, first_warning);
   st = ic_solve(sc, &res);
-  tap_ok(st == IC_OK && has_warning(res, first_warning) && has_warning(res, "a0 > R/10") &&
-             has_warning(res, "p_max > E/100"),
+  tap_ok(st == IC_OK && result_has(res, first_warning) && result_has(res, "a0 > R/10") &&
+             result_has(res, "p_max > E/100"),
          "E = 70 Pa: the result repeats it and adds a0 > R/10 and p_max > E/100 (%zu warnings)",
          ic_result_warning_count(res));
   ic_result_free(res);

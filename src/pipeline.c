@@ -1,0 +1,174 @@
+/* src/pipeline.c — executes a prepared plan: Hertz in closed form, or the discretised solve
+ * by the plan's candidate schemes in turn; then the derived values and the checks.
+ *
+ * solver.method = auto: the candidates are the automatic schemes of the model in the
+ * order of ic_schemes (the enriched scheme, then the plain spectral one).  One whose
+ * applicable() judgement rejects the scene is passed over; one that fails to meet
+ * solver.tol (extreme parameters, or a tolerance near rounding) hands over to the next.
+ * A scheme the scene names runs whatever its judgement, with a warning where it
+ * rejects the scene.
+ */
+#include "config.h"
+
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "ladder.h"
+#include "util.h"
+
+/* Plane boundary: closed form, no matrix, no Newton. */
+static void closed_form(ic_result *r) {
+  r->stages |= IC_STAGE_HERTZ;
+  r->lam = 1.0;
+  r->rho = 1.0;
+  r->pstar_max = 2.0 / M_PI;
+  r->s_max = 0.0;
+  r->have_estimate = 1;
+  r->est_lam = r->est_a0 = r->est_pmax = 0.0;
+}
+
+/* Both candidates failed to meet the tolerance: the first one's account, which came
+ * closer, with the fallback's. */
+static void both_failed(ic_result *r, const char *first, const ic_disc_type *t, int st) {
+  char second[sizeof r->msg];
+  snprintf(second, sizeof second, "%s", r->msg);
+  if (st == IC_ETOL && r->have_estimate)
+    snprintf(r->msg, sizeof r->msg, "%.900s (the %s fallback: estimate %.3g at n = %zu)", first, t->name,
+             fmax(r->est_lam, fmax(r->est_a0, r->est_pmax)), r->n);
+  else
+    snprintf(r->msg, sizeof r->msg, "%.600s (the %s fallback: %.300s)", first, t->name, second);
+}
+
+static int solve_discrete(ic_result *r) {
+  const ic_plan *p = r->plan;
+  int automatic = p->method == IC_METHOD_AUTO, st = IC_OK, st_first = IC_OK;
+  char first[sizeof r->msg] = "";
+  for (size_t i = 0; i < p->ncandidates; i++) {
+    const ic_disc_type *t = p->candidates[i];
+    int last = i + 1 == p->ncandidates;
+    char why[512];
+    if (t->applicable && !t->applicable(&p->regime, why, sizeof why)) {
+      if (automatic && !last) continue;
+      if (!automatic) ic_result_warn(r, "%s", why);
+    }
+    if (st) { /* a fallback starts afresh */
+      st_first = st;
+      snprintf(first, sizeof first, "%s", r->msg);
+      if (r->have_level) ic_level_free(&r->level);
+      r->have_level = 0;
+      r->have_estimate = 0;
+      r->msg[0] = '\0';
+    }
+    r->scheme = t;
+    st = ic_ladder_run(r, t);
+    if (st && st_first == IC_ETOL && first[0]) both_failed(r, first, t, st);
+    if (!st || last || !automatic || p->n_fixed || ic_status_is_input_error(st) || st == IC_ENOMEM) break;
+  }
+  return st;
+}
+
+/* a0, P, p_max in physical units, and the Hertz values beside them. */
+static void finish_values(ic_result *r) {
+  const ic_plan *p = r->plan;
+  if (p->problem == IC_PROBLEM_FULL) {
+    r->alpha0 = p->scaling.Ahat / r->rho;
+    if (p->model == IC_MODEL_WINKLER)
+      r->kappa = p->scaling.Chat / r->rho;
+    else if (p->model == IC_MODEL_TWO_PARAMETER)
+      r->beta0 = p->scaling.Chat * r->rho;
+  } else {
+    r->alpha0 = p->alpha0;
+    r->beta0 = p->beta0;
+    r->kappa = p->kappa;
+  }
+  if (p->physical) {
+    r->a_H = p->a_H;
+    r->a0 = r->rho * p->a_H;
+    if (p->problem == IC_PROBLEM_FULL) {
+      r->P = p->P;
+      r->P_H = p->P; /* a_H is the Hertz width of the same load */
+    } else {
+      /* a_H^2 = 2 P_H R (1-nu)/(pi mu) gives the Hertz load of the prescribed width */
+      r->P_H = M_PI * p->mu * p->a_H * p->a_H / (2.0 * p->R * (1.0 - p->nu));
+      r->P = r->P_H / r->lam;
+    }
+    r->p_max = r->pstar_max * r->P / r->a0;
+    /* Hertz for the same load P (its width is a_H only in the full problem) */
+    r->aH_load = sqrt(2.0 * r->P * p->R * (1.0 - p->nu) / (M_PI * p->mu));
+    r->p_H_max = 2.0 * r->P / (M_PI * r->aH_load);
+  }
+}
+
+static int finish(ic_result *r) {
+  finish_values(r);
+  ic_findings f = {.n = 0};
+  ic_checks_run(r, &f);
+  r->stages |= IC_STAGE_CHECKS;
+  for (size_t i = 0; i < f.n; i++) ic_result_warn(r, "%s", f.text[i]);
+  double vals[] = {r->lam, r->rho, r->pstar_max, r->alpha0, r->beta0, r->kappa};
+  for (size_t i = 0; i < sizeof vals / sizeof *vals; i++)
+    if (!isfinite(vals[i])) {
+      snprintf(r->msg, sizeof r->msg, "a computed value is not finite (NaN or Inf)");
+      return IC_ENONFINITE;
+    }
+  r->stages |= IC_STAGE_REPORT;
+  return IC_OK;
+}
+
+static ic_result *result_new(const ic_hint *hint) {
+  ic_result *r = calloc(1, sizeof *r);
+  if (r && hint) r->hint = *hint;
+  return r;
+}
+
+static int failed(ic_result *r, int st, double t0) {
+  if (!r->msg[0]) snprintf(r->msg, sizeof r->msg, "%s", ic_strerror(st));
+  r->status = st;
+  r->time_s = ic_clock() - t0;
+  return st;
+}
+
+int ic_plan_execute(const ic_plan *p, const ic_hint *hint, ic_result **out) {
+  ic_result *r = *out = result_new(hint);
+  if (!r) return IC_ENOMEM;
+  double t0 = ic_clock();
+  r->plan = ic_plan_ref(p);
+  r->stages = IC_STAGE_SCENE | IC_STAGE_PARAMETERS | (p->averaging ? IC_STAGE_MICROGEOMETRY : 0);
+  for (size_t i = 0; i < p->nwarnings; i++) ic_result_warn(r, "%s", p->warnings[i]);
+  r->avg = p->avg;
+  r->ell = p->ell;
+  r->time_microgeometry_s = p->time_microgeometry_s;
+  r->scheme = p->ncandidates ? p->candidates[0] : NULL;
+  int st = IC_OK;
+  if (p->model == IC_MODEL_HERTZ)
+    closed_form(r);
+  else
+    st = solve_discrete(r);
+  if (!st) st = finish(r);
+  if (st) return failed(r, st, t0);
+  r->time_s = ic_clock() - t0;
+  return IC_OK;
+}
+
+int ic_solve(const ic_scene *sc, ic_result **out) { return ic_solve_hinted(sc, NULL, NULL, out); }
+
+int ic_solve_hinted(const ic_scene *sc, const ic_hint *hint, ic_plan_cache *cache, ic_result **out) {
+  double t0 = ic_clock();
+  ic_plan *p;
+  char msg[sizeof((ic_result *)0)->msg] = "";
+  unsigned stages = 0;
+  int st = ic_plan_prepare(sc, cache, 0, &p, &stages, msg, sizeof msg);
+  if (st) {
+    ic_result *r = *out = result_new(hint);
+    if (!r) return IC_ENOMEM;
+    r->stages = stages;
+    snprintf(r->msg, sizeof r->msg, "%s", msg);
+    return failed(r, st, t0);
+  }
+  st = ic_plan_execute(p, hint, out);
+  ic_plan_unref(p); /* the result holds its own reference */
+  if (*out) (*out)->time_s = ic_clock() - t0;
+  return st;
+}
