@@ -622,10 +622,90 @@ static char *trim(char *s) {
 }
 
 #define IC_LINE_MAX 4096
+#define IC_SECTION_MAX 128
+
+/* "[name]" (s, trimmed, starts with '['): the name goes to section
+ * (IC_SECTION_MAX bytes) if it is a known section. */
+static int parse_section_header(ic_scene *sc, char *s, char *section, const char *name,
+                                size_t lineno) {
+  char *close = strchr(s, ']');
+  if (!close || close[1] != '\0') {
+    snprintf(sc->msg, sizeof sc->msg, "%s:%zu: malformed section header '%s' (expected [name])",
+             name, lineno, s);
+    return IC_EINVAL;
+  }
+  *close = '\0';
+  char *nm = trim(s + 1);
+  if (!*nm || strlen(nm) >= IC_SECTION_MAX) {
+    snprintf(sc->msg, sizeof sc->msg, "%s:%zu: malformed section header (expected [name])",
+             name, lineno);
+    return IC_EINVAL;
+  }
+  strcpy(section, nm);
+  int known = !strcmp(section, "sweep");
+  for (int k = 0; k < IC_NKEYS; k++) {
+    size_t sl = strlen(section);
+    if (!strncmp(keys[k].name, section, sl) && keys[k].name[sl] == '.') known = 1;
+  }
+  if (!known) {
+    snprintf(sc->msg, sizeof sc->msg,
+             "%s:%zu: unknown section [%s] (expected model, layer, material, punch, load, "
+             "surface, solver, output or sweep)",
+             name, lineno, section);
+    return IC_EINVAL;
+  }
+  return IC_OK;
+}
+
+/* "key = value" (s, trimmed) in section: a sweep in [sweep], else a key set
+ * once per file (seen) unless -s already overrode it. */
+static int parse_assignment(ic_scene *sc, char *s, const char *section, unsigned char *seen,
+                            const char *name, size_t lineno, ic_origin origin) {
+  char *eq = strchr(s, '=');
+  if (!eq) {
+    snprintf(sc->msg, sizeof sc->msg, "%s:%zu: '%s': expected key = value", name, lineno, s);
+    return IC_EINVAL;
+  }
+  *eq = '\0';
+  char *key = trim(s), *val = trim(eq + 1);
+  if (!*key) {
+    snprintf(sc->msg, sizeof sc->msg, "%s:%zu: '= %s': missing key name (expected key = value)",
+             name, lineno, val);
+    return IC_EINVAL;
+  }
+  if (!*section) {
+    snprintf(sc->msg, sizeof sc->msg, "%s:%zu: key '%s' outside any [section]", name, lineno, key);
+    return IC_EINVAL;
+  }
+  char full[300], where[600];
+  snprintf(full, sizeof full, "%s.%s", section, key);
+  snprintf(where, sizeof where, "%s:%zu", name, lineno);
+  if (!strcmp(section, "sweep")) /* "[sweep] section.key = LIST" */
+    return add_sweep(sc, key, val, where);
+  int k = find_key(full);
+  if (k < 0) {
+    char dym[260];
+    snprintf(sc->msg, sizeof sc->msg, "%s:%zu: %s = %s: unknown key%s", name, lineno, full, val,
+             did_you_mean(full, dym, sizeof dym));
+    return IC_EINVAL;
+  }
+  if (seen[k]) {
+    snprintf(sc->msg, sizeof sc->msg, "%s:%zu: %s = %s: duplicate key (first set at %s)", name,
+             lineno, full, val, sc->v[k].where ? sc->v[k].where : "?");
+    return IC_EINVAL;
+  }
+  seen[k] = 1;
+  if (!*val) {
+    snprintf(sc->msg, sizeof sc->msg, "%s:%zu: %s = : missing value", name, lineno, full);
+    return IC_EINVAL;
+  }
+  if (sc->v[k].origin == IC_ORIGIN_OVERRIDE) return IC_OK; /* -s given before the file wins */
+  return assign(sc, k, val, origin, where);
+}
 
 static int parse_text(ic_scene *sc, const char *text, size_t len, const char *name,
                       ic_origin origin) {
-  char section[128] = "";
+  char section[IC_SECTION_MAX] = "";
   unsigned char seen[IC_NKEYS] = {0};
   size_t lineno = 0, pos = 0;
   sc->msg[0] = '\0';
@@ -658,82 +738,8 @@ static int parse_text(ic_scene *sc, const char *text, size_t len, const char *na
                  lineno);
         return IC_EINVAL;
       }
-    if (*s == '[') {
-      char *close = strchr(s, ']');
-      if (!close || close[1] != '\0') {
-        snprintf(sc->msg, sizeof sc->msg, "%s:%zu: malformed section header '%s' (expected [name])",
-                 name, lineno, s);
-        return IC_EINVAL;
-      }
-      *close = '\0';
-      char *nm = trim(s + 1);
-      if (!*nm || strlen(nm) >= sizeof section) {
-        snprintf(sc->msg, sizeof sc->msg, "%s:%zu: malformed section header (expected [name])",
-                 name, lineno);
-        return IC_EINVAL;
-      }
-      strcpy(section, nm);
-      int known = !strcmp(section, "sweep");
-      for (int k = 0; k < IC_NKEYS; k++) {
-        size_t sl = strlen(section);
-        if (!strncmp(keys[k].name, section, sl) && keys[k].name[sl] == '.') known = 1;
-      }
-      if (!known) {
-        snprintf(sc->msg, sizeof sc->msg,
-                 "%s:%zu: unknown section [%s] (expected model, layer, material, punch, load, "
-                 "surface, solver, output or sweep)",
-                 name, lineno, section);
-        return IC_EINVAL;
-      }
-      continue;
-    }
-    char *eq = strchr(s, '=');
-    if (!eq) {
-      snprintf(sc->msg, sizeof sc->msg, "%s:%zu: '%s': expected key = value", name, lineno, s);
-      return IC_EINVAL;
-    }
-    *eq = '\0';
-    char *key = trim(s), *val = trim(eq + 1);
-    if (!*key) {
-      snprintf(sc->msg, sizeof sc->msg, "%s:%zu: '= %s': missing key name (expected key = value)",
-               name, lineno, val);
-      return IC_EINVAL;
-    }
-    if (!*section) {
-      snprintf(sc->msg, sizeof sc->msg, "%s:%zu: key '%s' outside any [section]", name, lineno,
-               key);
-      return IC_EINVAL;
-    }
-    char full[300];
-    snprintf(full, sizeof full, "%s.%s", section, key);
-    if (!strcmp(section, "sweep")) { /* "[sweep] section.key = LIST" */
-      char where[600];
-      snprintf(where, sizeof where, "%s:%zu", name, lineno);
-      int st = add_sweep(sc, key, val, where);
-      if (st) return st;
-      continue;
-    }
-    int k = find_key(full);
-    if (k < 0) {
-      char dym[260];
-      snprintf(sc->msg, sizeof sc->msg, "%s:%zu: %s = %s: unknown key%s", name, lineno, full,
-               val, did_you_mean(full, dym, sizeof dym));
-      return IC_EINVAL;
-    }
-    if (seen[k]) {
-      snprintf(sc->msg, sizeof sc->msg, "%s:%zu: %s = %s: duplicate key (first set at %s)", name,
-               lineno, full, val, sc->v[k].where ? sc->v[k].where : "?");
-      return IC_EINVAL;
-    }
-    seen[k] = 1;
-    if (!*val) {
-      snprintf(sc->msg, sizeof sc->msg, "%s:%zu: %s = : missing value", name, lineno, full);
-      return IC_EINVAL;
-    }
-    if (sc->v[k].origin == IC_ORIGIN_OVERRIDE) continue; /* -s given before the file wins */
-    char where[600];
-    snprintf(where, sizeof where, "%s:%zu", name, lineno);
-    int st = assign(sc, k, val, origin, where);
+    int st = *s == '[' ? parse_section_header(sc, s, section, name, lineno)
+                       : parse_assignment(sc, s, section, seen, name, lineno, origin);
     if (st) return st;
   }
   return IC_OK;
