@@ -62,9 +62,13 @@ typedef struct {
   size_t nworkers;
   pthread_mutex_t mu;
   pthread_cond_t work, done;
+  long jobs; /* 1: no threads, each set solved by the calling thread when read */
+  pthread_t *threads;
+  struct worker_arg *args;
+  long started;
 } engine;
 
-typedef struct {
+typedef struct worker_arg {
   engine *e;
   size_t id;
 } worker_arg;
@@ -178,20 +182,9 @@ static int hand_back(slot *s, ic_batch_result_fn on_result, void *data) {
   return on_result(data, &o);
 }
 
-int ic_batch_run(const ic_scene *base, ic_batch_next_fn next, void *next_data,
-                 ic_batch_result_fn on_result, void *result_data, const ic_batch_options *opt,
-                 char *msg, size_t msglen) {
-  char dummy[1];
-  if (!msg || !msglen) msg = dummy, msglen = sizeof dummy;
-  msg[0] = '\0';
-  if (!base || !next || !on_result) {
-    snprintf(msg, msglen, "ic_batch_run: base, next and on_result must not be NULL");
-    return IC_EINVAL;
-  }
-  if (base->nsweeps) {
-    snprintf(msg, msglen, "the base scene of a batch has sweep axes (a batch line sets single values)");
-    return IC_EINVAL;
-  }
+/* The number of threads and the ring's depth that opt asks for. */
+static int engine_size(const ic_batch_options *opt, long *jobs_out, size_t *q_out, char *msg,
+                       size_t msglen) {
   long jobs = opt ? opt->jobs : 1;
   if (jobs < 0) {
     snprintf(msg, msglen, "ic_batch_run: jobs = %ld: expected 0 (available cores) or more", jobs);
@@ -209,127 +202,176 @@ int ic_batch_run(const ic_scene *base, ic_batch_next_fn next, void *next_data,
   if (q > 256) q = 2 * (size_t)jobs > 256 ? 2 * (size_t)jobs : 256;
   if (opt && opt->queue) q = opt->queue;
   if (q < (size_t)jobs) q = (size_t)jobs;
+  *jobs_out = jobs;
+  *q_out = jobs > 1 ? q : 1;
+  return IC_OK;
+}
 
-  engine e = {.base = base, .q = jobs > 1 ? q : 1};
-  e.slots = calloc(e.q, sizeof *e.slots);
-  if (!e.slots) return IC_ENOMEM;
-  pthread_t *th = NULL;
-  worker_arg *wa = NULL;
-  long started = 0;
-  int st = IC_OK, eof = 0;
-  if (jobs > 1) {
-    th = calloc((size_t)jobs, sizeof *th);
-    wa = calloc((size_t)jobs, sizeof *wa);
-    e.spent = calloc((size_t)jobs * e.q, sizeof *e.spent);
-    e.nspent = calloc((size_t)jobs, sizeof *e.nspent);
-    e.nworkers = (size_t)jobs;
-    if (!th || !wa || !e.spent || !e.nspent || pthread_mutex_init(&e.mu, NULL) ||
-        pthread_cond_init(&e.work, NULL) || pthread_cond_init(&e.done, NULL)) {
-      free(th), free(wa), free(e.spent), free(e.nspent), free(e.slots);
-      return IC_ENOMEM;
-    }
-    for (; started < jobs; started++) {
-      wa[started] = (worker_arg){&e, (size_t)started};
-      if (pthread_create(&th[started], NULL, worker, &wa[started]) != 0) break;
-    }
-    if (started == 0) {
-      snprintf(msg, msglen, "cannot start solver threads");
-      st = IC_ENOMEM;
-      eof = 1;
-    }
+/* Join the workers and free everything, the results still waiting included. */
+static void engine_stop(engine *e) {
+  if (e->jobs > 1) {
+    pthread_mutex_lock(&e->mu);
+    e->stop = 1;
+    pthread_cond_broadcast(&e->work);
+    pthread_mutex_unlock(&e->mu);
+    for (long i = 0; i < e->started; i++) pthread_join(e->threads[i], NULL);
+    for (size_t w = 0; w < e->nworkers; w++)
+      for (size_t i = 0; i < e->nspent[w]; i++) ic_result_free(e->spent[w * e->q + i]);
+    pthread_cond_destroy(&e->done);
+    pthread_cond_destroy(&e->work);
+    pthread_mutex_destroy(&e->mu);
   }
+  for (size_t i = 0; i < e->q; i++) slot_clear(&e->slots[i]);
+  free(e->slots);
+  free(e->threads);
+  free(e->args);
+  free(e->spent);
+  free(e->nspent);
+}
+
+/* The ring and, for more than one job, the workers.  On failure nothing is left to free. */
+static int engine_start(engine *e, char *msg, size_t msglen) {
+  e->slots = calloc(e->q, sizeof *e->slots);
+  if (!e->slots) return IC_ENOMEM;
+  if (e->jobs == 1) return IC_OK;
+  size_t jobs = (size_t)e->jobs;
+  e->threads = calloc(jobs, sizeof *e->threads);
+  e->args = calloc(jobs, sizeof *e->args);
+  e->spent = calloc(jobs * e->q, sizeof *e->spent);
+  e->nspent = calloc(jobs, sizeof *e->nspent);
+  e->nworkers = jobs;
+  if (!e->threads || !e->args || !e->spent || !e->nspent || pthread_mutex_init(&e->mu, NULL) ||
+      pthread_cond_init(&e->work, NULL) || pthread_cond_init(&e->done, NULL)) {
+    free(e->threads), free(e->args), free(e->spent), free(e->nspent), free(e->slots);
+    return IC_ENOMEM;
+  }
+  for (; e->started < e->jobs; e->started++) {
+    e->args[e->started] = (worker_arg){e, (size_t)e->started};
+    if (pthread_create(&e->threads[e->started], NULL, worker, &e->args[e->started]) != 0) break;
+  }
+  if (e->started == 0) {
+    snprintf(msg, msglen, "cannot start solver threads");
+    engine_stop(e);
+    return IC_ENOMEM;
+  }
+  return IC_OK;
+}
+
+/* How many sets at the head are solved, waiting for them only when the ring
+ * is full or the input has ended (eof). */
+static size_t engine_done_at_head(engine *e, int eof) {
+  if (e->jobs == 1) return 1; /* the one slot, solved when read */
+  pthread_mutex_lock(&e->mu);
+  slot *h = &e->slots[e->head % e->q];
+  if (eof || e->tail - e->head == e->q) {
+    /* Sleep until half the ring is done, not just the head: one wake-up
+     * per q/2 sets instead of one per set (a futex and an IPI each). */
+    size_t f = e->tail - e->head;
+    e->want = eof ? 1 : f / 2 > 0 ? f / 2 : 1;
+    while (h->state != SLOT_DONE || e->ndone < e->want) pthread_cond_wait(&e->done, &e->mu);
+    e->want = 0;
+  }
+  size_t k = 0;
+  while (e->head + k < e->tail && e->slots[(e->head + k) % e->q].state == SLOT_DONE) k++;
+  pthread_mutex_unlock(&e->mu);
+  return k;
+}
+
+/* Hand the k solved sets at the head back in order (up to the first whose
+ * handler fails) and free their slots. */
+static int engine_hand_back(engine *e, size_t k, ic_batch_result_fn on_result, void *result_data,
+                            char *msg, size_t msglen) {
+  int st = IC_OK;
+  size_t i = 0;
+  while (i < k && st == IC_OK) {
+    st = hand_back(&e->slots[(e->head + i++) % e->q], on_result, result_data);
+    if (st && !msg[0]) snprintf(msg, msglen, "the batch was stopped: %s", ic_strerror(st));
+  }
+  if (e->jobs > 1) {
+    pthread_mutex_lock(&e->mu); /* the workers read head and ndone */
+    for (size_t j = 0; j < i; j++) {
+      slot *h = &e->slots[(e->head + j) % e->q];
+      if (h->r && e->nspent[h->worker] < e->q) { /* (a list never holds more than q) */
+        e->spent[h->worker * e->q + e->nspent[h->worker]++] = h->r;
+        h->r = NULL;
+      }
+    }
+    e->ndone -= i;
+    e->head += i;
+    pthread_mutex_unlock(&e->mu);
+  } else
+    e->head += i;
+  /* the workers never touch slots behind the head: clear them unlocked */
+  for (size_t j = i; j-- > 0;) slot_clear(&e->slots[(e->head - 1 - j) % e->q]);
+  return st;
+}
+
+/* Read the next set into the ring's tail (and solve it there for one job);
+ * the end of the input sets *eof. */
+static int engine_feed(engine *e, ic_batch_next_fn next, void *next_data, int *eof, char *msg,
+                       size_t msglen) {
+  ic_batch_item it = {0};
+  int k = next(next_data, &it);
+  if (k == 0) {
+    *eof = 1;
+    return IC_OK;
+  }
+  if (k < 0) {
+    if (!msg[0]) snprintf(msg, msglen, "the batch input failed");
+    return IC_EIO;
+  }
+  slot *s = &e->slots[e->tail % e->q];
+  if (slot_fill(s, &it, e->tail)) {
+    snprintf(msg, msglen, "out of memory");
+    return IC_ENOMEM;
+  }
+  if (e->jobs == 1) {
+    slot_solve(e->base, s);
+    s->state = SLOT_DONE;
+    e->tail++;
+  } else {
+    pthread_mutex_lock(&e->mu);
+    s->state = SLOT_READY;
+    e->tail++;
+    pthread_cond_signal(&e->work);
+    pthread_mutex_unlock(&e->mu);
+  }
+  return IC_OK;
+}
+
+int ic_batch_run(const ic_scene *base, ic_batch_next_fn next, void *next_data,
+                 ic_batch_result_fn on_result, void *result_data, const ic_batch_options *opt,
+                 char *msg, size_t msglen) {
+  char dummy[1];
+  if (!msg || !msglen) msg = dummy, msglen = sizeof dummy;
+  msg[0] = '\0';
+  if (!base || !next || !on_result) {
+    snprintf(msg, msglen, "ic_batch_run: base, next and on_result must not be NULL");
+    return IC_EINVAL;
+  }
+  if (base->nsweeps) {
+    snprintf(msg, msglen, "the base scene of a batch has sweep axes (a batch line sets single values)");
+    return IC_EINVAL;
+  }
+  engine e = {.base = base};
+  int st = engine_size(opt, &e.jobs, &e.q, msg, msglen);
+  if (st == IC_OK) st = engine_start(&e, msg, msglen);
+  if (st) return st;
+  int eof = 0;
   while (st == IC_OK) {
     /* Hand back the sets done at the head as soon as they are, so results
-     * flow out even while the input is slow; wait for them only when the
-     * ring is full or the input has ended.  Otherwise read the next set. */
+     * flow out even while the input is slow.  Otherwise read the next set. */
     if (e.head != e.tail) {
-      size_t k = 1; /* jobs == 1: the one slot, solved when read */
-      if (jobs > 1) {
-        pthread_mutex_lock(&e.mu);
-        slot *h = &e.slots[e.head % e.q];
-        if (eof || e.tail - e.head == e.q) {
-          /* Sleep until half the ring is done, not just the head: one wake-up
-           * per q/2 sets instead of one per set (a futex and an IPI each). */
-          size_t f = e.tail - e.head;
-          e.want = eof ? 1 : f / 2 > 0 ? f / 2 : 1;
-          while (h->state != SLOT_DONE || e.ndone < e.want) pthread_cond_wait(&e.done, &e.mu);
-          e.want = 0;
-        }
-        for (k = 0; e.head + k < e.tail && e.slots[(e.head + k) % e.q].state == SLOT_DONE;) k++;
-        pthread_mutex_unlock(&e.mu);
-      }
+      size_t k = engine_done_at_head(&e, eof);
       if (k) {
-        size_t i = 0;
-        while (i < k && st == IC_OK) {
-          st = hand_back(&e.slots[(e.head + i++) % e.q], on_result, result_data);
-          if (st && !msg[0]) snprintf(msg, msglen, "the batch was stopped: %s", ic_strerror(st));
-        }
-        if (jobs > 1) {
-          pthread_mutex_lock(&e.mu); /* the workers read head and ndone */
-          for (size_t j = 0; j < i; j++) {
-            slot *h = &e.slots[(e.head + j) % e.q];
-            if (h->r && e.nspent[h->worker] < e.q) { /* (a list never holds more than q) */
-              e.spent[h->worker * e.q + e.nspent[h->worker]++] = h->r;
-              h->r = NULL;
-            }
-          }
-          e.ndone -= i;
-          e.head += i;
-          pthread_mutex_unlock(&e.mu);
-        } else
-          e.head += i;
-        /* the workers never touch slots behind the head: clear them unlocked */
-        for (size_t j = i; j-- > 0;) slot_clear(&e.slots[(e.head - 1 - j) % e.q]);
+        st = engine_hand_back(&e, k, on_result, result_data, msg, msglen);
         continue;
       }
     } else if (eof)
       break;
-    ic_batch_item it = {0};
-    int k = next(next_data, &it);
-    if (k == 0) {
-      eof = 1;
-      continue;
-    }
-    if (k < 0) {
-      if (!msg[0]) snprintf(msg, msglen, "the batch input failed");
-      st = IC_EIO;
-      break;
-    }
-    slot *s = &e.slots[e.tail % e.q];
-    if ((st = slot_fill(s, &it, e.tail))) {
-      snprintf(msg, msglen, "out of memory");
-      break;
-    }
-    if (jobs == 1) {
-      slot_solve(base, s);
-      s->state = SLOT_DONE;
-      e.tail++;
-    } else {
-      pthread_mutex_lock(&e.mu);
-      s->state = SLOT_READY;
-      e.tail++;
-      pthread_cond_signal(&e.work);
-      pthread_mutex_unlock(&e.mu);
-    }
+    st = engine_feed(&e, next, next_data, &eof, msg, msglen);
   }
-  if (jobs > 1) {
-    pthread_mutex_lock(&e.mu);
-    e.stop = 1;
-    pthread_cond_broadcast(&e.work);
-    pthread_mutex_unlock(&e.mu);
-    for (long i = 0; i < started; i++) pthread_join(th[i], NULL);
-    for (size_t w = 0; w < e.nworkers; w++)
-      for (size_t i = 0; i < e.nspent[w]; i++) ic_result_free(e.spent[w * e.q + i]);
-    pthread_cond_destroy(&e.done);
-    pthread_cond_destroy(&e.work);
-    pthread_mutex_destroy(&e.mu);
-  }
-  for (size_t i = 0; i < e.q; i++) slot_clear(&e.slots[i]);
-  free(e.slots);
-  free(th);
-  free(wa);
-  free(e.spent);
-  free(e.nspent);
+  engine_stop(&e);
   return st;
 }
 
