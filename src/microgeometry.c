@@ -233,6 +233,79 @@ static const char *mg_depth_hint(double hmax, double H)
   return "";
 }
 
+/* mg_table_read's place in its file: the line, and where the rows began and ended. */
+typedef struct {
+  const char *path;
+  size_t cap, lineno, first_line, last_line, header_line;
+} mg_table_reader;
+
+/* One line of a table: blank, comment, one header before the data, or a row
+ * "x1 value" (or "x1,value") appended to out. */
+static int mg_table_row(mg_table_reader *rd, char *line, mg_table *out, char *msg, size_t msglen)
+{
+  const char *path = rd->path;
+  size_t lineno = rd->lineno;
+  int st;
+  char *hash = strchr(line, '#');
+  if (hash)
+    *hash = '\0';
+  char *p = mg_skip_space(line);
+  if (*p == '\0')
+    return IC_OK;
+  double x, y;
+  /* A first line that does not start with a number is a header ("x,h" or "x1 h0"), as
+   * spreadsheets and CSV writers put one; only one, and only before the data. */
+  if (out->n == 0 && !rd->header_line) {
+    char *e;
+    (void)strtod(p, &e);
+    if (e == p) {
+      rd->header_line = lineno;
+      return IC_OK;
+    }
+  }
+  if ((st = mg_parse_number(&p, &x, path, lineno, "x1", msg, msglen)) != IC_OK)
+    return st;
+  p = mg_skip_space(p);
+  if (*p == ',') /* CSV: the comma is the separator, blanks around it are allowed */
+    p++;
+  if ((st = mg_parse_number(&p, &y, path, lineno, "value", msg, msglen)) != IC_OK)
+    return st;
+  p = mg_skip_space(p);
+  if (*p != '\0')
+    return mg_fail(msg, msglen, IC_EINVAL,
+                   "%s:%zu: unexpected text after the two columns (x1 value): '%.*s'", path,
+                   lineno, (int)strcspn(p, "\r\n"), p);
+  if (out->n > 0 && !(x > out->x[out->n - 1]))
+    return mg_fail(msg, msglen, IC_EINVAL,
+                   "%s:%zu: x1 = %.17g does not increase (line %zu has x1 = %.17g); x1 must "
+                   "increase strictly",
+                   path, lineno, x, rd->last_line, out->x[out->n - 1]);
+  if (out->n == 0)
+    rd->first_line = lineno;
+  rd->last_line = lineno;
+  if (mg_push(out, &rd->cap, x, y) != IC_OK)
+    return mg_fail(msg, msglen, IC_ENOMEM, "%s:%zu: out of memory", path, lineno);
+  return IC_OK;
+}
+
+/* The whole table read: enough rows, and a last row that closes the period. */
+static int mg_table_check(const mg_table_reader *rd, const mg_table *out, char *msg, size_t msglen)
+{
+  if (out->n < MG_TABLE_MIN_POINTS)
+    return mg_fail(msg, msglen, IC_EINVAL,
+                   "%s:%zu: %zu data rows, need at least %d (one period: at least %d samples and a "
+                   "last row repeating the first, shifted by the period)",
+                   rd->path, rd->lineno, out->n, MG_TABLE_MIN_POINTS, MG_TABLE_MIN_POINTS - 1);
+  double tol = mg_close_tol(out->y, out->n);
+  double y0 = out->y[0], yl = out->y[out->n - 1];
+  if (!(fabs(yl - y0) <= tol))
+    return mg_fail(msg, msglen, IC_EINVAL,
+                   "%s:%zu: value %.17g differs from the first row's %.17g (line %zu): the table "
+                   "must cover exactly one period, its last row the first shifted by the period",
+                   rd->path, rd->last_line, yl, y0, rd->first_line);
+  return IC_OK;
+}
+
 int mg_table_read(const char *path, mg_table *out, char *msg, size_t msglen)
 {
   if (!out)
@@ -251,97 +324,37 @@ int mg_table_read(const char *path, mg_table *out, char *msg, size_t msglen)
   }
 
   char line[MG_LINE_MAX];
-  size_t cap = 0, lineno = 0, first_line = 0, last_line = 0, header_line = 0;
+  mg_table_reader rd = {.path = path};
   int st = IC_OK;
   for (;;) {
     errno = 0;
     long got = mg_read_line(f, line);
     if (got == -1)
       break;
-    lineno++;
+    rd.lineno++;
     if (got == -2) {
       st = mg_fail(msg, msglen, IC_EINVAL, "%s:%zu: line longer than %d characters (not a table?)",
-                   path, lineno, MG_LINE_MAX - 1);
-      goto done;
+                   path, rd.lineno, MG_LINE_MAX - 1);
+      break;
     }
     if (got == -3) {
       st = mg_fail(msg, msglen, IC_EINVAL, "%s:%zu: binary data (NUL byte) in a table file", path,
-                   lineno);
-      goto done;
+                   rd.lineno);
+      break;
     }
-    char *hash = strchr(line, '#');
-    if (hash)
-      *hash = '\0';
-    char *p = mg_skip_space(line);
-    if (*p == '\0')
-      continue;
-    double x, y;
-    /* A first line that does not start with a number is a header ("x,h" or "x1 h0"), as
-     * spreadsheets and CSV writers put one; only one, and only before the data. */
-    if (out->n == 0 && !header_line) {
-      char *e;
-      (void)strtod(p, &e);
-      if (e == p) {
-        header_line = lineno;
-        continue;
-      }
-    }
-    if ((st = mg_parse_number(&p, &x, path, lineno, "x1", msg, msglen)) != IC_OK)
-      goto done;
-    p = mg_skip_space(p);
-    if (*p == ',') /* CSV: the comma is the separator, blanks around it are allowed */
-      p++;
-    if ((st = mg_parse_number(&p, &y, path, lineno, "value", msg, msglen)) != IC_OK)
-      goto done;
-    p = mg_skip_space(p);
-    if (*p != '\0') {
-      st = mg_fail(msg, msglen, IC_EINVAL,
-                   "%s:%zu: unexpected text after the two columns (x1 value): '%.*s'", path,
-                   lineno, (int)strcspn(p, "\r\n"), p);
-      goto done;
-    }
-    if (out->n > 0 && !(x > out->x[out->n - 1])) {
-      st = mg_fail(msg, msglen, IC_EINVAL,
-                   "%s:%zu: x1 = %.17g does not increase (line %zu has x1 = %.17g); x1 must "
-                   "increase strictly",
-                   path, lineno, x, last_line, out->x[out->n - 1]);
-      goto done;
-    }
-    if (out->n == 0)
-      first_line = lineno;
-    last_line = lineno;
-    if (mg_push(out, &cap, x, y) != IC_OK) {
-      st = mg_fail(msg, msglen, IC_ENOMEM, "%s:%zu: out of memory", path, lineno);
-      goto done;
+    if ((st = mg_table_row(&rd, line, out, msg, msglen)) != IC_OK)
+      break;
+  }
+  if (st == IC_OK) {
+    int e = errno; /* set by the failing read, if it was not plain end of file */
+    if (ferror(f)) {
+      char buf[128] = "read error";
+      strerror_r(e ? e : EIO, buf, sizeof buf);
+      st = mg_fail(msg, msglen, IC_EIO, "%s:%zu: read error: %s", path, rd.lineno + 1, buf);
+    } else {
+      st = mg_table_check(&rd, out, msg, msglen);
     }
   }
-  int e = errno; /* set by the failing read, if it was not plain end of file */
-  if (ferror(f)) {
-    char buf[128] = "read error";
-    strerror_r(e ? e : EIO, buf, sizeof buf);
-    st = mg_fail(msg, msglen, IC_EIO, "%s:%zu: read error: %s", path, lineno + 1, buf);
-    goto done;
-  }
-  if (out->n < MG_TABLE_MIN_POINTS) {
-    st = mg_fail(msg, msglen, IC_EINVAL,
-                 "%s:%zu: %zu data rows, need at least %d (one period: at least %d samples and a "
-                 "last row repeating the first, shifted by the period)",
-                 path, lineno, out->n, MG_TABLE_MIN_POINTS, MG_TABLE_MIN_POINTS - 1);
-    goto done;
-  }
-  {
-    double tol = mg_close_tol(out->y, out->n);
-    double y0 = out->y[0], yl = out->y[out->n - 1];
-    if (!(fabs(yl - y0) <= tol)) {
-      st = mg_fail(msg, msglen, IC_EINVAL,
-                   "%s:%zu: value %.17g differs from the first row's %.17g (line %zu): the table "
-                   "must cover exactly one period, its last row the first shifted by the period",
-                   path, last_line, yl, y0, first_line);
-      goto done;
-    }
-  }
-
-done:
   fclose(f);
   if (st != IC_OK)
     mg_table_free(out);
@@ -559,14 +572,8 @@ static int mg_rel_differ(double a, double b, double rtol)
   return !(fabs(a - b) <= rtol * fmax(fabs(a), fabs(b)));
 }
 
-/* Validate S and resolve it into G (splines built).  On failure G holds nothing to free.
- *
- * Fields are checked only where the chosen options use them (surface.amplitude for sine and
- * triangle, surface.decay_gamma for sinh), so that a scene carrying defaults for unused keys is
- * not rejected.  surface.period: > 0 for the analytic profiles; for tables 0 means "the table's
- * span"; for profile = none with an analytic shape it may be 0 (unused: the averages of a plane
- * layer do not depend on l, and l = 1 is taken as a nominal value). */
-static int mg_geom_build(const mg_surface *s, mg_geom *G, char *msg, size_t msglen)
+/* The kinds of S and the scalars the chosen kinds use, into G. */
+static int mg_geom_scalars(const mg_surface *s, mg_geom *G, char *msg, size_t msglen)
 {
   memset(G, 0, sizeof *G);
   if (!s)
@@ -612,8 +619,93 @@ static int mg_geom_build(const mg_surface *s, mg_geom *G, char *msg, size_t msgl
                      s->decay_gamma);
     G->g = s->decay_gamma;
   }
+  return IC_OK;
+}
 
-  int st;
+/* The period l and the integration origin X0 (the tables' phases relative to it). */
+static int mg_geom_period(const mg_surface *s, mg_geom *G, char *msg, size_t msglen)
+{
+  double X0 = 0.0;
+  if (s->period > 0.0)
+    G->l = s->period;
+  else if (G->has_prof)
+    G->l = G->prof.span;
+  else if (G->has_shape)
+    G->l = G->shp.span;
+  else
+    G->l = 1.0;
+  if (G->has_prof && mg_rel_differ(G->prof.span, G->l, MG_PERIOD_RTOL))
+    return mg_fail(msg, msglen, IC_EINVAL,
+                   "surface.table: spans %.12g m (x1 from %.12g m to %.12g m), but surface.period = "
+                   "%.12g m; the table must cover exactly one period%s",
+                   G->prof.span, G->prof.x0, G->prof.x0 + G->prof.span, G->l,
+                   mg_scale_hint(G->prof.span / G->l));
+  if (G->has_shape && mg_rel_differ(G->shp.span, G->l, MG_PERIOD_RTOL))
+    return mg_fail(msg, msglen, IC_EINVAL,
+                   "surface.shape_table: spans %.12g, but the period is %.12g (%s); the table "
+                   "must cover exactly one period",
+                   G->shp.span, G->l, s->period > 0.0 ? "surface.period" : "the profile table's span");
+  if (G->has_prof)
+    X0 = G->prof.x0;
+  else if (G->has_shape)
+    X0 = G->shp.x0;
+  G->phase0 = X0 / G->l - floor(X0 / G->l);
+  if (G->has_prof)
+    G->prof.offset = 0.0;
+  if (G->has_shape) {
+    double off = (X0 - G->shp.x0) / G->l;
+    G->shp.offset = off - floor(off);
+  }
+  return IC_OK;
+}
+
+/* The maximum of h0 over the period: the layer must not vanish anywhere, H > max h0. */
+static int mg_geom_depth(const mg_surface *s, mg_geom *G, char *msg, size_t msglen)
+{
+  switch (s->profile) {
+  case MG_PROFILE_NONE:
+    G->hmax = 0.0;
+    break;
+  case MG_PROFILE_SINE:
+  case MG_PROFILE_TRIANGLE:
+    G->hmax = 2.0 * G->A;
+    if (!(G->H > G->hmax))
+      return mg_fail(msg, msglen, IC_EINVAL,
+                     "surface.H = %g m: layer depth must exceed the profile's maximum %g m (2A)",
+                     G->H, G->hmax);
+    break;
+  case MG_PROFILE_TABLE: {
+    int gs = mg_tab_max(&G->prof, &G->hmax);
+    if (gs != GSL_SUCCESS)
+      return mg_fail(msg, msglen, mg_status_from_gsl(gs),
+                     "surface.table: evaluating the spline failed: gsl: %s", gsl_strerror(gs));
+    if (!(G->H > G->hmax))
+      return mg_fail(msg, msglen, IC_EINVAL,
+                     "surface.H = %g m: layer depth must exceed the profile's maximum %g m "
+                     "(maximum of the surface.table spline; table values are in metres)%s",
+                     G->H, G->hmax, mg_depth_hint(G->hmax, G->H));
+    break;
+  }
+  }
+  return IC_OK;
+}
+
+/* Validate S and resolve it into G (splines built).  On failure G holds nothing to free.
+ *
+ * The kinds and scalars first (mg_geom_scalars), then the tables' splines, the period and
+ * the integration origin (mg_geom_period), and last the layer depth against the profile's
+ * maximum (mg_geom_depth).
+ *
+ * Fields are checked only where the chosen options use them (surface.amplitude for sine and
+ * triangle, surface.decay_gamma for sinh), so that a scene carrying defaults for unused keys is
+ * not rejected.  surface.period: > 0 for the analytic profiles; for tables 0 means "the table's
+ * span"; for profile = none with an analytic shape it may be 0 (unused: the averages of a plane
+ * layer do not depend on l, and l = 1 is taken as a nominal value). */
+static int mg_geom_build(const mg_surface *s, mg_geom *G, char *msg, size_t msglen)
+{
+  int st = mg_geom_scalars(s, G, msg, msglen);
+  if (st)
+    return st;
   if (s->profile == MG_PROFILE_TABLE) {
     if ((st = mg_tab_prepare(s->profile_table, "surface.table", 0, &G->prof, msg, msglen)))
       return st;
@@ -626,79 +718,11 @@ static int mg_geom_build(const mg_surface *s, mg_geom *G, char *msg, size_t msgl
     }
     G->has_shape = 1;
   }
-
-  /* The period and the integration origin X0. */
-  double X0 = 0.0;
-  if (s->period > 0.0)
-    G->l = s->period;
-  else if (G->has_prof)
-    G->l = G->prof.span;
-  else if (G->has_shape)
-    G->l = G->shp.span;
-  else
-    G->l = 1.0;
-  if (G->has_prof && mg_rel_differ(G->prof.span, G->l, MG_PERIOD_RTOL)) {
-    st = mg_fail(msg, msglen, IC_EINVAL,
-                 "surface.table: spans %.12g m (x1 from %.12g m to %.12g m), but surface.period = "
-                 "%.12g m; the table must cover exactly one period%s",
-                 G->prof.span, G->prof.x0, G->prof.x0 + G->prof.span, G->l,
-                 mg_scale_hint(G->prof.span / G->l));
+  if ((st = mg_geom_period(s, G, msg, msglen)) == IC_OK)
+    st = mg_geom_depth(s, G, msg, msglen);
+  if (st)
     mg_geom_free(G);
-    return st;
-  }
-  if (G->has_shape && mg_rel_differ(G->shp.span, G->l, MG_PERIOD_RTOL)) {
-    st = mg_fail(msg, msglen, IC_EINVAL,
-                 "surface.shape_table: spans %.12g, but the period is %.12g (%s); the table "
-                 "must cover exactly one period",
-                 G->shp.span, G->l, s->period > 0.0 ? "surface.period" : "the profile table's span");
-    mg_geom_free(G);
-    return st;
-  }
-  if (G->has_prof)
-    X0 = G->prof.x0;
-  else if (G->has_shape)
-    X0 = G->shp.x0;
-  G->phase0 = X0 / G->l - floor(X0 / G->l);
-  if (G->has_prof)
-    G->prof.offset = 0.0;
-  if (G->has_shape) {
-    double off = (X0 - G->shp.x0) / G->l;
-    G->shp.offset = off - floor(off);
-  }
-
-  /* The layer must not vanish anywhere: H > max h0. */
-  switch (s->profile) {
-  case MG_PROFILE_NONE:
-    G->hmax = 0.0;
-    break;
-  case MG_PROFILE_SINE:
-  case MG_PROFILE_TRIANGLE:
-    G->hmax = 2.0 * G->A;
-    if (!(G->H > G->hmax)) {
-      mg_geom_free(G);
-      return mg_fail(msg, msglen, IC_EINVAL,
-                     "surface.H = %g m: layer depth must exceed the profile's maximum %g m (2A)",
-                     G->H, G->hmax);
-    }
-    break;
-  case MG_PROFILE_TABLE: {
-    int gs = mg_tab_max(&G->prof, &G->hmax);
-    if (gs != GSL_SUCCESS) {
-      mg_geom_free(G);
-      return mg_fail(msg, msglen, mg_status_from_gsl(gs),
-                     "surface.table: evaluating the spline failed: gsl: %s", gsl_strerror(gs));
-    }
-    if (!(G->H > G->hmax)) {
-      mg_geom_free(G);
-      return mg_fail(msg, msglen, IC_EINVAL,
-                     "surface.H = %g m: layer depth must exceed the profile's maximum %g m "
-                     "(maximum of the surface.table spline; table values are in metres)%s",
-                     G->H, G->hmax, mg_depth_hint(G->hmax, G->H));
-    }
-    break;
-  }
-  }
-  return IC_OK;
+  return st;
 }
 
 int mg_surface_check(const mg_surface *s, char *msg, size_t msglen)
