@@ -58,7 +58,8 @@ examples_api_example_SOURCES = examples/api-example.c
 examples_api_example_LDADD = libimpcontact.la
 examples_batch_example_SOURCES = examples/batch-example.c
 examples_batch_example_LDADD = libimpcontact.la
-src_impcontact_SOURCES = src/impcontact.c
+src_impcontact_SOURCES = src/impcontact.c src/cli.h src/cli_output.c src/cli_output.h \
+	src/cli_progress.c src/cli_progress.h src/cli_batch.c src/cli_batch.h
 src_impcontact_LDADD = libimpcontact.la
 
 # ---------------------------------------------------------------- tests
