@@ -8,7 +8,7 @@
  *
  * Build (what `make fuzz` does):
  *   clang -g -O1 -fsanitize=fuzzer,address,undefined -I. -Iinclude -Isrc \
- *         tests/fuzz/fuzz_scene.c src/(every .c but impcontact.c) -l... -o fuzz_scene
+ *         tests/fuzz/fuzz_scene.c src/(every .c but impcontact.c and cli_*.c) -l... -o fuzz_scene
  */
 #include "config.h"
 
