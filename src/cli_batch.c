@@ -166,7 +166,10 @@ static int batch_sink_open(batch_sink *k, const batch_args *b, const char *outpa
 static int batch_sink_close(batch_sink *k, const char *resume, int *st, char *msg, size_t msglen) {
   int lost = 0;
   if (k->fd >= 0 && k->fd != STDOUT_FILENO) {
-    if (fsync(k->fd) != 0 && *st == IC_OK) *st = IC_EIO, snprintf(msg, msglen, "%s: %s", resume, strerror(errno));
+    if (fsync(k->fd) != 0 && *st == IC_OK) {
+      *st = IC_EIO;
+      snprintf(msg, msglen, "%s: %s", resume, strerror(errno));
+    }
     close(k->fd);
   } else if (k->mem) {
     if (fclose(k->mem) != 0 && *st == IC_OK) *st = IC_ENOMEM;
