@@ -5,8 +5,8 @@
  *    assumed contact region is wrong);
  *  - no interpenetration just outside it: with -u2'(x) the operator of the
  *    integral equation (doc/theory.md §2), the gap between punch and surface obeys
- *      g'(s) = (2/pi) lam s - LHS[p*](s),  g(1) = 0,
- *    and must stay >= 0 on 1 < s <= 2 (in the units of eq. (23));
+ *      gap'(s) = lam f(s) - LHS[p*](s),  gap(+-1) = 0,  f the punch's (src/punch.h),
+ *    and must stay >= 0 on 1 < |s| <= 2, both sides (in the units of eq. (23));
  *  - the averaged model's premises: the period l small against a0 and H;
  *  - the premises of linear elasticity on a half-space, in physical scenes:
  *    a modulus and a load within reach of real solids (these need no solve,
@@ -28,67 +28,100 @@ enum { GAP_THETA = 256, GAP_PANELS = 20, GAP_GL = 4 }; /* 256: a table GSL has p
 
 typedef struct {
   const ic_level *L;
-  double alpha;
+  double alpha, side;
 } kernel_ctx;
 
-/* p*(e) exp(-(1 - e)/alpha0) in e = cos(th): the kernel term outside the contact. */
+/* p*(e) exp(-(1 - side e)/alpha0) in e = cos(th): the kernel term beyond the edge
+ * s = side (+1 or -1), referred to that edge. */
 static double edge_weight(double th, void *data) {
   const kernel_ctx *k = data;
   double e = cos(th);
-  return ic_level_pressure(k->L, e) * exp(-(1.0 - e) / k->alpha) * sin(th);
+  return ic_level_pressure(k->L, e) * exp(-(1.0 - k->side * e) / k->alpha) * sin(th);
 }
 
-/* Smallest gap on (1, 2] relative to its largest magnitude; +1 if none computed. */
+/* What the gap on one side needs of the solution: p* sin(th) w_q / pi at Gauss
+ * nodes e_q = cos(th_q) (for the Cauchy term), the layer's coefficient and
+ * alpha0 (coef = 0 without the exponential kernel), lam and the punch's f. */
+typedef struct {
+  const ic_level *L;
+  const double *e, *w;
+  double coef, alpha, lam;
+} gap_ctx;
+
+/* Smallest gap beyond the edge s = side on 1 < |s| <= 2, relative to its largest
+ * magnitude there (*rel; *s_at where); 0 on success.  With u = side s > 1 the
+ * gap is int_1^u D, D(u) = side (lam f(side u) - Cauchy(side u)) minus the
+ * layer's term side beta0 int p* sgn(s-e) e^(-|s-e|/alpha0) de, which outside
+ * the contact is beta0 C e^(-(u-1)/alpha0), C = int p* e^(-(1 - side e)/alpha0). */
+static int gap_side(const gap_ctx *g, double side, gsl_integration_workspace *ws,
+                    const gsl_integration_glfixed_table *g4, double *rel, double *s_at) {
+  double C = 0.0;
+  if (g->coef != 0.0 && g->alpha > 0) {
+    kernel_ctx kc = {g->L, g->alpha, side};
+    gsl_function F = {edge_weight, &kc};
+    double err;
+    if (gsl_integration_qag(&F, 0.0, M_PI, 1e-12, 1e-8, 200, GSL_INTEG_GAUSS21, ws, &C, &err))
+      return 1;
+  }
+  const ic_punch *pu = &g->L->d.punch;
+  double gap = 0.0, gmax = 0.0, gmin = 0.0, umin = 0.0;
+  for (int k = 0; k < GAP_PANELS; k++) {
+    double a = 1.0 + (double)k / GAP_PANELS, b = a + 1.0 / GAP_PANELS;
+    for (size_t q = 0; q < GAP_GL; q++) {
+      double u, wt;
+      gsl_integration_glfixed_point(a, b, q, &u, &wt, g4);
+      double t = side * u, cauchy = 0.0; /* (1/pi) int p*(e)/(t-e) de, |t| > 1 */
+      for (size_t i = 0; i < GAP_THETA; i++) cauchy += g->w[i] / (t - g->e[i]);
+      double D = side * (g->lam * ic_punch_rhs(pu, t) - cauchy) -
+                 g->coef * C * exp(-(u - 1.0) / g->alpha);
+      gap += wt * D;
+    }
+    if (fabs(gap) > gmax) gmax = fabs(gap);
+    if (gap < gmin) gmin = gap, umin = b;
+  }
+  *rel = gmax > 0 ? gmin / gmax : 0.0;
+  *s_at = side * umin;
+  return 0;
+}
+
+/* Smallest gap on 1 < |s| <= 2, relative to its largest magnitude on that side;
+ * +1 if none computed.  With -u2'(x) the operator of the integral equation
+ * (doc/theory.md §2), the gap between punch and surface obeys
+ * gap'(s) = lam f(s) - LHS[p*](s), gap(+-1) = 0. */
 static double gap_min(const ic_result *r, double *s_at) {
   const ic_plan *p = &r->plan;
   const ic_level *L = &r->level;
   gsl_integration_glfixed_table *gl = gsl_integration_glfixed_table_alloc(GAP_THETA);
   gsl_integration_glfixed_table *g4 = gsl_integration_glfixed_table_alloc(GAP_GL);
   gsl_integration_workspace *ws = gsl_integration_workspace_alloc(200);
-  double *th = malloc(GAP_THETA * sizeof(double)), *w = malloc(GAP_THETA * sizeof(double));
-  /* th[] holds cos(th) once the weights are made */
+  double *e = malloc(GAP_THETA * sizeof(double)), *w = malloc(GAP_THETA * sizeof(double));
   double result = 1.0;
-  if (!gl || !g4 || !ws || !th || !w) goto done;
-  /* p* sin(th) at Gauss nodes in th, once */
+  if (!gl || !g4 || !ws || !e || !w) goto done;
+  /* p* sin(th) at Gauss nodes in th, once for both sides */
   for (size_t q = 0; q < GAP_THETA; q++) {
     double x, wq;
     gsl_integration_glfixed_point(0.0, M_PI, q, &x, &wq, gl);
-    th[q] = cos(x);
+    e[q] = cos(x);
     w[q] = wq * sin(x) / M_PI;
   }
   double pq[GAP_THETA];
-  ic_level_pressure_many(L, th, pq, GAP_THETA);
+  ic_level_pressure_many(L, e, pq, GAP_THETA);
   for (size_t q = 0; q < GAP_THETA; q++) w[q] *= pq[q];
   int two = p->model == IC_MODEL_TWO_PARAMETER;
-  double coef = two ? r->beta0 : 0.0, alpha = r->alpha0, C = 0.0;
-  if (two && alpha > 0) {
-    kernel_ctx kc = {L, alpha};
-    gsl_function F = {edge_weight, &kc};
-    double err;
-    if (gsl_integration_qag(&F, 0.0, M_PI, 1e-12, 1e-8, 200, GSL_INTEG_GAUSS21, ws, &C, &err))
-      goto done;
-  }
-  double g = 0.0, gmax = 0.0, gmin = 0.0, smin = 0.0;
-  for (int k = 0; k < GAP_PANELS; k++) {
-    double a = 1.0 + (double)k / GAP_PANELS, b = a + 1.0 / GAP_PANELS;
-    for (size_t q = 0; q < GAP_GL; q++) {
-      double t, wt;
-      gsl_integration_glfixed_point(a, b, q, &t, &wt, g4);
-      double cauchy = 0.0; /* (1/pi) int p*(e)/(t-e) de, t > 1 */
-      for (size_t i = 0; i < GAP_THETA; i++) cauchy += w[i] / (t - th[i]);
-      double D = 2.0 / M_PI * r->lam * t - cauchy - coef * C * exp(-(t - 1.0) / alpha);
-      g += wt * D;
-    }
-    if (fabs(g) > gmax) gmax = fabs(g);
-    if (g < gmin) gmin = g, smin = b;
-  }
-  *s_at = smin;
-  result = gmax > 0 ? gmin / gmax : 0.0;
+  gap_ctx g = {L, e, w, two ? r->beta0 : 0.0, r->alpha0, r->lam};
+  double right, left, s_right, s_left;
+  if (gap_side(&g, +1.0, ws, g4, &right, &s_right) || gap_side(&g, -1.0, ws, g4, &left, &s_left))
+    goto done;
+  /* A symmetric scene gives both sides alike up to rounding: it reports the
+   * side s > 1, as it did before the left side was checked too. */
+  int use_left = left < right - 1e-9;
+  result = use_left ? left : right;
+  *s_at = use_left ? s_left : s_right;
 done:
   if (gl) gsl_integration_glfixed_table_free(gl);
   if (g4) gsl_integration_glfixed_table_free(g4);
   if (ws) gsl_integration_workspace_free(ws);
-  free(th), free(w);
+  free(e), free(w);
   return result;
 }
 

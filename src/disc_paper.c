@@ -5,12 +5,13 @@
  *
  *   gamma0n + (1/pi) sum_k phi_k w_k / (s_m - eta_k)
  *           + beta0 sum_k phi_k w_k sgn(s_m - eta_k) exp(-|s_m - eta_k|/alpha0)
- *           - (2/pi) lam s_m = 0,                          m = 1..n+1   (27)
+ *           - lam f(s_m) = 0,                              m = 1..n+1   (27)
  *   sum_k phi_k w_k = 1                                                  (28)
  *
  *   eta_k = cos(k pi/(n+1)),  w_k = pi/(n+1) sin^2(k pi/(n+1)),
  *   s_m   = cos((2m-1) pi/(2n+2))   (the paper prints the argument without pi).
  *
+ * with f the punch's right-hand side (src/punch.h; the paper's cylinder).
  * The paper writes the Cauchy term with the opposite sign to the right-hand
  * side; doc/theory.md §2 checks the sign against Hertz (beta0 = 0 must give
  * lam = 1, p* = (2/pi) sqrt(1-s^2)), which this form satisfies exactly.
@@ -68,7 +69,7 @@ static int paper_constant(const ic_disc *d, double *M0, double *b) {
   for (size_t i = 0; i <= n; i++) {
     for (size_t k = 0; k < n; k++) M0[i + k * m] = st->w[k] / (M_PI * (st->s[i] - st->eta[k]));
     M0[i + n * m] = 1.0;                      /* gamma0n */
-    M0[i + (n + 1) * m] = -2.0 / M_PI * st->s[i]; /* lam moved to the left */
+    M0[i + (n + 1) * m] = -ic_punch_rhs(&d->punch, st->s[i]); /* lam moved to the left */
   }
   for (size_t k = 0; k < n; k++) M0[(n + 1) + k * m] = st->w[k]; /* (28) */
   b[n + 1] = 1.0;

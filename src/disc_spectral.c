@@ -2,7 +2,8 @@
  * exponential kernel integrated against the basis (product integration),
  * reduced by the problem's symmetry.
  *
- * The punch is symmetric, so p* is even: p*(s) = sqrt(1-s^2) sum_{k<K} c_k U_{2k}(s)
+ * The punch is symmetric (ic_disc_init refuses others), so p* is even:
+ * p*(s) = sqrt(1-s^2) sum_{k<K} c_k U_{2k}(s)
  * (the odd coefficients, and the paper's regularising gamma0n, vanish; doc/theory.md §4).
  * With s = cos(th), p*(cos th) = sum_k c_k sin((2k+1) th), and
  *
@@ -12,12 +13,13 @@
  *
  *   G_k(s) = int_0^pi sin(ph) sin((2k+1) ph) sgn(s - cos ph) exp(-|s - cos ph|/alpha0) dph.
  *
- * Both sides of the equation are odd in s, so it is collocated at the K
+ * Both sides of the equation are odd in s (the right-hand side lam f(s), f the
+ * punch's, src/punch.h, is odd as the slope of an even punch is), so it is collocated at the K
  * positive zeros of T_{2K}, s_i = cos((2i+1) pi/(4K)) — the points of the
  * unreduced scheme of degree 2K-1, at which the Cauchy images T_1, T_3, ...
  * are discretely orthogonal (a well-conditioned Hertz block):
  *
- *   sum_k c_k [T_{2k+1}(s_i) + beta0 G_k(s_i)] - (2/pi) lam s_i = 0,   (pi/2) c_0 = 1.
+ *   sum_k c_k [T_{2k+1}(s_i) + beta0 G_k(s_i)] - lam f(s_i) = 0,   (pi/2) c_0 = 1.
  *
  * Against the unreduced scheme this quarters the assembly and cuts the LU
  * by eight, with the same solution.
@@ -256,7 +258,7 @@ static int spec_constant(const ic_disc *d, double *M0, double *b) {
     enrich_images(st->th[i], I);
     for (size_t j = 0; j < st->E; j++) M0[i + (K0 + j) * m] = I[j];
   }
-  for (size_t i = 0; i < N; i++) M0[i + N * m] = -2.0 / M_PI * st->s[i];
+  for (size_t i = 0; i < N; i++) M0[i + N * m] = -ic_punch_rhs(&d->punch, st->s[i]);
   M0[N + 0 * m] = M_PI / 2.0;
   for (size_t j = 0; j < st->E; j++) M0[N + (K0 + j) * m] = enrich_integral[j];
   b[N] = 1.0;

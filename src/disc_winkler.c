@@ -3,8 +3,10 @@
  * The problem (doc/theory.md §2, Winkler limit; the paper's model (18),
  * W = p/k, with (24) and (25)):
  *
- *   (1/pi) PV int_{-1}^{1} p*(e)/(s-e) de - 2 kappa p*'(s) = (2/pi) lam s,   |s| < 1,
- *   int p* = 1 (24),   p*(+-1) = 0 (25),   kappa = mu / (2 k (1-nu) a0) > 0.
+ *   (1/pi) PV int_{-1}^{1} p*(e)/(s-e) de - 2 kappa p*'(s) = lam f(s),   |s| < 1,
+ *   int p* = 1 (24),   p*(+-1) = 0 (25),   kappa = mu / (2 k (1-nu) a0) > 0,
+ *
+ * f the punch's right-hand side (src/punch.h).
  *
  * Why not the paper's ansatz p* = sqrt(1-s^2) phi: for kappa > 0 the layer
  * term dominates at the edges and p* vanishes linearly there, so phi would
@@ -16,9 +18,9 @@
  * Formulation.  (d/ds)(1/pi) int p*(e) log|s-e| de is the Cauchy term, so
  * integrating once in s gives the second-kind equation
  *
- *   (1/pi) int_{-1}^{1} p*(e) log|s-e| de - 2 kappa p*(s) - (lam/pi) s^2 - g s - C = 0   (W)
+ *   (1/pi) int_{-1}^{1} p*(e) log|s-e| de - 2 kappa p*(s) - lam F(s) - g s - C = 0   (W)
  *
- * with C the constant of integration.  g is the coefficient of a constant
+ * with F the punch's antiderivative of f and C the constant of integration.  g is the coefficient of a constant
  * added to the right-hand side of the differentiated equation (a tilt of the
  * punch): it gives the system one unknown for the one condition of (24),
  * (25) that the symmetric punch makes redundant, so both edge conditions are
@@ -190,7 +192,7 @@ static int winkler_constant(const ic_disc *d, double *M0, double *b) {
     }
     M0[i + (N + 1) * m] = -1.0;             /* C */
     M0[i + (N + 2) * m] = -s;               /* g */
-    M0[i + (N + 3) * m] = -s * s / WK_PI;   /* lam moved to the left */
+    M0[i + (N + 3) * m] = -ic_punch_rhs_primitive(&d->punch, s); /* lam moved to the left */
   }
   for (size_t j = 0; j <= N; j++) {
     M0[(N + 1) + j * m] = 1.0;                    /* p*(1) = 0   (25) */

@@ -4,10 +4,11 @@
  *
  * Every method turns the simplified problem (doc/theory.md §2–3)
  *
- *   (1/pi) PV int p*(e)/(s-e) de + coef * [kernel term] = (2/pi) lam s,
+ *   (1/pi) PV int p*(e)/(s-e) de + coef * [kernel term] = lam f(s),
  *   int p* = 1 (24),  p*(+-1) = 0 (25)
  *
- * into a square linear system of size m in the unknowns x (x[m-1] = lam):
+ * (f the punch's right-hand side, src/punch.h, received at init and kept in
+ * d->punch) into a square linear system of size m in the unknowns x (x[m-1] = lam):
  *
  *   (M0 + coef * K(alpha0)) x = b
  *
@@ -21,6 +22,8 @@
 #define IC_DISCRETISATION_H
 
 #include <stddef.h>
+
+#include "punch.h"
 
 typedef struct ic_disc ic_disc;
 
@@ -36,7 +39,7 @@ typedef struct {
   /* Allocate d->state for resolution d->n and set d->m. */
   int (*init)(ic_disc *d);
   void (*release)(ic_disc *d);
-  /* Fill M0 (m*m) and b (m). */
+  /* Fill M0 (m*m) and b (m); the lam column from d->punch's f. */
   int (*constant_part)(const ic_disc *d, double *M0, double *b);
   /* Fill K (m*m) and, if dK != NULL, dK/dalpha0 (m*m), for this alpha0. */
   int (*kernel_part)(const ic_disc *d, double alpha0, double *K, double *dK);
@@ -50,6 +53,7 @@ struct ic_disc {
   const ic_disc_type *type;
   size_t n;     /* resolution parameter (number of nodes / basis functions) */
   size_t m;     /* system size; x[m-1] is lam */
+  ic_punch punch; /* the punch's own copy: the level outlives its caller's */
   void *state;  /* method-private */
 };
 
@@ -58,8 +62,8 @@ extern const ic_disc_type ic_disc_spectral;  /* Chebyshev-U collocation, exact C
 extern const ic_disc_type ic_disc_enriched;  /* the same, enriched with the edge-singular terms */
 extern const ic_disc_type ic_disc_winkler;   /* Winkler layer (t = 0) */
 
-/* Allocate and initialise (d->type, d->n set by the caller). */
-int ic_disc_init(ic_disc *d, const ic_disc_type *type, size_t n);
+/* Allocate and initialise for the punch (copied).  IC_EUNSUP for an asymmetric punch. */
+int ic_disc_init(ic_disc *d, const ic_disc_type *type, size_t n, const ic_punch *punch);
 void ic_disc_release(ic_disc *d);
 
 #endif

@@ -1,27 +1,28 @@
 /* src/newton.c — the full problem (load given, a0 unknown) at one resolution level.
  *
- * Unknowns u = (x_0 .. x_{m-2}, rho), rho = a0/a_H; lam = rho^2 (doc/theory.md §3).
+ * Unknowns u = (x_0 .. x_{m-2}, rho), rho = a0/a_H; lam = lam(rho), the punch's
+ * (L->d.punch, src/punch.h; doc/theory.md §3).
  * The layer parameters follow rho: alpha0 = Ahat/rho and coef = Chat rho^cpow
  * (beta0 = Bhat rho, or kappa = Khat/rho for Winkler), so
  *
- *   F(u) = (M0 + coef(rho) K(alpha0(rho))) x(u) - b,   x(u) = (u_0 .. u_{m-2}, rho^2),
+ *   F(u) = (M0 + coef(rho) K(alpha0(rho))) x(u) - b,   x(u) = (u_0 .. u_{m-2}, lam(rho)),
  *
  * is the discretised equation, condition (24) and — built into every basis —
  * condition (25), as one nonlinear system of size m.
  *
  * KINSOL solves it by Newton–Krylov (SPGMR, line search).  The Jacobian is
  *
- *   J = [ A(:, 0..m-2) | 2 rho A(:, m-1) + (dcoef/drho K + coef dK/dalpha dalpha/drho) x ],
+ *   J = [ A(:, 0..m-2) | lam'(rho) A(:, m-1) + (dcoef/drho K + coef dK/dalpha dalpha/drho) x ],
  *
  * applied exactly by jtimes (the matrices are assembled anyway).  The
  * preconditioner is J without the alpha0/beta0 coupling of the last column,
- * i.e. the dense block A(rho) with its lam column scaled by 2 rho, factored by
+ * i.e. the dense block A(rho) with its lam column scaled by lam'(rho), factored by
  * UMFPACK (symbolic analysis once per level, numeric refactorisation in
  * psetup, solves in psolve).  It differs from J by a rank-one term, so SPGMR
  * converges in about two iterations.
  *
  * The independent second path (solver.nonlinear = bracket) solves the scalar
- * equation rho^2 = Lambda(Ahat/rho, Chat rho^cpow) by Brent's method (GSL)
+ * equation lam(rho) = Lambda(Ahat/rho, Chat rho^cpow) by Brent's method (GSL)
  * over linear solves.
  */
 #include "config.h"
@@ -59,10 +60,13 @@ typedef struct {
 static double coef_of(const ic_scaling *sc, double rho) { return sc->Chat * pow(rho, sc->cpow); }
 static double alpha_of(const ic_scaling *sc, double rho) { return sc->Ahat / rho; }
 
+static double lam_of(const ic_level *L, double rho) { return ic_punch_lam(&L->d.punch, rho); }
+static double dlam_of(const ic_level *L, double rho) { return ic_punch_dlam(&L->d.punch, rho); }
+
 /* x(u) into L->work. */
 static void expand(const ic_level *L, const double *u, double *x) {
   memcpy(x, u, (L->m - 1) * sizeof(double));
-  x[L->m - 1] = u[L->m - 1] * u[L->m - 1];
+  x[L->m - 1] = lam_of(L, u[L->m - 1]);
 }
 
 static int assemble_at(full_data *fd, double rho, int want_dK) {
@@ -105,13 +109,13 @@ static int full_jtimes(N_Vector vv, N_Vector Jv, N_Vector uu, ic_sunbool *new_u,
   int st = assemble_at(fd, rho, 1);
   if (st) return st;
   double coef = coef_of(&fd->sc, rho), alpha = alpha_of(&fd->sc, rho);
-  double dcoef = fd->sc.cpow * coef / rho, dalpha = -alpha / rho;
+  double dcoef = fd->sc.cpow * coef / rho, dalpha = -alpha / rho, dlam = dlam_of(L, rho);
   double *x = L->work;
   expand(L, u, x);
   memset(jv, 0, m * sizeof(double));
   for (size_t j = 0; j < m; j++) {
     const double *c0 = L->M0 + j * m, *ck = L->K + j * m, *cd = L->dK + j * m;
-    double vj = j == m - 1 ? 2.0 * rho * v[j] : v[j];
+    double vj = j == m - 1 ? dlam * v[j] : v[j];
     double xr = x[j] * v[m - 1]; /* coupling through alpha0 and coef */
     for (size_t i = 0; i < m; i++)
       jv[i] += (c0[i] + coef * ck[i]) * vj + (dcoef * ck[i] + coef * dalpha * cd[i]) * xr;
@@ -129,7 +133,8 @@ static int full_psetup(N_Vector uu, N_Vector us, N_Vector ff, N_Vector fs, void 
   if (st) return st;
   double coef = coef_of(&fd->sc, rho);
   for (size_t k = 0; k < m * m; k++) L->A[k] = L->M0[k] + coef * L->K[k];
-  for (size_t i = 0; i < m; i++) L->A[i + (m - 1) * m] *= 2.0 * rho;
+  double dlam = dlam_of(L, rho);
+  for (size_t i = 0; i < m; i++) L->A[i + (m - 1) * m] *= dlam;
   st = ic_lu_factor(L->lu, L->A, &L->rcond);
   return st == IC_OK ? 0 : (st == IC_ESING ? 1 : -1);
 }
@@ -207,13 +212,13 @@ static int kinsol_run(full_data *fd, SUNContext ctx, double *rho_io, ic_nonlinea
    * large, their rounding sets the floor of the residual, and an unscaled
    * tolerance would be out of reach. */
   {
-    double rho0 = *rho_io, coef = coef_of(&fd->sc, rho0);
+    double rho0 = *rho_io, coef = coef_of(&fd->sc, rho0), lam0 = lam_of(L, rho0);
     double *fs = N_VGetArrayPointer(fscale);
     if (assemble_at(fd, rho0, 1) != 0) goto done; /* dK too: the first J v is at rho0 */
     for (size_t i = 0; i < m; i++) {
       double t = fabs(L->b[i]);
       for (size_t j = 0; j < m; j++) {
-        double xj = j == m - 1 ? rho0 * rho0 : L->x[j];
+        double xj = j == m - 1 ? lam0 : L->x[j];
         t += fabs((L->M0[i + j * m] + coef * L->K[i + j * m]) * xj);
       }
       fs[i] = 1.0 / (t > 1e-300 ? t : 1.0);
@@ -272,7 +277,7 @@ static int kinsol_run(full_data *fd, SUNContext ctx, double *rho_io, ic_nonlinea
   }
   memcpy(L->x, ud, m * sizeof(double));
   *rho_io = ud[m - 1];
-  L->x[m - 1] = ud[m - 1] * ud[m - 1];
+  L->x[m - 1] = lam_of(L, ud[m - 1]);
   result = IC_OK;
 done:
   if (kmem) KINFree(&kmem);
@@ -360,10 +365,10 @@ static double bracket_f(double rho, void *p) {
   if (bd->status) return NAN;
   bd->status = ic_level_solve_linear(bd->L, coef_of(bd->sc, rho), alpha_of(bd->sc, rho));
   if (bd->status) return NAN;
-  return bd->L->x[bd->L->m - 1] - rho * rho;
+  return bd->L->x[bd->L->m - 1] - lam_of(bd->L, rho);
 }
 
-/* Brent's method on f(rho) = Lambda(rho) - rho^2 from rho0, expanding the
+/* Brent's method on f(rho) = Lambda(rho) - lam(rho) from rho0, expanding the
  * bracket by the relative step d (times 4 each time) until f changes sign. */
 static int solve_bracket_from(ic_level *L, const ic_scaling *sc, double rho0, double d,
                               double *rho_io, ic_nonlinear_stats *stats, char *msg,

@@ -186,7 +186,7 @@ static int solve_level(ic_result *r, ic_level *L, level_values *v) {
     r->have_nonlinear = 1;
     if (st) return st;
     v->rho = rho;
-    v->lam = rho * rho;
+    v->lam = ic_punch_lam(&L->d.punch, rho);
   }
   v->pmax = ic_level_pressure_max(L, &v->smax);
   if (!isfinite(v->lam) || !isfinite(v->pmax) || !isfinite(v->rho)) return IC_ENONFINITE;
@@ -227,7 +227,7 @@ static int ladder_level(ladder *ld, size_t n, level_values *out, int keep) {
   if (cached && (!keep || (r->have_level && r->level.d.n == n))) return IC_OK;
   const ic_plan *p = &r->plan;
   ic_level L;
-  int st = ic_level_init(&L, p->disc, n);
+  int st = ic_level_init(&L, p->disc, n, ic_punch_cylinder());
   if (st) return st;
   level_values v = {.rho = ld->rho_guess};
   st = solve_level(r, &L, &v);

@@ -11,9 +11,9 @@
 #include "impcontact.h"
 #include "solver.h"
 
-int ic_level_init(ic_level *L, const ic_disc_type *type, size_t n) {
+int ic_level_init(ic_level *L, const ic_disc_type *type, size_t n, const ic_punch *punch) {
   memset(L, 0, sizeof *L);
-  int st = ic_disc_init(&L->d, type, n);
+  int st = ic_disc_init(&L->d, type, n, punch);
   if (st) return st;
   size_t m = L->m = L->d.m;
   L->M0 = malloc(m * m * sizeof(double));

@@ -23,7 +23,9 @@ typedef struct {
   double rcond;   /* of the last factorisation */
 } ic_level;
 
-int ic_level_init(ic_level *L, const ic_disc_type *type, size_t n);
+/* The level keeps its own copy of the punch (L->d.punch): its right-hand side
+ * and, in the full problem, lam(rho). */
+int ic_level_init(ic_level *L, const ic_disc_type *type, size_t n, const ic_punch *punch);
 void ic_level_free(ic_level *L);
 /* Assemble K(alpha) (and dK) unless cached. */
 int ic_level_kernel(ic_level *L, double alpha, int want_dK);

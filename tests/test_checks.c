@@ -15,7 +15,7 @@
 static void make(ic_result *r, double lam, double c1) {
   memset(r, 0, sizeof *r);
   r->plan.model = IC_MODEL_HERTZ;
-  ic_level_init(&r->level, &ic_disc_spectral, 8);
+  ic_level_init(&r->level, &ic_disc_spectral, 8, ic_punch_cylinder());
   r->have_level = 1;
   r->level.x[0] = 2.0 / M_PI;
   r->level.x[1] = c1;

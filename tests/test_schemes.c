@@ -15,7 +15,7 @@
 
 static double lam_at(const ic_disc_type *t, size_t n, double alpha0, double beta0, double *p0) {
   ic_level L;
-  if (ic_level_init(&L, t, n)) return NAN;
+  if (ic_level_init(&L, t, n, ic_punch_cylinder())) return NAN;
   double lam = NAN;
   if (ic_level_solve_linear(&L, beta0, alpha0) == IC_OK) {
     lam = L.x[L.m - 1];
@@ -111,7 +111,7 @@ int main(void) {
     const double tols[] = {1e-13, 1e-13, 1e-12};
     for (int i = 0; i < 3; i++) {
       ic_level L;
-      ic_level_init(&L, types[i], 31);
+      ic_level_init(&L, types[i], 31, ic_punch_cylinder());
       ic_level_solve_linear(&L, 0.0, 0.5);
       double worst = 0;
       for (int k = 0; k <= 40; k++) {

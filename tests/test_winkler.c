@@ -75,6 +75,7 @@ static int wsol_solve(wsol *w, size_t n, double kappa) {
   memset(w, 0, sizeof *w);
   w->d.type = &ic_disc_winkler;
   w->d.n = n;
+  w->d.punch = *ic_punch_cylinder();
   clock_t t0 = clock();
   if (w->d.type->init(&w->d) != IC_OK) return 1;
   size_t m = w->d.m;
@@ -153,6 +154,7 @@ static double logint_error(size_t n, const size_t *rows, size_t nr, const size_t
   ic_disc d = {0};
   d.type = &ic_disc_winkler;
   d.n = n;
+  d.punch = *ic_punch_cylinder();
   if (d.type->init(&d) != IC_OK) return INFINITY;
   size_t m = d.m;
   double *M0 = malloc(m * m * sizeof(double)), *b = malloc(m * sizeof(double)), worst = INFINITY;
