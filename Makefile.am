@@ -69,6 +69,7 @@ TEST_LIBS = libimpcontact.la $(SUNDIALS_LIBS) $(UMFPACK_LIBS) $(GSL_LIBS) -lm
 check_PROGRAMS = tests/test_microgeometry tests/test_winkler tests/test_schemes tests/test_full \
 	tests/test_checks tests/test_stress \
 	tests/test_threads tests/test_honesty tests/test_messages tests/test_batch
+check_PROGRAMS += tests/test_punch
 tests_test_microgeometry_SOURCES = tests/test_microgeometry.c
 tests_test_microgeometry_LDFLAGS = -static
 tests_test_microgeometry_LDADD = $(TEST_LIBS)
@@ -81,6 +82,9 @@ tests_test_schemes_LDADD = $(TEST_LIBS)
 tests_test_stress_SOURCES = tests/test_stress.c tests/tap.h
 tests_test_stress_LDFLAGS = -static
 tests_test_stress_LDADD = $(TEST_LIBS)
+tests_test_punch_SOURCES = tests/test_punch.c tests/tap.h
+tests_test_punch_LDFLAGS = -static
+tests_test_punch_LDADD = $(TEST_LIBS)
 tests_test_checks_SOURCES = tests/test_checks.c tests/tap.h
 tests_test_checks_LDFLAGS = -static
 tests_test_checks_LDADD = $(TEST_LIBS)

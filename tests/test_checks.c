@@ -23,6 +23,30 @@ static void make(ic_result *r, double lam, double c1) {
   r->pstar_max = 2.0 / M_PI;
 }
 
+/* A hand-made result with a pressure that leans to one side: the paper scheme's
+ * full (not only even) basis, p* = (2/pi) sqrt(1-s^2) (1 + c s).  Its odd part adds
+ * (c/pi) z^2, z = |t| - sqrt(t^2-1), to the Cauchy term on both sides outside the
+ * contact, which closes the gap on the side that c leans to (t = +1 for c > 0) and
+ * opens it on the other. */
+static void make_leaning(ic_result *r, double c) {
+  memset(r, 0, sizeof *r);
+  r->plan.model = IC_MODEL_HERTZ;
+  ic_level_init(&r->level, &ic_disc_paper, 16, ic_punch_cylinder());
+  r->have_level = 1;
+  for (size_t k = 0; k < 16; k++) {
+    double eta = cos((double)(k + 1) * M_PI / 17.0); /* the scheme's nodes (disc_paper.c) */
+    r->level.x[k] = 2.0 / M_PI * (1.0 + c * eta);
+  }
+  r->lam = 1.0;
+  r->pstar_max = 2.0 / M_PI * 1.5;
+}
+
+static const char *warning_with(const ic_result *r, const char *frag) {
+  for (size_t i = 0; i < r->nwarnings; i++)
+    if (strstr(r->warnings[i], frag)) return r->warnings[i];
+  return NULL;
+}
+
 static int has_warning(const ic_result *r, const char *frag) {
   for (size_t i = 0; i < r->nwarnings; i++)
     if (strstr(r->warnings[i], frag)) return 1;
@@ -50,6 +74,20 @@ int main(void) {
   make(&r, 0.5, 0.0); /* too small a load for this width: the surface rises into the punch */
   ic_checks_run(&r);
   tap_ok(has_warning(&r, "penetrates"), "Hertz pressure with lam = 0.5: interpenetration flagged");
+  release(&r);
+
+  /* the gap is checked on both sides of the contact, each reported where it fails */
+  make_leaning(&r, 0.9);
+  ic_checks_run(&r);
+  const char *w = warning_with(&r, "penetrates");
+  tap_ok(w && strstr(w, "at s = 1."), "pressure leaning to s = +1: interpenetration there (%s)",
+         w ? w : "no warning");
+  release(&r);
+  make_leaning(&r, -0.9);
+  ic_checks_run(&r);
+  w = warning_with(&r, "penetrates");
+  tap_ok(w && strstr(w, "at s = -1."), "pressure leaning to s = -1: interpenetration there (%s)",
+         w ? w : "no warning");
   release(&r);
 
   make(&r, 1.0, -1.0); /* p* = sqrt(1-s^2)(2/pi - U_2(s)) < 0 near s = +-1 */
