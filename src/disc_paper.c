@@ -11,7 +11,7 @@
  *   eta_k = cos(k pi/(n+1)),  w_k = pi/(n+1) sin^2(k pi/(n+1)),
  *   s_m   = cos((2m-1) pi/(2n+2))   (the paper prints the argument without pi).
  *
- * with f the punch's right-hand side (src/punch.h; the paper's cylinder).
+ * f is the punch's right-hand side (src/punch.h); the paper's punch is the cylinder.
  * The paper writes the Cauchy term with the opposite sign to the right-hand
  * side; doc/theory.md §2 checks the sign against Hertz (beta0 = 0 must give
  * lam = 1, p* = (2/pi) sqrt(1-s^2)), which this form satisfies exactly.

@@ -13,10 +13,10 @@
  *
  *   G_k(s) = int_0^pi sin(ph) sin((2k+1) ph) sgn(s - cos ph) exp(-|s - cos ph|/alpha0) dph.
  *
- * Both sides of the equation are odd in s (the right-hand side lam f(s), f the
- * punch's, src/punch.h, is odd as the slope of an even punch is), so it is collocated at the K
- * positive zeros of T_{2K}, s_i = cos((2i+1) pi/(4K)) — the points of the
- * unreduced scheme of degree 2K-1, at which the Cauchy images T_1, T_3, ...
+ * Both sides of the equation are odd in s (the right-hand side lam f(s), f
+ * the punch's, src/punch.h, as the slope of an even punch), so it is
+ * collocated at the K positive zeros of T_{2K}, s_i = cos((2i+1) pi/(4K)) —
+ * the points of the unreduced scheme of degree 2K-1, at which the Cauchy images T_1, T_3, ...
  * are discretely orthogonal (a well-conditioned Hertz block):
  *
  *   sum_k c_k [T_{2k+1}(s_i) + beta0 G_k(s_i)] - lam f(s_i) = 0,   (pi/2) c_0 = 1.

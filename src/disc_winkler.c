@@ -20,10 +20,11 @@
  *
  *   (1/pi) int_{-1}^{1} p*(e) log|s-e| de - 2 kappa p*(s) - lam F(s) - g s - C = 0   (W)
  *
- * with F the punch's antiderivative of f and C the constant of integration.  g is the coefficient of a constant
- * added to the right-hand side of the differentiated equation (a tilt of the
- * punch): it gives the system one unknown for the one condition of (24),
- * (25) that the symmetric punch makes redundant, so both edge conditions are
+ * with F the punch's antiderivative of f and C the constant of integration.
+ * g is the coefficient of a constant added to the right-hand side of the
+ * differentiated equation (a tilt of the punch): it gives the system one
+ * unknown for the one condition of (24), (25) that the symmetric punch makes
+ * redundant, so both edge conditions are
  * imposed as equations and the system is square for every n (without g a
  * symmetric collocation set leaves even n singular).  For the symmetric punch
  * g = 0 to rounding, like the paper's gamma0n (doc/theory.md §4): it is a check,
