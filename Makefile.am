@@ -19,6 +19,7 @@ libimpcontact_la_SOURCES = \
 	src/scene.c src/scene.h \
 	src/plan.c src/result.h \
 	src/microgeometry.c src/microgeometry.h \
+	src/punch.c src/punch.h \
 	src/discretisation.c src/discretisation.h \
 	src/disc_paper.c src/disc_spectral.c src/disc_winkler.c \
 	src/linsolve.c src/linsolve.h \
@@ -70,6 +71,7 @@ TEST_LIBS = libimpcontact.la $(SUNDIALS_LIBS) $(UMFPACK_LIBS) $(GSL_LIBS) -lm
 check_PROGRAMS = tests/test_microgeometry tests/test_winkler tests/test_schemes tests/test_full \
 	tests/test_checks tests/test_stress \
 	tests/test_threads tests/test_honesty tests/test_messages tests/test_batch
+check_PROGRAMS += tests/test_punch
 tests_test_microgeometry_SOURCES = tests/test_microgeometry.c
 tests_test_microgeometry_LDFLAGS = -static
 tests_test_microgeometry_LDADD = $(TEST_LIBS)
@@ -82,6 +84,9 @@ tests_test_schemes_LDADD = $(TEST_LIBS)
 tests_test_stress_SOURCES = tests/test_stress.c tests/tap.h
 tests_test_stress_LDFLAGS = -static
 tests_test_stress_LDADD = $(TEST_LIBS)
+tests_test_punch_SOURCES = tests/test_punch.c tests/tap.h
+tests_test_punch_LDFLAGS = -static
+tests_test_punch_LDADD = $(TEST_LIBS)
 tests_test_checks_SOURCES = tests/test_checks.c tests/tap.h
 tests_test_checks_LDFLAGS = -static
 tests_test_checks_LDADD = $(TEST_LIBS)

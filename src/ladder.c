@@ -120,7 +120,7 @@ static int solve_level(ic_result *r, ic_level *L, ic_level_values *v) {
     r->have_nonlinear = 1;
     if (st) return st;
     v->rho = rho;
-    v->lam = rho * rho;
+    v->lam = ic_punch_lam(&p->punch, rho);
   }
   v->pmax = ic_level_pressure_max(L, &v->smax);
   if (!isfinite(v->lam) || !isfinite(v->pmax) || !isfinite(v->rho)) return IC_ENONFINITE;
@@ -146,7 +146,7 @@ int ic_ladder_level(ic_ladder *ld, size_t n, ic_level_values *out, int keep) {
   if (cached && (!keep || (r->have_level && r->level.d.n == n))) return IC_OK;
   const ic_plan *p = r->plan;
   ic_level L;
-  int st = ic_level_init(&L, ld->t, n);
+  int st = ic_level_init(&L, ld->t, n, &p->punch);
   if (st) return st;
   ic_level_values v = {.rho = ld->rho_guess};
   st = solve_level(r, &L, &v);

@@ -23,8 +23,7 @@ static void closed_form(ic_result *r) {
   r->stages |= IC_STAGE_HERTZ;
   r->lam = 1.0;
   r->rho = 1.0;
-  r->pstar_max = 2.0 / M_PI;
-  r->s_max = 0.0;
+  r->pstar_max = ic_punch_plane_pstar_max(&r->plan->punch, &r->s_max);
   r->have_estimate = 1;
   r->est_lam = r->est_a0 = r->est_pmax = 0.0;
 }
@@ -91,13 +90,13 @@ static void finish_values(ic_result *r) {
       r->P_H = p->P; /* a_H is the Hertz width of the same load */
     } else {
       /* a_H^2 = 2 P_H R (1-nu)/(pi mu) gives the Hertz load of the prescribed width */
-      r->P_H = M_PI * p->mu * p->a_H * p->a_H / (2.0 * p->R * (1.0 - p->nu));
+      r->P_H = ic_punch_load_from_width(&p->punch, p->mu, p->nu, p->a_H);
       r->P = r->P_H / r->lam;
     }
     r->p_max = r->pstar_max * r->P / r->a0;
     /* Hertz for the same load P (its width is a_H only in the full problem) */
-    r->aH_load = sqrt(2.0 * r->P * p->R * (1.0 - p->nu) / (M_PI * p->mu));
-    r->p_H_max = 2.0 * r->P / (M_PI * r->aH_load);
+    r->aH_load = ic_punch_width_from_load(&p->punch, p->mu, p->nu, r->P);
+    r->p_H_max = ic_punch_peak_pressure(&p->punch, r->P, r->aH_load);
   }
 }
 

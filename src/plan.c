@@ -221,6 +221,7 @@ static int material_and_load(const ctx *c, ic_plan *p, char *msg, size_t len) {
   }
   p->lambda = 2.0 * p->mu * p->nu / (1.0 - 2.0 * p->nu);
   p->R = ic_scene_num(sc, IC_K_PUNCH_R);
+  p->punch = ic_punch_cylinder_of_radius(p->R);
   if (active(c, IC_K_LOAD_A0) && active(c, IC_K_LOAD_P))
     return conflict(sc, msg, len, IC_K_LOAD_P, IC_K_LOAD_A0,
                     "load.a0 prescribes the half-width (simplified problem), load.P the load "
@@ -232,7 +233,7 @@ static int material_and_load(const ctx *c, ic_plan *p, char *msg, size_t len) {
   } else {
     p->problem = IC_PROBLEM_FULL;
     p->P = ic_scene_num(sc, IC_K_LOAD_P);
-    p->a_H = sqrt(2.0 * p->P * p->R * (1.0 - p->nu) / (M_PI * p->mu));
+    p->a_H = ic_punch_width_from_load(&p->punch, p->mu, p->nu, p->P);
   }
   return IC_OK;
 }
@@ -463,6 +464,7 @@ static void user_keys(ctx *c) {
 static int prepare(const ic_scene *sc, ic_plan *p, int numbers_only, unsigned *ran, char *msg, size_t len) {
   ctx c = {.sc = sc};
   user_keys(&c);
+  p->punch = *ic_punch_cylinder(); /* nondimensional scenes: the shape alone */
   solver_keys(&c, p);
   int st;
   if (c.user_model)

@@ -47,7 +47,7 @@ int ic_result_pressure(const ic_result *r, double s, double *p) {
     *p = 0.0;
     return IC_OK;
   }
-  *p = r->have_level ? ic_level_pressure(&r->level, s) : (2.0 / M_PI) * sqrt(1.0 - s * s);
+  *p = r->have_level ? ic_level_pressure(&r->level, s) : ic_punch_plane_pstar(&r->plan->punch, s);
   return IC_OK;
 }
 

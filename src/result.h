@@ -13,6 +13,7 @@
 #include "impcontact.h"
 #include "microgeometry.h"
 #include "scene.h"
+#include "punch.h"
 #include "solver.h"
 
 enum { IC_PROBLEM_SIMPLIFIED = 0, IC_PROBLEM_FULL };
@@ -56,6 +57,7 @@ typedef struct ic_plan {
   mg_surface surface;
   mg_averages avg;
   double time_microgeometry_s;
+  ic_punch punch; /* its shape, right-hand side and plane-boundary law (punch.h) */
   double E, nu, mu, lambda, R, a0_given, P;
   double t, k, ell;
   double alpha0, beta0, kappa; /* simplified problem */
