@@ -24,6 +24,7 @@ libimpcontact_la_SOURCES = \
 	src/linsolve.c src/linsolve.h \
 	src/solver.c src/solver.h src/newton.c \
 	src/solve.c src/checks.c src/report.c src/convergence.c src/sweep.c \
+	src/record.c src/record.h src/write_text.c src/write_json.c src/write_tsv.c \
 	src/batch.c src/batch.h \
 	src/util.c src/util.h
 libimpcontact_la_LIBADD = $(SUNDIALS_LIBS) $(UMFPACK_LIBS) $(GSL_LIBS) -lm -lpthread

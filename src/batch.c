@@ -25,6 +25,7 @@
 #include <unistd.h>
 
 #include "batch.h"
+#include "record.h"
 #include "result.h"
 #include "util.h"
 
@@ -900,15 +901,6 @@ static int jsonl_next(void *data, ic_batch_item *it) {
   }
 }
 
-/* TSV: the named values of every result kind, so one header fits every line. */
-static size_t tsv_names(ic_named *names, size_t cap) {
-  ic_result *blank = calloc(1, sizeof *blank);
-  if (!blank) return 0;
-  size_t n = ic_result_collect(blank, names, cap);
-  free(blank);
-  return n;
-}
-
 static void tsv_field(FILE *f, const char *s) {
   for (; *s; s++) fputc((unsigned char)*s < 0x20 ? ' ' : *s, f);
 }
@@ -937,28 +929,20 @@ static int jsonl_result(void *data, const ic_batch_outcome *o) {
   else if (input) j->counts->invalid++;
   else j->counts->failed++;
   if (j->opt->format == IC_FORMAT_TSV) {
-    ic_named v[40];
     tsv_id(f, o->id);
     fprintf(f, "\t%d\t", o->status ? (input ? 2 : 1) : 0);
     if (o->status) {
       tsv_field(f, o->message);
       fputs("\tNA\tNA\tNA", f);
-      size_t n = tsv_names(v, 40);
-      for (size_t i = 0; i < n; i++) fputs("\tNA", f);
+      for (size_t i = ic_tsv_batch_columns(); i-- > 0;) fputs("\tNA", f);
       fputs("\tNA\n", f);
     } else {
-      const ic_result *r = o->result;
-      fprintf(f, "\t%s\t%s\t%s", r->plan.problem == IC_PROBLEM_FULL ? "full" : "simplified",
-              r->plan.model == IC_MODEL_HERTZ     ? "hertz"
-              : r->plan.model == IC_MODEL_WINKLER ? "winkler"
-                                                  : "two-parameter",
-              ic_result_method(r));
-      size_t n = ic_result_collect(r, v, 40);
-      for (size_t i = 0; i < n; i++) {
-        if (v[i].present && isfinite(v[i].value)) fprintf(f, "\t%.17g", v[i].value);
-        else fputs("\tNA", f);
-      }
-      fprintf(f, "\t%zu\n", ic_result_warning_count(r));
+      ic_record rec;
+      if (ic_record_make(o->result, 0, &rec)) return IC_ENOMEM;
+      fputc('\t', f);
+      ic_tsv_batch_values(f, &rec);
+      fputc('\n', f);
+      ic_record_free(&rec);
     }
   } else if (o->status) {
     fprintf(f, "{\"id\": %s, \"error\": ", o->id);
@@ -1003,11 +987,9 @@ int ic_batch_jsonl(const ic_scene *base, FILE *in, const char *name, ic_batch_wr
   if (st == IC_OK) st = ids_new(&j.taken);
   if (st == IC_OK && !(j.mem = open_memstream(&j.out, &j.outlen))) st = IC_ENOMEM;
   if (st == IC_OK && opt->format == IC_FORMAT_TSV && !opt->no_header) {
-    ic_named v[40];
-    size_t n = tsv_names(v, 40);
-    fputs("id\tstatus\terror\tproblem\tmodel\tmethod", j.mem);
-    for (size_t i = 0; i < n; i++) fprintf(j.mem, "\t%s", v[i].name);
-    fputs("\twarnings\n", j.mem);
+    fputs("id\tstatus\terror\t", j.mem);
+    ic_tsv_batch_header(j.mem);
+    fputc('\n', j.mem);
     st = ferror(j.mem) ? IC_ENOMEM : jsonl_emit(&j, NULL);
   }
   if (st == IC_OK) {

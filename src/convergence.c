@@ -13,8 +13,8 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "record.h"
 #include "result.h"
-#include "util.h"
 
 static int clone_with(const ic_scene *sc, const char *method, size_t n, ic_scene **out) {
   ic_scene *c;
@@ -30,43 +30,46 @@ static int clone_with(const ic_scene *sc, const char *method, size_t n, ic_scene
   return IC_OK;
 }
 
-typedef struct {
-  char method[16];
-  size_t n;
-  double value, estimate, time;
-} row;
+/* One solve of the study: the scene at a method and n. */
+static int solve_point(const ic_scene *c, ic_result **r) { return ic_solve(c, r); }
 
-static int solve_at(const ic_scene *sc, const char *method, size_t n, row *rw, int *model,
-                    char *msg, size_t msglen) {
+/* Sub-millisecond solves are timed again (up to 10 runs, 10 ms in all) and the shortest
+ * run is reported, so that one-time costs of the process (the enriched scheme's integrals,
+ * first touches of memory) and scheduling noise do not distort the comparison; the answer
+ * is the same every run. */
+static double best_time(const ic_scene *c, double first) {
+  double total = first, best = first;
+  for (int k = 1; k < 10 && total < 0.01; k++) {
+    ic_result *again = NULL;
+    int st = solve_point(c, &again);
+    if (st == IC_OK) {
+      total += again->time_s;
+      if (again->time_s < best) best = again->time_s;
+    }
+    ic_result_free(again);
+    if (st) break;
+  }
+  return best;
+}
+
+/* The row of one method and n: the study's quantity (a0/a_H for the full problem, lam for
+ * the simplified one), its error estimate and the time. */
+static int solve_at(const ic_scene *sc, const char *method, size_t n, ic_convergence_row *rw,
+                    int *model, char *msg, size_t msglen) {
   ic_scene *c;
   int st = clone_with(sc, method, n, &c);
   if (st) return st;
   ic_result *r = NULL;
-  st = ic_solve(c, &r);
+  st = solve_point(c, &r);
   if (st == IC_OK) {
-    const char *q = r->plan.problem == IC_PROBLEM_FULL ? "a0_over_aH" : "lam";
-    const char *e = r->plan.problem == IC_PROBLEM_FULL ? "error_estimate.a0" : "error_estimate.lam";
-    ic_result_get(r, q, &rw->value);
-    if (ic_result_get(r, e, &rw->estimate)) rw->estimate = NAN;
-    rw->time = r->time_s;
+    int full = r->plan.problem == IC_PROBLEM_FULL;
+    ic_result_get(r, full ? "a0_over_aH" : "lam", &rw->value);
+    if (ic_result_get(r, full ? "error_estimate.a0" : "error_estimate.lam", &rw->estimate))
+      rw->estimate = NAN;
     snprintf(rw->method, sizeof rw->method, "%s", ic_result_method(r));
     rw->n = n;
     *model = r->plan.model;
-    /* Sub-millisecond solves are timed again (up to 10 runs, 10 ms in all) and
-     * the shortest run is reported, so that one-time costs of the process (the
-     * enriched scheme's integrals, first touches of memory) and scheduling
-     * noise do not distort the comparison; the answer is the same every run. */
-    double total = r->time_s;
-    for (int k = 1; k < 10 && total < 0.01; k++) {
-      ic_result *again = NULL;
-      int st2 = ic_solve(c, &again);
-      if (st2 == IC_OK) {
-        total += again->time_s;
-        if (again->time_s < rw->time) rw->time = again->time_s;
-      }
-      ic_result_free(again);
-      if (st2) break;
-    }
+    rw->time = best_time(c, r->time_s);
   } else
     snprintf(msg, msglen, "%s", r ? ic_result_message(r) : "out of memory");
   ic_scene_free(c);
@@ -74,56 +77,46 @@ static int solve_at(const ic_scene *sc, const char *method, size_t n, row *rw, i
   return st;
 }
 
+static const size_t enriched_n[] = {11, 15, 19, 23, 27, 31, 35, 39, 43, 47};
+static const size_t spectral_n[] = {8, 12, 16, 24, 32, 48, 64, 96, 128, 192, 256};
+static const size_t paper_n[] = {15, 31, 63, 127, 255, 511, 1023};
+#define COUNT(a) (sizeof a / sizeof *a)
+enum { MAX_ROWS = COUNT(enriched_n) + COUNT(spectral_n) + COUNT(paper_n) };
+
+/* The rows of one method's ladder, appended to rows[*nr]. */
+static int solve_ladder(const ic_scene *sc, const char *method, const size_t *ns, size_t count,
+                        ic_convergence_row *rows, size_t *nr, char *msg, size_t msglen) {
+  int model;
+  for (size_t i = 0; i < count; i++) {
+    int st = solve_at(sc, method, ns[i], &rows[*nr], &model, msg, msglen);
+    if (st) return st;
+    ++*nr;
+  }
+  return IC_OK;
+}
+
 int ic_convergence_write(const ic_scene *sc, FILE *f, ic_format format, char *msg, size_t msglen) {
-  static const size_t enriched_n[] = {11, 15, 19, 23, 27, 31, 35, 39, 43, 47};
-  static const size_t spectral_n[] = {8, 12, 16, 24, 32, 48, 64, 96, 128, 192, 256};
-  static const size_t paper_n[] = {15, 31, 63, 127, 255, 511, 1023};
-  enum {
-    NE = sizeof enriched_n / sizeof *enriched_n,
-    NS = sizeof spectral_n / sizeof *spectral_n,
-    NP = sizeof paper_n / sizeof *paper_n
-  };
-  row rows[NE + NS + NP], ref;
+  ic_convergence_row rows[MAX_ROWS];
+  ic_convergence_table t = {.rows = rows};
   int model = 0;
   /* The reference: the spectral scheme far beyond the rows' finest n. */
-  int st = solve_at(sc, "spectral", 768, &ref, &model, msg, msglen);
+  int st = solve_at(sc, "spectral", 768, &t.reference, &model, msg, msglen);
   if (st) return st;
   if (model == IC_MODEL_HERTZ) {
     snprintf(msg, msglen, "the scene is solved in closed form (Hertz); nothing converges");
     return IC_EUNSUP;
   }
   int winkler = model == IC_MODEL_WINKLER;
-  size_t nr = 0;
-  if (!winkler)
-    for (size_t i = 0; i < NE; i++)
-      if ((st = solve_at(sc, "enriched", enriched_n[i], &rows[nr++], &model, msg, msglen))) return st;
-  for (size_t i = 0; i < NS; i++)
-    if ((st = solve_at(sc, "spectral", spectral_n[i], &rows[nr++], &model, msg, msglen))) return st;
-  if (!winkler)
-    for (size_t i = 0; i < NP; i++)
-      if ((st = solve_at(sc, "paper", paper_n[i], &rows[nr++], &model, msg, msglen))) return st;
-  if (format == IC_FORMAT_JSON) {
-    fprintf(f, "{\"reference\": {\"method\": \"%s\", \"n\": 768, \"value\": %.17g},\n \"rows\": [\n",
-            ref.method, ref.value);
-    for (size_t i = 0; i < nr; i++)
-      fprintf(f, "  {\"method\": \"%s\", \"n\": %zu, \"value\": %.17g, \"estimate\": %.6g, \"error\": %.6g, \"time_s\": %.6g}%s\n",
-              rows[i].method, rows[i].n, rows[i].value, rows[i].estimate,
-              fabs(rows[i].value - ref.value) / fabs(ref.value), rows[i].time, i + 1 < nr ? "," : "");
-    fputs(" ]}\n", f);
-  } else {
-    if (format == IC_FORMAT_TSV)
-      fputs("method\tn\tvalue\testimate\terror\ttime_s\n", f);
-    else
-      fprintf(f, "%-9s %6s  %-19s %-10s %-10s %s\n", "method", "n", "value", "estimate", "error", "time (s)");
-    for (size_t i = 0; i < nr; i++) {
-      double err = fabs(rows[i].value - ref.value) / fabs(ref.value);
-      if (format == IC_FORMAT_TSV)
-        fprintf(f, "%s\t%zu\t%.17g\t%.6g\t%.6g\t%.6g\n", rows[i].method, rows[i].n, rows[i].value,
-                rows[i].estimate, err, rows[i].time);
-      else
-        fprintf(f, "%-9s %6zu  %.15f %-10.3g %-10.3g %.3g\n", rows[i].method, rows[i].n,
-                rows[i].value, rows[i].estimate, err, rows[i].time);
-    }
+  if (!winkler) st = solve_ladder(sc, "enriched", enriched_n, COUNT(enriched_n), rows, &t.nrows, msg, msglen);
+  if (!st) st = solve_ladder(sc, "spectral", spectral_n, COUNT(spectral_n), rows, &t.nrows, msg, msglen);
+  if (!st && !winkler) st = solve_ladder(sc, "paper", paper_n, COUNT(paper_n), rows, &t.nrows, msg, msglen);
+  if (st) return st;
+  for (size_t i = 0; i < t.nrows; i++)
+    rows[i].error = fabs(rows[i].value - t.reference.value) / fabs(t.reference.value);
+  switch (format) {
+  case IC_FORMAT_JSON: ic_json_convergence(f, &t); break;
+  case IC_FORMAT_TSV: ic_tsv_convergence(f, &t); break;
+  default: ic_text_convergence(f, &t); break;
   }
   return ferror(f) ? IC_EIO : IC_OK;
 }

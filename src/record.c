@@ -1,0 +1,155 @@
+/* src/record.c — the record of a solve's outputs, built from an ic_result in one place
+ * (record.h), and the primitives the writers share. */
+#include "config.h"
+
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "record.h"
+#include "util.h"
+
+/* SI units of the named values (the rest are dimensionless or carry theirs: time_s). */
+const char *ic_value_unit(const char *name) {
+  static const struct {
+    const char *name, *unit;
+  } u[] = {{"a0", "m"},      {"a_H", "m"},       {"P", "N/m"},     {"P_H", "N/m"},
+           {"p_max", "Pa"},  {"p_H_max", "Pa"},  {"t", "N/m"},     {"k", "Pa/m"},
+           {"ell", "m"},     {"mu", "Pa"},       {"lambda", "Pa"}, {"E", "Pa"},
+           {"R", "m"}};
+  for (size_t i = 0; i < sizeof u / sizeof *u; i++)
+    if (!strcmp(u[i].name, name)) return u[i].unit;
+  return "";
+}
+
+static const char *model_name(int model) {
+  switch (model) {
+  case IC_MODEL_HERTZ: return "hertz";
+  case IC_MODEL_WINKLER: return "winkler";
+  default: return "two-parameter";
+  }
+}
+
+/* The plane-boundary pressure for the load of r at s, in the tables' units: Hertz's
+ * elliptic law p_H_max sqrt(1 - (x/a_H)^2) over its own half-width a_H for that load
+ * (physical), or (2/pi) sqrt(1 - s^2) in the nondimensional variables. */
+static double plane_pressure(const ic_result *r, double s) {
+  if (r->plan.physical) {
+    double u = s * r->a0 / r->aH_load;
+    return fabs(u) < 1 ? r->p_H_max * sqrt(1.0 - u * u) : 0.0;
+  }
+  return fabs(s) < 1 ? 2.0 / M_PI * sqrt(1.0 - s * s) : 0.0;
+}
+
+static int sample_pressure(const ic_result *r, ic_pressure_samples *ps) {
+  size_t np = r->plan.points;
+  double *buf = malloc(5 * np * sizeof(double));
+  if (!buf) return IC_ENOMEM;
+  ps->count = np;
+  ps->s = buf, ps->pstar = buf + np, ps->x = buf + 2 * np, ps->p = buf + 3 * np;
+  ps->p_plane = buf + 4 * np;
+  for (size_t i = 0; i < np; i++) {
+    double s = -1.0 + 2.0 * (double)i / (double)(np - 1), pstar;
+    ic_result_pressure(r, s, &pstar);
+    ps->s[i] = s;
+    ps->pstar[i] = pstar;
+    ps->x[i] = r->plan.physical ? s * r->a0 : s;
+    ps->p[i] = r->plan.physical ? pstar * r->P / r->a0 : pstar;
+    ps->p_plane[i] = plane_pressure(r, s);
+  }
+  return IC_OK;
+}
+
+static int copy_warnings(const ic_result *r, ic_record *rec) {
+  if (!r->nwarnings) return IC_OK;
+  if (!(rec->warnings = calloc(r->nwarnings, sizeof *rec->warnings))) return IC_ENOMEM;
+  for (size_t i = 0; i < r->nwarnings; i++, rec->nwarnings++)
+    if (!(rec->warnings[i] = ic_strdup(r->warnings[i]))) return IC_ENOMEM;
+  return IC_OK;
+}
+
+int ic_record_make(const ic_result *r, int samples, ic_record *rec) {
+  const ic_plan *p = &r->plan;
+  memset(rec, 0, sizeof *rec);
+  rec->model_id = p->model;
+  rec->full = p->problem == IC_PROBLEM_FULL;
+  rec->problem = rec->full ? "full" : "simplified";
+  rec->model = model_name(p->model);
+  snprintf(rec->method, sizeof rec->method, "%s", ic_result_method(r));
+  rec->physical = p->physical, rec->averaging = p->averaging;
+  ic_named v[IC_RECORD_MAX_VALUES];
+  rec->nvalues = ic_result_collect(r, v, IC_RECORD_MAX_VALUES);
+  for (size_t i = 0; i < rec->nvalues; i++)
+    rec->values[i] = (ic_field){v[i].name, ic_value_unit(v[i].name), v[i].value, v[i].present};
+  rec->have_level = r->have_level, rec->have_estimate = r->have_estimate;
+  rec->n = r->n;
+  rec->s_max = r->s_max, rec->tol = p->tol;
+  rec->stages = r->stages;
+  rec->avg = r->avg;
+  rec->kinsol = r->have_nonlinear && !p->bracket;
+  rec->bracket = r->have_nonlinear && p->bracket;
+  rec->nl = r->nl;
+  rec->pressure = p->pressure;
+  int st = copy_warnings(r, rec);
+  if (st == IC_OK && (p->pressure || samples)) st = sample_pressure(r, &rec->samples);
+  if (st) ic_record_free(rec);
+  return st;
+}
+
+void ic_record_free(ic_record *rec) {
+  for (size_t i = 0; i < rec->nwarnings; i++) free(rec->warnings[i]);
+  free(rec->warnings);
+  free(rec->samples.s);
+  memset(rec, 0, sizeof *rec);
+}
+
+double ic_record_value(const ic_record *rec, const char *name) {
+  for (size_t i = 0; i < rec->nvalues; i++)
+    if (!strcmp(rec->values[i].name, name)) return rec->values[i].value;
+  return NAN;
+}
+
+char *ic_record_warnings_joined(const ic_record *rec) {
+  if (!rec->nwarnings) return NULL;
+  size_t len = 1;
+  for (size_t w = 0; w < rec->nwarnings; w++) len += strlen(rec->warnings[w]) + 2;
+  char *s = malloc(len);
+  if (!s) return NULL;
+  s[0] = '\0';
+  for (size_t w = 0; w < rec->nwarnings; w++) {
+    if (w) strcat(s, "; ");
+    strcat(s, rec->warnings[w]);
+  }
+  return s;
+}
+
+void ic_put_number(FILE *f, double v, int digits, const char *missing) {
+  char buf[32];
+  if (!isfinite(v))
+    fputs(missing, f);
+  else if (digits)
+    fprintf(f, "%.*g", digits, v);
+  else
+    fputs(ic_format_double(buf, sizeof buf, v), f);
+}
+
+const char *ic_header_name(const char *name, const char *unit, char *buf, size_t len) {
+  size_t n = (size_t)snprintf(buf, len, "%s", name);
+  if (!*unit) return buf;
+  const char *u = unit;
+  if (!strncmp(u, "1/", 2)) u++; /* "1/m": "_per_m" */
+  else if (n < len) n += (size_t)snprintf(buf + n, len - n, "_");
+  for (; *u && n < len; u++)
+    n += (size_t)snprintf(buf + n, len - n, "%s", *u == '/' ? "_per_" : (char[]){*u, '\0'});
+  return buf;
+}
+
+const char *ic_swept_text(const ic_sweep_axis *ax, double v, char *buf, size_t len) {
+  if (ax->choice) {
+    const char *w = ic_scene_choice_name(ax->key, (int)v);
+    snprintf(buf, len, "%s", w ? w : "?");
+  } else
+    ic_format_double(buf, len, v);
+  return buf;
+}
