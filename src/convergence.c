@@ -113,10 +113,6 @@ int ic_convergence_write(const ic_scene *sc, FILE *f, ic_format format, char *ms
   if (st) return st;
   for (size_t i = 0; i < t.nrows; i++)
     rows[i].error = fabs(rows[i].value - t.reference.value) / fabs(t.reference.value);
-  switch (format) {
-  case IC_FORMAT_JSON: ic_json_convergence(f, &t); break;
-  case IC_FORMAT_TSV: ic_tsv_convergence(f, &t); break;
-  default: ic_text_convergence(f, &t); break;
-  }
+  ic_writer_for(format)->convergence(f, &t);
   return ferror(f) ? IC_EIO : IC_OK;
 }

@@ -153,3 +153,11 @@ const char *ic_swept_text(const ic_sweep_axis *ax, double v, char *buf, size_t l
     ic_format_double(buf, len, v);
   return buf;
 }
+
+const ic_writer *ic_writer_for(ic_format format) {
+  switch (format) {
+  case IC_FORMAT_JSON: return &ic_writer_json;
+  case IC_FORMAT_TSV: return &ic_writer_tsv;
+  default: return &ic_writer_text;
+  }
+}

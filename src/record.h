@@ -62,7 +62,7 @@ int ic_record_make(const ic_result *r, int samples, ic_record *rec);
 void ic_record_free(ic_record *rec);
 /* A named value, whether or not the scene produced it (NAN: no such name). */
 double ic_record_value(const ic_record *rec, const char *name);
-/* The SI unit of a named value or of a scene key's value (scene keys: ic_scene_key_unit). */
+/* The SI unit of a named value ("" if it has none). */
 const char *ic_value_unit(const char *name);
 /* "; "-joined warnings, malloc'd (NULL: none or out of memory). */
 char *ic_record_warnings_joined(const ic_record *rec);
@@ -102,25 +102,27 @@ typedef struct {
 
 /* ------------------------------------------------------------------ the writers */
 
-/* JSON: `open` and `sep` give the layout: "{\n  " and ",\n  " for the report, "{<lead>, "
- * and ", " for a batch line (close: "\n}\n" or "}\n"). */
+/* One writer per format, GSL-style: adding a format is adding a write_<format>.c with its
+ * table and a line in ic_writer_for. */
+typedef struct {
+  int samples; /* its report lists the pressure samples even without output.pressure */
+  void (*report)(FILE *f, const ic_record *rec);
+  void (*sweep)(FILE *f, const ic_sweep_table *t);
+  void (*convergence)(FILE *f, const ic_convergence_table *t);
+} ic_writer;
+extern const ic_writer ic_writer_text, ic_writer_json, ic_writer_tsv;
+const ic_writer *ic_writer_for(ic_format format);
+
+/* JSON: the layout of a report: "{\n  ", ",\n  ", "\n}\n" for --format=json, and for a batch
+ * line "{<the caller's members>, ", ", ", "}\n". */
 typedef struct {
   const char *open, *sep, *close;
 } ic_json_layout;
 void ic_json_report(FILE *f, const ic_record *rec, const ic_json_layout *layout);
-void ic_json_sweep(FILE *f, const ic_sweep_table *t);
-void ic_json_convergence(FILE *f, const ic_convergence_table *t);
 
-void ic_tsv_report(FILE *f, const ic_record *rec);
-void ic_tsv_sweep(FILE *f, const ic_sweep_table *t);
-void ic_tsv_convergence(FILE *f, const ic_convergence_table *t);
 /* Batch TSV: the header, and one line's values (the fields of every result kind). */
 void ic_tsv_batch_header(FILE *f);
 void ic_tsv_batch_values(FILE *f, const ic_record *rec);
 size_t ic_tsv_batch_columns(void);
-
-void ic_text_report(FILE *f, const ic_record *rec);
-void ic_text_sweep(FILE *f, const ic_sweep_table *t);
-void ic_text_convergence(FILE *f, const ic_convergence_table *t);
 
 #endif

@@ -80,13 +80,10 @@ int ic_result_get(const ic_result *r, const char *name, double *value) {
 
 int ic_result_write(const ic_result *r, FILE *f, ic_format format) {
   if (r->status) return r->status;
+  const ic_writer *w = ic_writer_for(format);
   ic_record rec;
-  if (ic_record_make(r, format == IC_FORMAT_TSV, &rec)) return IC_ENOMEM;
-  switch (format) {
-  case IC_FORMAT_JSON: ic_json_report(f, &rec, &(ic_json_layout){"{\n  ", ",\n  ", "\n}\n"}); break;
-  case IC_FORMAT_TSV: ic_tsv_report(f, &rec); break;
-  default: ic_text_report(f, &rec); break;
-  }
+  if (ic_record_make(r, w->samples, &rec)) return IC_ENOMEM;
+  w->report(f, &rec);
   ic_record_free(&rec);
   return ferror(f) ? IC_EIO : IC_OK;
 }

@@ -93,14 +93,6 @@ static void summarise_warnings(const ic_record *recs, size_t total, char *msg, s
   free(w);
 }
 
-static void write_table(const ic_sweep_table *t, FILE *f, ic_format format) {
-  switch (format) {
-  case IC_FORMAT_JSON: ic_json_sweep(f, t); break;
-  case IC_FORMAT_TSV: ic_tsv_sweep(f, t); break;
-  default: ic_text_sweep(f, t); break;
-  }
-}
-
 int ic_sweep_write(const ic_scene *sc, FILE *f, ic_format format, ic_progress_fn progress,
                    void *data, char *msg, size_t msglen) {
   if (sc->nsweeps == 0) {
@@ -124,7 +116,7 @@ int ic_sweep_write(const ic_scene *sc, FILE *f, ic_format format, ic_progress_fn
       for (size_t c = 0; c < recs[i].nvalues && c < recs[0].nvalues; c++)
         used[c] |= recs[i].values[c].present;
     ic_sweep_table t = {sc->sweeps, na, total, swept, recs, used};
-    write_table(&t, f, format);
+    ic_writer_for(format)->sweep(f, &t);
     summarise_warnings(recs, total, msg, msglen);
     st = ferror(f) ? IC_EIO : IC_OK;
   }

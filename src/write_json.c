@@ -195,7 +195,7 @@ static void put_sweep_point(FILE *f, const ic_sweep_table *t, size_t i) {
   fprintf(f, "}%s\n", i + 1 < t->npoints ? "," : "");
 }
 
-void ic_json_sweep(FILE *f, const ic_sweep_table *t) {
+static void write_sweep(FILE *f, const ic_sweep_table *t) {
   fprintf(f, "{\"problem\": \"%s\", ", t->points[0].problem);
   put_units(f, t);
   fputs(", \"rows\": [\n", f);
@@ -205,7 +205,7 @@ void ic_json_sweep(FILE *f, const ic_sweep_table *t) {
 
 /* ------------------------------------------------------------------ convergence study */
 
-void ic_json_convergence(FILE *f, const ic_convergence_table *t) {
+static void write_convergence(FILE *f, const ic_convergence_table *t) {
   fprintf(f, "{\"reference\": {\"method\": \"%s\", \"n\": %zu, \"value\": ", t->reference.method,
           t->reference.n);
   num(f, t->reference.value);
@@ -225,3 +225,9 @@ void ic_json_convergence(FILE *f, const ic_convergence_table *t) {
   }
   fputs(" ]}\n", f);
 }
+
+static void write_report(FILE *f, const ic_record *rec) {
+  ic_json_report(f, rec, &(ic_json_layout){"{\n  ", ",\n  ", "\n}\n"});
+}
+
+const ic_writer ic_writer_json = {0, write_report, write_sweep, write_convergence};

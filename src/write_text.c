@@ -62,7 +62,7 @@ static void put_solve(FILE *f, const ic_record *rec) {
   fprintf(f, "  time             %.3g s\n", V("time_s"));
 }
 
-void ic_text_report(FILE *f, const ic_record *rec) {
+static void write_report(FILE *f, const ic_record *rec) {
   fprintf(f, "impcontact: %s problem, %s model", rec->problem, rec->model);
   if (rec->have_level) fprintf(f, ", %s scheme, n = %zu", rec->method, rec->n);
   fputc('\n', f);
@@ -123,7 +123,7 @@ static void put_sweep_header(FILE *f, const ic_sweep_table *t, const size_t *aw,
   fputs("method\n", f);
 }
 
-void ic_text_sweep(FILE *f, const ic_sweep_table *t) {
+static void write_sweep(FILE *f, const ic_sweep_table *t) {
   char hb[96], vb[64];
   size_t aw[IC_MAX_SWEEPS];
   long col[N_SWEEP_COLUMNS];
@@ -154,7 +154,7 @@ void ic_text_sweep(FILE *f, const ic_sweep_table *t) {
 
 /* ------------------------------------------------------------------ convergence study */
 
-void ic_text_convergence(FILE *f, const ic_convergence_table *t) {
+static void write_convergence(FILE *f, const ic_convergence_table *t) {
   fprintf(f, "%-9s %6s  %-19s %-10s %-10s %s\n", "method", "n", "value", "estimate", "error",
           "time (s)");
   for (size_t i = 0; i < t->nrows; i++) {
@@ -163,3 +163,5 @@ void ic_text_convergence(FILE *f, const ic_convergence_table *t) {
             r->error, r->time);
   }
 }
+
+const ic_writer ic_writer_text = {0, write_report, write_sweep, write_convergence};

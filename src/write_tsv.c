@@ -23,7 +23,7 @@ static void put_sample(FILE *f, const ic_pressure_samples *ps, size_t k) {
   fprintf(f, "%.10g\t%.10g\t%.10g", ps->x[k], ps->p[k], ps->p_plane[k]);
 }
 
-void ic_tsv_report(FILE *f, const ic_record *rec) {
+static void write_report(FILE *f, const ic_record *rec) {
   fprintf(f, "%s\n", pressure_header(rec->physical));
   for (size_t k = 0; k < rec->samples.count; k++) {
     put_sample(f, &rec->samples, k);
@@ -74,7 +74,7 @@ static void put_sweep_line(FILE *f, const ic_sweep_table *t, size_t i, size_t k)
   fputc('\n', f);
 }
 
-void ic_tsv_sweep(FILE *f, const ic_sweep_table *t) {
+static void write_sweep(FILE *f, const ic_sweep_table *t) {
   const ic_record *first = &t->points[0];
   size_t lines = first->pressure ? first->samples.count : 1;
   put_sweep_header(f, t);
@@ -84,7 +84,7 @@ void ic_tsv_sweep(FILE *f, const ic_sweep_table *t) {
 
 /* ------------------------------------------------------------------ convergence study */
 
-void ic_tsv_convergence(FILE *f, const ic_convergence_table *t) {
+static void write_convergence(FILE *f, const ic_convergence_table *t) {
   fputs("method\tn\tvalue\testimate\terror\ttime_s\n", f);
   for (size_t i = 0; i < t->nrows; i++) {
     const ic_convergence_row *r = &t->rows[i];
@@ -94,6 +94,9 @@ void ic_tsv_convergence(FILE *f, const ic_convergence_table *t) {
     fprintf(f, "\t%.6g\t%.6g\t%.6g\n", r->estimate, r->error, r->time);
   }
 }
+
+/* The report is the pressure table, sampled whether or not output.pressure lists it. */
+const ic_writer ic_writer_tsv = {1, write_report, write_sweep, write_convergence};
 
 /* ------------------------------------------------------------------ batch lines */
 
