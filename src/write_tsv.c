@@ -20,7 +20,11 @@ static const char *pressure_header(int physical) {
 /* One sample: position, pressure and, beside it, the plane boundary's (Hertz) pressure for
  * the same load; ten significant digits, as plotting wants them. */
 static void put_sample(FILE *f, const ic_pressure_samples *ps, size_t k) {
-  fprintf(f, "%.10g\t%.10g\t%.10g", ps->x[k], ps->p[k], ps->p_plane[k]);
+  ic_put_number(f, ps->x[k], 10, "nan");
+  fputc('\t', f);
+  ic_put_number(f, ps->p[k], 10, "nan");
+  fputc('\t', f);
+  ic_put_number(f, ps->p_plane[k], 10, "nan");
 }
 
 static void write_report(FILE *f, const ic_record *rec) {
@@ -91,7 +95,12 @@ static void write_convergence(FILE *f, const ic_convergence_table *t) {
     fprintf(f, "%s\t%zu\t", r->method, r->n);
     num(f, r->value);
     /* six digits: an estimate, an error and a time need no more */
-    fprintf(f, "\t%.6g\t%.6g\t%.6g\n", r->estimate, r->error, r->time);
+    const double six[] = {r->estimate, r->error, r->time};
+    for (size_t k = 0; k < 3; k++) {
+      fputc('\t', f);
+      ic_put_number(f, six[k], 6, "nan");
+    }
+    fputc('\n', f);
   }
 }
 
