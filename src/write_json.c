@@ -206,13 +206,16 @@ static void write_sweep(FILE *f, const ic_sweep_table *t) {
 /* ------------------------------------------------------------------ convergence study */
 
 static void write_convergence(FILE *f, const ic_convergence_table *t) {
-  fprintf(f, "{\"reference\": {\"method\": \"%s\", \"n\": %zu, \"value\": ", t->reference.method,
-          t->reference.n);
+  fputs("{\"reference\": {\"method\": ", f);
+  ic_json_string(f, t->reference.method);
+  fprintf(f, ", \"n\": %zu, \"value\": ", t->reference.n);
   num(f, t->reference.value);
   fputs("},\n \"rows\": [\n", f);
   for (size_t i = 0; i < t->nrows; i++) {
     const ic_convergence_row *r = &t->rows[i];
-    fprintf(f, "  {\"method\": \"%s\", \"n\": %zu, \"value\": ", r->method, r->n);
+    fputs("  {\"method\": ", f);
+    ic_json_string(f, r->method);
+    fprintf(f, ", \"n\": %zu, \"value\": ", r->n);
     num(f, r->value);
     /* an estimate the solve did not give stays "nan", as it always was */
     fputs(", \"estimate\": ", f);
