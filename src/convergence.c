@@ -1,11 +1,11 @@
 /* src/convergence.c — convergence study: n, error estimate, error against the finest
  * solve, and time, for every method (impcontact --convergence).
  *
- * Rows: the enriched scheme (the default) on its ladder 11, 15, ..., 47 (+4, its
- * whole valid range), then the plain spectral scheme, then the paper's.  Each row
- * is labelled with the scheme that actually ran (ic_result_method): for the
- * Winkler model every discretised method is the winkler scheme, so the enriched
- * rows (which would duplicate it) and the paper's rows are left out. */
+ * The scene's plan is prepared once (tables read and averages computed once); each row
+ * executes a copy of it with one scheme at one fixed n.  Rows: every scheme in ic_schemes
+ * that solves the scene's model, on the n of its table's study_n (the enriched scheme on
+ * 11, 15, ..., 47, its whole valid range; the plain spectral one; the paper's; for the
+ * Winkler model only the winkler scheme).  Each row is labelled with the scheme that ran. */
 #include "config.h"
 
 #include <math.h>
@@ -13,117 +13,98 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "record.h"
 #include "result.h"
-#include "util.h"
 
-static int clone_with(const ic_scene *sc, const char *method, size_t n, ic_scene **out) {
-  ic_scene *c;
-  int st = ic_scene_clone(sc, &c);
-  if (st) return st;
-  char nb[32];
-  snprintf(nb, sizeof nb, "%zu", n);
-  if ((st = ic_scene_set(c, "solver.method", method)) || (st = ic_scene_set(c, "solver.n", nb))) {
-    ic_scene_free(c);
-    return st;
+/* One solve of the study: the prepared plan executed. */
+static int solve_point(const ic_plan *p, ic_result **r) { return ic_plan_execute(p, NULL, r); }
+
+/* Sub-millisecond solves are timed again (up to 10 runs, 10 ms in all) and the shortest
+ * run is reported, so that one-time costs of the process (the enriched scheme's integrals,
+ * first touches of memory) and scheduling noise do not distort the comparison; the answer
+ * is the same every run. */
+static double best_time(const ic_plan *p, double first) {
+  double total = first, best = first;
+  for (int k = 1; k < 10 && total < 0.01; k++) {
+    ic_result *again = NULL;
+    int st = solve_point(p, &again);
+    if (st == IC_OK) {
+      total += again->time_s;
+      if (again->time_s < best) best = again->time_s;
+    }
+    ic_result_free(again);
+    if (st) break;
   }
-  *out = c;
-  return IC_OK;
+  return best;
 }
 
-typedef struct {
-  char method[16];
-  size_t n;
-  double value, estimate, time;
-} row;
-
-static int solve_at(const ic_scene *sc, const char *method, size_t n, row *rw, int *model,
+/* The row of scheme t at n: the study's quantity (a0/a_H for the full problem, lam for
+ * the simplified one), its error estimate and the time. */
+static int solve_at(const ic_plan *base, const ic_disc_type *t, size_t n, ic_convergence_row *rw,
                     char *msg, size_t msglen) {
-  ic_scene *c;
-  int st = clone_with(sc, method, n, &c);
+  ic_plan *p;
+  int st = ic_plan_with_scheme(base, t, n, &p, msg, msglen);
   if (st) return st;
   ic_result *r = NULL;
-  st = ic_solve(c, &r);
+  st = solve_point(p, &r);
   if (st == IC_OK) {
-    const char *q = r->plan->problem == IC_PROBLEM_FULL ? "a0_over_aH" : "lam";
-    const char *e = r->plan->problem == IC_PROBLEM_FULL ? "error_estimate.a0" : "error_estimate.lam";
-    ic_result_get(r, q, &rw->value);
-    if (ic_result_get(r, e, &rw->estimate)) rw->estimate = NAN;
-    rw->time = r->time_s;
+    int full = p->problem == IC_PROBLEM_FULL;
+    ic_result_get(r, full ? "a0_over_aH" : "lam", &rw->value);
+    if (ic_result_get(r, full ? "error_estimate.a0" : "error_estimate.lam", &rw->estimate))
+      rw->estimate = NAN;
     snprintf(rw->method, sizeof rw->method, "%s", ic_result_method(r));
     rw->n = n;
-    *model = r->plan->model;
-    /* Sub-millisecond solves are timed again (up to 10 runs, 10 ms in all) and
-     * the shortest run is reported, so that one-time costs of the process (the
-     * enriched scheme's integrals, first touches of memory) and scheduling
-     * noise do not distort the comparison; the answer is the same every run. */
-    double total = r->time_s;
-    for (int k = 1; k < 10 && total < 0.01; k++) {
-      ic_result *again = NULL;
-      int st2 = ic_solve(c, &again);
-      if (st2 == IC_OK) {
-        total += again->time_s;
-        if (again->time_s < rw->time) rw->time = again->time_s;
-      }
-      ic_result_free(again);
-      if (st2) break;
-    }
+    rw->time = best_time(p, r->time_s);
   } else
     snprintf(msg, msglen, "%s", r ? ic_result_message(r) : "out of memory");
-  ic_scene_free(c);
   ic_result_free(r);
+  ic_plan_unref(p);
   return st;
 }
 
-int ic_convergence_write(const ic_scene *sc, FILE *f, ic_format format, char *msg, size_t msglen) {
-  static const size_t enriched_n[] = {11, 15, 19, 23, 27, 31, 35, 39, 43, 47};
-  static const size_t spectral_n[] = {8, 12, 16, 24, 32, 48, 64, 96, 128, 192, 256};
-  static const size_t paper_n[] = {15, 31, 63, 127, 255, 511, 1023};
-  enum {
-    NE = sizeof enriched_n / sizeof *enriched_n,
-    NS = sizeof spectral_n / sizeof *spectral_n,
-    NP = sizeof paper_n / sizeof *paper_n
-  };
-  row rows[NE + NS + NP], ref;
-  int model = 0;
-  /* The reference: the spectral scheme far beyond the rows' finest n. */
-  int st = solve_at(sc, "spectral", 768, &ref, &model, msg, msglen);
-  if (st) return st;
-  if (model == IC_MODEL_HERTZ) {
-    snprintf(msg, msglen, "the scene is solved in closed form (Hertz); nothing converges");
-    return IC_EUNSUP;
-  }
-  int winkler = model == IC_MODEL_WINKLER;
-  size_t nr = 0;
-  if (!winkler)
-    for (size_t i = 0; i < NE; i++)
-      if ((st = solve_at(sc, "enriched", enriched_n[i], &rows[nr++], &model, msg, msglen))) return st;
-  for (size_t i = 0; i < NS; i++)
-    if ((st = solve_at(sc, "spectral", spectral_n[i], &rows[nr++], &model, msg, msglen))) return st;
-  if (!winkler)
-    for (size_t i = 0; i < NP; i++)
-      if ((st = solve_at(sc, "paper", paper_n[i], &rows[nr++], &model, msg, msglen))) return st;
-  if (format == IC_FORMAT_JSON) {
-    fprintf(f, "{\"reference\": {\"method\": \"%s\", \"n\": 768, \"value\": %.17g},\n \"rows\": [\n",
-            ref.method, ref.value);
-    for (size_t i = 0; i < nr; i++)
-      fprintf(f, "  {\"method\": \"%s\", \"n\": %zu, \"value\": %.17g, \"estimate\": %.6g, \"error\": %.6g, \"time_s\": %.6g}%s\n",
-              rows[i].method, rows[i].n, rows[i].value, rows[i].estimate,
-              fabs(rows[i].value - ref.value) / fabs(ref.value), rows[i].time, i + 1 < nr ? "," : "");
-    fputs(" ]}\n", f);
-  } else {
-    if (format == IC_FORMAT_TSV)
-      fputs("method\tn\tvalue\testimate\terror\ttime_s\n", f);
-    else
-      fprintf(f, "%-9s %6s  %-19s %-10s %-10s %s\n", "method", "n", "value", "estimate", "error", "time (s)");
-    for (size_t i = 0; i < nr; i++) {
-      double err = fabs(rows[i].value - ref.value) / fabs(ref.value);
-      if (format == IC_FORMAT_TSV)
-        fprintf(f, "%s\t%zu\t%.17g\t%.6g\t%.6g\t%.6g\n", rows[i].method, rows[i].n, rows[i].value,
-                rows[i].estimate, err, rows[i].time);
-      else
-        fprintf(f, "%-9s %6zu  %.15f %-10.3g %-10.3g %.3g\n", rows[i].method, rows[i].n,
-                rows[i].value, rows[i].estimate, err, rows[i].time);
+enum { MAX_ROWS = 64 };
+
+/* The rows of every scheme that solves the plan's model, each on its study ladder. */
+static int solve_rows(const ic_plan *p, ic_convergence_row *rows, size_t *nr, char *msg, size_t msglen) {
+  unsigned want = p->model == IC_MODEL_WINKLER ? IC_DISC_WINKLER : IC_DISC_KERNEL;
+  for (size_t k = 0; ic_schemes[k]; k++) {
+    const ic_disc_type *t = ic_schemes[k];
+    if (!(t->models & want) || !t->study_n) continue;
+    for (size_t i = 0; t->study_n[i] && *nr < MAX_ROWS; i++) {
+      int st = solve_at(p, t, t->study_n[i], &rows[*nr], msg, msglen);
+      if (st) return st;
+      ++*nr;
     }
   }
+  return IC_OK;
+}
+
+/* The reference: a scheme far beyond the rows' finest n (the first scheme whose table names
+ * a reference resolution: the plain spectral one, or its Winkler form). */
+static int solve_reference(const ic_plan *p, ic_convergence_row *ref, char *msg, size_t msglen) {
+  for (size_t k = 0; ic_schemes[k]; k++)
+    if (ic_schemes[k]->study_reference_n)
+      return solve_at(p, ic_schemes[k], ic_schemes[k]->study_reference_n, ref, msg, msglen);
+  snprintf(msg, msglen, "no scheme offers a reference solve");
+  return IC_EUNSUP;
+}
+
+int ic_convergence_write(const ic_scene *sc, FILE *f, ic_format format, char *msg, size_t msglen) {
+  ic_convergence_row rows[MAX_ROWS];
+  ic_convergence_table t = {.rows = rows};
+  ic_plan *p;
+  int st = ic_plan_prepare(sc, NULL, 0, &p, NULL, msg, msglen);
+  if (st) return st;
+  if (p->model == IC_MODEL_HERTZ) {
+    snprintf(msg, msglen, "the scene is solved in closed form (Hertz); nothing converges");
+    st = IC_EUNSUP;
+  }
+  if (!st) st = solve_reference(p, &t.reference, msg, msglen);
+  if (!st) st = solve_rows(p, rows, &t.nrows, msg, msglen);
+  ic_plan_unref(p);
+  if (st) return st;
+  for (size_t i = 0; i < t.nrows; i++)
+    rows[i].error = fabs(rows[i].value - t.reference.value) / fabs(t.reference.value);
+  ic_writer_for(format)->convergence(f, &t);
   return ferror(f) ? IC_EIO : IC_OK;
 }

@@ -506,6 +506,7 @@ const ic_disc_type ic_disc_spectral = {
     .margin = 1.1,
     .cap = 4.0,
     .study_n = spectral_study,
+    .study_reference_n = 768, /* far beyond the rows' finest n */
 };
 
 /* The enriched scheme converges fast enough (about n^-7) that steps of 3/2 would make the

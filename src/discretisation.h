@@ -85,6 +85,7 @@ typedef struct ic_disc_type {
    * (solver.method = auto then tries the next candidate; named, it warns). */
   int (*applicable)(const ic_disc_regime *g, char *why, size_t len);
   const size_t *study_n; /* the rows of the convergence study (--convergence), 0-terminated */
+  size_t study_reference_n; /* > 0: the study's reference is this scheme at this n */
 } ic_disc_type;
 
 struct ic_disc {

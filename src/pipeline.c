@@ -42,7 +42,7 @@ static void both_failed(ic_result *r, const char *first, const ic_disc_type *t, 
 
 static int solve_discrete(ic_result *r) {
   const ic_plan *p = r->plan;
-  int automatic = p->method == IC_METHOD_AUTO, st = IC_OK, st_first = IC_OK;
+  int automatic = p->automatic, st = IC_OK, st_first = IC_OK;
   char first[sizeof r->msg] = "";
   for (size_t i = 0; i < p->ncandidates; i++) {
     const ic_disc_type *t = p->candidates[i];

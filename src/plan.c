@@ -367,7 +367,8 @@ static int candidates(const ctx *c, ic_plan *p, char *msg, size_t len) {
   unsigned want = p->model == IC_MODEL_WINKLER ? IC_DISC_WINKLER : IC_DISC_KERNEL;
   const ic_disc_type *last = NULL;
   p->ncandidates = 0;
-  if (p->method == IC_METHOD_AUTO) {
+  p->automatic = p->method == IC_METHOD_AUTO;
+  if (p->automatic) {
     for (size_t i = 0; ic_schemes[i] && p->ncandidates < IC_MAX_CANDIDATES; i++) {
       const ic_disc_type *t = ic_schemes[i];
       if (!t->automatic || !(t->models & want)) continue;
@@ -507,6 +508,36 @@ int ic_plan_prepare(const ic_scene *sc, ic_plan_cache *cache, int numbers_only, 
     return st;
   }
   *out = p;
+  return IC_OK;
+}
+
+int ic_plan_with_scheme(const ic_plan *p, const ic_disc_type *t, size_t n, ic_plan **out,
+                        char *msg, size_t msglen) {
+  *out = NULL;
+  unsigned want = p->model == IC_MODEL_WINKLER ? IC_DISC_WINKLER : IC_DISC_KERNEL;
+  if (t && !(t->models & want)) t = t->winkler_form;
+  if (!t) {
+    snprintf(msg, msglen, "no scheme of that name solves the %s model",
+             p->model == IC_MODEL_WINKLER ? "Winkler" : "two-parameter");
+    return IC_EUNSUP;
+  }
+  if (n < t->n_min || n > t->n_max) {
+    snprintf(msg, msglen, "n = %zu is out of range for the %s scheme (expected %zu..%zu)", n, t->name,
+             t->n_min, t->n_max);
+    return IC_EINVAL;
+  }
+  ic_plan *q = malloc(sizeof *q);
+  if (!q) return IC_ENOMEM;
+  *q = *p;
+  atomic_init(&q->refs, 1);
+  atomic_fetch_add(&q->cache->refs, 1);
+  for (size_t i = 0; i < q->nwarnings; i++)
+    if (!(q->warnings[i] = ic_strdup(p->warnings[i]))) q->nwarnings = i;
+  q->automatic = 0;
+  q->candidates[0] = t;
+  q->ncandidates = 1;
+  q->n_fixed = n;
+  *out = q;
   return IC_OK;
 }
 

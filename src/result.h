@@ -64,6 +64,7 @@ typedef struct ic_plan {
   ic_scaling scaling;          /* full problem */
   double a_H;
   int method;
+  int automatic; /* solver.method = auto: candidates are passed over and fall back */
   /* The schemes to try in order (solver.method = auto: every automatic one that solves
    * the model; else the named one, or its Winkler form) and what they judge by. */
   const ic_disc_type *candidates[IC_MAX_CANDIDATES];
@@ -133,6 +134,10 @@ int ic_plan_prepare(const ic_scene *sc, ic_plan_cache *cache, int numbers_only, 
                     unsigned *stages, char *msg, size_t msglen);
 const ic_plan *ic_plan_ref(const ic_plan *p);
 void ic_plan_unref(const ic_plan *p);
+/* A copy of p that solves by scheme t (or its Winkler form) at the fixed resolution n,
+ * sharing p's tables and averages: the convergence study's rows. */
+int ic_plan_with_scheme(const ic_plan *p, const ic_disc_type *t, size_t n, ic_plan **out,
+                        char *msg, size_t msglen);
 /* Execute a prepared plan from the warm start hint (may be NULL). */
 int ic_plan_execute(const ic_plan *p, const ic_hint *hint, ic_result **out);
 
