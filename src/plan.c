@@ -94,7 +94,7 @@ struct ic_plan_cache {
     char *path;
     mg_table table;
   } tables[CACHE_TABLES];
-  size_t ntables, reads;
+  size_t ntables, reads, averagings;
   int have_avg; /* the averages of surface (tables compared by identity) */
   mg_surface surface;
   mg_averages avg;
@@ -119,6 +119,7 @@ void ic_plan_cache_unref(ic_plan_cache *c) {
 }
 
 size_t ic_plan_cache_reads(const ic_plan_cache *c) { return c ? c->reads : 0; }
+size_t ic_plan_cache_averagings(const ic_plan_cache *c) { return c ? c->averagings : 0; }
 
 /* The table of key k, read once per cache (a full cache reads again, into a table the
  * plan then owns through the cache as well). */
@@ -329,6 +330,7 @@ static int microgeometry(ic_plan *p, char *msg, size_t len) {
     double ta = ic_clock();
     c->have_avg = 0;
     st = mg_averages_compute(&p->surface, &c->avg, why, sizeof why);
+    c->averagings++;
     c->time_s = ic_clock() - ta;
     if (st == IC_OK) c->surface = p->surface, c->have_avg = 1;
   }

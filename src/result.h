@@ -43,8 +43,13 @@ enum {
 typedef struct ic_plan_cache ic_plan_cache;
 int ic_plan_cache_new(ic_plan_cache **out);
 void ic_plan_cache_unref(ic_plan_cache *c);
-/* How many table files the cache has read (tests: a sweep reads each once). */
+/* How many table files the cache has read, and how many times it computed cell averages
+ * (tests: a sweep reads each table once). */
 size_t ic_plan_cache_reads(const ic_plan_cache *c);
+size_t ic_plan_cache_averagings(const ic_plan_cache *c);
+/* ic_sweep_write with the caller's cache (it creates one of its own). */
+int ic_sweep_write_with(const ic_scene *sc, ic_plan_cache *cache, FILE *f, ic_format format,
+                        ic_progress_fn progress, void *data, char *msg, size_t msglen);
 
 /* The plan: what a scene asks and with which numbers, micro-geometry included, prepared
  * once (ic_plan_prepare) and never changed by executing it (ic_plan_execute); every

@@ -97,6 +97,15 @@ static void summarise_warnings(const ic_record *recs, size_t total, char *msg, s
 
 int ic_sweep_write(const ic_scene *sc, FILE *f, ic_format format, ic_progress_fn progress,
                    void *data, char *msg, size_t msglen) {
+  ic_plan_cache *cache;
+  int st = ic_plan_cache_new(&cache);
+  if (!st) st = ic_sweep_write_with(sc, cache, f, format, progress, data, msg, msglen);
+  ic_plan_cache_unref(cache);
+  return st;
+}
+
+int ic_sweep_write_with(const ic_scene *sc, ic_plan_cache *cache, FILE *f, ic_format format,
+                        ic_progress_fn progress, void *data, char *msg, size_t msglen) {
   if (sc->nsweeps == 0) {
     snprintf(msg, msglen, "no sweep axes: give --sweep section.key=LIST or a [sweep] section");
     return IC_EINVAL;
@@ -105,8 +114,7 @@ int ic_sweep_write(const ic_scene *sc, FILE *f, ic_format format, ic_progress_fn
   for (size_t a = 0; a < na; a++) total *= sc->sweeps[a].count;
   ic_record *recs = calloc(total, sizeof *recs);
   double *swept = calloc(total * na, sizeof *swept);
-  ic_plan_cache *cache = NULL;
-  int st = recs && swept ? ic_plan_cache_new(&cache) : IC_ENOMEM;
+  int st = recs && swept ? IC_OK : IC_ENOMEM;
   ic_hint hint = {0};
   for (size_t i = 0; i < total && st == IC_OK; i++) {
     st = run_point(sc, i, &hint, i > 0, cache, swept + i * na, &recs[i], msg, msglen);
@@ -123,7 +131,6 @@ int ic_sweep_write(const ic_scene *sc, FILE *f, ic_format format, ic_progress_fn
     summarise_warnings(recs, total, msg, msglen);
     st = ferror(f) ? IC_EIO : IC_OK;
   }
-  ic_plan_cache_unref(cache);
   free_records(recs, total);
   free(swept);
   return st;
