@@ -128,7 +128,7 @@ EXTRA_DIST = tests/cli.sh tests/man.sh examples/api-example.c impcontact.pc.in R
 	tests/output.sh tests/premises.sh tests/terminal.sh \
 	tests/batch.sh \
 	tests/abi.sh tests/version.sh tests/header-functions.sh \
-	tests/corpus.sh tests/corpus
+	tests/corpus.sh tests/corpus doc/architecture.md
 
 # ------------------------------------------------ theory, completion, docs-check
 # doc/theory.md goes to $(docdir); the bash completion to bash-completion's directory

@@ -10,7 +10,7 @@
  * p* = (2/pi) sqrt(1-s^2), peak 2P/(pi a_H), lam = 1.
  *
  * Every expression is written as the stages that carry their own copies write it (plan.c,
- * solve.c, report.c, sweep.c; the schemes' lam columns did too), so that replacing a copy by
+ * the former solve.c, report.c, sweep.c; the schemes' lam columns did too), so that replacing a copy by
  * a call leaves the answers the same to the last bit: keep them so.
  */
 #include "config.h"

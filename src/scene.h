@@ -94,7 +94,8 @@ int ic_scene_key_numeric(ic_key k);
 const char *ic_scene_choice_name(ic_key k, int choice);
 
 /* Choice lists (index = value of ic_scene_choice). */
-enum { IC_METHOD_AUTO = 0, IC_METHOD_SPECTRAL, IC_METHOD_PAPER, IC_METHOD_ENRICHED };
+/* solver.method: its first choice is auto; the others are scheme names (ic_scheme_by_name). */
+enum { IC_METHOD_AUTO = 0 };
 enum { IC_NONLINEAR_KINSOL = 0, IC_NONLINEAR_BRACKET };
 enum { IC_PROFILE_NONE = 0, IC_PROFILE_SINE, IC_PROFILE_TRIANGLE, IC_PROFILE_TABLE };
 enum { IC_SHAPE_SINE = 0, IC_SHAPE_SAWTOOTH, IC_SHAPE_TABLE };
