@@ -117,7 +117,7 @@ tests_test_record_LDADD = $(TEST_LIBS)
 TESTS = $(check_PROGRAMS) tests/cli.sh tests/man.sh tests/bad-inputs.sh tests/install.sh tests/sweep.sh \
 	tests/fuzz-replay.sh tests/output.sh tests/premises.sh tests/terminal.sh \
 	tests/ux.sh tests/completion.sh tests/docs-check.sh tests/install-docs.sh tests/batch.sh \
-	tests/abi.sh tests/version.sh tests/corpus.sh
+	tests/abi.sh tests/version.sh tests/corpus.sh tests/layering.sh
 LOG_DRIVER = env AM_TAP_AWK='$(AWK)' $(SHELL) $(top_srcdir)/build-aux/tap-driver.sh
 TESTS_ENVIRONMENT = IMPCONTACT=$(abs_top_builddir)/src/impcontact srcdir=$(abs_top_srcdir) \
 	TOP_BUILDDIR=$(abs_top_builddir) MAKE='$(MAKE)'; export IMPCONTACT srcdir TOP_BUILDDIR MAKE;
@@ -128,7 +128,7 @@ EXTRA_DIST = tests/cli.sh tests/man.sh examples/api-example.c impcontact.pc.in R
 	tests/output.sh tests/premises.sh tests/terminal.sh \
 	tests/batch.sh \
 	tests/abi.sh tests/version.sh tests/header-functions.sh \
-	tests/corpus.sh tests/corpus doc/architecture.md
+	tests/corpus.sh tests/corpus doc/architecture.md tests/layering.sh
 
 # ------------------------------------------------ theory, completion, docs-check
 # doc/theory.md goes to $(docdir); the bash completion to bash-completion's directory
