@@ -10,6 +10,7 @@
 #include <string.h>
 
 #include "impcontact.h"
+#include "discretisation.h"
 #include "solver.h"
 #include "tap.h"
 
@@ -90,18 +91,31 @@ static solved solve_ab(double alpha0, double beta0, const char *solver_lines) {
 }
 
 int main(void) {
-  /* Gauss–Chebyshev (2nd kind) weights integrate sqrt(1-x^2) x^{2j} exactly. */
-  {
-    size_t n = 15;
-    double sum0 = 0, sum2 = 0, sum4 = 0;
-    for (size_t k = 1; k <= n; k++) {
-      double th = (double)k * M_PI / (double)(n + 1), w = M_PI / (double)(n + 1) * sin(th) * sin(th);
-      double x = cos(th);
-      sum0 += w, sum2 += w * x * x, sum4 += w * pow(x, 4);
+  /* The paper scheme's own Gauss–Chebyshev weights (disc_paper.c, w_k below (28)), through
+   * the scheme's interface.  Its pressure interpolates phi by c_j = (2/pi) sum_k w_k phi_k
+   * U_j(eta_k); for phi_k = 1 that gives p* = sqrt(1-s^2) exactly only if sum_k w_k
+   * U_j(eta_k) = (pi/2) delta_j0 for every j < n, i.e. only if the weights integrate
+   * sqrt(1-x^2) x^j exactly for j < n (a weight of the wrong shape or scale breaks it).
+   * The normalisation row (28) of the assembled system, sum_k w_k phi_k = 1, must hold
+   * the same weights: sum_k w_k = int sqrt(1-x^2) = pi/2. */
+  for (size_t n = 2; n <= 64; n = 2 * n + 1) {
+    ic_disc d;
+    double worst = INFINITY, wsum = NAN;
+    if (ic_disc_init(&d, &ic_disc_paper, n) == IC_OK) {
+      double *x = calloc(d.m, sizeof *x), *M0 = malloc(d.m * d.m * sizeof *M0), *b = malloc(d.m * sizeof *b);
+      if (x && M0 && b && d.type->constant_part(&d, M0, b) == IC_OK) {
+        worst = 0, wsum = 0;
+        for (size_t k = 0; k < n; k++) x[k] = 1.0, wsum += M0[(n + 1) + k * d.m];
+        for (int i = 0; i <= 200; i++) {
+          double s = -1 + i / 100.0, e = fabs(d.type->pressure(&d, x, s) - sqrt(fmax(0, 1 - s * s)));
+          if (e > worst) worst = e;
+        }
+      }
+      free(x), free(M0), free(b);
+      ic_disc_release(&d);
     }
-    tap_rel(sum0, M_PI / 2, 1e-14, "sum w_k = int sqrt(1-x^2) = pi/2");
-    tap_rel(sum2, M_PI / 8, 1e-14, "sum w_k x_k^2 = pi/8");
-    tap_rel(sum4, M_PI / 16, 1e-14, "sum w_k x_k^4 = pi/16");
+    tap_ok(worst <= 1e-13, "paper n = %zu: its weights interpolate phi = 1 to p* = sqrt(1-s^2) to %.1e", n, worst);
+    tap_rel(wsum, M_PI / 2, 1e-14, "paper: the weights of its row (28) sum to int sqrt(1-x^2) = pi/2");
   }
   /* Hertz: beta0 = 0 is exact for every scheme at every n (the enriched one
    * to its rounding level: rcond ~1e-11 at n = 31, the edge functions being

@@ -6,8 +6,9 @@
  * ROUNDS times and compares every named value and the pressure at 201 points, bit for bit
  * (memcmp of the doubles), with a reference solved alone in the main thread before any
  * thread existed.  The scenes cover the simplified problem (nondimensional, spectral and
- * paper's scheme), the full problem by KINSOL (sine and table micro-geometry, so the GSL
- * quadrature runs in both threads) and by Brent, and the Winkler scheme.
+ * paper's scheme), the full problem by KINSOL (enriched scheme; sine and table
+ * micro-geometry, so the GSL quadrature runs in both threads) and by Brent (spectral
+ * scheme), and the Winkler scheme; each case names its scheme and checks that it ran.
  *
  * Environment: srcdir (the source top directory) for the table files; without it the table
  * scene is skipped.
@@ -40,37 +41,39 @@ typedef struct {
   double pressure[NPRESSURE];
   size_t nwarnings;
   char msg[256];
+  char method[32];
 } snapshot;
 
 typedef struct {
   const char *name;
   const char *text; /* scene text; a "%s" is replaced by the table directory */
   int needs_tables;
+  const char *method; /* the scheme that must run (ic_result_method), as the name says */
 } scene_case;
 
 static const scene_case cases[] = {
-    {"full problem, KINSOL, sine micro-geometry (default scene)",
+    {"full problem, KINSOL, enriched, sine micro-geometry (default scene)",
      "[material]\nE = 210e9\nnu = 0.3\n[punch]\nR = 0.01\n[load]\nP = 1e5\n[surface]\n"
      "profile = sine\namplitude = 1e-6\nperiod = 1e-5\nH = 1e-4\nshape = sine\ndecay = linear\n",
-     0},
+     0, "enriched"},
     {"simplified problem, spectral, alpha0 = 0.5 beta0 = 2",
-     "[model]\nalpha0 = 0.5\nbeta0 = 2\n[solver]\ntol = 1e-10\n", 0},
-    {"full problem, KINSOL, table micro-geometry, sinh decay",
+     "[model]\nalpha0 = 0.5\nbeta0 = 2\n[solver]\nmethod = spectral\ntol = 1e-10\n", 0, "spectral"},
+    {"full problem, KINSOL, enriched, table micro-geometry, sinh decay",
      "[material]\nE = 210e9\nnu = 0.3\n[punch]\nR = 0.01\n[load]\nP = 3e5\n[surface]\n"
      "profile = table\ntable = %s/prof.tab\nH = 1e-4\nshape = table\nshape_table = %s/shape.tab\n"
      "decay = sinh\ndecay_gamma = 1e4\n",
-     1},
+     1, "enriched"},
     {"simplified problem, paper's scheme n = 255",
-     "[model]\nalpha0 = 0.2\nbeta0 = 5\n[solver]\nmethod = paper\nn = 255\n", 0},
-    {"full problem, Brent bracket, triangle/sawtooth micro-geometry",
+     "[model]\nalpha0 = 0.2\nbeta0 = 5\n[solver]\nmethod = paper\nn = 255\n", 0, "paper"},
+    {"full problem, Brent bracket, spectral, triangle/sawtooth micro-geometry",
      "[material]\nE = 70e9\nnu = 0.33\n[punch]\nR = 0.05\n[load]\nP = 2e4\n[surface]\n"
      "profile = triangle\namplitude = 5e-7\nperiod = 1e-5\nH = 5e-5\nshape = sawtooth\n"
      "decay = quadratic\n[solver]\nnonlinear = bracket\n",
-     0},
+     0, "spectral"},
     {"full problem, KINSOL, Winkler layer",
      "[material]\nmu = 80e9\nnu = 0.3\n[punch]\nR = 0.01\n[load]\nP = 1e5\n[layer]\nt = 0\n"
      "k = 1e15\n",
-     0},
+     0, "winkler"},
 };
 #define NCASES (sizeof cases / sizeof *cases)
 
@@ -99,6 +102,7 @@ static void take(const scene_case *c, snapshot *out) {
   out->status = st;
   if (r) {
     snprintf(out->msg, sizeof out->msg, "%s", ic_result_message(r));
+    snprintf(out->method, sizeof out->method, "%s", ic_result_method(r));
     if (st == IC_OK) {
       for (size_t i = 0; i < NVALUES; i++)
         out->present[i] = ic_result_get(r, value_names[i], &out->value[i]) == IC_OK;
@@ -131,6 +135,10 @@ static int same(const snapshot *a, const snapshot *b, char *why, size_t len) {
     }
   if (a->nwarnings != b->nwarnings) {
     snprintf(why, len, "%zu vs %zu warnings", a->nwarnings, b->nwarnings);
+    return 0;
+  }
+  if (strcmp(a->method, b->method) != 0) {
+    snprintf(why, len, "method %s vs %s", a->method, b->method);
     return 0;
   }
   if (strcmp(a->msg, b->msg) != 0) {
@@ -204,8 +212,10 @@ int main(void) {
     if (cases[i].needs_tables && !table_dir[0]) continue;
     take(&cases[i], &reference[i]);
     have_case[i] = 1;
-    tap_ok(reference[i].status == IC_OK, "alone: [%s] solves (status %d%s%s)", cases[i].name,
-           reference[i].status, reference[i].msg[0] ? ": " : "", reference[i].msg);
+    tap_ok(reference[i].status == IC_OK && !strcmp(reference[i].method, cases[i].method),
+           "alone: [%s] solves (status %d%s%s) with the %s scheme (want %s)", cases[i].name,
+           reference[i].status, reference[i].msg[0] ? ": " : "", reference[i].msg,
+           reference[i].method, cases[i].method);
     /* and again alone: the library is deterministic in one thread to begin with */
     snapshot again;
     char why[512] = "";
