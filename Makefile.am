@@ -67,7 +67,7 @@ src_impcontact_LDADD = libimpcontact.la
 TEST_LIBS = libimpcontact.la $(SUNDIALS_LIBS) $(UMFPACK_LIBS) $(GSL_LIBS) -lm
 check_PROGRAMS = tests/test_microgeometry tests/test_winkler tests/test_schemes tests/test_full \
 	tests/test_checks tests/test_stress \
-	tests/test_threads tests/test_honesty tests/test_messages tests/test_batch
+	tests/test_threads tests/test_honesty tests/test_messages tests/test_batch tests/test_roundtrip
 tests_test_microgeometry_SOURCES = tests/test_microgeometry.c
 tests_test_microgeometry_LDFLAGS = -static
 tests_test_microgeometry_LDADD = $(TEST_LIBS)
@@ -99,6 +99,8 @@ tests_test_batch_SOURCES = tests/test_batch.c tests/tap.h
 tests_test_batch_CFLAGS = $(AM_CFLAGS) -pthread
 tests_test_batch_LDFLAGS = -static -pthread
 tests_test_batch_LDADD = $(TEST_LIBS)
+tests_test_roundtrip_SOURCES = tests/test_roundtrip.c tests/tap.h
+tests_test_roundtrip_LDADD = libimpcontact.la
 
 TESTS = $(check_PROGRAMS) tests/cli.sh tests/man.sh tests/bad-inputs.sh tests/install.sh tests/sweep.sh \
 	tests/fuzz-replay.sh tests/output.sh tests/premises.sh tests/terminal.sh \
