@@ -53,13 +53,31 @@ static double ref_lam(double alpha0, double beta0) {
  * relative for beta0 <= 5 (3e-13 at beta0 = 100); the API's n = 256 value
  * (ref_lam) is off by up to 5e-14 at beta0 = 5, too close to the enriched
  * scheme's 1e-12 rounding floor for a ratio test. */
-static double ref_fine(double alpha0, double beta0, double *p0) {
+static double ref_fine_solve(double alpha0, double beta0, double *p0) {
   double pa = NAN, pb = NAN;
   double la = lam_at(&ic_disc_spectral, 300, alpha0, beta0, &pa);
   double lb = lam_at(&ic_disc_spectral, 450, alpha0, beta0, &pb);
   double f = pow(1.5, 4) - 1;
   if (p0) *p0 = pb + (pb - pa) / f;
   return lb + (lb - la) / f;
+}
+
+/* ref_fine, each (alpha0, beta0) solved once: several sections use the same scenes. */
+static double ref_fine(double alpha0, double beta0, double *p0) {
+  static struct {
+    double a, b, lam, p0;
+  } memo[32];
+  static size_t used;
+  for (size_t i = 0; i < used; i++)
+    if (memo[i].a == alpha0 && memo[i].b == beta0) {
+      if (p0) *p0 = memo[i].p0;
+      return memo[i].lam;
+    }
+  double p = NAN, lam = ref_fine_solve(alpha0, beta0, &p);
+  if (used < sizeof memo / sizeof *memo) memo[used].a = alpha0, memo[used].b = beta0, memo[used].lam = lam,
+                                          memo[used++].p0 = p;
+  if (p0) *p0 = p;
+  return lam;
 }
 
 /* Solve alpha0, beta0 with extra [solver] lines; lam, its estimate, n and the scheme used. */
