@@ -64,7 +64,7 @@ static void round_trip(size_t s, const char *load, const char *nonlinear) {
   snprintf(a0buf, sizeof a0buf, "%.17g", get(f, "a0"));
   int sg = sf == IC_OK ? solve(scenes[s].text, "load.a0", a0buf, NULL, &g) : -1;
   if (sf != IC_OK || sg != IC_OK) {
-    tap_ok(0, "%s: full status %d (%s), simplified status %d (%s)", label, sf, ic_result_message(f), sg,
+    tap_ok(0, "%s: full status %d (%s), simplified status %d (%s)", label, sf, f ? ic_result_message(f) : "-", sg,
            g ? ic_result_message(g) : "-");
     ic_result_free(f), ic_result_free(g);
     return;

@@ -18,12 +18,14 @@
  * are separate cells, each expecting IC_ETOL and a message naming the needed n, the regime
  * and what to try.
  *
- * Cells left out as redundant (each a regime another cell covers): beta0 = 1e5 only at
- * alpha0 = 1e-4 (the library's regime "small alpha0") and 1e3 ("large beta0"): alpha0 =
- * 1e-3 .. 100 there all run the spectral scheme at the same n = 2048 in one of those two
- * regimes, with estimates within a factor 3 of each other; beta0 = 1e4 not at alpha0 = 10
- * and 100 (between 1 and 1e3, which agree in n and regime); the full cell P = 1e9,
- * H = 2.5e-6 only as a refusal (see main). */
+ * Cells left out as redundant (each a regime another cell covers; the solves at n = 2048
+ * cost some 4 s each and their references as much again): beta0 = 1e5 succeeds only at
+ * alpha0 = 1e-4 (the library's regime "small alpha0", n = 2048, the top of the ladder);
+ * alpha0 = 1e-3 .. 1e3 there all run the spectral scheme at the same n = 2048 with
+ * estimates within a factor 3 of each other, in that regime or in "large beta0", which the
+ * beta0 = 1e4 row runs at n = 710 and the refusal cell alpha0 = 1e3, beta0 = 1e5 names;
+ * beta0 = 1e4 not at alpha0 = 10 and 100 (between 1 and 1e3, which agree in n and regime);
+ * the full cell P = 1e9, H = 2.5e-6 only as a refusal (see main). */
 #include "config.h"
 
 #include <math.h>
@@ -51,6 +53,9 @@ static double get(const ic_result *r, const char *k) {
   if (r) ic_result_get(r, k, &v);
   return v;
 }
+
+static const char *method(const ic_result *r) { return r ? ic_result_method(r) : "-"; }
+static const char *message(const ic_result *r) { return r ? ic_result_message(r) : "(no result)"; }
 
 /* The auto rule's choice for these parameters (doc/theory.md, solver.method = auto). */
 static const char *auto_scheme(double alpha0, double beta0) {
@@ -102,10 +107,10 @@ static void cell(const char *label, const char *text, const char **sets, const c
   double v = get(r, q), est = get(r, qest), n = get(r, "n"), t = get(r, "time_s");
   /* the full problem picks its scheme at the start of the load iteration: either is right */
   const char *want = text ? auto_scheme(get(r, "alpha0"), get(r, "beta0"))
-                          : !strcmp(ic_result_method(r), "enriched") ? "enriched" : "spectral";
-  if (st != IC_OK || strcmp(ic_result_method(r), want)) {
+                          : !strcmp(method(r), "enriched") ? "enriched" : "spectral";
+  if (st != IC_OK || strcmp(method(r), want)) {
     tap_ok(0, "%s: expected to succeed with the %s scheme: status %d (%s), scheme %s", label, want, st,
-           ic_result_message(r), st == IC_OK ? ic_result_method(r) : "-");
+           message(r), method(r));
     ic_result_free(r);
     return;
   }
@@ -143,7 +148,7 @@ static void cell(const char *label, const char *text, const char **sets, const c
 static void refused(const char *label, const char *text, const char **sets, const char *regime) {
   ic_result *r;
   int st = solve(text, sets, &r);
-  const char *m = ic_result_message(r);
+  const char *m = message(r);
   tap_ok(st == IC_ETOL && strstr(m, "needs n >= ") && strstr(m, regime) &&
              strstr(m, "try a larger solver.n_max"),
          "%s: refused (status %d, want %d) naming the n needed, '%s' and what to try: %s", label, st, IC_ETOL,
@@ -158,7 +163,7 @@ int main(void) {
   for (size_t i = 0; i < 8; i++)
     for (size_t j = 0; j < 6; j++) {
       double a = alphas[i], b = betas[j];
-      if (b == 1e5 && a != 1e-4 && a != 1000) continue;
+      if (b == 1e5 && a != 1e-4) continue;
       if (b == 1e4 && (a == 10 || a == 100)) continue;
       snprintf(text, sizeof text, "[model]\nalpha0 = %g\nbeta0 = %g\n", a, b);
       snprintf(label, sizeof label, "alpha0 = %g, beta0 = %g", a, b);
