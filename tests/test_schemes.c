@@ -119,7 +119,7 @@ int main(void) {
   for (size_t n = 2; n <= 64; n = 2 * n + 1) {
     ic_disc d;
     double worst = INFINITY, wsum = NAN;
-    if (ic_disc_init(&d, &ic_disc_paper, n) == IC_OK) {
+    if (ic_disc_init(&d, &ic_disc_paper, n, ic_punch_cylinder()) == IC_OK) {
       double *x = calloc(d.m, sizeof *x), *M0 = malloc(d.m * d.m * sizeof *M0), *b = malloc(d.m * sizeof *b);
       if (x && M0 && b && d.type->constant_part(&d, M0, b) == IC_OK) {
         worst = 0, wsum = 0;
