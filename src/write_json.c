@@ -217,13 +217,13 @@ static void write_convergence(FILE *f, const ic_convergence_table *t) {
     ic_json_string(f, r->method);
     fprintf(f, ", \"n\": %zu, \"value\": ", r->n);
     num(f, r->value);
-    /* an estimate the solve did not give stays "nan", as it always was */
+    /* an estimate the solve did not give is null (JSON has no NaN) */
     fputs(", \"estimate\": ", f);
-    ic_put_number(f, r->estimate, 6, "nan");
+    ic_put_number(f, r->estimate, 6, "null");
     fputs(", \"error\": ", f);
-    ic_put_number(f, r->error, 6, "nan");
+    ic_put_number(f, r->error, 6, "null");
     fputs(", \"time_s\": ", f);
-    ic_put_number(f, r->time, 6, "nan");
+    ic_put_number(f, r->time, 6, "null");
     fprintf(f, "}%s\n", i + 1 < t->nrows ? "," : "");
   }
   fputs(" ]}\n", f);
