@@ -443,7 +443,7 @@ static double *parse_list(const char *list, size_t *count, char *why, size_t why
     double x = strtod(t, &e);
     while (isspace((unsigned char)*e)) e++;
     if (e == t || *e || !isfinite(x) || strpbrk(t, "xXpP")) {
-      snprintf(why, whylen, "'%s' is not a decimal number (expected a,b,c or start:stop:count[:log])", t);
+      snprintf(why, whylen, "'%.200s' is not a decimal number (expected a,b,c or start:stop:count[:log])", t);
       free(v);
       return NULL;
     }
