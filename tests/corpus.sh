@@ -10,9 +10,12 @@
 # convergence table's last column).  On the platform that recorded the corpus
 # (tests/corpus/expected/PLATFORM: the architecture and the versions of the compiler,
 # SUNDIALS, SuiteSparse and GSL) every other number must agree to the last printed digit
-# or within 1e-14 relative (a changed summation order); elsewhere, where the libraries
-# themselves move the last digits, with the tolerance of tests/docs-check.sh.  Integers
-# (n, iteration counts), words and messages must match exactly everywhere.
+# or within 1e-14 relative (a changed summation order).  Elsewhere the libraries
+# themselves move the last digits (Debian 13 against 12: answers by about 1e-13, error
+# estimates and rcond, which are differences of close numbers, in their fifth digit):
+# values within 1e-11, figures (estimates, errors and rcond, by their column or JSON
+# member, and numbers printed to three digits or fewer) within 25 %, both below 5e-12
+# equal.  Integers (n, iteration counts), words and messages must match exactly everywhere.
 #
 # Environment: IMPCONTACT (the program), srcdir (the source tree).
 set -u
@@ -80,32 +83,48 @@ same() { # EXPECTED GOT STRICT
       return n
     }
     function sig(t,   m) { m = t; sub(/[eE].*/, "", m); gsub(/[^0-9]/, "", m); sub(/^0+/, "", m); return length(m) }
+    function isnum(t) { return t ~ /^[-+]?[0-9]+([.][0-9]*)?([eE][-+]?[0-9]+)?$/ }
+    # Do two printed numbers agree?  Integers exactly; else to 1e-14 (a changed summation
+    # order), and off the recording platform: errors at the rounding level, and figures
+    # (estimates, errors, rcond: fig) within 25 %, values within 1e-11.
+    function agree(p, q, fig,   u, v, au, av, d, m) {
+      if (p == q) return 1
+      if (p !~ /[.eE]/ || q !~ /[.eE]/) return 0
+      u = p + 0; v = q + 0; au = u < 0 ? -u : u; av = v < 0 ? -v : v
+      d = au > av ? au - av : av - au; m = au > av ? au : av
+      if (u * v > 0 && d <= 1e-14 * m) return 1
+      if (strict) return 0
+      if (au < 5e-12 && av < 5e-12) return 1
+      if (u * v <= 0) return 0
+      return fig ? d <= 0.25 * m : d <= 1e-11 * m
+    }
+    function fail(l, x, y) { print "# line " l ": " x " expected, " y " got"; print "# - " a[l]; print "# + " b[l]; exit 1 }
     FNR == NR { a[FNR] = $0; na = FNR; next }
     { b[FNR] = $0; nb = FNR }
     END {
       if (na != nb) { print "# " na " lines expected, " nb " got"; exit 1 }
       for (l = 1; l <= na; l++) {
+        if (a[l] ~ /\t/) { # a table row: the column header names the figures
+          nx = split(a[l], x, "\t"); ny = split(b[l], y, "\t")
+          if (!isnum(x[1]) && x[1] != "NA") { hdr = 1; for (i = 1; i <= nx; i++) if (isnum(x[i])) hdr = 0; if (hdr) { nh = nx; for (i = 1; i <= nx; i++) h[i] = x[i] } }
+          if (a[l] == b[l]) continue
+          if (nx != ny) fail(l, nx " columns", ny)
+          for (i = 1; i <= nx; i++)
+            if (x[i] != y[i] && !(isnum(x[i]) && isnum(y[i]) && agree(x[i], y[i], i <= nh && h[i] ~ /estimate|rcond|error/))) fail(l, x[i], y[i])
+          continue
+        }
         if (a[l] == b[l]) continue
         nx = split_nums(a[l], x); ny = split_nums(b[l], y)
-        if (nx != ny) { print "# line " l ": " a[l] " | " b[l]; exit 1 }
+        if (nx != ny) fail(l, "(" nx " tokens)", "(" ny ")")
         est = 0
         for (i = 1; i <= nx; i++) {
           if (substr(x[i], 1, 1) == "T") { if (x[i] ~ /error_estimate|estimate/) est = 1; fig = est || x[i] ~ /rcond/ }
           if (x[i] == y[i]) continue
-          bad = 1
-          if (substr(x[i], 1, 1) == "N" && substr(y[i], 1, 1) == "N") {
-            p = substr(x[i], 2); q = substr(y[i], 2)
-            if (p ~ /[.eE]/ && q ~ /[.eE]/) {
-              u = p + 0; v = q + 0; au = u < 0 ? -u : u; av = v < 0 ? -v : v
-              d = au > av ? au - av : av - au; m = au > av ? au : av
-              if (u * v > 0 && d <= 1e-14 * m) bad = 0
-              else if (!strict) {
-                if (au < 5e-12 && av < 5e-12) bad = 0
-                else if (u * v > 0 && (((sig(p) <= 2 && sig(q) <= 2) || fig) ? d <= 0.2 * m : d <= 1e-11 * m)) bad = 0
-              }
-            }
-          }
-          if (bad) { print "# line " l ": " x[i] " expected, " y[i] " got"; print "# - " a[l]; print "# + " b[l]; exit 1 }
+          tx = x[i]; ty = y[i]; gsub(/  +/, " ", tx); gsub(/  +/, " ", ty) # a column padded to its width
+          if (substr(x[i], 1, 1) == "T" && tx == ty) continue
+          if (substr(x[i], 1, 1) != "N" || substr(y[i], 1, 1) != "N") fail(l, x[i], y[i])
+          p = substr(x[i], 2); q = substr(y[i], 2)
+          if (!agree(p, q, fig || (sig(p) <= 3 && sig(q) <= 3))) fail(l, p, q)
         }
       }
     }' "$1" "$2"
