@@ -18,6 +18,7 @@
 #include <stdlib.h>
 #include <string.h>
 #include <sys/stat.h>
+#include <time.h>
 #include <unistd.h>
 
 #include "cli.h"
@@ -270,12 +271,21 @@ int output_write(const output *o, const char *buf, size_t len) {
   return o->kind == OUT_DIRECT ? output_write_direct(o, buf, len) : output_replace(o, buf, len);
 }
 
-/* A pipe's reader, if any, gets end-of-file rather than waiting for a writer
- * that never comes (as it would after `cmd > fifo`). */
+/* A pipe's reader gets end-of-file rather than waiting for a writer that never comes
+ * (as it would after `cmd > fifo`).  A reader started just before us may not have opened
+ * its end yet (the open then fails with ENXIO): it is given a second to do so, which a
+ * fast failure would otherwise beat (seen under load in make distcheck). */
 void output_abandon(output *o) {
   if (o->kind == OUT_DIRECT && S_ISFIFO(o->st.st_mode)) {
-    int fd = open(o->target, O_WRONLY | O_NONBLOCK | O_NOCTTY);
-    if (fd >= 0) close(fd);
+    for (int tries = 0; tries < 100; tries++) {
+      int fd = open(o->target, O_WRONLY | O_NONBLOCK | O_NOCTTY);
+      if (fd >= 0) {
+        close(fd);
+        break;
+      }
+      if (errno != ENXIO) break;
+      nanosleep(&(struct timespec){.tv_nsec = 10000000}, NULL); /* 10 ms */
+    }
   }
   free(o->target);
   o->target = NULL;
