@@ -110,7 +110,8 @@ static int solve_level(ic_result *r, ic_level *L, ic_level_values *v) {
   int st;
   if (p->problem == IC_PROBLEM_SIMPLIFIED) {
     double coef = p->model == IC_MODEL_WINKLER ? p->kappa : p->beta0;
-    st = ic_level_solve_linear(L, coef, p->alpha0);
+    /* a plane boundary (a punch other than the cylinder): coef = 0, any alpha0 */
+    st = ic_level_solve_linear(L, coef, p->model == IC_MODEL_HERTZ ? 1.0 : p->alpha0);
     if (st) return st;
     v->lam = L->x[L->m - 1];
     v->rho = 1.0;

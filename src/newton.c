@@ -14,6 +14,9 @@
  *
  *   J = [ A(:, 0..m-2) | lam'(rho) A(:, m-1) + (dcoef/drho K + coef dK/dalpha dalpha/drho) x ],
  *
+ * plus lam(rho) dcol in the last column for a punch that is not scale-free, whose lam column
+ * follows rho (dcol its derivative: ic_level_follow_rho, solver.c).
+ *
  * applied exactly by jtimes (the matrices are assembled anyway).  The
  * preconditioner is J without the alpha0/beta0 coupling of the last column,
  * i.e. the dense block A(rho) with its lam column scaled by lam'(rho), factored by
@@ -72,6 +75,8 @@ static void expand(const ic_level *L, const double *u, double *x) {
 static int assemble_at(full_data *fd, double rho, int want_dK) {
   ic_level *L = fd->L;
   if (!(rho > 0) || !isfinite(rho)) return 1; /* recoverable: KINSOL backtracks */
+  int st = ic_level_follow_rho(L, rho);
+  if (st) return st == IC_ENOCONV ? 1 : -1;
   return ic_level_kernel(L, alpha_of(&fd->sc, rho), want_dK) ? -1 : 0;
 }
 
@@ -120,6 +125,10 @@ static int full_jtimes(N_Vector vv, N_Vector Jv, N_Vector uu, ic_sunbool *new_u,
     for (size_t i = 0; i < m; i++)
       jv[i] += (c0[i] + coef * ck[i]) * vj + (dcoef * ck[i] + coef * dalpha * cd[i]) * xr;
   }
+  if (L->dcol) {
+    double w = lam_of(L, rho) * v[m - 1];
+    for (size_t i = 0; i < m; i++) jv[i] += L->dcol[i] * w;
+  }
   return 0;
 }
 
@@ -135,6 +144,8 @@ static int full_psetup(N_Vector uu, N_Vector us, N_Vector ff, N_Vector fs, void 
   for (size_t k = 0; k < m * m; k++) L->A[k] = L->M0[k] + coef * L->K[k];
   double dlam = dlam_of(L, rho);
   for (size_t i = 0; i < m; i++) L->A[i + (m - 1) * m] *= dlam;
+  if (L->dcol)
+    for (size_t i = 0; i < m; i++) L->A[i + (m - 1) * m] += lam_of(L, rho) * L->dcol[i];
   st = ic_lu_factor(L->lu, L->A, &L->rcond);
   return st == IC_OK ? 0 : (st == IC_ESING ? 1 : -1);
 }
@@ -300,7 +311,8 @@ static int solve_kinsol(ic_level *L, const ic_scaling *sc, double *rho_io,
   if (SUNContext_Create(IC_SUN_COMM_NULL, &ctx) != 0) return IC_ENOMEM;
   /* Initial pressure: the linear solve at the start width. */
   double rho = *rho_io;
-  int st = ic_level_solve_linear(L, coef_of(sc, rho), alpha_of(sc, rho));
+  int st = ic_level_follow_rho(L, rho);
+  if (st == IC_OK) st = ic_level_solve_linear(L, coef_of(sc, rho), alpha_of(sc, rho));
   if (st == IC_OK) st = kinsol_run(&fd, ctx, &rho, stats);
   if (st == IC_ENOCONV && stats->fnorm < 1e-6 && rho > 0) {
     /* Stalled at the residual's rounding floor (stiff scenes: the kernel terms
@@ -332,7 +344,8 @@ static int solve_kinsol(ic_level *L, const ic_scaling *sc, double *rho_io,
       s2.Chat = sc->Chat * pow(sigma, sc->cpow);
       fd.sc = s2;
       double r = rho;
-      if (steps == 0) st = ic_level_solve_linear(L, coef_of(&s2, r), alpha_of(&s2, r));
+      if (steps == 0 && !(st = ic_level_follow_rho(L, r)))
+        st = ic_level_solve_linear(L, coef_of(&s2, r), alpha_of(&s2, r));
       if (st == IC_OK) st = kinsol_run(&fd, ctx, &r, stats);
       steps++;
       if (st == IC_OK) {
@@ -363,7 +376,9 @@ typedef struct {
 static double bracket_f(double rho, void *p) {
   bracket_data *bd = p;
   if (bd->status) return NAN;
-  bd->status = ic_level_solve_linear(bd->L, coef_of(bd->sc, rho), alpha_of(bd->sc, rho));
+  bd->status = ic_level_follow_rho(bd->L, rho);
+  if (!bd->status)
+    bd->status = ic_level_solve_linear(bd->L, coef_of(bd->sc, rho), alpha_of(bd->sc, rho));
   if (bd->status) return NAN;
   return bd->L->x[bd->L->m - 1] - lam_of(bd->L, rho);
 }
@@ -434,6 +449,10 @@ static int solve_bracket(ic_level *L, const ic_scaling *sc, double *rho_io,
 
 int ic_level_solve_full(ic_level *L, const ic_scaling *sc, int use_bracket, double *rho_io,
                         ic_nonlinear_stats *stats, char *msg, size_t msglen) {
-  return use_bracket ? solve_bracket(L, sc, rho_io, stats, msg, msglen)
-                     : solve_kinsol(L, sc, rho_io, stats, msg, msglen);
+  int st = use_bracket ? solve_bracket(L, sc, rho_io, stats, msg, msglen)
+                       : solve_kinsol(L, sc, rho_io, stats, msg, msglen);
+  /* the level's punch and lam column at the answer, for the pressure and the gap check */
+  if (st == IC_OK && L->dcol && (st = ic_level_follow_rho(L, *rho_io)) != IC_OK)
+    snprintf(msg, msglen, "the contact half-width left the range the punch allows");
+  return st;
 }

@@ -71,7 +71,7 @@ static int solve_discrete(ic_result *r) {
 /* a0, P, p_max in physical units, and the Hertz values beside them. */
 static void finish_values(ic_result *r) {
   const ic_plan *p = r->plan;
-  if (p->problem == IC_PROBLEM_FULL) {
+  if (p->problem == IC_PROBLEM_FULL && p->model != IC_MODEL_HERTZ) {
     r->alpha0 = p->scaling.Ahat / r->rho;
     if (p->model == IC_MODEL_WINKLER)
       r->kappa = p->scaling.Chat / r->rho;
@@ -141,7 +141,7 @@ int ic_plan_execute(const ic_plan *p, const ic_hint *hint, ic_result **out) {
   r->time_microgeometry_s = p->time_microgeometry_s;
   r->scheme = p->ncandidates ? p->candidates[0] : NULL;
   int st = IC_OK;
-  if (p->model == IC_MODEL_HERTZ)
+  if (p->model == IC_MODEL_HERTZ && ic_punch_is_cylinder(&p->punch))
     closed_form(r);
   else
     st = solve_discrete(r);

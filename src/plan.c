@@ -24,6 +24,7 @@
 typedef struct {
   const ic_scene *sc;
   int user_model, user_a0, user_P, user_layer, user_mu, user_E, user_surface, user_physical;
+  int punch_profile; /* punch.profile as set (IC_PUNCH_*) */
 } ctx;
 
 static int in_section(ic_key k, const char *sec) {
@@ -41,6 +42,7 @@ static int superseded(const ctx *c, ic_key k) {
   if (in_section(k, "surface") && c->user_layer) return 1;
   if (k == IC_K_MATERIAL_E && c->user_mu) return 1;
   if (k == IC_K_MATERIAL_MU && c->user_E) return 1;
+  if (k == IC_K_PUNCH_R && c->punch_profile == IC_PUNCH_POWER) return 1; /* the default R */
   return 0;
 }
 
@@ -199,6 +201,47 @@ static int model_keys(const ctx *c, ic_plan *p, char *msg, size_t len) {
   return IC_OK;
 }
 
+/* The keys punch.profile needs (into m). */
+static void punch_missing(const ctx *c, missing_set *m) {
+  switch (c->punch_profile) {
+  case IC_PUNCH_POWER:
+    if (!active(c, IC_K_PUNCH_EXPONENT)) miss(m, IC_K_PUNCH_EXPONENT, "profile = power needs its exponent");
+    if (!active(c, IC_K_PUNCH_COEFFICIENT))
+      miss(m, IC_K_PUNCH_COEFFICIENT, "profile = power needs its coefficient");
+    break;
+  case IC_PUNCH_FLAT:
+    if (!active(c, IC_K_PUNCH_FLAT_HALFWIDTH))
+      miss(m, IC_K_PUNCH_FLAT_HALFWIDTH, "profile = flat needs the half-width of its flat");
+    if (!active(c, IC_K_PUNCH_R)) miss(m, IC_K_PUNCH_R, "profile = flat needs its corner radius R");
+    break;
+  default:
+    if (!active(c, IC_K_PUNCH_R)) miss(m, IC_K_PUNCH_R, "the cylinder radius is needed in physical units");
+  }
+}
+
+/* [punch]: the shape (punch.h).  p->R is the cylinder's radius or the flat's corner radius,
+ * NAN for a power law (the checks that compare a0 with R then stay silent). */
+static int punch_keys(const ctx *c, ic_plan *p, char *msg, size_t len) {
+  const ic_scene *sc = c->sc;
+  if (active(c, IC_K_PUNCH_TILT) && ic_scene_num(sc, IC_K_PUNCH_TILT) != 0)
+    return ic_scene_fail(sc, msg, len, IC_K_PUNCH_TILT,
+                         "a tilted punch (two unknown contact ends) is not yet supported");
+  p->R = c->punch_profile == IC_PUNCH_POWER ? NAN : ic_scene_num(sc, IC_K_PUNCH_R);
+  switch (c->punch_profile) {
+  case IC_PUNCH_POWER: {
+    double k = ic_scene_num(sc, IC_K_PUNCH_EXPONENT);
+    if (k < 1)
+      return ic_scene_fail(sc, msg, len, IC_K_PUNCH_EXPONENT,
+                           "an exponent below 1 (a slope infinite at the apex) is not supported");
+    p->punch = ic_punch_power(ic_scene_num(sc, IC_K_PUNCH_COEFFICIENT), k);
+    break;
+  }
+  case IC_PUNCH_FLAT: p->punch = ic_punch_flat(ic_scene_num(sc, IC_K_PUNCH_FLAT_HALFWIDTH), p->R); break;
+  default: p->punch = ic_punch_cylinder_of_radius(p->R);
+  }
+  return IC_OK;
+}
+
 /* [material], [punch], [load]: the physical problem's solid, cylinder and load. */
 static int material_and_load(const ctx *c, ic_plan *p, char *msg, size_t len) {
   const ic_scene *sc = c->sc;
@@ -208,7 +251,7 @@ static int material_and_load(const ctx *c, ic_plan *p, char *msg, size_t len) {
   if (!active(c, IC_K_MATERIAL_NU)) miss(&m, IC_K_MATERIAL_NU, "Poisson's ratio is needed in physical units");
   if (!active(c, IC_K_MATERIAL_MU) && !active(c, IC_K_MATERIAL_E))
     miss(&m, IC_K_MATERIAL_E, "material.E or material.mu is needed");
-  if (!active(c, IC_K_PUNCH_R)) miss(&m, IC_K_PUNCH_R, "the cylinder radius is needed in physical units");
+  punch_missing(c, &m);
   if (!active(c, IC_K_LOAD_A0) && !active(c, IC_K_LOAD_P))
     miss(&m, IC_K_LOAD_P, "load.P (full problem) or load.a0 (simplified)");
   if (m.n) return report_missing(sc, msg, len, &m);
@@ -221,8 +264,8 @@ static int material_and_load(const ctx *c, ic_plan *p, char *msg, size_t len) {
     p->mu = p->E / (2.0 * (1.0 + p->nu));
   }
   p->lambda = 2.0 * p->mu * p->nu / (1.0 - 2.0 * p->nu);
-  p->R = ic_scene_num(sc, IC_K_PUNCH_R);
-  p->punch = ic_punch_cylinder_of_radius(p->R);
+  int st = punch_keys(c, p, msg, len);
+  if (st) return st;
   if (active(c, IC_K_LOAD_A0) && active(c, IC_K_LOAD_P))
     return conflict(sc, msg, len, IC_K_LOAD_P, IC_K_LOAD_A0,
                     "load.a0 prescribes the half-width (simplified problem), load.P the load "
@@ -231,11 +274,17 @@ static int material_and_load(const ctx *c, ic_plan *p, char *msg, size_t len) {
     p->problem = IC_PROBLEM_SIMPLIFIED;
     p->a0_given = ic_scene_num(sc, IC_K_LOAD_A0);
     p->a_H = p->a0_given;
+    if (c->punch_profile == IC_PUNCH_FLAT && !(p->a_H > ic_scene_num(sc, IC_K_PUNCH_FLAT_HALFWIDTH)))
+      return ic_scene_fail(sc, msg, len, IC_K_LOAD_A0,
+                           "the contact must be wider than the flat (punch.flat_halfwidth): a flat in "
+                           "complete contact has square-root singular edges, not yet supported");
   } else {
     p->problem = IC_PROBLEM_FULL;
     p->P = ic_scene_num(sc, IC_K_LOAD_P);
     p->a_H = ic_punch_width_from_load(&p->punch, p->mu, p->nu, p->P);
   }
+  /* rho = a0/a_H: what a punch that is not scale-free measures its width in */
+  if (!ic_punch_is_cylinder(&p->punch)) ic_punch_set_reference(&p->punch, p->a_H);
   return IC_OK;
 }
 
@@ -346,6 +395,12 @@ static int microgeometry(ic_plan *p, char *msg, size_t len) {
 /* alpha0, beta0 (eq. 23) or kappa of the physical scene, and the full problem's scaling in
  * rho = a0/a_H; a layer without shear stiffness (t = 0) is the Winkler model. */
 static void layer_parameters(ic_plan *p) {
+  if (p->physical && p->model == IC_MODEL_HERTZ && !ic_punch_is_cylinder(&p->punch)) {
+    /* the plane boundary of another punch is solved, not looked up: coef = 0 (the kernel's
+     * alpha0 = 1 is then immaterial) */
+    p->scaling = (ic_scaling){.Ahat = 1.0, .Chat = 0.0, .cpow = 1.0};
+    return;
+  }
   if (!p->physical || p->model == IC_MODEL_HERTZ) return;
   if (p->model == IC_MODEL_TWO_PARAMETER && !(p->t > 0)) p->model = IC_MODEL_WINKLER;
   if (p->model == IC_MODEL_TWO_PARAMETER) {
@@ -460,6 +515,8 @@ static void user_keys(ctx *c) {
   c->user_layer = ic_scene_user_set(sc, IC_K_LAYER_T) || ic_scene_user_set(sc, IC_K_LAYER_K);
   c->user_mu = ic_scene_user_set(sc, IC_K_MATERIAL_MU);
   c->user_E = ic_scene_user_set(sc, IC_K_MATERIAL_E);
+  c->punch_profile = sc->v[IC_K_PUNCH_PROFILE].origin != IC_ORIGIN_UNSET ? ic_scene_choice(sc, IC_K_PUNCH_PROFILE)
+                                                                          : IC_PUNCH_CYLINDER;
 }
 
 /* The scene's keys into p, then (unless numbers_only) the micro-geometry stage, the layer

@@ -1,4 +1,4 @@
-/* src/punch.c — the punch shapes; only the cylinder so far.
+/* src/punch.c — the punch shapes: cylinder, power law (wedge), flat with rounded corners.
  *
  * The cylinder of radius R, g(x) = x^2/(2R) (shallow: a0 << R), centred.  Its right-hand
  * side (mu a/((1-nu) P)) g'(a s) = mu a^2 s/((1-nu) P R) is, with the Hertz half-width of
@@ -16,6 +16,10 @@
 #include "config.h"
 
 #include <math.h>
+
+#include <gsl/gsl_errno.h>
+#include <gsl/gsl_integration.h>
+#include <gsl/gsl_min.h>
 
 #include "punch.h"
 
@@ -92,14 +96,15 @@ const ic_punch_type ic_punch_type_cylinder = {
     .plane_pressure = cyl_plane_pressure,
     .plane_pstar = cyl_plane_pstar,
     .plane_pstar_max = cyl_plane_pstar_max,
+    .scale_free = 1,
 };
 
-static const ic_punch cylinder_nondimensional = {&ic_punch_type_cylinder, {NAN}};
+static const ic_punch cylinder_nondimensional = {.type = &ic_punch_type_cylinder, .param = {NAN}, .rho = 1.0};
 
 const ic_punch *ic_punch_cylinder(void) { return &cylinder_nondimensional; }
 
 ic_punch ic_punch_cylinder_of_radius(double R) {
-  return (ic_punch){&ic_punch_type_cylinder, {R}};
+  return (ic_punch){.type = &ic_punch_type_cylinder, .param = {R}, .rho = 1.0};
 }
 
 double ic_punch_height(const ic_punch *pu, double x) { return pu->type->height(pu, x); }
@@ -132,4 +137,298 @@ double ic_punch_plane_pstar(const ic_punch *pu, double s) { return pu->type->pla
 
 double ic_punch_plane_pstar_max(const ic_punch *pu, double *s_at) {
   return pu->type->plane_pstar_max(pu, s_at);
+}
+
+int ic_punch_scale_free(const ic_punch *pu) { return pu->type->scale_free; }
+int ic_punch_is_cylinder(const ic_punch *pu) { return pu->type == &ic_punch_type_cylinder; }
+
+ic_punch ic_punch_at(const ic_punch *pu, double rho) {
+  ic_punch q = *pu;
+  q.rho = rho;
+  q.drho = 0;
+  if (q.type->at) q.type->at(&q);
+  return q;
+}
+
+ic_punch ic_punch_at_drho(const ic_punch *pu, double rho) {
+  ic_punch q = ic_punch_at(pu, rho);
+  q.drho = 1;
+  return q;
+}
+
+void ic_punch_set_reference(ic_punch *pu, double a_ref) {
+  pu->a_ref = a_ref;
+  *pu = ic_punch_at(pu, 1.0);
+}
+
+static double sgn(double x) { return (double)((x > 0) - (x < 0)); }
+
+/* ---- the plane-boundary pressure of any symmetric punch, by quadrature.
+ *
+ * The bounded solution of (1/pi) PV int p*(e)/(s-e) de = f(s) (lam = 1) is
+ *   p*(s) = (1/pi) sqrt(1-s^2) PV int f(t)/(sqrt(1-t^2) (t-s)) dt
+ * (Muskhelishvili; the consistency condition holds for odd f).  With f odd and t = sin th,
+ *   PV int = 2 PV int_0^{pi/2} sin th f(sin th) / (sin^2 th - s^2) d th,
+ * a Cauchy principal value at th_s = asin s that GSL's QAWC takes in the form
+ * g(th)/(th - th_s), g smooth where f is. */
+typedef struct {
+  const ic_punch *pu;
+  double s, th_s;
+} pv_data;
+
+static double pv_g(double th, void *v) {
+  const pv_data *d = v;
+  double st = sin(th), dth = th - d->th_s, den = st - d->s;
+  double ratio = fabs(dth) < 1e-12 ? 1.0 / cos(d->th_s) : dth / den;
+  return 2.0 * st * ic_punch_rhs(d->pu, st) * ratio / (st + d->s);
+}
+
+static double pv_g0(double th, void *v) {
+  const pv_data *d = v;
+  double st = sin(th);
+  return st > 0 ? 2.0 * ic_punch_rhs(d->pu, st) / st : 0.0;
+}
+
+static double plane_pstar_quadrature(const ic_punch *pu, double s) {
+  s = fabs(s);
+  if (!(s < 1)) return 0.0;
+  enum { LIMIT = 1000 };
+  gsl_integration_workspace *w = gsl_integration_workspace_alloc(LIMIT);
+  if (!w) return NAN;
+  pv_data d = {pu, s, asin(s)};
+  double I = NAN, err;
+  gsl_function F = {s > 0 ? pv_g : pv_g0, &d};
+  int st = s > 0 ? gsl_integration_qawc(&F, 0.0, M_PI / 2, d.th_s, 0.0, 1e-12, LIMIT, w, &I, &err)
+                 : gsl_integration_qags(&F, 0.0, M_PI / 2, 0.0, 1e-12, LIMIT, w, &I, &err);
+  gsl_integration_workspace_free(w);
+  if (st && st != GSL_EROUND) return NAN;
+  return sqrt(1.0 - s * s) * I / M_PI;
+}
+
+/* max of an even p* over [0, 1]: samples, then Brent around the best. */
+static double pstar_max_search(const ic_punch *pu, double *s_at) {
+  enum { SAMPLES = 400 };
+  double best = -INFINITY, sb = 0.0;
+  size_t ib = 0;
+  for (size_t i = 0; i < SAMPLES; i++) {
+    double s = (double)i / SAMPLES, p = ic_punch_plane_pstar(pu, s);
+    if (p > best) best = p, sb = s, ib = i;
+  }
+  if (ib > 0) {
+    double lo = sb - 1.0 / SAMPLES, hi = sb + 1.0 / SAMPLES;
+    for (int it = 0; it < 80 && hi - lo > 1e-13; it++) { /* golden section */
+      double m1 = hi - 0.6180339887498949 * (hi - lo), m2 = lo + 0.6180339887498949 * (hi - lo);
+      if (ic_punch_plane_pstar(pu, m1) > ic_punch_plane_pstar(pu, m2)) hi = m2;
+      else lo = m1;
+    }
+    double p = ic_punch_plane_pstar(pu, 0.5 * (lo + hi));
+    if (p > best) best = p, sb = 0.5 * (lo + hi);
+  }
+  if (s_at) *s_at = sb;
+  return best;
+}
+
+/* ---- power law g = A |x|^k (Steuermann; MATH §7): P = E* A k c_k a^k,
+ * c_k = sqrt(pi) Gamma((k+1)/2) / (2 Gamma(k/2 + 1)), E* = 2 mu/(1-nu).  Then
+ * (mu a/((1-nu) P)) g'(a s) = rho^k |s|^(k-1) sgn(s) / (2 c_k): f = |s|^(k-1) sgn(s)/(2 c_k),
+ * lam = rho^k, scale-free.  k = 2, A = 1/(2R) is the cylinder (c_2 = pi/4). */
+enum { POW_A = 0, POW_K, POW_CK };
+
+static double pow_height(const ic_punch *pu, double x) {
+  return pu->param[POW_A] * pow(fabs(x), pu->param[POW_K]);
+}
+static double pow_slope(const ic_punch *pu, double x) {
+  double k = pu->param[POW_K];
+  return pu->param[POW_A] * k * pow(fabs(x), k - 1.0) * sgn(x);
+}
+static double pow_rhs(const ic_punch *pu, double s) {
+  return pow(fabs(s), pu->param[POW_K] - 1.0) * sgn(s) / (2.0 * pu->param[POW_CK]);
+}
+static double pow_rhs_primitive(const ic_punch *pu, double s) {
+  double k = pu->param[POW_K];
+  return pow(fabs(s), k) / (2.0 * k * pu->param[POW_CK]);
+}
+static double pow_lam(const ic_punch *pu, double rho) { return pow(rho, pu->param[POW_K]); }
+static double pow_dlam(const ic_punch *pu, double rho) {
+  double k = pu->param[POW_K];
+  return k * pow(rho, k - 1.0);
+}
+static double pow_stiffness(const ic_punch *pu, double mu, double nu) { /* P / a^k */
+  return 2.0 * mu / (1.0 - nu) * pu->param[POW_A] * pu->param[POW_K] * pu->param[POW_CK];
+}
+static double pow_width_from_load(const ic_punch *pu, double mu, double nu, double P) {
+  return pow(P / pow_stiffness(pu, mu, nu), 1.0 / pu->param[POW_K]);
+}
+static double pow_load_from_width(const ic_punch *pu, double mu, double nu, double a) {
+  return pow_stiffness(pu, mu, nu) * pow(a, pu->param[POW_K]);
+}
+/* The wedge (k = 1): p* = (1/pi) arccosh(1/|s|), log-singular at the apex; the
+ * cylinder's k = 2 is Hertz; others by quadrature. */
+static double pow_plane_pstar(const ic_punch *pu, double s) {
+  double k = pu->param[POW_K], u = fabs(s);
+  if (!(u < 1)) return 0.0;
+  if (k == 1.0) return u > 0 ? acosh(1.0 / u) / M_PI : INFINITY;
+  if (k == 2.0) return (2.0 / M_PI) * sqrt(1.0 - u * u);
+  return plane_pstar_quadrature(pu, u);
+}
+static double pow_plane_pstar_max(const ic_punch *pu, double *s_at) {
+  if (pu->param[POW_K] == 1.0) {
+    if (s_at) *s_at = 0.0;
+    return INFINITY; /* the wedge's apex */
+  }
+  return pstar_max_search(pu, s_at);
+}
+static double pow_peak_pressure(const ic_punch *pu, double P, double a) {
+  return P / a * pow_plane_pstar_max(pu, NULL);
+}
+static double pow_plane_pressure(const ic_punch *pu, double P, double a, double x) {
+  return P / a * pow_plane_pstar(pu, x / a);
+}
+
+const ic_punch_type ic_punch_type_power = {
+    .name = "power",
+    .param_names = {"coefficient", "exponent"},
+    .symmetric = 1,
+    .scale_free = 1,
+    .height = pow_height,
+    .slope = pow_slope,
+    .rhs = pow_rhs,
+    .rhs_primitive = pow_rhs_primitive,
+    .lam = pow_lam,
+    .dlam = pow_dlam,
+    .width_from_load = pow_width_from_load,
+    .load_from_width = pow_load_from_width,
+    .peak_pressure = pow_peak_pressure,
+    .plane_pressure = pow_plane_pressure,
+    .plane_pstar = pow_plane_pstar,
+    .plane_pstar_max = pow_plane_pstar_max,
+};
+
+ic_punch ic_punch_power(double coefficient, double exponent) {
+  double k = exponent;
+  double ck = sqrt(M_PI) * exp(lgamma(0.5 * (k + 1.0)) - lgamma(0.5 * k + 1.0)) / 2.0;
+  if (k == 2.0) ck = M_PI / 4.0; /* bit for bit the cylinder's 2/pi */
+  if (k == 1.0) ck = 1.0;
+  ic_punch pu = {.type = &ic_punch_type_power, .param = {coefficient, k, ck}, .rho = 1.0};
+  return pu;
+}
+
+/* ---- flat of half-width b with rounded corners of radius R (Ciavarella, Hills & Monno
+ * 1998; MATH §7).  With q = b/a = sin(phi0) and h(q) = pi - 2 phi0 - sin(2 phi0),
+ * P_plane(a) = (E* a^2/(4R)) h(q) = mu a^2 h/(2R(1-nu)), and
+ *   f(s; a) = mu a g'(a s)/((1-nu) P_plane(a)) = 2 (|s| - q)_+ sgn(s) / h(q),
+ * which depends on a through q: in the full problem q = q_ref/rho, q_ref = b/a_ref, and
+ * lam(rho) = rho^2 h(q)/h(q_ref).  h'(q) = -4 sqrt(1 - q^2).  b = 0 is the cylinder. */
+enum { FLAT_R = 0, FLAT_B };
+enum { FC_Q = 0, FC_H, FC_DH, FC_DQ }; /* cache: q, h(q), h'(q), dq/drho at rho */
+
+static double flat_h(double q) { return M_PI - 2.0 * asin(q) - 2.0 * q * sqrt(1.0 - q * q); }
+
+static void flat_at(ic_punch *pu) {
+  double q = pu->param[FLAT_B] / (pu->a_ref * pu->rho);
+  pu->cache[FC_Q] = q;
+  pu->cache[FC_H] = q < 1 ? flat_h(q) : NAN;
+  pu->cache[FC_DH] = -4.0 * sqrt(1.0 - q * q);
+  pu->cache[FC_DQ] = -q / pu->rho;
+}
+
+static double flat_height(const ic_punch *pu, double x) {
+  double u = fmax(fabs(x) - pu->param[FLAT_B], 0.0);
+  return u * u / (2.0 * pu->param[FLAT_R]);
+}
+static double flat_slope(const ic_punch *pu, double x) {
+  return fmax(fabs(x) - pu->param[FLAT_B], 0.0) * sgn(x) / pu->param[FLAT_R];
+}
+static double flat_rhs(const ic_punch *pu, double s) {
+  const double *c = pu->cache;
+  double v = fmax(fabs(s) - c[FC_Q], 0.0), u = v * sgn(s), h = c[FC_H];
+  if (!pu->drho) return 2.0 * u / h;
+  double dfdq = -2.0 * (v > 0) * sgn(s) / h - 2.0 * u * c[FC_DH] / (h * h);
+  return c[FC_DQ] * dfdq;
+}
+static double flat_rhs_primitive(const ic_punch *pu, double s) {
+  const double *c = pu->cache;
+  double v = fmax(fabs(s) - c[FC_Q], 0.0), h = c[FC_H];
+  if (!pu->drho) return v * v / h;
+  return c[FC_DQ] * (-2.0 * v / h - v * v * c[FC_DH] / (h * h));
+}
+static double flat_lam(const ic_punch *pu, double rho) {
+  double qr = pu->param[FLAT_B] / pu->a_ref, q = qr / rho;
+  return rho * rho * flat_h(q) / flat_h(qr);
+}
+static double flat_dlam(const ic_punch *pu, double rho) {
+  double qr = pu->param[FLAT_B] / pu->a_ref, q = qr / rho;
+  return rho * (2.0 * flat_h(q) + 4.0 * q * sqrt(1.0 - q * q)) / flat_h(qr);
+}
+static double flat_load_from_width(const ic_punch *pu, double mu, double nu, double a) {
+  double b = pu->param[FLAT_B];
+  if (!(a > b)) return NAN;
+  return mu * a * a * flat_h(b / a) / (2.0 * pu->param[FLAT_R] * (1.0 - nu));
+}
+/* P_plane(a) grows from 0 at a = b: bisection to the last bit. */
+static double flat_width_from_load(const ic_punch *pu, double mu, double nu, double P) {
+  double b = pu->param[FLAT_B], lo = b, hi = b + sqrt(2.0 * P * pu->param[FLAT_R] * (1.0 - nu) / (M_PI * mu));
+  while (flat_load_from_width(pu, mu, nu, hi) < P) hi = b + 2.0 * (hi - b);
+  for (int it = 0; it < 200; it++) {
+    double mid = 0.5 * (lo + hi);
+    if (mid <= lo || mid >= hi) break;
+    if (flat_load_from_width(pu, mu, nu, mid) < P) lo = mid;
+    else hi = mid;
+  }
+  return 0.5 * (lo + hi);
+}
+/* Closed form of the plane-boundary pressure (the integral above done by hand), with
+ * c = sqrt(1-s^2), w0 = cos(phi0) = sqrt(1-q^2):
+ *   p* = (2/(pi h)) [(pi - 2 phi0) c + s ln|(c q/w0 + s)/(c q/w0 - s)| - q ln|(c + w0)/(c - w0)|],
+ * whose two logarithms cancel at |s| = q to (2/(pi h)) [(pi - 2 phi0) w0 + 2 q ln q]. */
+static double flat_pstar_q(double q, double s) {
+  s = fabs(s);
+  if (!(s < 1)) return 0.0;
+  double c = sqrt(1.0 - s * s), w0 = sqrt(1.0 - q * q), h = flat_h(q), phi0 = asin(q);
+  if (q == 0.0) return (2.0 / M_PI) * c;
+  if (s == q) return 2.0 / (M_PI * h) * ((M_PI - 2.0 * phi0) * w0 + 2.0 * q * log(q));
+  double t = c * q / w0;
+  return 2.0 / (M_PI * h) *
+         ((M_PI - 2.0 * phi0) * c + s * log(fabs((t + s) / (t - s))) - q * log(fabs((c + w0) / (c - w0))));
+}
+static double flat_plane_pstar(const ic_punch *pu, double s) {
+  return flat_pstar_q(pu->param[FLAT_B] / pu->a_ref, s);
+}
+static double flat_plane_pstar_max(const ic_punch *pu, double *s_at) { return pstar_max_search(pu, s_at); }
+static double flat_peak_pressure(const ic_punch *pu, double P, double a) {
+  ic_punch q = *pu;
+  ic_punch_set_reference(&q, a);
+  return P / a * flat_plane_pstar_max(&q, NULL);
+}
+static double flat_plane_pressure(const ic_punch *pu, double P, double a, double x) {
+  return P / a * flat_pstar_q(pu->param[FLAT_B] / a, x / a);
+}
+
+const ic_punch_type ic_punch_type_flat = {
+    .name = "flat",
+    .param_names = {"R", "flat_halfwidth"},
+    .symmetric = 1,
+    .scale_free = 0,
+    .height = flat_height,
+    .slope = flat_slope,
+    .rhs = flat_rhs,
+    .rhs_primitive = flat_rhs_primitive,
+    .lam = flat_lam,
+    .dlam = flat_dlam,
+    .width_from_load = flat_width_from_load,
+    .load_from_width = flat_load_from_width,
+    .peak_pressure = flat_peak_pressure,
+    .plane_pressure = flat_plane_pressure,
+    .plane_pstar = flat_plane_pstar,
+    .plane_pstar_max = flat_plane_pstar_max,
+    .at = flat_at,
+};
+
+ic_punch ic_punch_flat(double b, double R) {
+  return (ic_punch){.type = &ic_punch_type_flat, .param = {R, b}, .a_ref = NAN, .rho = 1.0};
+}
+
+int ic_punch_rho_ok(const ic_punch *pu, double rho) {
+  if (pu->type != &ic_punch_type_flat) return rho > 0;
+  return rho > 0 && pu->param[FLAT_B] < rho * pu->a_ref;
 }

@@ -16,12 +16,20 @@
  * unknown; in the full problem (load P given) lam = lam(rho), rho = a0/a_ref, where a_ref is
  * the plane-boundary width of the same load (width_from_load), so rho = 1 on a plane boundary.
  *
- * Only the cylinder exists so far (ic_punch_cylinder).  What the table is shaped for (MATH §7):
- * power-law punches (scale-free, lam = rho^k, a table of their own), flat punches with rounded
- * corners (not scale-free: f would depend on a0/b, which the schemes' constant lam column does
- * not carry yet), and tilted or asymmetric punches (symmetric = 0: the centre c becomes an
- * unknown fixed by the second end condition; no scheme solves for it yet, so ic_disc_init
- * refuses them).
+ * In general (MATH §7) the split is, with P_plane(a) the plane-boundary load of half-width a,
+ *
+ *   f(s; a) = mu a g'(a s) / ((1-nu) P_plane(a)),   lam = P_plane(a0) / P,
+ *
+ * so lam = 1 on a plane boundary, and in the full problem lam(rho) = P_plane(rho a_ref)/P.
+ * A power-law punch (cylinder, wedge, g = A |x|^k) is scale-free: f does not depend on a and
+ * lam = rho^k.  A flat punch with rounded corners is not: f depends on b/a0.  For such a punch
+ * the full problem's lam column follows rho; the level rebuilds it from ic_punch_at(rho) and
+ * its derivative from ic_punch_at_drho(rho) (solver.c: ic_level_follow_rho), through the
+ * scheme's own constant_part, so no scheme needs to know.
+ *
+ * Tilted or asymmetric punches (symmetric = 0: the centre c becomes an unknown fixed by the
+ * second end condition) fit the table, but no scheme solves for c yet, so ic_disc_init
+ * refuses them.
  */
 #ifndef IC_PUNCH_H
 #define IC_PUNCH_H
@@ -36,6 +44,7 @@ typedef struct {
   const char *name;
   const char *param_names[IC_PUNCH_MAX_PARAMS]; /* of ic_punch.param, in m or 1 */
   int symmetric;   /* g even about its lowest point: the contact is centred and p* even */
+  int scale_free;  /* f independent of a0 (lam carries all of rho); else see ic_punch_at */
   /* Shape, physical: height g(x) above the lowest point (m) and its slope g'(x). */
   double (*height)(const ic_punch *pu, double x);
   double (*slope)(const ic_punch *pu, double x);
@@ -57,6 +66,9 @@ typedef struct {
   double (*plane_pressure)(const ic_punch *pu, double P, double a, double x);
   double (*plane_pstar)(const ic_punch *pu, double s);
   double (*plane_pstar_max)(const ic_punch *pu, double *s_at);
+  /* Not scale-free only: the constants of f at pu->rho (cached in the copy: the schemes
+   * call rhs once per node), set by ic_punch_at. */
+  void (*at)(ic_punch *pu);
 } ic_punch_type;
 
 /* A punch: its table and its parameters (named by type->param_names).  Small and
@@ -64,15 +76,38 @@ typedef struct {
 struct ic_punch {
   const ic_punch_type *type;
   double param[IC_PUNCH_MAX_PARAMS];
+  /* Not scale-free punches: rho is measured in a_ref (m, the plane width of the load, or
+   * load.a0 in the simplified problem, where rho = 1); rhs and rhs_primitive are f and F at
+   * rho, or with drho = 1 their derivatives in rho.  cache: the type's constants at rho. */
+  double a_ref, rho;
+  int drho;
+  double cache[4];
 };
 
 extern const ic_punch_type ic_punch_type_cylinder; /* g = x^2/(2R): Hertz */
+extern const ic_punch_type ic_punch_type_power;    /* g = A |x|^k, k >= 1 (1: the wedge) */
+extern const ic_punch_type ic_punch_type_flat;     /* flat of half-width b, corners of radius R */
 
 /* The cylinder as the schemes and the nondimensional stages see it: its radius is
  * not needed there and is NAN, so a physical law asked of it answers NAN. */
 const ic_punch *ic_punch_cylinder(void);
 /* A cylinder of radius R (m), for the physical laws too. */
 ic_punch ic_punch_cylinder_of_radius(double R);
+
+/* g = coefficient |x|^exponent (exponent >= 1; 1 is the wedge g = |x| cot(alpha)). */
+ic_punch ic_punch_power(double coefficient, double exponent);
+/* g = 0 on |x| <= b, (|x| - b)^2/(2R) beyond (Ciavarella, Hills & Monno 1998). */
+ic_punch ic_punch_flat(double b, double R);
+/* The width rho is measured in (m): the plan sets it once a_H (its plane width) is known.
+ * NAN for a width the punch cannot be in incomplete contact at (flat: a_ref <= b). */
+void ic_punch_set_reference(ic_punch *pu, double a_ref);
+/* A copy evaluated at rho (f(s; rho a_ref)), or giving df/drho and dF/drho there. */
+ic_punch ic_punch_at(const ic_punch *pu, double rho);
+ic_punch ic_punch_at_drho(const ic_punch *pu, double rho);
+int ic_punch_scale_free(const ic_punch *pu);
+/* May the full problem's rho go there (flat: the contact stays wider than the flat)? */
+int ic_punch_rho_ok(const ic_punch *pu, double rho);
+int ic_punch_is_cylinder(const ic_punch *pu);
 
 double ic_punch_height(const ic_punch *pu, double x);
 double ic_punch_slope(const ic_punch *pu, double x);

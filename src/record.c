@@ -17,7 +17,7 @@ const char *ic_value_unit(const char *name) {
   } u[] = {{"a0", "m"},      {"a_H", "m"},       {"P", "N/m"},     {"P_H", "N/m"},
            {"p_max", "Pa"},  {"p_H_max", "Pa"},  {"t", "N/m"},     {"k", "Pa/m"},
            {"ell", "m"},     {"mu", "Pa"},       {"lambda", "Pa"}, {"E", "Pa"},
-           {"R", "m"}};
+           {"R", "m"},       {"a_plane", "m"},   {"p_plane_max", "Pa"}};
   for (size_t i = 0; i < sizeof u / sizeof *u; i++)
     if (!strcmp(u[i].name, name)) return u[i].unit;
   return "";

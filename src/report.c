@@ -20,6 +20,9 @@ static size_t collect(const ic_result *r, named *out) {
   int phys = p->physical, full = p->problem == IC_PROBLEM_FULL;
   int disc = r->have_level, layer2 = p->model == IC_MODEL_TWO_PARAMETER;
   int tk = phys && p->model != IC_MODEL_HERTZ;
+  /* another punch than the cylinder: its plane-boundary reference under the names of the
+   * general punch (the a_H names stay, in the same meaning: the plane width of the load) */
+  int plane = phys && p->punch.type && !ic_punch_is_cylinder(&p->punch);
   size_t n = 0;
 #define PUT(nm, v, pr) (out[n++] = (named){nm, (double)(v), (pr)})
   PUT("alpha0", r->alpha0, p->model != IC_MODEL_WINKLER);
@@ -45,11 +48,17 @@ static size_t collect(const ic_result *r, named *out) {
   PUT("lambda", p->lambda, phys);
   PUT("E", p->E, phys);
   PUT("nu", p->nu, phys);
-  PUT("R", p->R, phys);
+  PUT("R", p->R, phys && !isnan(p->R));
   PUT("time_microgeometry_s", r->time_microgeometry_s, p->averaging);
   PUT("error_estimate.lam", r->est_lam, r->have_estimate);
   PUT("error_estimate.a0", r->est_a0, r->have_estimate && full);
   PUT("error_estimate.p_max", r->est_pmax, r->have_estimate);
+  /* only where present: the batch TSV's columns are those of a blank result, a fixed
+   * schema that the corpus records (adding columns there changes every batch table) */
+  if (plane) {
+    PUT("a_plane", r->aH_load, 1);
+    PUT("p_plane_max", r->p_H_max, 1);
+  }
 #undef PUT
   return n;
 }

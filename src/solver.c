@@ -32,12 +32,50 @@ int ic_level_init(ic_level *L, const ic_disc_type *type, size_t n, const ic_punc
     ic_level_free(L);
     return st;
   }
+  L->rho_col = L->d.punch.rho;
+  if (!ic_punch_scale_free(punch)) {
+    L->dcol = malloc(m * sizeof(double));
+    L->scratch = malloc((m * m + m) * sizeof(double));
+    if (!L->dcol || !L->scratch) {
+      ic_level_free(L);
+      return IC_ENOMEM;
+    }
+    L->rho_col = NAN; /* dcol is not filled yet */
+  }
+  return IC_OK;
+}
+
+/* The lam column of the scheme's M0 for the punch pu (into col). */
+static int lam_column(ic_level *L, const ic_punch *pu, double *col) {
+  ic_disc d = L->d; /* the scheme's state is shared: constant_part only reads it */
+  d.punch = *pu;
+  size_t m = L->m;
+  int st = d.type->constant_part(&d, L->scratch, L->scratch + m * m);
+  if (st) return st;
+  memcpy(col, L->scratch + (m - 1) * m, m * sizeof(double));
+  return IC_OK;
+}
+
+int ic_level_follow_rho(ic_level *L, double rho) {
+  if (!L->dcol) return IC_OK;
+  if (!ic_punch_rho_ok(&L->d.punch, rho) || !isfinite(rho)) return IC_ENOCONV;
+  if (rho == L->rho_col) return IC_OK;
+  ic_punch at = ic_punch_at(&L->d.punch, rho), drho = ic_punch_at_drho(&L->d.punch, rho);
+  int st = lam_column(L, &at, L->M0 + (L->m - 1) * L->m);
+  if (!st) st = lam_column(L, &drho, L->dcol);
+  if (st) {
+    L->rho_col = NAN;
+    return st;
+  }
+  L->d.punch = at;
+  L->rho_col = rho;
   return IC_OK;
 }
 
 void ic_level_free(ic_level *L) {
   ic_disc_release(&L->d);
   free(L->M0), free(L->K), free(L->dK), free(L->A), free(L->b), free(L->x), free(L->work);
+  free(L->dcol), free(L->scratch);
   ic_lu_free(L->lu);
   memset(L, 0, sizeof *L);
 }

@@ -21,12 +21,19 @@ typedef struct {
   double alpha_K; /* alpha0 at which K (and dK if have_dK) were assembled */
   int have_K, have_dK;
   double rcond;   /* of the last factorisation */
+  /* A punch that is not scale-free (punch.h): M0's lam column holds f at rho_col, and dcol
+   * its derivative in rho there (NULL for scale-free punches: the column is fixed). */
+  double *dcol, *scratch, rho_col;
 } ic_level;
 
 /* The level keeps its own copy of the punch (L->d.punch): its right-hand side
  * and, in the full problem, lam(rho). */
 int ic_level_init(ic_level *L, const ic_disc_type *type, size_t n, const ic_punch *punch);
 void ic_level_free(ic_level *L);
+/* The full problem at rho: rebuild M0's lam column (and dcol) from the punch at rho, through
+ * the scheme's constant_part, unless the punch is scale-free or it is there already.
+ * IC_ENOCONV where the punch cannot be at rho (punch.h: ic_punch_rho_ok). */
+int ic_level_follow_rho(ic_level *L, double rho);
 /* Assemble K(alpha) (and dK) unless cached. */
 int ic_level_kernel(ic_level *L, double alpha, int want_dK);
 /* A = M0 + coef K(alpha); factor; solve A x = b.  x[m-1] = lam. */
