@@ -188,12 +188,33 @@ static int solve_triple(ic_ladder *ld, size_t n, size_t nc, size_t ncc, ic_level
   return IC_OK;
 }
 
+/* A punch whose f is not analytic (punch.h: smooth) breaks the schemes' error expansions:
+ * the wedge's a0 converges like n^-2, a power law of exponent 1.5 like n^-2.5 (its p_max
+ * like n^-0.5), the flat punch's a0 and p_max like n^-2 with oscillations.  The estimate
+ * then rests on the order the three levels show (diff_estimate), times 2, and the finest
+ * level is reported as it is (no extrapolation at an order it does not have). */
+static int rough_estimate(ic_ladder *ld, size_t n, size_t nc, size_t ncc, const ic_level_values *a,
+                          const ic_level_values *b, const ic_level_values *c) {
+  ic_result *r = ld->r;
+  if (ic_punch_smooth(&r->plan->punch)) return 0;
+  double q = ld->t->order, f = 2.0;
+  size_t m = r->level.m;
+  r->est_lam = diff_estimate(c->lam, b->lam, a->lam, ncc, nc, n, q, f, m);
+  r->est_a0 = diff_estimate(c->rho, b->rho, a->rho, ncc, nc, n, q, f, m);
+  r->est_pmax = diff_estimate(c->pmax / c->rho, b->pmax / b->rho, a->pmax / a->rho, ncc, nc, n, q, f, m);
+  return 1;
+}
+
 int ic_estimate_order(ic_ladder *ld, size_t n, size_t nc, size_t ncc, ic_level_values *reported) {
   ic_result *r = ld->r;
   const ic_disc_type *t = ld->t;
   ic_level_values a, b, c;
   int st = solve_triple(ld, n, nc, ncc, &a, &b, &c);
   if (st) return st;
+  if (rough_estimate(ld, n, nc, ncc, &a, &b, &c)) {
+    *reported = c;
+    return IC_OK;
+  }
   double rr = t->ratio(n, nc), rp = t->ratio(nc, ncc), q = t->order;
   size_t m = r->level.m;
   r->est_lam = estimate(c.lam, b.lam, a.lam, rr, rp, q, m);
@@ -209,6 +230,10 @@ int ic_estimate_richardson(ic_ladder *ld, size_t n, size_t nc, size_t ncc, ic_le
   ic_level_values a, b, c;
   int st = solve_triple(ld, n, nc, ncc, &a, &b, &c);
   if (st) return st;
+  if (rough_estimate(ld, n, nc, ncc, &a, &b, &c)) {
+    *reported = c;
+    return IC_OK;
+  }
   double rr = t->ratio(n, nc), rp = t->ratio(nc, ncc), q = t->order;
   size_t m = r->level.m;
   ic_level_values ex = c;
@@ -227,6 +252,13 @@ int ic_estimate_richardson(ic_ladder *ld, size_t n, size_t nc, size_t ncc, ic_le
   r->est_pmax = 3.0 * rel_diff(ex.pmax / ex.rho, pmax2 / rho2, m);
   *reported = ex;
   return IC_OK;
+}
+
+/* What solver.tol is judged by: every estimate, but p_max's only where the pressure is
+ * bounded (the wedge's grows like log n at its apex: pipeline.c reports it as such). */
+static double worst_estimate(const ic_result *r) {
+  double e = fmax(r->est_lam, r->est_a0);
+  return ic_punch_pressure_bounded(&r->plan->punch) ? fmax(e, r->est_pmax) : e;
 }
 
 /* The pair's difference estimate (levels nc < n), checked against the level before nc
@@ -273,7 +305,7 @@ int ic_estimate_pair(ic_ladder *ld, size_t n, size_t nc, size_t ncc, ic_level_va
    * a true error of 1.2e-5). */
   int guarded = pair_estimate(ld, n, nc, &b, &c);
   if (!guarded && ncc < nc && ncc >= ld->t->n_min &&
-      (p->n_fixed || fmax(r->est_lam, fmax(r->est_a0, r->est_pmax)) <= p->tol)) {
+      (p->n_fixed || worst_estimate(r) <= p->tol)) {
     /* about to be accepted: check it against the level before after all */
     if ((st = ic_ladder_level(ld, ncc, &a, 0))) return st;
     pair_estimate(ld, n, nc, &b, &c);
@@ -431,7 +463,7 @@ int ic_ladder_run(ic_result *r, const ic_disc_type *t) {
   for (;;) {
     int st = ladder_step(&ld, n);
     if (st) return st;
-    double e = r->have_estimate ? fmax(r->est_lam, fmax(r->est_a0, r->est_pmax)) : INFINITY;
+    double e = r->have_estimate ? worst_estimate(r) : INFINITY;
     /* the full problem's alpha0 and beta0 follow a0: its floor, judged again at the a0 found */
     size_t n_res = p->problem == IC_PROBLEM_FULL ? resolve_n(p, t, r->rho) : n_resolve;
     if (n < n_res) {

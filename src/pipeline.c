@@ -102,6 +102,12 @@ static void finish_values(ic_result *r) {
 
 static int finish(ic_result *r) {
   finish_values(r);
+  if (r->have_level && !ic_punch_pressure_bounded(&r->plan->punch)) {
+    r->est_pmax = INFINITY;
+    ic_result_warn(r, "the wedge's pressure is log-singular at its apex: p_max is the discretisation's "
+                      "at n = %zu (it grows like log n), not a converged value",
+                   r->n);
+  }
   ic_findings f = {.n = 0};
   ic_checks_run(r, &f);
   r->stages |= IC_STAGE_CHECKS;

@@ -110,9 +110,11 @@ ic_punch ic_punch_cylinder_of_radius(double R) {
 double ic_punch_height(const ic_punch *pu, double x) { return pu->type->height(pu, x); }
 double ic_punch_slope(const ic_punch *pu, double x) { return pu->type->slope(pu, x); }
 int ic_punch_symmetric(const ic_punch *pu) { return pu->type->symmetric; }
-double ic_punch_rhs(const ic_punch *pu, double s) { return pu->type->rhs(pu, s); }
+double ic_punch_rhs(const ic_punch *pu, double s) {
+  return pu->drho && pu->type->scale_free ? 0.0 : pu->type->rhs(pu, s);
+}
 double ic_punch_rhs_primitive(const ic_punch *pu, double s) {
-  return pu->type->rhs_primitive(pu, s);
+  return pu->drho && pu->type->scale_free ? 0.0 : pu->type->rhs_primitive(pu, s);
 }
 double ic_punch_lam(const ic_punch *pu, double rho) { return pu->type->lam(pu, rho); }
 double ic_punch_dlam(const ic_punch *pu, double rho) { return pu->type->dlam(pu, rho); }
@@ -140,6 +142,8 @@ double ic_punch_plane_pstar_max(const ic_punch *pu, double *s_at) {
 }
 
 int ic_punch_scale_free(const ic_punch *pu) { return pu->type->scale_free; }
+int ic_punch_smooth(const ic_punch *pu) { return !pu->type->smooth || pu->type->smooth(pu); }
+int ic_punch_pressure_bounded(const ic_punch *pu) { return !pu->type->bounded || pu->type->bounded(pu); }
 int ic_punch_is_cylinder(const ic_punch *pu) { return pu->type == &ic_punch_type_cylinder; }
 
 ic_punch ic_punch_at(const ic_punch *pu, double rho) {
@@ -178,8 +182,10 @@ typedef struct {
 
 static double pv_g(double th, void *v) {
   const pv_data *d = v;
-  double st = sin(th), dth = th - d->th_s, den = st - d->s;
-  double ratio = fabs(dth) < 1e-12 ? 1.0 / cos(d->th_s) : dth / den;
+  /* (th - th_s)/(sin th - s) without the cancellation: sin th - sin th_s =
+   * 2 cos((th + th_s)/2) sin((th - th_s)/2) */
+  double st = sin(th), half = 0.5 * (th - d->th_s);
+  double ratio = (half == 0.0 ? 1.0 : half / sin(half)) / cos(0.5 * (th + d->th_s));
   return 2.0 * st * ic_punch_rhs(d->pu, st) * ratio / (st + d->s);
 }
 
@@ -189,6 +195,12 @@ static double pv_g0(double th, void *v) {
   return st > 0 ? 2.0 * ic_punch_rhs(d->pu, st) / st : 0.0;
 }
 
+static double pv_regular(double th, void *v) {
+  const pv_data *d = v;
+  return pv_g(th, v) / (th - d->th_s);
+}
+
+/* QAGS where f may be singular (th = 0: a power law's apex), QAWC around th_s. */
 static double plane_pstar_quadrature(const ic_punch *pu, double s) {
   s = fabs(s);
   if (!(s < 1)) return 0.0;
@@ -196,10 +208,18 @@ static double plane_pstar_quadrature(const ic_punch *pu, double s) {
   gsl_integration_workspace *w = gsl_integration_workspace_alloc(LIMIT);
   if (!w) return NAN;
   pv_data d = {pu, s, asin(s)};
-  double I = NAN, err;
-  gsl_function F = {s > 0 ? pv_g : pv_g0, &d};
-  int st = s > 0 ? gsl_integration_qawc(&F, 0.0, M_PI / 2, d.th_s, 0.0, 1e-12, LIMIT, w, &I, &err)
-                 : gsl_integration_qags(&F, 0.0, M_PI / 2, 0.0, 1e-12, LIMIT, w, &I, &err);
+  double I = NAN, I0 = 0.0, err;
+  int st;
+  if (s > 0) {
+    gsl_function F0 = {pv_regular, &d}, F = {pv_g, &d};
+    double mid = 0.5 * d.th_s;
+    st = gsl_integration_qags(&F0, 0.0, mid, 0.0, 1e-12, LIMIT, w, &I0, &err);
+    if (!st || st == GSL_EROUND) st = gsl_integration_qawc(&F, mid, M_PI / 2, d.th_s, 0.0, 1e-12, LIMIT, w, &I, &err);
+    I += I0;
+  } else {
+    gsl_function F = {pv_g0, &d};
+    st = gsl_integration_qags(&F, 0.0, M_PI / 2, 0.0, 1e-12, LIMIT, w, &I, &err);
+  }
   gsl_integration_workspace_free(w);
   if (st && st != GSL_EROUND) return NAN;
   return sqrt(1.0 - s * s) * I / M_PI;
@@ -285,7 +305,20 @@ static double pow_plane_pressure(const ic_punch *pu, double P, double a, double 
   return P / a * pow_plane_pstar(pu, x / a);
 }
 
+/* |s|^(k-1) sgn(s) is analytic for odd k - 1 only */
+static int pow_smooth(const ic_punch *pu) {
+  double k = pu->param[POW_K];
+  return k == 2.0 * floor(k / 2.0);
+}
+static int pow_bounded(const ic_punch *pu) { return pu->param[POW_K] > 1.0; }
+static int never(const ic_punch *pu) {
+  (void)pu;
+  return 0;
+}
+
 const ic_punch_type ic_punch_type_power = {
+    .smooth = pow_smooth,
+    .bounded = pow_bounded,
     .name = "power",
     .param_names = {"coefficient", "exponent"},
     .symmetric = 1,
@@ -405,6 +438,7 @@ static double flat_plane_pressure(const ic_punch *pu, double P, double a, double
 }
 
 const ic_punch_type ic_punch_type_flat = {
+    .smooth = never, /* the kink of f at |s| = b/a0 */
     .name = "flat",
     .param_names = {"R", "flat_halfwidth"},
     .symmetric = 1,

@@ -45,6 +45,11 @@ typedef struct {
   const char *param_names[IC_PUNCH_MAX_PARAMS]; /* of ic_punch.param, in m or 1 */
   int symmetric;   /* g even about its lowest point: the contact is centred and p* even */
   int scale_free;  /* f independent of a0 (lam carries all of rho); else see ic_punch_at */
+  /* f analytic on [-1, 1] (the cylinder; a power law of even integer exponent): the
+   * schemes' error expansions hold.  Else the ladder estimates from the observed order. */
+  int (*smooth)(const ic_punch *pu);
+  /* the pressure is bounded (not the wedge's apex): p_max is a converging quantity */
+  int (*bounded)(const ic_punch *pu);
   /* Shape, physical: height g(x) above the lowest point (m) and its slope g'(x). */
   double (*height)(const ic_punch *pu, double x);
   double (*slope)(const ic_punch *pu, double x);
@@ -108,6 +113,8 @@ int ic_punch_scale_free(const ic_punch *pu);
 /* May the full problem's rho go there (flat: the contact stays wider than the flat)? */
 int ic_punch_rho_ok(const ic_punch *pu, double rho);
 int ic_punch_is_cylinder(const ic_punch *pu);
+int ic_punch_smooth(const ic_punch *pu);
+int ic_punch_pressure_bounded(const ic_punch *pu);
 
 double ic_punch_height(const ic_punch *pu, double x);
 double ic_punch_slope(const ic_punch *pu, double x);
