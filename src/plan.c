@@ -42,7 +42,8 @@ static int superseded(const ctx *c, ic_key k) {
   if (in_section(k, "surface") && c->user_layer) return 1;
   if (k == IC_K_MATERIAL_E && c->user_mu) return 1;
   if (k == IC_K_MATERIAL_MU && c->user_E) return 1;
-  if (k == IC_K_PUNCH_R && c->punch_profile == IC_PUNCH_POWER) return 1; /* the default R */
+  if (k == IC_K_PUNCH_R && (c->punch_profile == IC_PUNCH_POWER || c->punch_profile == IC_PUNCH_TABLE))
+    return 1; /* the default R */
   return 0;
 }
 
@@ -214,6 +215,9 @@ static void punch_missing(const ctx *c, missing_set *m) {
       miss(m, IC_K_PUNCH_FLAT_HALFWIDTH, "profile = flat needs the half-width of its flat");
     if (!active(c, IC_K_PUNCH_R)) miss(m, IC_K_PUNCH_R, "profile = flat needs its corner radius R");
     break;
+  case IC_PUNCH_TABLE:
+    if (!active(c, IC_K_PUNCH_TABLE)) miss(m, IC_K_PUNCH_TABLE, "profile = table needs the table file");
+    break;
   default:
     if (!active(c, IC_K_PUNCH_R)) miss(m, IC_K_PUNCH_R, "the cylinder radius is needed in physical units");
   }
@@ -226,7 +230,8 @@ static int punch_keys(const ctx *c, ic_plan *p, char *msg, size_t len) {
   if (active(c, IC_K_PUNCH_TILT) && ic_scene_num(sc, IC_K_PUNCH_TILT) != 0)
     return ic_scene_fail(sc, msg, len, IC_K_PUNCH_TILT,
                          "a tilted punch (two unknown contact ends) is not yet supported");
-  p->R = c->punch_profile == IC_PUNCH_POWER ? NAN : ic_scene_num(sc, IC_K_PUNCH_R);
+  int no_R = c->punch_profile == IC_PUNCH_POWER || c->punch_profile == IC_PUNCH_TABLE;
+  p->R = no_R ? NAN : ic_scene_num(sc, IC_K_PUNCH_R);
   switch (c->punch_profile) {
   case IC_PUNCH_POWER: {
     double k = ic_scene_num(sc, IC_K_PUNCH_EXPONENT);
@@ -237,6 +242,16 @@ static int punch_keys(const ctx *c, ic_plan *p, char *msg, size_t len) {
     break;
   }
   case IC_PUNCH_FLAT: p->punch = ic_punch_flat(ic_scene_num(sc, IC_K_PUNCH_FLAT_HALFWIDTH), p->R); break;
+  case IC_PUNCH_TABLE: {
+    const mg_table *t;
+    int st = load_table(sc, IC_K_PUNCH_TABLE, p->cache, &t, msg, len);
+    if (st) return st;
+    if (!ic_punch_table(t, &p->punch))
+      return ic_scene_fail(sc, msg, len, IC_K_PUNCH_TABLE,
+                           "the table is not symmetric about x = 0 (x and g mirrored): an asymmetric "
+                           "punch has two unknown contact ends, not yet supported");
+    break;
+  }
   default: p->punch = ic_punch_cylinder_of_radius(p->R);
   }
   return IC_OK;
@@ -283,6 +298,12 @@ static int material_and_load(const ctx *c, ic_plan *p, char *msg, size_t len) {
     p->P = ic_scene_num(sc, IC_K_LOAD_P);
     p->a_H = ic_punch_width_from_load(&p->punch, p->mu, p->nu, p->P);
   }
+  double X = ic_punch_range(&p->punch);
+  if (!(p->a_H <= X))
+    return ic_scene_fail(sc, msg, len, p->problem == IC_PROBLEM_FULL ? IC_K_LOAD_P : IC_K_LOAD_A0,
+                         "the contact (half-width %s %.6g m) would leave the punch table's range "
+                         "(|x| <= %.6g m): extend punch.table",
+                         p->problem == IC_PROBLEM_FULL ? "above" : "", p->problem == IC_PROBLEM_FULL ? X : p->a_H, X);
   /* rho = a0/a_H: what a punch that is not scale-free measures its width in */
   if (!ic_punch_is_cylinder(&p->punch)) ic_punch_set_reference(&p->punch, p->a_H);
   return IC_OK;

@@ -1,4 +1,4 @@
-/* src/punch.c — the punch shapes: cylinder, power law (wedge), flat with rounded corners.
+/* src/punch.c — the punch shapes: cylinder, power law (wedge), flat with rounded corners, table.
  *
  * The cylinder of radius R, g(x) = x^2/(2R) (shallow: a0 << R), centred.  Its right-hand
  * side (mu a/((1-nu) P)) g'(a s) = mu a^2 s/((1-nu) P R) is, with the Hertz half-width of
@@ -16,11 +16,13 @@
 #include "config.h"
 
 #include <math.h>
+#include <stdlib.h>
 
 #include <gsl/gsl_errno.h>
 #include <gsl/gsl_integration.h>
 #include <gsl/gsl_min.h>
 
+#include "microgeometry.h"
 #include "punch.h"
 
 enum { CYL_R = 0 };
@@ -463,6 +465,183 @@ ic_punch ic_punch_flat(double b, double R) {
 }
 
 int ic_punch_rho_ok(const ic_punch *pu, double rho) {
+  if (pu->type == &ic_punch_type_table) return rho > 0 && rho * pu->a_ref <= ic_punch_range(pu);
   if (pu->type != &ic_punch_type_flat) return rho > 0;
   return rho > 0 && pu->param[FLAT_B] < rho * pu->a_ref;
+}
+
+/* ---- a tabulated punch (MATH §7 with P_plane by quadrature).  g is the cubic Hermite
+ * interpolant of the samples with Catmull-Rom slopes (C1; g' odd for symmetric samples),
+ * extended linearly beyond the table (only the gap check looks there).  With
+ * Q(a) = int_{-1}^{1} a g'(a t) t / sqrt(1-t^2) dt = 2 int_0^{pi/2} a g'(a sin th) sin th d th,
+ * the plane boundary gives P_plane(a) = mu Q(a)/(1-nu) (int p* = int f s/sqrt(1-s^2) for
+ * the bounded solution), so
+ *   f(s; a) = a g'(a s)/Q(a),  F(s; a) = g(a s)/Q(a),  lam(rho) = Q(rho a_ref)/Q(a_ref).
+ * The derivatives in rho are central differences (relative step 1e-6): they feed Newton's
+ * Jacobian only. */
+
+enum { TAB_QREF = 0 };
+enum { TC_Q = 0, TC_QP, TC_QM }; /* cache: Q(a), Q(a (1 + h)), Q(a (1 - h)), a = rho a_ref */
+static const double TAB_H = 1e-6;
+
+static double tab_slope_at(const mg_table *t, size_t i) {
+  size_t n = t->n;
+  if (i == 0) return (t->y[1] - t->y[0]) / (t->x[1] - t->x[0]);
+  if (i == n - 1) return (t->y[n - 1] - t->y[n - 2]) / (t->x[n - 1] - t->x[n - 2]);
+  return (t->y[i + 1] - t->y[i - 1]) / (t->x[i + 1] - t->x[i - 1]);
+}
+
+/* g (deriv = 0) or g' (deriv = 1) of the interpolant at x. */
+static double tab_eval(const mg_table *t, double x, int deriv) {
+  size_t n = t->n;
+  if (x <= t->x[0]) return deriv ? tab_slope_at(t, 0) : t->y[0] + (x - t->x[0]) * tab_slope_at(t, 0);
+  if (x >= t->x[n - 1])
+    return deriv ? tab_slope_at(t, n - 1) : t->y[n - 1] + (x - t->x[n - 1]) * tab_slope_at(t, n - 1);
+  size_t lo = 0, hi = n - 1;
+  while (hi - lo > 1) {
+    size_t mid = (lo + hi) / 2;
+    if (t->x[mid] <= x) lo = mid;
+    else hi = mid;
+  }
+  double h = t->x[hi] - t->x[lo], u = (x - t->x[lo]) / h, y0 = t->y[lo], y1 = t->y[hi];
+  double m0 = tab_slope_at(t, lo) * h, m1 = tab_slope_at(t, hi) * h;
+  if (deriv)
+    return ((6 * u * u - 6 * u) * y0 + (3 * u * u - 4 * u + 1) * m0 + (6 * u - 6 * u * u) * y1 +
+            (3 * u * u - 2 * u) * m1) / h;
+  double u2 = u * u, u3 = u2 * u;
+  return (2 * u3 - 3 * u2 + 1) * y0 + (u3 - 2 * u2 + u) * m0 + (3 * u2 - 2 * u3) * y1 + (u3 - u2) * m1;
+}
+
+typedef struct {
+  const mg_table *t;
+  double a;
+} tab_q_data;
+
+static double tab_q_integrand(double th, void *v) {
+  const tab_q_data *d = v;
+  double st = sin(th);
+  return 2.0 * d->a * tab_eval(d->t, d->a * st, 1) * st;
+}
+
+/* Q(a), with the samples inside (0, a) as break points (g'' jumps there). */
+static double tab_Q(const mg_table *t, double a) {
+  enum { LIMIT = 1000 };
+  size_t np = 2;
+  for (size_t i = 0; i < t->n; i++) np += t->x[i] > 0 && t->x[i] < a;
+  double *pts = malloc(np * sizeof *pts);
+  gsl_integration_workspace *w = gsl_integration_workspace_alloc(LIMIT);
+  double Q = NAN, err;
+  if (pts && w) {
+    size_t k = 0;
+    pts[k++] = 0.0;
+    for (size_t i = 0; i < t->n; i++)
+      if (t->x[i] > 0 && t->x[i] < a) pts[k++] = asin(t->x[i] / a);
+    pts[k++] = M_PI / 2;
+    tab_q_data d = {t, a};
+    gsl_function F = {tab_q_integrand, &d};
+    int st = gsl_integration_qagp(&F, pts, k, 0.0, 1e-13, LIMIT, w, &Q, &err);
+    if (st && st != GSL_EROUND) Q = NAN;
+  }
+  free(pts);
+  if (w) gsl_integration_workspace_free(w);
+  return Q;
+}
+
+static void tab_at(ic_punch *pu) {
+  const mg_table *t = pu->data;
+  double a = pu->a_ref * pu->rho;
+  pu->cache[TC_Q] = tab_Q(t, a);
+  pu->cache[TC_QP] = tab_Q(t, a * (1.0 + TAB_H));
+  pu->cache[TC_QM] = tab_Q(t, a * (1.0 - TAB_H));
+  if (pu->rho == 1.0) pu->param[TAB_QREF] = pu->cache[TC_Q]; /* lam's denominator */
+}
+
+static double tab_height(const ic_punch *pu, double x) { return tab_eval(pu->data, x, 0); }
+static double tab_slope(const ic_punch *pu, double x) { return tab_eval(pu->data, x, 1); }
+
+static double tab_f(const ic_punch *pu, double a, double Q, double s, int primitive) {
+  return primitive ? tab_eval(pu->data, a * s, 0) / Q : a * tab_eval(pu->data, a * s, 1) / Q;
+}
+static double tab_rhs_any(const ic_punch *pu, double s, int primitive) {
+  double a = pu->a_ref * pu->rho;
+  if (!pu->drho) return tab_f(pu, a, pu->cache[TC_Q], s, primitive);
+  double up = tab_f(pu, a * (1.0 + TAB_H), pu->cache[TC_QP], s, primitive);
+  double dn = tab_f(pu, a * (1.0 - TAB_H), pu->cache[TC_QM], s, primitive);
+  return (up - dn) / (2.0 * TAB_H * pu->rho);
+}
+static double tab_rhs(const ic_punch *pu, double s) { return tab_rhs_any(pu, s, 0); }
+static double tab_rhs_primitive(const ic_punch *pu, double s) { return tab_rhs_any(pu, s, 1); }
+static double tab_lam(const ic_punch *pu, double rho) {
+  return tab_Q(pu->data, rho * pu->a_ref) / pu->param[TAB_QREF];
+}
+static double tab_dlam(const ic_punch *pu, double rho) {
+  double d = rho * TAB_H;
+  return (tab_lam(pu, rho + d) - tab_lam(pu, rho - d)) / (2.0 * d);
+}
+
+double ic_punch_range(const ic_punch *pu) {
+  if (pu->type != &ic_punch_type_table) return INFINITY;
+  const mg_table *t = pu->data;
+  return t->x[t->n - 1];
+}
+
+static double tab_load_from_width(const ic_punch *pu, double mu, double nu, double a) {
+  if (!(a > 0 && a <= ic_punch_range(pu))) return NAN;
+  return mu * tab_Q(pu->data, a) / (1.0 - nu);
+}
+/* P_plane grows with a for a convex punch: bisection on (0, X]; NAN beyond the table. */
+static double tab_width_from_load(const ic_punch *pu, double mu, double nu, double P) {
+  double lo = 0.0, hi = ic_punch_range(pu);
+  if (!(tab_load_from_width(pu, mu, nu, hi) >= P)) return NAN;
+  for (int it = 0; it < 200; it++) {
+    double mid = 0.5 * (lo + hi);
+    if (mid <= lo || mid >= hi) break;
+    if (tab_load_from_width(pu, mu, nu, mid) < P) lo = mid;
+    else hi = mid;
+  }
+  return 0.5 * (lo + hi);
+}
+static double tab_plane_pstar(const ic_punch *pu, double s) { return plane_pstar_quadrature(pu, s); }
+static double tab_plane_pstar_max(const ic_punch *pu, double *s_at) { return pstar_max_search(pu, s_at); }
+static double tab_peak_pressure(const ic_punch *pu, double P, double a) {
+  ic_punch q = *pu;
+  ic_punch_set_reference(&q, a);
+  return P / a * tab_plane_pstar_max(&q, NULL);
+}
+static double tab_plane_pressure(const ic_punch *pu, double P, double a, double x) {
+  ic_punch q = *pu;
+  ic_punch_set_reference(&q, a);
+  return P / a * tab_plane_pstar(&q, x / a);
+}
+
+const ic_punch_type ic_punch_type_table = {
+    .name = "table",
+    .param_names = {"Q_ref"},
+    .symmetric = 1,
+    .scale_free = 0,
+    .smooth = never, /* the interpolant's g'' jumps at the samples */
+    .height = tab_height,
+    .slope = tab_slope,
+    .rhs = tab_rhs,
+    .rhs_primitive = tab_rhs_primitive,
+    .lam = tab_lam,
+    .dlam = tab_dlam,
+    .width_from_load = tab_width_from_load,
+    .load_from_width = tab_load_from_width,
+    .peak_pressure = tab_peak_pressure,
+    .plane_pressure = tab_plane_pressure,
+    .plane_pstar = tab_plane_pstar,
+    .plane_pstar_max = tab_plane_pstar_max,
+    .at = tab_at,
+};
+
+int ic_punch_table(const void *samples, ic_punch *out) {
+  const mg_table *t = samples;
+  size_t n = t->n;
+  double span = t->x[n - 1] - t->x[0], gmax = 0.0;
+  for (size_t i = 0; i < n; i++) gmax = fmax(gmax, fabs(t->y[i] - t->y[n / 2]));
+  for (size_t i = 0; i < n; i++)
+    if (fabs(t->x[i] + t->x[n - 1 - i]) > 1e-9 * span || fabs(t->y[i] - t->y[n - 1 - i]) > 1e-9 * gmax) return 0;
+  *out = (ic_punch){.type = &ic_punch_type_table, .a_ref = NAN, .rho = 1.0, .data = t};
+  return 1;
 }

@@ -87,11 +87,13 @@ struct ic_punch {
   double a_ref, rho;
   int drho;
   double cache[4];
+  const void *data; /* table: its samples (an mg_table the plan's cache owns) */
 };
 
 extern const ic_punch_type ic_punch_type_cylinder; /* g = x^2/(2R): Hertz */
 extern const ic_punch_type ic_punch_type_power;    /* g = A |x|^k, k >= 1 (1: the wedge) */
 extern const ic_punch_type ic_punch_type_flat;     /* flat of half-width b, corners of radius R */
+extern const ic_punch_type ic_punch_type_table;    /* g tabulated (x, g), symmetric about x = 0 */
 
 /* The cylinder as the schemes and the nondimensional stages see it: its radius is
  * not needed there and is NAN, so a physical law asked of it answers NAN. */
@@ -103,6 +105,13 @@ ic_punch ic_punch_cylinder_of_radius(double R);
 ic_punch ic_punch_power(double coefficient, double exponent);
 /* g = 0 on |x| <= b, (|x| - b)^2/(2R) beyond (Ciavarella, Hills & Monno 1998). */
 ic_punch ic_punch_flat(double b, double R);
+/* g from samples x (increasing), g over [-X, X], symmetric (g(-x) = g(x)): a cubic Hermite
+ * interpolant (Catmull-Rom slopes, so g' is continuous and odd).  x, g must outlive the punch.
+ * NULL table (0 returned) if the samples are not symmetric about x = 0. */
+int ic_punch_table(const void *mg_table_samples, ic_punch *out);
+/* The largest half-width the table covers (m); INFINITY for the other profiles. */
+double ic_punch_range(const ic_punch *pu);
+
 /* The width rho is measured in (m): the plan sets it once a_H (its plane width) is known.
  * NAN for a width the punch cannot be in incomplete contact at (flat: a_ref <= b). */
 void ic_punch_set_reference(ic_punch *pu, double a_ref);

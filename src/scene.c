@@ -36,7 +36,7 @@ typedef struct {
 
 static const char *const methods[] = {"auto", "spectral", "paper", "enriched", NULL};
 static const char *const nonlinears[] = {"kinsol", "bracket", NULL};
-static const char *const punches[] = {"cylinder", "power", "flat", NULL};
+static const char *const punches[] = {"cylinder", "power", "flat", "table", NULL};
 static const char *const profiles[] = {"none", "sine", "triangle", "table", NULL};
 static const char *const shapes[] = {"sine", "sawtooth", "table", NULL};
 static const char *const decays[] = {"linear", "quadratic", "sinh", NULL};
@@ -64,13 +64,15 @@ static const key_info keys[IC_NKEYS] = {
                       "cylinder radius, or the flat punch's corner radius; > 0"},
     [IC_K_PUNCH_PROFILE] = {"punch.profile", T_CHOICE, "", 0, 0, 0, punches,
                             "punch shape: cylinder (default; R), power (coefficient |x|^exponent), "
-                            "flat (flat_halfwidth, corners of radius R)"},
+                            "flat (flat_halfwidth, corners of radius R), table (punch.table)"},
     [IC_K_PUNCH_EXPONENT] = {"punch.exponent", T_REAL, "", R_LO | R_LO_OPEN, 0, 0, NULL,
                              "power-law exponent k of g = coefficient |x|^k; >= 1 (1 is the wedge)"},
     [IC_K_PUNCH_COEFFICIENT] = {"punch.coefficient", T_REAL, "", R_LO | R_LO_OPEN, 0, 0, NULL,
                                 "power-law coefficient in m^(1-exponent) (wedge: cot of its half-angle); > 0"},
     [IC_K_PUNCH_FLAT_HALFWIDTH] = {"punch.flat_halfwidth", T_REAL, "m", R_LO, 0, 0, NULL,
                                    "half-width b of the flat punch's flat face; >= 0"},
+    [IC_K_PUNCH_TABLE] = {"punch.table", T_PATH, "", 0, 0, 0, NULL,
+                          "punch table file (x in m, g in m), symmetric about x = 0"},
     [IC_K_PUNCH_TILT] = {"punch.tilt", T_REAL, "rad", R_NONE, 0, 0, NULL,
                          "tilt of the punch; only 0 so far (tilted punches are not yet supported)"},
     [IC_K_LOAD_A0] = {"load.a0", T_REAL, "m", R_LO | R_LO_OPEN, 0, 0, NULL,

@@ -26,6 +26,7 @@ typedef enum {
   IC_K_PUNCH_EXPONENT,
   IC_K_PUNCH_COEFFICIENT,
   IC_K_PUNCH_FLAT_HALFWIDTH,
+  IC_K_PUNCH_TABLE,
   IC_K_PUNCH_TILT,
   IC_K_LOAD_A0,
   IC_K_LOAD_P,
@@ -102,7 +103,7 @@ const char *ic_scene_choice_name(ic_key k, int choice);
 /* solver.method: its first choice is auto; the others are scheme names (ic_scheme_by_name). */
 enum { IC_METHOD_AUTO = 0 };
 enum { IC_NONLINEAR_KINSOL = 0, IC_NONLINEAR_BRACKET };
-enum { IC_PUNCH_CYLINDER = 0, IC_PUNCH_POWER, IC_PUNCH_FLAT };
+enum { IC_PUNCH_CYLINDER = 0, IC_PUNCH_POWER, IC_PUNCH_FLAT, IC_PUNCH_TABLE };
 enum { IC_PROFILE_NONE = 0, IC_PROFILE_SINE, IC_PROFILE_TRIANGLE, IC_PROFILE_TABLE };
 enum { IC_SHAPE_SINE = 0, IC_SHAPE_SAWTOOTH, IC_SHAPE_TABLE };
 enum { IC_DECAY_LINEAR = 0, IC_DECAY_QUADRATIC, IC_DECAY_SINH };

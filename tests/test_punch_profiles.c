@@ -3,13 +3,15 @@
  * right-hand side, derivatives, antiderivatives, the plane law and its pressure); physical
  * scenes on a plane boundary reproduce the closed forms through the discretisation (to 1e-8
  * where the scheme converges fast enough, else to an honest estimate); the power law of
- * exponent 2 is the cylinder on the micro-undulated boundary; P -> a0 -> P round trips. */
+ * exponent 2 and a table of the cylinder are the cylinder on the micro-undulated boundary;
+ * P -> a0 -> P round trips; what is not supported is refused, naming the key. */
 #include "config.h"
 
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <unistd.h>
 
 #include <gsl/gsl_errno.h>
 
@@ -205,6 +207,36 @@ int main(void) {
            "flat: P -> a0 -> P returns P = %.12g (rel err %.2e, within the estimates %.1e + %.1e)", Pback, err, est,
            get(r2, "error_estimate.lam"));
     ic_result_free(r), ic_result_free(rb), ic_result_free(r2);
+  }
+
+  /* a table of the cylinder's g (Hermite interpolation is exact for a quadratic inside the
+   * table) is the cylinder, on the micro-undulated boundary; a contact beyond it is refused */
+  {
+    char path[] = "/tmp/test_punch_profiles_XXXXXX";
+    int fd = mkstemp(path);
+    FILE *f = fd >= 0 ? fdopen(fd, "w") : NULL;
+    if (f) {
+      fprintf(f, "x g\n");
+      for (int i = 0; i <= 400; i++) {
+        double x = -5e-4 + 1e-3 * i / 400.0;
+        fprintf(f, "%.17g %.17g\n", x, x * x / 0.02);
+      }
+      fclose(f);
+    }
+    const char *cyl[] = {"solver.tol", "1e-8", NULL};
+    const char *tab[] = {"solver.tol", "1e-8", "punch.profile", "table", "punch.table", path, NULL};
+    const char *far[] = {"punch.profile", "table", "punch.table", path, "load.P", "1e8", NULL};
+    ic_result *rc, *rt, *rf;
+    int sc = run(cyl, &rc), st = run(tab, &rt), sf = run(far, &rf);
+    tap_ok(sc == IC_OK && st == IC_OK, "table of the cylinder: solves (%d, %d: %s)", sc, st, ic_result_message(rt));
+    tap_rel(get(rt, "a0"), get(rc, "a0"), 1e-11, "table of the cylinder: a0 is the cylinder's");
+    tap_rel(get(rt, "P"), get(rc, "P"), 1e-14, "table of the cylinder: P");
+    tap_rel(get(rt, "a_plane"), get(rc, "a_H"), 1e-11, "table of the cylinder: a_plane is a_H");
+    tap_rel(get(rt, "p_max"), get(rc, "p_max"), 1e-9, "table of the cylinder: p_max is the cylinder's");
+    const char *m = rf ? ic_result_message(rf) : "";
+    tap_ok(sf == IC_EINVAL && strstr(m, "punch table's range"), "a contact beyond the table is refused: %s", m);
+    ic_result_free(rc), ic_result_free(rt), ic_result_free(rf);
+    remove(path);
   }
 
   /* refusals, with the key named */
