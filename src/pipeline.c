@@ -151,6 +151,13 @@ int ic_plan_execute(const ic_plan *p, const ic_hint *hint, ic_result **out) {
     closed_form(r);
   else
     st = solve_discrete(r);
+  if (st == IC_ETOL && !ic_punch_smooth(&p->punch)) {
+    size_t l = strlen(r->msg);
+    snprintf(r->msg + l, sizeof r->msg - l,
+             "; the %s punch's right-hand side is not analytic, so the schemes converge only "
+             "algebraically (impcontact(5), punch.profile)",
+             p->punch.type->name);
+  }
   if (!st) st = finish(r);
   if (st) return failed(r, st, t0);
   r->time_s = ic_clock() - t0;

@@ -76,6 +76,7 @@ int ic_record_make(const ic_result *r, int samples, ic_record *rec) {
   rec->model = model_name(p->model);
   snprintf(rec->method, sizeof rec->method, "%s", ic_result_method(r));
   rec->physical = p->physical, rec->averaging = p->averaging;
+  rec->plane_label = !p->punch.type || ic_punch_is_cylinder(&p->punch) ? "Hertz" : "plane";
   ic_named v[IC_RECORD_MAX_VALUES];
   rec->nvalues = ic_result_collect(r, v, IC_RECORD_MAX_VALUES);
   for (size_t i = 0; i < rec->nvalues; i++)

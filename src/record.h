@@ -39,6 +39,7 @@ typedef struct {
   char method[16];             /* the scheme that ran (ic_result_method) */
   int model_id;                /* IC_MODEL_* */
   int full, physical, averaging;
+  const char *plane_label; /* "Hertz" for the cylinder, "plane" for another punch (a_H's meaning) */
   ic_field values[IC_RECORD_MAX_VALUES];
   size_t nvalues;
   /* the discretised solve (have_level) and its error estimate */

@@ -25,19 +25,21 @@ static void put_parameters(FILE *f, const ic_record *rec) {
     fprintf(f, "  parameters       alpha0 = %.10g, beta0 = %.10g\n", V("alpha0"), V("beta0"));
 }
 
+static const char *plane_label(const ic_record *rec) { return rec->plane_label ? rec->plane_label : "Hertz"; }
+
 /* The answer: load, half-width and peak pressure beside Hertz's, or the nondimensional lam. */
 static void put_answer(FILE *f, const ic_record *rec) {
   if (rec->physical && rec->full) {
     fprintf(f, "  load             P = %.6g N/m\n", V("P"));
-    fprintf(f, "  half-width       a0 = %.10g m     (Hertz a_H = %.10g m)\n", V("a0"), V("a_H"));
+    fprintf(f, "  half-width       a0 = %.10g m     (%s a_H = %.10g m)\n", V("a0"), plane_label(rec), V("a_H"));
     fprintf(f, "  a0/a_H           %.12f\n", V("a0_over_aH"));
-    fprintf(f, "  peak pressure    p_max = %.10g Pa (Hertz %.10g Pa)\n", V("p_max"), V("p_H_max"));
+    fprintf(f, "  peak pressure    p_max = %.10g Pa (%s %.10g Pa)\n", V("p_max"), plane_label(rec), V("p_H_max"));
   } else if (rec->physical) {
     fprintf(f, "  half-width       a0 = %.10g m (prescribed)\n", V("a0"));
-    fprintf(f, "  load             P = %.10g N/m   (Hertz P_H = %.10g N/m)\n", V("P"), V("P_H"));
+    fprintf(f, "  load             P = %.10g N/m   (%s P_H = %.10g N/m)\n", V("P"), plane_label(rec), V("P_H"));
     fprintf(f, "  P/P_H            %.12f\n", V("P_over_PH"));
-    fprintf(f, "  peak pressure    p_max = %.10g Pa (Hertz %.10g Pa for the same load)\n",
-            V("p_max"), V("p_H_max"));
+    fprintf(f, "  peak pressure    p_max = %.10g Pa (%s %.10g Pa for the same load)\n",
+            V("p_max"), plane_label(rec), V("p_H_max"));
   } else {
     fprintf(f, "  lam = P_H/P      %.12f\n", V("lam"));
     fprintf(f, "  P/P_H            %.12f\n", V("P_over_PH"));
