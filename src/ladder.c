@@ -191,13 +191,16 @@ static int solve_triple(ic_ladder *ld, size_t n, size_t nc, size_t ncc, ic_level
 /* A punch whose f is not analytic (punch.h: smooth) breaks the schemes' error expansions:
  * the wedge's a0 converges like n^-2, a power law of exponent 1.5 like n^-2.5 (its p_max
  * like n^-0.5), the flat punch's a0 and p_max like n^-2 with oscillations.  The estimate
- * then rests on the order the three levels show (diff_estimate), times 2, and the finest
+ * then rests on the order the three levels show (diff_estimate), times 3, and the finest
  * level is reported as it is (no extrapolation at an order it does not have). */
 static int rough_estimate(ic_ladder *ld, size_t n, size_t nc, size_t ncc, const ic_level_values *a,
                           const ic_level_values *b, const ic_level_values *c) {
   ic_result *r = ld->r;
   if (ic_punch_smooth(&r->plan->punch)) return 0;
-  double q = ld->t->order, f = 2.0;
+  /* order 2 at most (the wedge's and the flat punch's a0), factor 3: the flat punch's errors
+   * change sign and size with where |s| = b/a0 falls between the nodes (a0 at n = 41, 62,
+   * 93: -3.4e-5, +2.0e-6, +1.0e-5 against n = 4096) */
+  double q = fmin(ld->t->order, 2.0), f = 3.0;
   size_t m = r->level.m;
   r->est_lam = diff_estimate(c->lam, b->lam, a->lam, ncc, nc, n, q, f, m);
   r->est_a0 = diff_estimate(c->rho, b->rho, a->rho, ncc, nc, n, q, f, m);
