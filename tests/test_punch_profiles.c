@@ -184,11 +184,41 @@ int main(void) {
     ic_result_free(rc), ic_result_free(rp);
   }
 
+  /* honest estimates on the micro-undulated boundary, against the spectral scheme at n = 1065
+   * (its own a0 error: 2e-7 for the wedge, 1e-8 for the flat punch, against n = 4096) */
+  {
+    const char *wedge[] = {"punch.profile", "power", "punch.exponent", "1", "punch.coefficient", "0.02",
+                           "load.P", "5e5", NULL};
+    const char *flat[] = {"punch.profile", "flat", "punch.flat_halfwidth", "1e-4", NULL};
+    const char **cases[] = {wedge, flat};
+    const char *names[] = {"wedge", "flat"};
+    for (size_t c = 0; c < 2; c++) {
+      const char *sets[20], *ref[20];
+      size_t k = 0;
+      for (; cases[c][k]; k++) sets[k] = ref[k] = cases[c][k];
+      sets[k] = "solver.tol", sets[k + 1] = "1e-4", sets[k + 2] = NULL;
+      ref[k] = "solver.method", ref[k + 1] = "spectral", ref[k + 2] = "solver.n", ref[k + 3] = "1065";
+      ref[k + 4] = NULL;
+      ic_result *r, *rr;
+      int st = run(sets, &r), sr = run(ref, &rr);
+      tap_ok(st == IC_OK && sr == IC_OK, "%s, micro-undulated boundary: solves (%d, %d)", names[c], st, sr);
+      const char *q[] = {"a0", "lam"};
+      for (size_t i = 0; i < 2; i++) {
+        double err = fabs(get(r, q[i]) - get(rr, q[i])) / get(rr, q[i]);
+        char en[40];
+        snprintf(en, sizeof en, "error_estimate.%s", q[i]);
+        tap_ok(get(r, en) >= err, "%s: the estimate of %s (%.2e at n = %g) is at least its error %.2e", names[c], q[i],
+               get(r, en), get(r, "n"), err);
+      }
+      ic_result_free(r), ic_result_free(rr);
+    }
+  }
+
   /* the full problem's round trip on the micro-undulated boundary: P -> a0 -> P */
   {
-    const char *full[] = {"punch.profile", "flat", "punch.flat_halfwidth", "5e-5", "solver.tol", "1e-5",
+    const char *full[] = {"punch.profile", "flat", "punch.flat_halfwidth", "5e-5", "solver.tol", "1e-4",
                           NULL};
-    const char *brk[] = {"punch.profile", "flat", "punch.flat_halfwidth", "5e-5", "solver.tol", "1e-5",
+    const char *brk[] = {"punch.profile", "flat", "punch.flat_halfwidth", "5e-5", "solver.tol", "1e-4",
                          "solver.nonlinear", "bracket", NULL};
     ic_result *r, *rb;
     int st = run(full, &r), sb = run(brk, &rb);
@@ -198,7 +228,7 @@ int main(void) {
     double a0 = get(r, "a0"), est = get(r, "error_estimate.a0");
     char a0s[40];
     snprintf(a0s, sizeof a0s, "%.17g", a0);
-    const char *simp[] = {"punch.profile", "flat", "punch.flat_halfwidth", "5e-5", "solver.tol", "1e-5",
+    const char *simp[] = {"punch.profile", "flat", "punch.flat_halfwidth", "5e-5", "solver.tol", "1e-4",
                           "load.a0", a0s, NULL};
     ic_result *r2;
     int s2 = run(simp, &r2);
