@@ -71,7 +71,7 @@ static int solve_discrete(ic_result *r) {
 /* a0, P, p_max in physical units, and the Hertz values beside them. */
 static void finish_values(ic_result *r) {
   const ic_plan *p = r->plan;
-  if (p->problem == IC_PROBLEM_FULL) {
+  if (p->problem == IC_PROBLEM_FULL && p->model != IC_MODEL_HERTZ) {
     r->alpha0 = p->scaling.Ahat / r->rho;
     if (p->model == IC_MODEL_WINKLER)
       r->kappa = p->scaling.Chat / r->rho;
@@ -102,6 +102,12 @@ static void finish_values(ic_result *r) {
 
 static int finish(ic_result *r) {
   finish_values(r);
+  if (r->have_level && !ic_punch_pressure_bounded(&r->plan->punch)) {
+    r->est_pmax = INFINITY;
+    ic_result_warn(r, "the wedge's pressure is log-singular at its apex: p_max is the discretisation's "
+                      "at n = %zu (it grows like log n), not a converged value",
+                   r->n);
+  }
   ic_findings f = {.n = 0};
   ic_checks_run(r, &f);
   r->stages |= IC_STAGE_CHECKS;
@@ -141,10 +147,17 @@ int ic_plan_execute(const ic_plan *p, const ic_hint *hint, ic_result **out) {
   r->time_microgeometry_s = p->time_microgeometry_s;
   r->scheme = p->ncandidates ? p->candidates[0] : NULL;
   int st = IC_OK;
-  if (p->model == IC_MODEL_HERTZ)
+  if (p->model == IC_MODEL_HERTZ && ic_punch_is_cylinder(&p->punch))
     closed_form(r);
   else
     st = solve_discrete(r);
+  if (st == IC_ETOL && !ic_punch_smooth(&p->punch)) {
+    size_t l = strlen(r->msg);
+    snprintf(r->msg + l, sizeof r->msg - l,
+             "; the %s punch's right-hand side is not analytic, so the schemes converge only "
+             "algebraically (impcontact(5), punch.profile)",
+             p->punch.type->name);
+  }
   if (!st) st = finish(r);
   if (st) return failed(r, st, t0);
   r->time_s = ic_clock() - t0;

@@ -71,7 +71,7 @@ int main(void) {
   /* A punch no scheme solves for yet: the schemes refuse it rather than answer wrongly. */
   ic_punch_type tilted = ic_punch_type_cylinder;
   tilted.symmetric = 0;
-  ic_punch asym = {&tilted, {R}};
+  ic_punch asym = {.type = &tilted, .param = {R}};
   ic_level L;
   int st = ic_level_init(&L, &ic_disc_spectral, 8, &asym);
   tap_ok(st == IC_EUNSUP, "an asymmetric punch is refused (status %d)", st);
