@@ -43,6 +43,7 @@ grep -q 'E = 1e+14 Pa is orders of magnitude above' "$tmp/e"; ok $? "E = 1e14 Pa
 grep -q 'a_H = 2.35e-13 m, below atomic dimensions' "$tmp/e"; ok $? "load.P = 1e-12: a contact below atomic size"
 "$IMPCONTACT" -s load.a0=1e-10 > /dev/null 2> "$tmp/e"
 grep -q 'load.a0 = 1e-10 m is below atomic dimensions' "$tmp/e"; ok $? "load.a0 = 1e-10 m: below atomic size"
+: > "$tmp/e" # emptied here, not by the child: the loop must not see the last test's warning
 "$IMPCONTACT" -s material.mu=30 > /dev/null 2> "$tmp/e" & pid=$!
 i=0; while [ $i -lt 600 ] && ! grep -q warning "$tmp/e" && kill -0 $pid 2> /dev/null; do sleep 0.1; i=$((i+1)); done
 kill $pid 2> /dev/null; wait $pid 2> /dev/null
