@@ -21,7 +21,7 @@ libimpcontact_la_SOURCES = \
 	src/microgeometry.c src/microgeometry.h \
 	src/punch.c src/punch.h \
 	src/discretisation.c src/discretisation.h \
-	src/disc_paper.c src/disc_spectral.c src/disc_winkler.c \
+	src/disc_paper.c src/disc_spectral.c src/disc_winkler.c src/disc_mapped.c \
 	src/linsolve.c src/linsolve.h \
 	src/solver.c src/solver.h src/newton.c \
 	src/pipeline.c src/ladder.c src/ladder.h src/result.c \

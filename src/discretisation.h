@@ -74,6 +74,9 @@ typedef struct ic_disc_type {
   int (*estimate)(ic_ladder *ld, size_t n, size_t nc, size_t ncc, struct ic_level_values *reported);
   double order;       /* order of convergence in n that the error estimate may rely on */
   double est_factor;  /* safety factor of a difference estimate (ic_estimate_pair) */
+  /* NULL or: the relative rounding level of lam at n and beta0, below which no pair
+   * estimate falls (ic_estimate_pair; NULL: the enriched scheme's 1e-14 n^2 (1 + beta0/2)) */
+  double (*rounding)(size_t n, double beta0);
   int samples_kernel; /* the kernel is only sampled at the nodes: needs node spacing <= alpha0 */
   double resolve;     /* levels are trusted only for n * theta_edge >= resolve (ladder.c) */
   size_t n_trust;     /* and only from this n on (the first triple or pair that is asymptotic) */
@@ -99,6 +102,7 @@ struct ic_disc {
 extern const ic_disc_type ic_disc_paper;     /* Gauss–Chebyshev, paper eqs (27)–(28) */
 extern const ic_disc_type ic_disc_spectral;  /* Chebyshev-U collocation, exact Cauchy part */
 extern const ic_disc_type ic_disc_enriched;  /* the same, enriched with the edge-singular terms */
+extern const ic_disc_type ic_disc_mapped;    /* the same basis in a mapped angle (MATH §6) */
 extern const ic_disc_type ic_disc_winkler;   /* Winkler layer (t = 0) */
 
 /* The estimators a table may name (ladder.c).  Order-based: |q_n - q_nc| / (r^(0.75 p) - 1),

@@ -252,7 +252,7 @@ static int pair_estimate(ic_ladder *ld, size_t n, size_t nc, const ic_level_valu
    * levels reveals; more at large beta0 (3.6e-11 at beta0 = 10, n = 47, where
    * 1e-14 n^2 is 2.2e-11), the edge coefficients being larger. */
   double beta = p->problem == IC_PROBLEM_FULL ? p->scaling.Chat * c->rho : p->beta0;
-  double floor_n = 1e-14 * (double)n * (double)n * (1.0 + beta / 2.0);
+  double floor_n = t->rounding ? t->rounding(n, beta) : 1e-14 * (double)n * (double)n * (1.0 + beta / 2.0);
   r->est_lam = fmax(r->est_lam, floor_n);
   r->est_a0 = fmax(r->est_a0, floor_n);
   r->est_pmax = fmax(r->est_pmax, floor_n);

@@ -34,7 +34,7 @@ typedef struct {
   const char *help;
 } key_info;
 
-static const char *const methods[] = {"auto", "spectral", "paper", "enriched", NULL};
+static const char *const methods[] = {"auto", "spectral", "paper", "enriched", "mapped", NULL};
 static const char *const nonlinears[] = {"kinsol", "bracket", NULL};
 static const char *const profiles[] = {"none", "sine", "triangle", "table", NULL};
 static const char *const shapes[] = {"sine", "sawtooth", "table", NULL};
@@ -84,7 +84,7 @@ static const key_info keys[IC_NKEYS] = {
     [IC_K_SURFACE_SHAPE_TABLE] = {"surface.shape_table", T_PATH, "", 0, 0, 0, NULL,
                                   "micro-shape table file (x1 in m, h in m), one period"},
     [IC_K_SOLVER_METHOD] = {"solver.method", T_CHOICE, "", 0, 0, 0, methods,
-                            "discretisation: auto (enriched, spectral beyond its range), enriched, spectral, paper"},
+                            "discretisation: auto (enriched, spectral beyond its range), enriched, spectral, paper, mapped"},
     [IC_K_SOLVER_N] = {"solver.n", T_INT, "", R_LO | R_HI, 2, 8191, NULL,
                        "fixed resolution; disables the automatic choice of n"},
     [IC_K_SOLVER_TOL] = {"solver.tol", T_REAL, "", R_LO | R_LO_OPEN | R_HI | R_HI_OPEN, 0, 1,

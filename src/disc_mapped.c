@@ -1,0 +1,480 @@
+/* src/disc_mapped.c — collocation in a mapped angle (MATH.md §6): the spectral scheme's
+ * basis sin((2k+1) th) taken in a variable t that crowds the nodes toward both edges.
+ *
+ * Why: at large beta0 p* leaves its square-root edge law within 1 - s ~ 1/(2 beta0), an
+ * edge layer about beta0^(-1/2) wide in th = acos s; a basis uniform in th needs n of
+ * several hundred to resolve it (the spectral scheme lands on n = 473-710 at beta0 =
+ * 1e3-1e4).  With
+ *
+ *   th = g(t) = t - (a/2) sin 2t,    g'(0) = g'(pi) = 1 - a,
+ *
+ * and p*(cos g(t)) = sum_{k<K} d_k sin((2k+1) t) (odd modes: p* is even, the punch
+ * symmetric, ic_disc_init refuses others), the same layer is about (3/(2 a))^(1/3)
+ * beta0^(-1/6) wide in t, and K of 16-32 resolves it.  Collocation at the K positive
+ * zeros t_i = (2i+1) pi/(4K), s_i = cos g(t_i) (i = 0..K-1):
+ *
+ *   sum_k d_k [cos((2k+1) t_i) + C_k(t_i) + beta0 G_k(s_i)] - lam f(s_i) = 0,
+ *   sum_k d_k N_k = 1   (24),      p*(+-1) = 0 (25, built in).
+ *
+ * Cauchy part.  (1/pi) PV int p*(e)/(s-e) de at s = cos g(t) is, with e = cos g(tau)
+ * and Q(tau) = p*(cos g(tau)) continued as an odd 2 pi-periodic function,
+ * -(1/2pi) PV int_{-pi}^{pi} Q(tau) cot((g(t) - g(tau))/2) g'(tau) dtau.  With a = 0 that
+ * is the conjugate function, cos((2k+1) t) for sin((2k+1) tau) (the spectral scheme);
+ * otherwise the exact image is cos((2k+1) t) plus the smooth correction
+ *
+ *   C_k(t) = -(1/2pi) int_{-pi}^{pi} D(t, tau) sin((2k+1) tau) dtau,
+ *   D(t, tau) = cot((g(t) - g(tau))/2) g'(tau) - cot((t - tau)/2),   D(t, t) = -g''/g',
+ *
+ * whose integrand is analytic and periodic: the trapezoidal rule converges
+ * geometrically, at a rate set by the complex zeros of g' (Im tau = acosh(1/a)/2).  It
+ * depends on a and K only (cauchy_correction; the per-level cost is measured there).
+ *
+ * Kernel part.  G_k(s) = int_0^pi sin((2k+1) tau) sin(g) g' sgn(s - e) exp(-|s - e|/alpha0)
+ * dtau, e = cos g(tau): product integration by the spectral scheme's sweeps (its header
+ * explains them), on panels between the collocation angles, graded in e on the scale
+ * alpha0 toward the kernel's jump (in t that scale is alpha0 / (sin th_i g'(t_i))).
+ *
+ * Normalisation (24): int p* de = int_0^pi Q(tau) sin(g(tau)) g'(tau) dtau, so N_k is the
+ * same quadrature without the kernel.
+ *
+ * Unknowns x[0..K-1] = d_k, x[K] = lam; n = K.
+ */
+#include "config.h"
+
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include <gsl/gsl_integration.h>
+
+#include "discretisation.h"
+#include "impcontact.h"
+
+#define GL_POINTS 12  /* a multiple of 4: panel_add takes nodes four at a time */
+#define PANEL_CUTS 64 /* graded cuts per panel end: alpha down to 2^-64 of the width */
+#define MAX_NODES ((2 * PANEL_CUTS + 2) * GL_POINTS)
+
+/* The map parameter, one for every scene.  Measured on (alpha0, beta0) = (0.01, 1e4),
+ * (10, 1e3), (0.01, 1e2), (1e-4, 1e5) against K = 64: a = 0.98 leaves an algebraic tail
+ * (the edge's (1-s) log(1-s) terms, scaled by g'(0) = 1 - a) of 1e-11 relative at K = 48
+ * on (0.01, 1e4); a = 0.99 about 1e-12; a = 0.995 reaches 2e-12 at K = 28 there and 7e-12
+ * at K = 40 on (1e-4, 1e5), with the moderate cells (0.5, 2), (2, 2), (0.05, 5) at
+ * rounding level from K = 16 to 20, as with 0.98.  Larger a narrows the Cauchy
+ * correction's strip of analyticity (acosh(1/a)/2), which only costs trapezoidal nodes. */
+#define MAP_A 0.995
+
+static double map_g(double a, double t) { return t - 0.5 * a * sin(2.0 * t); }
+static double map_dg(double a, double t) { return 1.0 - a * cos(2.0 * t); }
+
+/* A quadrature node: what the sweeps need that does not depend on alpha0. */
+typedef struct {
+  double w;      /* weight, with the Jacobian sin(g) g' of e = cos g(tau) */
+  double e;      /* cos g(tau) */
+  double c2, sn; /* 2 cos(2 tau), sin(tau): the mode recurrence */
+} node;
+
+#define INV_CELLS 64 /* the table that starts map_inverse's Newton iteration */
+
+typedef struct {
+  size_t K;
+  double a;
+  double *s, *t;       /* collocation points and their mapped angles */
+  double gx[GL_POINTS], gw[GL_POINTS];
+  double *row, *drow;  /* sweep accumulators (K) */
+  double *bp, *ebp;    /* panel breakpoints 0, t_0, ..., t_{K-1}, pi/2 and their e */
+  node *cache;         /* the panels' nodes without the alpha grading */
+  size_t *off, *cnt;
+  double *norm;        /* N_k of (24) */
+  double inv_th[INV_CELLS + 1], inv_dg[INV_CELLS + 1]; /* g and g' at t = j pi/(2 INV_CELLS) */
+  double tau[MAX_NODES], w[MAX_NODES]; /* scratch for a panel graded on alpha0 */
+  node scratch[MAX_NODES];
+} map_state;
+
+static void inverse_table(map_state *st) {
+  for (size_t j = 0; j <= INV_CELLS; j++) {
+    double t = 0.5 * M_PI * (double)j / INV_CELLS;
+    st->inv_th[j] = map_g(st->a, t);
+    st->inv_dg[j] = map_dg(st->a, t);
+  }
+  st->inv_th[INV_CELLS] = 0.5 * M_PI;
+}
+
+/* t in [0, pi/2] with g(t) = th, th in [0, pi/2]: the cubic Hermite interpolant of the
+ * inverse between table points (slopes 1/g'), then two Newton steps.  Measured on 2e6
+ * points: the interpolant is off by up to 5e-5 (near t = 0, where g' = 1 - a), one step
+ * by 2e-8, two by 5e-15, the rounding level of t where g' is small. */
+static double map_inverse(const map_state *st, double th) {
+  size_t lo = 0, hi = INV_CELLS;
+  while (hi - lo > 1) {
+    size_t mid = (lo + hi) / 2;
+    if (st->inv_th[mid] <= th) lo = mid; else hi = mid;
+  }
+  double h = st->inv_th[hi] - st->inv_th[lo], u = (th - st->inv_th[lo]) / h, cell = 0.5 * M_PI / INV_CELLS;
+  double m0 = h / st->inv_dg[lo], m1 = h / st->inv_dg[hi], u2 = u * u, u3 = u2 * u;
+  double t = cell * (double)lo * (2 * u3 - 3 * u2 + 1) + m0 * (u3 - 2 * u2 + u) +
+             cell * (double)hi * (-2 * u3 + 3 * u2) + m1 * (u3 - u2);
+  for (int it = 0; it < 2; it++) t -= (map_g(st->a, t) - th) / map_dg(st->a, t);
+  return fmin(fmax(t, 0.0), 0.5 * M_PI);
+}
+
+static void map_free(map_state *st) {
+  free(st->s), free(st->t), free(st->row), free(st->drow), free(st->bp), free(st->ebp);
+  free(st->cache), free(st->off), free(st->cnt), free(st->norm), free(st);
+}
+
+static void node_fill(const map_state *st, const double *tau, const double *w, size_t nq, node *nd) {
+  for (size_t q = 0; q < nq; q++) {
+    double th = map_g(st->a, tau[q]);
+    nd[q].w = w[q] * sin(th) * map_dg(st->a, tau[q]);
+    nd[q].e = cos(th);
+    nd[q].sn = sin(tau[q]);
+    nd[q].c2 = 2.0 * cos(2.0 * tau[q]);
+  }
+}
+
+/* The angle tau in [0, pi/2] where cos g(tau) = e, e in [0, 1]. */
+static double tau_of_e(const map_state *st, double e) {
+  double th = e > 0.5 ? 2.0 * asin(sqrt(0.5 * (1.0 - e))) : acos(e);
+  return map_inverse(st, th);
+}
+
+/* Nodes and weights of the panel [lo, hi] (mapped angles), graded towards both ends in e
+ * on the scale alpha: sub-panels of widths alpha, 2 alpha, 4 alpha, ... from each end, so
+ * that the kernel varies by at most a factor e^(2^k) over a sub-panel where it is already
+ * below e^(-2^k).  The weights exclude the Jacobian (node_fill adds it). */
+static size_t panel_nodes(const map_state *st, double lo, double hi, double alpha, double *tau,
+                          double *w) {
+  double ea = cos(map_g(st->a, lo)), eb = cos(map_g(st->a, hi)), width = ea - eb;
+  double cuts[2 * PANEL_CUTS + 2];
+  size_t nc = 0;
+  cuts[nc++] = lo;
+  if (width > 4.0 * alpha) {
+    double cl[PANEL_CUTS], ch[PANEL_CUTS];
+    size_t nl = 0;
+    for (double dist = alpha; dist < 0.5 * width && nl < PANEL_CUTS; dist *= 2.0) {
+      cl[nl] = tau_of_e(st, ea - dist);
+      ch[nl] = tau_of_e(st, eb + dist);
+      nl++;
+    }
+    for (size_t k = 0; k < nl; k++) cuts[nc++] = cl[k];
+    for (size_t k = nl; k-- > 0;) cuts[nc++] = ch[k];
+  }
+  cuts[nc++] = hi;
+  size_t n = 0;
+  for (size_t c = 0; c + 1 < nc; c++) {
+    double half = 0.5 * (cuts[c + 1] - cuts[c]), mid = 0.5 * (cuts[c + 1] + cuts[c]);
+    if (!(half > 0)) continue;
+    for (size_t q = 0; q < GL_POINTS; q++) {
+      tau[n] = mid + half * st->gx[q];
+      w[n] = half * st->gw[q];
+      n++;
+    }
+  }
+  return n;
+}
+
+/* The panels between consecutive collocation angles, the end panel [0, t_0] and the
+ * half panel [t_{K-1}, pi/2] to e = 0 (the integrands are even in e: tau -> pi - tau
+ * leaves sin((2k+1) tau), sin g and g' unchanged), each by plain Gauss–Legendre; and
+ * from the same nodes the normalisation integrals N_k, twice the half [0, pi/2]. */
+static void panels_build(map_state *st) {
+  size_t K = st->K;
+  st->bp[0] = 0.0;
+  for (size_t j = 0; j < K; j++) st->bp[j + 1] = st->t[j];
+  st->bp[K + 1] = 0.5 * M_PI;
+  for (size_t j = 0; j <= K + 1; j++) st->ebp[j] = cos(map_g(st->a, st->bp[j]));
+  st->ebp[K + 1] = 0.0;
+  size_t total = 0;
+  memset(st->norm, 0, K * sizeof(double));
+  for (size_t j = 0; j <= K; j++) {
+    size_t nq = panel_nodes(st, st->bp[j], st->bp[j + 1], HUGE_VAL, st->tau, st->w);
+    node *nd = st->cache + total;
+    node_fill(st, st->tau, st->w, nq, nd);
+    for (size_t q = 0; q < nq; q++) {
+      double sc = nd[q].sn, sp = -sc;
+      for (size_t k = 0; k < K; k++) {
+        st->norm[k] += 2.0 * nd[q].w * sc;
+        double nx = nd[q].c2 * sc - sp;
+        sp = sc, sc = nx;
+      }
+    }
+    st->off[j] = total;
+    st->cnt[j] = nq;
+    total += nq;
+  }
+}
+
+static int map_init(ic_disc *d) {
+  size_t K = d->n, P = K + 1; /* panels */
+  map_state *st = calloc(1, sizeof *st);
+  if (!st) return IC_ENOMEM;
+  st->K = K;
+  st->a = MAP_A;
+  st->s = malloc(K * sizeof(double));
+  st->t = malloc(K * sizeof(double));
+  st->row = malloc(K * sizeof(double));
+  st->drow = malloc(K * sizeof(double));
+  st->bp = malloc((P + 1) * sizeof(double));
+  st->ebp = malloc((P + 1) * sizeof(double));
+  st->off = malloc(P * sizeof(size_t));
+  st->cnt = malloc(P * sizeof(size_t));
+  st->norm = malloc(K * sizeof(double));
+  st->cache = malloc(P * GL_POINTS * sizeof(node));
+  gsl_integration_glfixed_table *gl = gsl_integration_glfixed_table_alloc(GL_POINTS);
+  if (!st->s || !st->t || !st->row || !st->drow || !st->bp || !st->ebp || !st->off || !st->cnt ||
+      !st->norm || !st->cache || !gl) {
+    map_free(st);
+    if (gl) gsl_integration_glfixed_table_free(gl);
+    return IC_ENOMEM;
+  }
+  for (size_t q = 0; q < GL_POINTS; q++) gsl_integration_glfixed_point(-1, 1, q, &st->gx[q], &st->gw[q], gl);
+  gsl_integration_glfixed_table_free(gl);
+  for (size_t i = 0; i < K; i++) {
+    st->t[i] = (double)(2 * i + 1) * M_PI / (double)(4 * K);
+    st->s[i] = cos(map_g(st->a, st->t[i]));
+  }
+  inverse_table(st);
+  panels_build(st);
+  d->state = st;
+  d->m = K + 1;
+  return IC_OK;
+}
+
+static void map_release(ic_disc *d) { map_free(d->state); }
+
+/* cot(x/2) from cos x and sin x, by whichever half-angle form is well conditioned. */
+static double cot_half(double c, double s) { return c >= 0 ? (1.0 + c) / s : s / (1.0 - c); }
+
+/* M0[i + k m] += C_k(t_i), the Cauchy correction above, by the trapezoidal rule on the
+ * grid tau_j = 2 pi j / M.  The integrand is odd in tau and even about pi/2 (with D), so
+ * only j = 1 .. M/4 enter, folded: (2pi/M) sum (E(tau_j) + E(pi - tau_j)) sin((2k+1) tau_j),
+ * E(tau) = D(t, tau) - D(t, -tau).  M = 4 K L with L odd keeps the grid off the
+ * collocation angles; L from the strip of analyticity, so that the rule's error
+ * exp(-M acosh(1/a)/2) is below rounding for the highest mode (lam unchanged to 2e-15
+ * from 30 to 160 in place of the 40 below, on (0.01, 1e4) and (0.5, 2), K = 16-48). */
+static int cauchy_correction(const map_state *st, double *M0, size_t m) {
+  size_t K = st->K, L = (size_t)ceil((40.0 / acosh(1.0 / st->a) + 4.0 * (double)K) / (4.0 * (double)K));
+  if (L % 2 == 0) L++;
+  size_t M = 4 * K * L, J = M / 4; /* folded nodes j = 1..J */
+  double a = st->a, h = 2.0 * M_PI / (double)M;
+  double *E = malloc(J * K * sizeof(double)), *S = malloc(M * sizeof(double));
+  double *cg = malloc(5 * (J + 1) * sizeof(double));
+  if (!E || !S || !cg) {
+    free(E), free(S), free(cg);
+    return IC_ENOMEM;
+  }
+  double *sg = cg + (J + 1), *ct = sg + (J + 1), *stt = ct + (J + 1), *dgj = stt + (J + 1);
+  for (size_t j = 0; j < M; j++) S[j] = sin(h * (double)j);
+  for (size_t j = 1; j <= J; j++) {
+    double tau = h * (double)j, th = map_g(a, tau);
+    cg[j] = cos(th), sg[j] = sin(th), ct[j] = cos(tau), stt[j] = sin(tau), dgj[j] = map_dg(a, tau);
+  }
+  for (size_t i = 0; i < K; i++) {
+    double t = st->t[i], th = map_g(a, t), cth = cos(th), sth = sin(th), c1 = cos(t), s1 = sin(t);
+    for (size_t j = 1; j <= J; j++) {
+      /* D at tau, -tau, pi - tau, tau - pi (the last is -(pi - tau)):
+       * g(-tau) = -g(tau), g(pi - tau) = pi - g(tau), g' even and pi-symmetric */
+      double dg = dgj[j], cgj = cg[j], sgj = sg[j];
+      double ctj = ct[j], stj = stt[j];
+      /* cos/sin of g(t) -+ g(tau) and t -+ tau, then of the pi-reflected ones */
+      double cm = cth * cgj + sth * sgj, sm = sth * cgj - cth * sgj;   /* g(t) - g(tau) */
+      double cp = cth * cgj - sth * sgj, sp = sth * cgj + cth * sgj;   /* g(t) + g(tau) */
+      double um = c1 * ctj + s1 * stj, vm = s1 * ctj - c1 * stj;       /* t - tau */
+      double up = c1 * ctj - s1 * stj, vp = s1 * ctj + c1 * stj;       /* t + tau */
+      double d_pos = dg * cot_half(cm, sm) - cot_half(um, vm);
+      double d_neg = dg * cot_half(cp, sp) - cot_half(up, vp);
+      /* g(t) - g(pi - tau) = (g(t) + g(tau)) - pi: cos, sin change sign; likewise t */
+      double r_pos = dg * cot_half(-cp, -sp) - cot_half(-up, -vp);
+      /* g(t) - g(tau - pi) = (g(t) - g(tau)) + pi */
+      double r_neg = dg * cot_half(-cm, -sm) - cot_half(-um, -vm);
+      double w = j == J ? 0.5 : 1.0; /* tau = pi/2 is its own reflection */
+      E[(j - 1) + i * J] = w * ((d_pos - d_neg) + (r_pos - r_neg));
+    }
+  }
+  double *Sk = cg; /* reused: J <= 5 (J + 1) */
+  for (size_t k = 0; k < K; k++) {
+    /* sin((2k+1) tau_j) = S[(2k+1) j mod M], gathered once per mode */
+    for (size_t j = 1, idx = 0; j <= J; j++) {
+      idx += 2 * k + 1;
+      if (idx >= M) idx -= M;
+      Sk[j - 1] = S[idx];
+    }
+    for (size_t i = 0; i < K; i++) {
+      double sum = 0.0;
+      const double *Ei = E + i * J;
+      for (size_t j = 0; j < J; j++) sum += Ei[j] * Sk[j];
+      M0[i + k * m] += -sum * h / (2.0 * M_PI);
+    }
+  }
+  free(E), free(S), free(cg);
+  return IC_OK;
+}
+
+static int map_constant(const ic_disc *d, double *M0, double *b) {
+  const map_state *st = d->state;
+  size_t K = st->K, m = d->m;
+  memset(M0, 0, m * m * sizeof(double));
+  memset(b, 0, m * sizeof(double));
+  /* cos((2k+1) t_i) = cos(j pi/(4K)), j = (2k+1)(2i+1) mod 8K, from a table of 8K */
+  double *ct = malloc(8 * K * sizeof(double));
+  if (!ct) return IC_ENOMEM;
+  for (size_t j = 0; j < 8 * K; j++) ct[j] = cos((double)j * M_PI / (double)(4 * K));
+  for (size_t k = 0; k < K; k++)
+    for (size_t i = 0; i < K; i++) M0[i + k * m] = ct[((2 * k + 1) * (2 * i + 1)) % (8 * K)];
+  free(ct);
+  int rc = cauchy_correction(st, M0, m);
+  if (rc) return rc;
+  for (size_t i = 0; i < K; i++) M0[i + K * m] = -ic_punch_rhs(&d->punch, st->s[i]);
+  for (size_t k = 0; k < K; k++) M0[K + k * m] = st->norm[k];
+  b[K] = 1.0;
+  return IC_OK;
+}
+
+/* The nodes of panel j for the kernel scale alpha: the cached ones, unless the panel is
+ * wider than 4 alpha in e and must be graded on alpha. */
+static const node *panel_get(map_state *st, size_t j, double alpha, size_t *nq) {
+  if (st->ebp[j] - st->ebp[j + 1] <= 4.0 * alpha) {
+    *nq = st->cnt[j];
+    return st->cache + st->off[j];
+  }
+  *nq = panel_nodes(st, st->bp[j], st->bp[j + 1], alpha, st->tau, st->w);
+  node_fill(st, st->tau, st->w, *nq, st->scratch);
+  return st->scratch;
+}
+
+/* acc[k] (dacc[k]) += sum_q w_q exp(-z_q/alpha) sin((2k+1) tau_q) (times z_q), z_q =
+ * sign (e_q - s) >= 0, over panel j: as in the spectral scheme, four nodes at a time. */
+static void panel_add(map_state *st, size_t j, double s, double sign, double alpha, double *acc,
+                      double *dacc) {
+  size_t K = st->K, nq;
+  const node *nd = panel_get(st, j, alpha, &nq);
+  for (size_t q = 0; q < nq; q += 4) {
+    const node *n0 = nd + q, *n1 = n0 + 1, *n2 = n0 + 2, *n3 = n0 + 3;
+    double z0 = fmax(sign * (n0->e - s), 0.0), z1 = fmax(sign * (n1->e - s), 0.0);
+    double z2 = fmax(sign * (n2->e - s), 0.0), z3 = fmax(sign * (n3->e - s), 0.0);
+    double w0 = n0->w * exp(-z0 / alpha), w1 = n1->w * exp(-z1 / alpha);
+    double w2 = n2->w * exp(-z2 / alpha), w3 = n3->w * exp(-z3 / alpha);
+    double a0 = n0->c2, a1 = n1->c2, a2 = n2->c2, a3 = n3->c2;
+    double s0 = n0->sn, s1 = n1->sn, s2 = n2->sn, s3 = n3->sn;
+    double p0 = -s0, p1 = -s1, p2 = -s2, p3 = -s3;
+    double d0 = w0 * z0, d1 = w1 * z1, d2 = w2 * z2, d3 = w3 * z3;
+    for (size_t k = 0; k < K; k++) {
+      acc[k] += (w0 * s0 + w1 * s1) + (w2 * s2 + w3 * s3);
+      if (dacc) dacc[k] += (d0 * s0 + d1 * s1) + (d2 * s2 + d3 * s3);
+      double x0 = a0 * s0 - p0, x1 = a1 * s1 - p1, x2 = a2 * s2 - p2, x3 = a3 * s3 - p3;
+      p0 = s0, p1 = s1, p2 = s2, p3 = s3;
+      s0 = x0, s1 = x1, s2 = x2, s3 = x3;
+    }
+  }
+}
+
+/* Move the sweep's reference point by delta >= 0 (the spectral scheme's sweep_shift). */
+static void sweep_shift(double *U, double *U1, size_t K, double delta, double alpha) {
+  double rho = exp(-delta / alpha);
+  for (size_t k = 0; k < K; k++) {
+    if (U1) U1[k] = rho * (U1[k] + delta * U[k]);
+    U[k] *= rho;
+  }
+}
+
+/* The two sweeps of the spectral scheme (disc_spectral.c: from e = 1 down to e = 0, then
+ * back up from the sum over e < 0), over the mapped panels. */
+static int map_kernel(const ic_disc *d, double alpha0, double *K, double *dK) {
+  map_state *st = d->state;
+  size_t N = st->K, m = d->m;
+  memset(K, 0, m * m * sizeof(double));
+  if (dK) memset(dK, 0, m * m * sizeof(double));
+  if (!(alpha0 > 0)) return IC_OK; /* alpha0 = 0: the kernel term vanishes */
+  double *U = st->row, *U1 = dK ? st->drow : NULL, a2 = alpha0 * alpha0;
+  memset(U, 0, N * sizeof(double));
+  if (U1) memset(U1, 0, N * sizeof(double));
+  for (size_t i = 0; i < N; i++) {
+    if (i > 0) sweep_shift(U, U1, N, st->s[i - 1] - st->s[i], alpha0);
+    panel_add(st, i, st->s[i], +1.0, alpha0, U, U1);
+    for (size_t k = 0; k < N; k++) {
+      K[i + k * m] = -U[k];
+      if (dK) dK[i + k * m] = -U1[k] / a2;
+    }
+  }
+  sweep_shift(U, U1, N, st->s[N - 1], alpha0);
+  panel_add(st, N, 0.0, +1.0, alpha0, U, U1);
+  for (size_t j = N; j-- > 0;) {
+    sweep_shift(U, U1, N, st->s[j] - st->ebp[j + 2], alpha0);
+    panel_add(st, j + 1, st->s[j], -1.0, alpha0, U, U1);
+    for (size_t k = 0; k < N; k++) {
+      K[j + k * m] += U[k];
+      if (dK) dK[j + k * m] += U1[k] / a2;
+    }
+  }
+  return IC_OK;
+}
+
+/* sum_k x_k sin((2k+1) t) */
+static double mode_sum(const double *x, size_t K, double t) {
+  double sc = sin(t), sp = -sc, c2 = 2.0 - 4.0 * sc * sc, sum = 0.0;
+  for (size_t k = 0; k < K; k++) {
+    sum += x[k] * sc;
+    double nx = c2 * sc - sp;
+    sp = sc, sc = nx;
+  }
+  return sum;
+}
+
+/* p* is even: its value at |s|, th = acos|s| in [0, pi/2] */
+static double angle_of(double s) {
+  double v = fabs(s);
+  return v > 0.5 ? 2.0 * asin(sqrt(0.5 * (1.0 - v))) : acos(v);
+}
+
+static double map_pressure(const ic_disc *d, const double *x, double s) {
+  const map_state *st = d->state;
+  if (fabs(s) >= 1) return 0.0;
+  return mode_sum(x, st->K, map_inverse(st, angle_of(s)));
+}
+
+/* K = 12, 16, 20, ..., 32 (+4), then +8 to 64, then +16: the error falls by a factor of
+ * 10-100 per step of 4 from K = 16 on (MATH §6), so steps of 3/2 would jump past the K
+ * that meets the tolerance; the partner is the sequence's previous member. */
+static size_t mapped_step(size_t k) { return k + (k < 32 ? 4 : k < 64 ? 8 : 16); }
+static size_t mapped_next(size_t n) { return ic_seq_next_in(8, mapped_step, n); }
+static size_t mapped_coarse(size_t n) {
+  size_t c = ic_seq_prev_in(8, mapped_step, n);
+  return c ? c : n > 4 ? n - 4 : 0;
+}
+
+/* The basis has no functions nearly dependent on one another (rcond 1e-2 to 2e-1 for
+ * lam of order 1 over K = 8-64; about 1/lam for lam >> 1, whose relative rounding stays
+ * at 1e-15 K): the ladder's 1e-15 m floor of a difference suffices. */
+static double mapped_rounding(size_t n, double beta0) {
+  (void)beta0;
+  return 1e-15 * (double)n;
+}
+
+const ic_disc_type ic_disc_mapped = {
+    .name = "mapped",
+    .init = map_init,
+    .release = map_release,
+    .constant_part = map_constant,
+    .kernel_part = map_kernel,
+    .pressure = map_pressure,
+    .models = IC_DISC_KERNEL,
+    .winkler_form = &ic_disc_winkler,
+    .automatic = 0,
+    .n_min = 4,
+    .n_max = 256,
+    .n_first = 16, /* the pair 12, 16 */
+    .next_n = mapped_next,
+    .coarse_n = mapped_coarse,
+    .ratio = ic_seq_ratio,
+    .levels = 2,
+    .estimate = ic_estimate_pair,
+    .order = 8.0,
+    .est_factor = 2.0,
+    .rounding = mapped_rounding,
+    .resolve = 0.0, /* the map resolves the edge layers (no floor in th) */
+    .n_trust = 16,
+    .rate = 8.0,
+    .margin = 1.0,
+    .cap = 2.0,
+    .one_step = 1,
+};
