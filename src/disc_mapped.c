@@ -49,6 +49,7 @@
 
 #include "discretisation.h"
 #include "impcontact.h"
+#include "ladder.h"
 
 #define GL_POINTS 12  /* a multiple of 4: panel_add takes nodes four at a time */
 #define PANEL_CUTS 64 /* graded cuts per panel end: alpha down to 2^-64 of the width */
@@ -450,6 +451,39 @@ static double mapped_rounding(size_t n, double beta0) {
   return 1e-15 * (double)n;
 }
 
+/* The pair estimate (ic_estimate_pair), and for p_max not less than est_factor times the
+ * sum of the pair's difference and the one before it.  The peak pressure (at s = 0 for
+ * beta0 >> 1) can sit on a plateau of its error over several K while the differences
+ * fall: at (alpha0, beta0) = (0.04, 2.8e4) its errors are 4.5e-9, 2.1e-9, 2.4e-9 at K =
+ * 24, 28, 32 against differences 2.4e-9, 3.1e-10; lam, an integral, has no such
+ * plateaus.  Simulated on the level sequences of 200 cells (alpha0 in 1e-4..1e3, beta0
+ * in 1e-3..1e5) at tol 1e-6..1e-12: the pair rule alone fell below p_max's true error
+ * twice, this one never. */
+static int mapped_estimate(ic_ladder *ld, size_t n, size_t nc, size_t ncc, ic_level_values *reported) {
+  int st = ic_estimate_pair(ld, n, nc, ncc, reported);
+  if (st) return st;
+  const ic_level_record *b = NULL, *a = NULL;
+  for (size_t i = 0; i < ld->nrec; i++) {
+    const ic_level_record *q = &ld->rec[i];
+    if (q->n == nc) b = q;
+    if (q->n < nc && (!a || q->n > a->n)) a = q;
+  }
+  if (!a || !b) return IC_OK;
+  double pc = reported->pmax / reported->rho, pb = b->v.pmax / b->v.rho, pa = a->v.pmax / a->v.rho;
+  double sum = (fabs(pc - pb) + fabs(pb - pa)) / fabs(pc);
+  ic_result *r = ld->r;
+  r->est_pmax = fmax(r->est_pmax, ld->t->est_factor * sum);
+  return IC_OK;
+}
+
+/* At beta0 >= 3e3 the levels below K = 24 can agree with one another on a plateau of
+ * p_max's error: (alpha0, beta0) = (0.084, 1.05e4) has p_max within 5e-8 at K = 12, 16,
+ * 20, all 2.5e-7 off, the next level 2e-7 away. */
+static size_t mapped_floor(double alpha0, double beta0) {
+  (void)alpha0;
+  return beta0 >= 3e3 ? 24 : 0;
+}
+
 const ic_disc_type ic_disc_mapped = {
     .name = "mapped",
     .init = map_init,
@@ -467,12 +501,13 @@ const ic_disc_type ic_disc_mapped = {
     .coarse_n = mapped_coarse,
     .ratio = ic_seq_ratio,
     .levels = 2,
-    .estimate = ic_estimate_pair,
-    .order = 8.0,
+    .estimate = mapped_estimate,
+    .order = 4.0,
     .est_factor = 2.0,
     .rounding = mapped_rounding,
     .resolve = 0.0, /* the map resolves the edge layers (no floor in th) */
     .n_trust = 16,
+    .n_floor = mapped_floor,
     .rate = 8.0,
     .margin = 1.0,
     .cap = 2.0,

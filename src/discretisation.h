@@ -80,6 +80,8 @@ typedef struct ic_disc_type {
   int samples_kernel; /* the kernel is only sampled at the nodes: needs node spacing <= alpha0 */
   double resolve;     /* levels are trusted only for n * theta_edge >= resolve (ladder.c) */
   size_t n_trust;     /* and only from this n on (the first triple or pair that is asymptotic) */
+  /* NULL or: a floor of its own on n for the scene's alpha0, beta0 (beside resolve) */
+  size_t (*n_floor)(double alpha0, double beta0);
   /* The next n: n (e/tol)^(1/rate) times margin, at most cap n; one_step: never skip a
    * level (a pair's partner is the level below it). */
   double rate, margin, cap;

@@ -341,6 +341,7 @@ static size_t resolve_n(const ic_plan *p, const ic_disc_type *t, double rho) {
   double need = t->resolve > 0 ? t->resolve / edge_width(alpha, beta) : 0.0;
   if (t->samples_kernel && M_PI / alpha > need) need = M_PI / alpha;
   if ((double)t->n_trust > need) need = (double)t->n_trust;
+  if (t->n_floor && (double)t->n_floor(alpha, beta) > need) need = (double)t->n_floor(alpha, beta);
   return need > 1e9 ? (size_t)1e9 : (size_t)ceil(need);
 }
 
