@@ -44,6 +44,7 @@
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
+#include <threads.h>
 
 #include <gsl/gsl_integration.h>
 
@@ -88,7 +89,9 @@ typedef struct {
   double *norm;        /* N_k of (24) */
   double inv_th[INV_CELLS + 1], inv_dg[INV_CELLS + 1]; /* g and g' at t = j pi/(2 INV_CELLS) */
   double tau[MAX_NODES], w[MAX_NODES]; /* scratch for a panel graded on alpha0 */
-  node scratch[MAX_NODES];
+  /* every panel's nodes for the alpha0 of the last kernel assembly: both sweeps use them */
+  node *graded;
+  size_t graded_cap, *goff, *gcnt;
 } map_state;
 
 static void inverse_table(map_state *st) {
@@ -120,16 +123,20 @@ static double map_inverse(const map_state *st, double th) {
 
 static void map_free(map_state *st) {
   free(st->s), free(st->t), free(st->row), free(st->drow), free(st->bp), free(st->ebp);
-  free(st->cache), free(st->off), free(st->cnt), free(st->norm), free(st);
+  free(st->cache), free(st->off), free(st->cnt), free(st->norm);
+  free(st->graded), free(st->goff), free(st->gcnt), free(st);
 }
 
+/* Two sincos per node: the double angle from tau's, then th = g(tau). */
 static void node_fill(const map_state *st, const double *tau, const double *w, size_t nq, node *nd) {
   for (size_t q = 0; q < nq; q++) {
-    double th = map_g(st->a, tau[q]);
-    nd[q].w = w[q] * sin(th) * map_dg(st->a, tau[q]);
+    double sn = sin(tau[q]), cs = cos(tau[q]);
+    double s2 = 2.0 * sn * cs, c2 = (cs - sn) * (cs + sn);
+    double th = tau[q] - 0.5 * st->a * s2;
+    nd[q].w = w[q] * sin(th) * (1.0 - st->a * c2);
     nd[q].e = cos(th);
-    nd[q].sn = sin(tau[q]);
-    nd[q].c2 = 2.0 * cos(2.0 * tau[q]);
+    nd[q].sn = sn;
+    nd[q].c2 = 2.0 * c2;
   }
 }
 
@@ -221,9 +228,11 @@ static int map_init(ic_disc *d) {
   st->cnt = malloc(P * sizeof(size_t));
   st->norm = malloc(K * sizeof(double));
   st->cache = malloc(P * GL_POINTS * sizeof(node));
+  st->goff = malloc(P * sizeof(size_t));
+  st->gcnt = malloc(P * sizeof(size_t));
   gsl_integration_glfixed_table *gl = gsl_integration_glfixed_table_alloc(GL_POINTS);
   if (!st->s || !st->t || !st->row || !st->drow || !st->bp || !st->ebp || !st->off || !st->cnt ||
-      !st->norm || !st->cache || !gl) {
+      !st->norm || !st->cache || !st->goff || !st->gcnt || !gl) {
     map_free(st);
     if (gl) gsl_integration_glfixed_table_free(gl);
     return IC_ENOMEM;
@@ -253,7 +262,7 @@ static double cot_half(double c, double s) { return c >= 0 ? (1.0 + c) / s : s /
  * collocation angles; L from the strip of analyticity, so that the rule's error
  * exp(-M acosh(1/a)/2) is below rounding for the highest mode (lam unchanged to 2e-15
  * from 30 to 160 in place of the 40 below, on (0.01, 1e4) and (0.5, 2), K = 16-48). */
-static int cauchy_correction(const map_state *st, double *M0, size_t m) {
+static int cauchy_compute(const map_state *st, double *C) {
   size_t K = st->K, L = (size_t)ceil((40.0 / acosh(1.0 / st->a) + 4.0 * (double)K) / (4.0 * (double)K));
   if (L % 2 == 0) L++;
   size_t M = 4 * K * L, J = M / 4; /* folded nodes j = 1..J */
@@ -304,11 +313,50 @@ static int cauchy_correction(const map_state *st, double *M0, size_t m) {
       double sum = 0.0;
       const double *Ei = E + i * J;
       for (size_t j = 0; j < J; j++) sum += Ei[j] * Sk[j];
-      M0[i + k * m] += -sum * h / (2.0 * M_PI);
+      C[i + k * K] = -sum * h / (2.0 * M_PI);
     }
   }
   free(E), free(S), free(cg);
   return IC_OK;
+}
+
+/* The corrections depend on K alone (a is fixed): computed once per K and process, under
+ * a mutex, for the K the ladder visits (at K = 96 they cost about as much as the rest of
+ * the level).  Larger K are computed per level. */
+#define CACHE_K_MAX 128
+static double *cauchy_cache[CACHE_K_MAX + 1];
+static mtx_t cauchy_lock;
+static once_flag cauchy_once = ONCE_FLAG_INIT;
+static int cauchy_lock_ok;
+static void cauchy_lock_init(void) { cauchy_lock_ok = mtx_init(&cauchy_lock, mtx_plain) == thrd_success; }
+
+static int cauchy_correction(const map_state *st, double *M0, size_t m) {
+  size_t K = st->K;
+  const double *C = NULL;
+  double *own = NULL;
+  int rc = IC_OK;
+  call_once(&cauchy_once, cauchy_lock_init);
+  int cached = K <= CACHE_K_MAX && cauchy_lock_ok;
+  if (cached) {
+    mtx_lock(&cauchy_lock);
+    if (!cauchy_cache[K]) {
+      double *fresh = malloc(K * K * sizeof(double));
+      if (fresh && (rc = cauchy_compute(st, fresh)) == IC_OK) cauchy_cache[K] = fresh;
+      else free(fresh), rc = rc ? rc : IC_ENOMEM;
+    }
+    C = cauchy_cache[K];
+    mtx_unlock(&cauchy_lock); /* an entry, once made, never changes */
+  } else {
+    own = malloc(K * K * sizeof(double));
+    if (!own) return IC_ENOMEM;
+    rc = cauchy_compute(st, own);
+    C = own;
+  }
+  if (!rc)
+    for (size_t k = 0; k < K; k++)
+      for (size_t i = 0; i < K; i++) M0[i + k * m] += C[i + k * K];
+  free(own);
+  return rc;
 }
 
 static int map_constant(const ic_disc *d, double *M0, double *b) {
@@ -331,24 +379,44 @@ static int map_constant(const ic_disc *d, double *M0, double *b) {
   return IC_OK;
 }
 
-/* The nodes of panel j for the kernel scale alpha: the cached ones, unless the panel is
- * wider than 4 alpha in e and must be graded on alpha. */
-static const node *panel_get(map_state *st, size_t j, double alpha, size_t *nq) {
-  if (st->ebp[j] - st->ebp[j + 1] <= 4.0 * alpha) {
+/* The nodes of every panel for the kernel scale alpha: the cached ones, unless the panel
+ * is wider than 4 alpha in e and must be graded on alpha. */
+static int panels_for_alpha(map_state *st, double alpha) {
+  size_t total = 0;
+  for (size_t j = 0; j <= st->K; j++) {
+    if (st->ebp[j] - st->ebp[j + 1] <= 4.0 * alpha) {
+      st->gcnt[j] = 0; /* the cached nodes */
+      continue;
+    }
+    size_t nq = panel_nodes(st, st->bp[j], st->bp[j + 1], alpha, st->tau, st->w);
+    if (total + nq > st->graded_cap) {
+      size_t cap = 2 * (total + nq);
+      node *g = realloc(st->graded, cap * sizeof(node));
+      if (!g) return IC_ENOMEM;
+      st->graded = g, st->graded_cap = cap;
+    }
+    node_fill(st, st->tau, st->w, nq, st->graded + total);
+    st->goff[j] = total, st->gcnt[j] = nq;
+    total += nq;
+  }
+  return IC_OK;
+}
+
+static const node *panel_get(const map_state *st, size_t j, size_t *nq) {
+  if (!st->gcnt[j]) {
     *nq = st->cnt[j];
     return st->cache + st->off[j];
   }
-  *nq = panel_nodes(st, st->bp[j], st->bp[j + 1], alpha, st->tau, st->w);
-  node_fill(st, st->tau, st->w, *nq, st->scratch);
-  return st->scratch;
+  *nq = st->gcnt[j];
+  return st->graded + st->goff[j];
 }
 
 /* acc[k] (dacc[k]) += sum_q w_q exp(-z_q/alpha) sin((2k+1) tau_q) (times z_q), z_q =
  * sign (e_q - s) >= 0, over panel j: as in the spectral scheme, four nodes at a time. */
-static void panel_add(map_state *st, size_t j, double s, double sign, double alpha, double *acc,
+static void panel_add(const map_state *st, size_t j, double s, double sign, double alpha, double *acc,
                       double *dacc) {
   size_t K = st->K, nq;
-  const node *nd = panel_get(st, j, alpha, &nq);
+  const node *nd = panel_get(st, j, &nq);
   for (size_t q = 0; q < nq; q += 4) {
     const node *n0 = nd + q, *n1 = n0 + 1, *n2 = n0 + 2, *n3 = n0 + 3;
     double z0 = fmax(sign * (n0->e - s), 0.0), z1 = fmax(sign * (n1->e - s), 0.0);
@@ -386,6 +454,7 @@ static int map_kernel(const ic_disc *d, double alpha0, double *K, double *dK) {
   memset(K, 0, m * m * sizeof(double));
   if (dK) memset(dK, 0, m * m * sizeof(double));
   if (!(alpha0 > 0)) return IC_OK; /* alpha0 = 0: the kernel term vanishes */
+  if (panels_for_alpha(st, alpha0)) return IC_ENOMEM;
   double *U = st->row, *U1 = dK ? st->drow : NULL, a2 = alpha0 * alpha0;
   memset(U, 0, N * sizeof(double));
   if (U1) memset(U1, 0, N * sizeof(double));
@@ -461,15 +530,12 @@ static double mapped_rounding(size_t n, double beta0) {
  * twice, this one never. */
 static int mapped_estimate(ic_ladder *ld, size_t n, size_t nc, size_t ncc, ic_level_values *reported) {
   int st = ic_estimate_pair(ld, n, nc, ncc, reported);
-  if (st) return st;
-  const ic_level_record *b = NULL, *a = NULL;
-  for (size_t i = 0; i < ld->nrec; i++) {
-    const ic_level_record *q = &ld->rec[i];
-    if (q->n == nc) b = q;
-    if (q->n < nc && (!a || q->n > a->n)) a = q;
-  }
-  if (!a || !b) return IC_OK;
-  double pc = reported->pmax / reported->rho, pb = b->v.pmax / b->v.rho, pa = a->v.pmax / a->v.rho;
+  if (st || ncc >= nc || ncc < ld->t->n_min) return st;
+  /* the level just below the pair (ncc), solved if the ladder skipped it: a guard further
+   * down would measure a difference the pair has long left behind */
+  ic_level_values a, b;
+  if ((st = ic_ladder_level(ld, ncc, &a, 0)) || (st = ic_ladder_level(ld, nc, &b, 0))) return st;
+  double pc = reported->pmax / reported->rho, pb = b.pmax / b.rho, pa = a.pmax / a.rho;
   double sum = (fabs(pc - pb) + fabs(pb - pa)) / fabs(pc);
   ic_result *r = ld->r;
   r->est_pmax = fmax(r->est_pmax, ld->t->est_factor * sum);
@@ -510,6 +576,6 @@ const ic_disc_type ic_disc_mapped = {
     .n_floor = mapped_floor,
     .rate = 8.0,
     .margin = 1.0,
-    .cap = 2.0,
+    .cap = 1.5,
     .one_step = 1,
 };
