@@ -72,7 +72,11 @@ TEST_LIBS = libimpcontact.la $(SUNDIALS_LIBS) $(UMFPACK_LIBS) $(GSL_LIBS) -lm
 check_PROGRAMS = tests/test_microgeometry tests/test_winkler tests/test_schemes tests/test_full \
 	tests/test_checks tests/test_stress \
 	tests/test_threads tests/test_honesty tests/test_messages tests/test_batch tests/test_record \
-	tests/test_punch tests/test_plan
+	tests/test_punch tests/test_plan tests/test_mapped
+tests_test_mapped_SOURCES = tests/test_mapped.c tests/tap.h
+tests_test_mapped_CFLAGS = $(AM_CFLAGS) -pthread
+tests_test_mapped_LDFLAGS = -static -pthread
+tests_test_mapped_LDADD = $(TEST_LIBS)
 tests_test_plan_SOURCES = tests/test_plan.c tests/tap.h
 tests_test_plan_LDFLAGS = -static
 tests_test_plan_LDADD = $(TEST_LIBS)
