@@ -42,6 +42,7 @@
 #include "config.h"
 
 #include <math.h>
+#include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 #include <threads.h>
@@ -550,6 +551,21 @@ static size_t mapped_floor(double alpha0, double beta0) {
   return beta0 >= 3e3 ? 24 : 0;
 }
 
+/* Where its estimate has been checked (tests/test_mapped.c, the stress matrix of
+ * tests/test_stress.c, 400 random cells of alpha0 in 1e-4..1e3, beta0 in 1e-3..1e5 at tol
+ * 1e-6..1e-10): beyond alpha0 = 1e-4 or beta0 = 1e5 tol 1e-10 needs K of 200 and more,
+ * and the estimate fell below the true error there in 3 of 60 solves. */
+#define MAPPED_ALPHA_MIN 1e-4
+#define MAPPED_BETA_MAX 1e5
+static int mapped_applicable(const ic_disc_regime *g, char *why, size_t len) {
+  if (!g->kernel || (g->alpha_lo >= MAPPED_ALPHA_MIN && g->beta_hi <= MAPPED_BETA_MAX)) return 1;
+  snprintf(why, len,
+           "alpha0 = %.3g, beta0 = %.3g is outside the mapped scheme's range (alpha0 >= %g, "
+           "beta0 <= %g), where its estimate has been checked; use solver.method = auto",
+           g->alpha0, g->beta0, MAPPED_ALPHA_MIN, MAPPED_BETA_MAX);
+  return 0;
+}
+
 const ic_disc_type ic_disc_mapped = {
     .name = "mapped",
     .init = map_init,
@@ -559,7 +575,7 @@ const ic_disc_type ic_disc_mapped = {
     .pressure = map_pressure,
     .models = IC_DISC_KERNEL,
     .winkler_form = &ic_disc_winkler,
-    .automatic = 0,
+    .automatic = 1, /* after the enriched scheme, before the spectral one (ic_schemes) */
     .n_min = 4,
     .n_max = 256,
     .n_first = 16, /* the pair 12, 16 */
@@ -578,4 +594,5 @@ const ic_disc_type ic_disc_mapped = {
     .margin = 1.0,
     .cap = 1.5,
     .one_step = 1,
+    .applicable = mapped_applicable,
 };

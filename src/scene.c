@@ -84,7 +84,7 @@ static const key_info keys[IC_NKEYS] = {
     [IC_K_SURFACE_SHAPE_TABLE] = {"surface.shape_table", T_PATH, "", 0, 0, 0, NULL,
                                   "micro-shape table file (x1 in m, h in m), one period"},
     [IC_K_SOLVER_METHOD] = {"solver.method", T_CHOICE, "", 0, 0, 0, methods,
-                            "discretisation: auto (enriched, spectral beyond its range), enriched, spectral, paper, mapped"},
+                            "discretisation: auto (enriched, mapped beyond its range, spectral beyond both), enriched, mapped, spectral, paper"},
     [IC_K_SOLVER_N] = {"solver.n", T_INT, "", R_LO | R_HI, 2, 8191, NULL,
                        "fixed resolution; disables the automatic choice of n"},
     [IC_K_SOLVER_TOL] = {"solver.tol", T_REAL, "", R_LO | R_LO_OPEN | R_HI | R_HI_OPEN, 0, 1,

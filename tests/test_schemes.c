@@ -1,7 +1,7 @@
 /* tests/test_schemes.c — the discretisations of the simplified problem:
  * nodes and weights, Hertz exactness, observed orders, published check values
  * (doc/theory.md §5), agreement of the methods, honesty of the estimate, and
- * which scheme solver.method = auto settles on (enriched, else spectral). */
+ * which scheme solver.method = auto settles on (enriched, else mapped). */
 #include "config.h"
 
 #include <math.h>
@@ -262,12 +262,16 @@ int main(void) {
     tap_ok(h.st == IC_OK && h.lam == 1.0 && !strcmp(h.method, "closed-form"),
            "beta0 = 0 under auto: scheme %s, lam = %.17g", h.method, h.lam);
   }
-  /* auto falls back to spectral beyond the enriched range; solver.n chooses by range. */
+  /* auto falls back to the mapped scheme beyond the enriched range; solver.n chooses by
+   * range.  The reference at beta0 = 100 from n = 600/900: ref_fine's 300/450 is 2.8e-13
+   * off there, more than the mapped scheme's error (the two agree to 1e-15). */
   {
-    double ref = ref_fine(1000.0, 100.0, NULL);
+    double la = lam_at(&ic_disc_spectral, 600, 1000.0, 100.0, NULL);
+    double lb = lam_at(&ic_disc_spectral, 900, 1000.0, 100.0, NULL);
+    double ref = lb + (lb - la) / (pow(1.5, 4) - 1);
     solved o = solve_ab(1000.0, 100.0, "");
     double err = fabs(o.lam - ref) / ref;
-    tap_ok(o.st == IC_OK && !strcmp(o.method, "spectral") && err <= o.est && o.est <= 1e-8,
+    tap_ok(o.st == IC_OK && !strcmp(o.method, "mapped") && err <= o.est && o.est <= 1e-8,
            "auto (1000, 100): beyond the enriched range (beta0 > 10), scheme %s at n = %g: true error "
            "%.2e <= estimate %.2e <= tol",
            o.method, o.n, err, o.est);
@@ -277,8 +281,8 @@ int main(void) {
     const struct {
       size_t n;
       const char *want;
-    } fixed[] = {{5, "spectral"}, {6, "enriched"}, {31, "enriched"}, {47, "enriched"}, {48, "spectral"},
-                 {100, "spectral"}};
+    } fixed[] = {{5, "mapped"}, {6, "enriched"}, {31, "enriched"}, {47, "enriched"}, {48, "mapped"},
+                 {100, "mapped"}};
     double ref2 = ref_fine(0.5, 2.0, NULL);
     for (size_t k = 0; k < sizeof fixed / sizeof *fixed; k++) {
       char lines[64];
@@ -297,8 +301,8 @@ int main(void) {
     const struct {
       double a, b;
       const char *want;
-    } range[] = {{0.01, 2.0, "enriched"}, {0.005, 2.0, "spectral"}, {0.5, 10.0, "enriched"},
-                 {0.5, 20.0, "spectral"}};
+    } range[] = {{0.01, 2.0, "enriched"}, {0.005, 2.0, "mapped"}, {0.5, 10.0, "enriched"},
+                 {0.5, 20.0, "mapped"}};
     for (size_t k = 0; k < sizeof range / sizeof *range; k++) {
       double rf = ref_fine(range[k].a, range[k].b, NULL);
       solved g = solve_ab(range[k].a, range[k].b, "");
