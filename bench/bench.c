@@ -1,13 +1,19 @@
-/* bench/bench.c — benchmarks (not tests): time to tolerance per method over the
- * (alpha0, beta0) grid of the accuracy issue, and the full problem's solve time
- * against one simplified solve at the same n.  Medians of repeated in-process runs.
+/* bench/bench.c — benchmarks (not tests): the first solve of the process, the stress
+ * matrix of issue 16 under the default method (scheme, n, estimate, true error, warm
+ * time, page faults per solve) beside the method auto chose before the mapped scheme,
+ * time to tolerance per method over the (alpha0, beta0) grid of the accuracy issue, and
+ * the full problem's solve time against one simplified solve at the same n.  Medians of
+ * repeated in-process runs.
  *
  *   bench/bench [repeats]        (make bench)
  */
+#define _POSIX_C_SOURCE 200809L
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/resource.h>
+#include <time.h>
 
 #include "impcontact.h"
 
@@ -44,9 +50,123 @@ static double median_time(const char *text, int reps, double *lam, double *n, in
   return t[reps / 2];
 }
 
+static double ic_clock_s(void) {
+  struct timespec ts;
+  clock_gettime(CLOCK_MONOTONIC, &ts);
+  return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
+}
+
+static long minor_faults(void) {
+  struct rusage ru;
+  getrusage(RUSAGE_SELF, &ru);
+  return ru.ru_minflt;
+}
+
+/* One solve: its status, lam, estimate of lam, n, time; scheme in last_method. */
+static int solve_once(const char *text, double *lam, double *est, double *n, double *t) {
+  ic_scene *sc;
+  ic_result *r = NULL;
+  ic_scene_new(&sc);
+  int st = ic_scene_read_string(sc, text, "<bench>");
+  if (st == IC_OK) st = ic_solve(sc, &r);
+  ic_scene_free(sc);
+  if (!st) {
+    ic_result_get(r, "lam", lam);
+    ic_result_get(r, "error_estimate.lam", est);
+    ic_result_get(r, "n", n);
+    ic_result_get(r, "time_s", t);
+    snprintf(last_method, sizeof last_method, "%s", ic_result_method(r));
+  }
+  ic_result_free(r);
+  return st;
+}
+
+/* The stress matrix of issue 16 at one tolerance: the default method (medians of reps
+ * solves; page faults per solve from getrusage) against the reference (the mapped
+ * scheme at n = 128, within 1.7e-12 of the spectral scheme at n = 1536/2048 extrapolated
+ * on the stiff cells of tests/test_mapped.c), and beside it the method auto chose before
+ * the mapped scheme (enriched within alpha0 >= 0.01, beta0 <= 10, else spectral; one
+ * solve).  Returns the largest warm time; counts cells that failed or were dishonest. */
+static double stress_matrix(double tol, int reps, double beta_max, int *failed, int *dishonest) {
+  static const double as[] = {1e-4, 1e-3, 1e-2, 0.1, 1, 10, 100, 1000}, bs[] = {0, 1e-3, 1, 1e2, 1e4, 1e5};
+  char text[512];
+  double worst = 0.0;
+  printf("# stress matrix, tol %g: default method (median of %d) | before (auto without mapped, 1 solve)\n", tol, reps);
+  printf("%-7s %-6s | %-11s %4s %9s %9s %9s %7s | %-8s %5s %9s %9s\n", "alpha0", "beta0", "scheme", "n",
+         "estimate", "error", "warm ms", "faults", "scheme", "n", "error", "ms");
+  for (size_t i = 0; i < 8; i++)
+    for (size_t j = 0; j < 6; j++) {
+      double a = as[i], b = bs[j], ref = 1.0, lam = NAN, est = NAN, n = 0, t = NAN, tt[64], x, y;
+      if (b > beta_max) continue;
+      if (b > 0) {
+        snprintf(text, sizeof text, "[model]\nalpha0=%g\nbeta0=%g\n[solver]\nmethod=mapped\nn=128\n", a, b);
+        if (solve_once(text, &ref, &x, &y, &t)) ref = NAN;
+      }
+      snprintf(text, sizeof text, "[model]\nalpha0=%g\nbeta0=%g\n[solver]\ntol=%g\n", a, b, tol);
+      int st = solve_once(text, &lam, &est, &n, &t); /* warm-up */
+      long f0 = minor_faults();
+      for (int r = 0; r < reps && !st; r++) st = solve_once(text, &lam, &est, &n, &tt[r]);
+      double faults = (double)(minor_faults() - f0) / reps;
+      char scheme[32];
+      snprintf(scheme, sizeof scheme, "%s", last_method);
+      double err = fabs(lam - ref) / fabs(ref);
+      if (st) {
+        (*failed)++;
+        printf("%-7g %-6g | failed (status %d)\n", a, b, st);
+        continue;
+      }
+      qsort(tt, (size_t)reps, sizeof *tt, cmp);
+      double warm = tt[reps / 2];
+      if (warm > worst) worst = warm;
+      if (est < err - 2e-12) (*dishonest)++;
+      printf("%-7g %-6g | %-11s %4.0f %9.2e %9.2e %9.3f %7.1f |", a, b, scheme, n, est, err, 1e3 * warm, faults);
+      int enriched = a >= 0.01 && b <= 10;
+      if (b == 0 || (enriched && !strcmp(scheme, "enriched")))
+        printf(" (same)\n");
+      else {
+        /* the old auto: enriched in its range, spectral beyond it or where enriched fails */
+        double lb, eb, nb, tb, t_first = 0.0;
+        int sb = 1;
+        if (enriched) {
+          snprintf(text, sizeof text, "[model]\nalpha0=%g\nbeta0=%g\n[solver]\nmethod=enriched\ntol=%g\n", a, b, tol);
+          double t0 = ic_clock_s();
+          sb = solve_once(text, &lb, &eb, &nb, &tb);
+          t_first = sb ? ic_clock_s() - t0 : 0.0;
+        }
+        if (sb) {
+          snprintf(text, sizeof text, "[model]\nalpha0=%g\nbeta0=%g\n[solver]\nmethod=spectral\ntol=%g\n", a, b, tol);
+          sb = solve_once(text, &lb, &eb, &nb, &tb);
+          tb += t_first;
+        }
+        if (sb) printf(" failed\n");
+        else printf(" %-8s %5.0f %9.2e %9.3f\n", last_method, nb, fabs(lb - ref) / fabs(ref), 1e3 * tb);
+      }
+      fflush(stdout);
+    }
+  return worst;
+}
+
 int main(int argc, char **argv) {
   int reps = argc > 1 ? atoi(argv[1]) : 5;
   if (reps < 1 || reps > 64) reps = 5;
+  {
+    /* before anything else: the first solve of the process (fresh pages, empty caches) */
+    double lam, est, n, t, t2;
+    const char *nd = "[model]\nalpha0=0.5\nbeta0=2\n[solver]\ntol=1e-10\n";
+    solve_once(nd, &lam, &est, &n, &t);
+    solve_once(nd, &lam, &est, &n, &t2);
+    printf("# first solve in this process (alpha0 = 0.5, beta0 = 2, tol 1e-10, %s, n = %g): %.3f ms; "
+           "the second: %.3f ms\n", last_method, n, 1e3 * t, 1e3 * t2);
+  }
+  {
+    int failed = 0, dishonest = 0;
+    double w8 = stress_matrix(1e-8, reps, INFINITY, &failed, &dishonest);
+    double w10 = stress_matrix(1e-10, reps, INFINITY, &failed, &dishonest);
+    double w12 = stress_matrix(1e-12, reps, 1e2, &failed, &dishonest);
+    printf("# stress matrix: largest warm time %.3f ms (tol 1e-8), %.3f ms (1e-10), %.3f ms (1e-12, beta0 <= "
+           "1e2); %d failed, %d with estimate below the error\n", 1e3 * w8, 1e3 * w10, 1e3 * w12, failed,
+           dishonest);
+  }
   const double alphas[] = {0.05, 0.1, 0.25, 0.5, 1, 2}, betas[] = {0.5, 1, 2, 5};
   const double tols[] = {1e-6, 1e-8, 1e-10};
   char text[512];
