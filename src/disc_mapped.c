@@ -27,7 +27,7 @@
  *
  * whose integrand is analytic and periodic: the trapezoidal rule converges
  * geometrically, at a rate set by the complex zeros of g' (Im tau = acosh(1/a)/2).  It
- * depends on a and K only (cauchy_correction; the per-level cost is measured there).
+ * depends on a and K only: computed once per K and process (cauchy_correction).
  *
  * Kernel part.  G_k(s) = int_0^pi sin((2k+1) tau) sin(g) g' sgn(s - e) exp(-|s - e|/alpha0)
  * dtau, e = cos g(tau): product integration by the spectral scheme's sweeps (its header
