@@ -521,6 +521,31 @@ static double mapped_rounding(size_t n, double beta0) {
   return 1e-15 * (double)n;
 }
 
+/* The same at many points: the mode sums four at a time (independent recurrences). */
+static void map_pressure_many(const ic_disc *d, const double *x, const double *s, double *p, size_t count) {
+  const map_state *st = d->state;
+  size_t i = 0, K = st->K;
+  for (; i + 4 <= count; i += 4) {
+    double sc[4], sp[4], c2[4], sum[4] = {0, 0, 0, 0};
+    for (size_t u = 0; u < 4; u++) {
+      double v = fabs(s[i + u]) < 1 ? s[i + u] : 1.0; /* sin(g^-1(0)) = 0: p* = 0 at |s| >= 1 */
+      sc[u] = sin(map_inverse(st, angle_of(v)));
+      sp[u] = -sc[u];
+      c2[u] = 2.0 - 4.0 * sc[u] * sc[u];
+    }
+    for (size_t k = 0; k < K; k++) {
+      double xk = x[k];
+      double n0 = c2[0] * sc[0] - sp[0], n1 = c2[1] * sc[1] - sp[1];
+      double n2 = c2[2] * sc[2] - sp[2], n3 = c2[3] * sc[3] - sp[3];
+      sum[0] += xk * sc[0], sum[1] += xk * sc[1], sum[2] += xk * sc[2], sum[3] += xk * sc[3];
+      sp[0] = sc[0], sp[1] = sc[1], sp[2] = sc[2], sp[3] = sc[3];
+      sc[0] = n0, sc[1] = n1, sc[2] = n2, sc[3] = n3;
+    }
+    for (size_t u = 0; u < 4; u++) p[i + u] = fabs(s[i + u]) < 1 ? sum[u] : 0.0;
+  }
+  for (; i < count; i++) p[i] = map_pressure(d, x, s[i]);
+}
+
 /* The pair estimate (ic_estimate_pair), and for p_max not less than est_factor times the
  * sum of the pair's difference and the one before it.  The peak pressure (at s = 0 for
  * beta0 >> 1) can sit on a plateau of its error over several K while the differences
@@ -573,6 +598,7 @@ const ic_disc_type ic_disc_mapped = {
     .constant_part = map_constant,
     .kernel_part = map_kernel,
     .pressure = map_pressure,
+    .pressure_many = map_pressure_many,
     .models = IC_DISC_KERNEL,
     .winkler_form = &ic_disc_winkler,
     .automatic = 1, /* after the enriched scheme, before the spectral one (ic_schemes) */
