@@ -21,7 +21,7 @@ libimpcontact_la_SOURCES = \
 	src/microgeometry.c src/microgeometry.h \
 	src/punch.c src/punch.h \
 	src/discretisation.c src/discretisation.h \
-	src/disc_paper.c src/disc_spectral.c src/disc_winkler.c \
+	src/disc_paper.c src/disc_spectral.c src/disc_winkler.c src/disc_mapped.c \
 	src/linsolve.c src/linsolve.h \
 	src/solver.c src/solver.h src/newton.c \
 	src/pipeline.c src/ladder.c src/ladder.h src/result.c \
@@ -72,7 +72,11 @@ TEST_LIBS = libimpcontact.la $(SUNDIALS_LIBS) $(UMFPACK_LIBS) $(GSL_LIBS) -lm
 check_PROGRAMS = tests/test_microgeometry tests/test_winkler tests/test_schemes tests/test_full \
 	tests/test_checks tests/test_stress \
 	tests/test_threads tests/test_honesty tests/test_messages tests/test_batch tests/test_record \
-	tests/test_punch tests/test_plan tests/test_roundtrip tests/test_punch_profiles
+	tests/test_punch tests/test_plan tests/test_roundtrip tests/test_punch_profiles tests/test_mapped
+tests_test_mapped_SOURCES = tests/test_mapped.c tests/tap.h
+tests_test_mapped_CFLAGS = $(AM_CFLAGS) -pthread
+tests_test_mapped_LDFLAGS = -static -pthread
+tests_test_mapped_LDADD = $(TEST_LIBS)
 tests_test_plan_SOURCES = tests/test_plan.c tests/tap.h
 tests_test_plan_LDFLAGS = -static
 tests_test_plan_LDADD = $(TEST_LIBS)
@@ -146,7 +150,7 @@ TESTS_ENVIRONMENT = IMPCONTACT=$(abs_top_builddir)/tests/impcontact-uninstalled 
 dist_man_MANS = man/impcontact.1 man/impcontact.5 man/libimpcontact.3
 EXTRA_DIST = tests/cli.sh tests/man.sh examples/api-example.c impcontact.pc.in README.md \
 	tests/bad-inputs.sh tests/bad-inputs.tsv tests/bad \
-	tests/install.sh tests/sweep.sh quickstart.sh bench/fig2-sweep.sh \
+	tests/install.sh tests/sweep.sh quickstart.sh bench/fig2-sweep.sh bench/corpus-moves.py \
 	tests/output.sh tests/premises.sh tests/terminal.sh \
 	tests/batch.sh \
 	tests/abi.sh tests/version.sh tests/header-functions.sh \
