@@ -583,6 +583,7 @@ static size_t mapped_floor(double alpha0, double beta0) {
 #define MAPPED_ALPHA_MIN 1e-4
 #define MAPPED_BETA_MAX 1e5
 static int mapped_applicable(const ic_disc_regime *g, char *why, size_t len) {
+  if (!ic_disc_smooth_only(g, "mapped", why, len)) return 0;
   if (!g->kernel || (g->alpha_lo >= MAPPED_ALPHA_MIN && g->beta_hi <= MAPPED_BETA_MAX)) return 1;
   snprintf(why, len,
            "alpha0 = %.3g, beta0 = %.3g is outside the mapped scheme's range (alpha0 >= %g, "

@@ -529,6 +529,7 @@ static size_t enriched_coarse(size_t n) {
 #define ENRICHED_ALPHA_MIN 0.01
 #define ENRICHED_BETA_MAX 10.0
 static int enriched_applicable(const ic_disc_regime *g, char *why, size_t len) {
+  if (!ic_disc_smooth_only(g, "enriched", why, len)) return 0;
   if (!g->kernel || (g->alpha_lo >= ENRICHED_ALPHA_MIN && g->beta_hi <= ENRICHED_BETA_MAX)) return 1;
   snprintf(why, len,
            "alpha0 = %.3g, beta0 = %.3g is outside the enriched scheme's range "

@@ -2,6 +2,7 @@
  * and the resolution sequences they share. */
 #include "config.h"
 
+#include <stdio.h>
 #include <string.h>
 
 #include "discretisation.h"
@@ -58,3 +59,15 @@ size_t ic_seq_growth_coarse(size_t n) {
 }
 
 double ic_seq_ratio(size_t n, size_t nc) { return (double)n / (double)nc; }
+
+/* A pair estimate assumes the error falls fast and smoothly; a punch whose f is not analytic
+ * (the wedge, a flat punch, an odd power) converges algebraically and with oscillations. */
+int ic_disc_smooth_only(const ic_disc_regime *g, const char *scheme, char *why, size_t len) {
+  if (!g->rough) return 1;
+  snprintf(why, len,
+           "the %s punch's right-hand side is not analytic, and the %s scheme's pair estimate "
+           "assumes it is; use solver.method = auto (the spectral scheme, whose estimate rests on "
+           "the order its levels show)",
+           g->rough, scheme);
+  return 0;
+}

@@ -37,6 +37,7 @@ typedef struct {
   int full;                 /* full problem: alpha0, beta0 follow the unknown a0 */
   double alpha0, beta0;     /* as the scene states them (full problem: at a0 = a_H) */
   double alpha_lo, beta_hi; /* their extremes over the a0 the solve may reach */
+  const char *rough;        /* the punch's name if its f is not analytic (punch.h), else NULL */
 } ic_disc_regime;
 
 enum { IC_DISC_KERNEL = 1 << 0, IC_DISC_WINKLER = 1 << 1 }; /* ic_disc_type.models */
@@ -116,6 +117,9 @@ int ic_estimate_richardson(ic_ladder *ld, size_t n, size_t nc, size_t ncc,
                            struct ic_level_values *reported);
 /* A pair's difference times est_factor, checked against the level before it. */
 int ic_estimate_pair(ic_ladder *ld, size_t n, size_t nc, size_t ncc, struct ic_level_values *reported);
+
+/* For applicable(): 1 if the punch's f is analytic, else 0 with the reason in why. */
+int ic_disc_smooth_only(const ic_disc_regime *g, const char *scheme, char *why, size_t len);
 
 /* Every scheme, NULL-terminated, in the order solver.method = auto tries its candidates
  * and the convergence study lists them.  Adding a scheme: its file, and a line here. */

@@ -473,6 +473,7 @@ static int candidates(const ctx *c, ic_plan *p, char *msg, size_t len) {
       /* the full problem's rho = a0/a_H stays in about [1, 1.3] */
       .alpha_lo = full ? p->scaling.Ahat / 1.3 : p->alpha0,
       .beta_hi = full ? p->scaling.Chat * 1.3 : p->beta0,
+      .rough = ic_punch_smooth(&p->punch) ? NULL : p->punch.type->name,
   };
   return IC_OK;
 }

@@ -259,10 +259,16 @@ int main(void) {
     ic_result *rc, *rt, *rf;
     int sc = run(cyl, &rc), st = run(tab, &rt), sf = run(far, &rf);
     tap_ok(sc == IC_OK && st == IC_OK, "table of the cylinder: solves (%d, %d: %s)", sc, st, ic_result_message(rt));
-    tap_rel(get(rt, "a0"), get(rc, "a0"), 1e-11, "table of the cylinder: a0 is the cylinder's");
+    /* a table is not known to be analytic: auto solves it by the spectral scheme, the
+     * cylinder by the enriched one, so they agree within their estimates */
+    double ea = get(rt, "error_estimate.a0") + get(rc, "error_estimate.a0");
+    double ep = get(rt, "error_estimate.p_max") + get(rc, "error_estimate.p_max");
+    tap_rel(get(rt, "a0"), get(rc, "a0"), ea, "table of the cylinder: a0 is the cylinder's within the estimates");
+    tap_ok(!strcmp(ic_result_method(rt), "spectral"), "table punch: auto passes over the pair-estimate schemes (%s)",
+           ic_result_method(rt));
     tap_rel(get(rt, "P"), get(rc, "P"), 1e-14, "table of the cylinder: P");
     tap_rel(get(rt, "a_plane"), get(rc, "a_H"), 1e-11, "table of the cylinder: a_plane is a_H");
-    tap_rel(get(rt, "p_max"), get(rc, "p_max"), 1e-9, "table of the cylinder: p_max is the cylinder's");
+    tap_rel(get(rt, "p_max"), get(rc, "p_max"), ep, "table of the cylinder: p_max is the cylinder's within the estimates");
     const char *m = rf ? ic_result_message(rf) : "";
     tap_ok(sf == IC_EINVAL && strstr(m, "punch table's range"), "a contact beyond the table is refused: %s", m);
     ic_result_free(rc), ic_result_free(rt), ic_result_free(rf);
