@@ -57,10 +57,24 @@ static double get(const ic_result *r, const char *k) {
 static const char *method(const ic_result *r) { return r ? ic_result_method(r) : "-"; }
 static const char *message(const ic_result *r) { return r ? ic_result_message(r) : "(no result)"; }
 
-/* The auto rule's choice for these parameters (doc/theory.md, solver.method = auto). */
+/* The auto rule's choice for these parameters (impcontact(5), solver.method = auto): the
+ * enriched scheme inside its range, the mapped one inside its own, else the spectral one.
+ * alpha0 and beta0 are their extremes over the solve (the full problem's follow a0). */
 static const char *auto_scheme(double alpha0, double beta0) {
   if (beta0 == 0 || alpha0 == 0) return "closed-form";
-  return alpha0 >= 0.01 && beta0 <= 10 ? "enriched" : "spectral";
+  if (alpha0 >= 0.01 && beta0 <= 10) return "enriched";
+  return alpha0 >= 1e-4 && beta0 <= 1e5 ? "mapped" : "spectral";
+}
+
+/* Is `got` the scheme want or one auto falls back to after it? */
+static int auto_or_fallback(const char *want, const char *got) {
+  static const char *order[] = {"enriched", "mapped", "spectral", NULL};
+  int seen = 0;
+  for (int i = 0; order[i]; i++) {
+    if (!strcmp(order[i], want)) seen = 1;
+    if (seen && !strcmp(order[i], got)) return 1;
+  }
+  return !strcmp(want, got);
 }
 
 /* sets (without load.P where load.a0 replaces it) + more pairs, NULL-terminated, in out
@@ -105,10 +119,12 @@ static void cell(const char *label, const char *text, const char **sets, const c
   ic_result *r, *f;
   int st = solve(text, sets, &r);
   double v = get(r, q), est = get(r, qest), n = get(r, "n"), t = get(r, "time_s");
-  /* the full problem picks its scheme at the start of the load iteration: either is right */
-  const char *want = text ? auto_scheme(get(r, "alpha0"), get(r, "beta0"))
-                          : !strcmp(method(r), "enriched") ? "enriched" : "spectral";
-  if (st != IC_OK || strcmp(method(r), want)) {
+  /* the full problem judges its scheme by alpha0 and beta0 over a0/a_H in [1, 1.3] (plan.c),
+   * and may fall back from it */
+  double rho = text ? 1.0 : get(r, "a0_over_aH");
+  double ahat = get(r, "alpha0") * rho, chat = get(r, "beta0") / rho;
+  const char *want = text ? auto_scheme(get(r, "alpha0"), get(r, "beta0")) : auto_scheme(ahat / 1.3, chat * 1.3);
+  if (st != IC_OK || (text ? strcmp(method(r), want) != 0 : !auto_or_fallback(want, method(r)))) {
     tap_ok(0, "%s: expected to succeed with the %s scheme: status %d (%s), scheme %s", label, want, st,
            message(r), method(r));
     ic_result_free(r);
@@ -119,7 +135,7 @@ static void cell(const char *label, const char *text, const char **sets, const c
     ic_result_free(r);
     return;
   }
-  int enriched = !strcmp(want, "enriched");
+  int enriched = !strcmp(method(r), "enriched");
   if (!enriched && n > 480 && !text) {
     full_by_load(label, sets, r);
     ic_result_free(r);
@@ -137,7 +153,7 @@ static void cell(const char *label, const char *text, const char **sets, const c
   int sf = solve(text, more, &f);
   double vf = get(f, q), ef = get(f, qest), err = fabs(v - vf) / fabs(vf);
   tap_ok(sf == IC_OK && est <= TOL && err <= est + ef,
-         "%s: %s, n = %g, estimate %.2e >= |%s - %s| = %.2e (its estimate %.1e), %.3f s", label, want, n,
+         "%s: %s, n = %g, estimate %.2e >= |%s - %s| = %.2e (its estimate %.1e), %.3f s", label, method(r), n,
          est, q, enriched ? "spectral solve" : "finer solve", err, ef, t);
   ic_result_free(f);
   ic_result_free(r);
@@ -181,10 +197,11 @@ int main(void) {
       snprintf(label, sizeof label, "full: P = %s N/m, H = %s m", loads[i], depths[j]);
       cell(label, NULL, sets, "a0_over_aH", "error_estimate.a0");
     }
-  /* Refusals: the same extreme cells with too small a solver.n_max. */
-  refused("alpha0 = 1e-4, beta0 = 1e5, n_max = 300", "[model]\nalpha0 = 1e-4\nbeta0 = 1e5\n[solver]\nn_max = 300\n",
+  /* Refusals: cells beyond the mapped scheme's range (which solves the grid's corners at
+   * n <= 80), where the spectral scheme needs more than solver.n_max = 300. */
+  refused("alpha0 = 1e-5, beta0 = 1e5, n_max = 300", "[model]\nalpha0 = 1e-5\nbeta0 = 1e5\n[solver]\nn_max = 300\n",
           NULL, "regime: small alpha0");
-  refused("alpha0 = 1e3, beta0 = 1e5, n_max = 300", "[model]\nalpha0 = 1e3\nbeta0 = 1e5\n[solver]\nn_max = 300\n",
+  refused("alpha0 = 1e3, beta0 = 1e6, n_max = 300", "[model]\nalpha0 = 1e3\nbeta0 = 1e6\n[solver]\nn_max = 300\n",
           NULL, "regime: large beta0");
   const char *tight[] = {"load.P", "1e9", "surface.H", "2.5e-6", "solver.n_max", "300", NULL};
   refused("full: P = 1e9 N/m, H = 2.5e-6 m, n_max = 300", NULL, tight, "regime: small alpha0");

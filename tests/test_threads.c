@@ -68,7 +68,7 @@ static const scene_case cases[] = {
     {"full problem, Brent bracket, spectral, triangle/sawtooth micro-geometry",
      "[material]\nE = 70e9\nnu = 0.33\n[punch]\nR = 0.05\n[load]\nP = 2e4\n[surface]\n"
      "profile = triangle\namplitude = 5e-7\nperiod = 1e-5\nH = 5e-5\nshape = sawtooth\n"
-     "decay = quadratic\n[solver]\nnonlinear = bracket\n",
+     "decay = quadratic\n[solver]\nmethod = spectral\nnonlinear = bracket\n",
      0, "spectral"},
     {"full problem, KINSOL, Winkler layer",
      "[material]\nmu = 80e9\nnu = 0.3\n[punch]\nR = 0.01\n[load]\nP = 1e5\n[layer]\nt = 0\n"
