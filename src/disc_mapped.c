@@ -592,6 +592,9 @@ static int mapped_applicable(const ic_disc_regime *g, char *why, size_t len) {
   return 0;
 }
 
+/* the convergence study's rows: its ladder up to where the stiff cells converge */
+static const size_t mapped_study[] = {8, 12, 16, 20, 24, 28, 32, 40, 48, 64, 80, 0};
+
 const ic_disc_type ic_disc_mapped = {
     .name = "mapped",
     .init = map_init,
@@ -622,4 +625,5 @@ const ic_disc_type ic_disc_mapped = {
     .cap = 1.5,
     .one_step = 1,
     .applicable = mapped_applicable,
+    .study_n = mapped_study,
 };
