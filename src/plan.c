@@ -478,22 +478,6 @@ static int candidates(const ctx *c, ic_plan *p, char *msg, size_t len) {
   return IC_OK;
 }
 
-static void plan_warn(ic_plan *p, const char *fmt, ...)
-#if defined(__GNUC__)
-    __attribute__((format(printf, 2, 3)))
-#endif
-    ;
-static void plan_warn(ic_plan *p, const char *fmt, ...) {
-  if (p->nwarnings >= IC_MAX_WARNINGS) return;
-  char buf[512];
-  va_list ap;
-  va_start(ap, fmt);
-  vsnprintf(buf, sizeof buf, fmt, ap);
-  va_end(ap);
-  char *w = ic_strdup(buf);
-  if (w) p->warnings[p->nwarnings++] = w;
-}
-
 /* Keys the user set that this scene makes irrelevant: a warning each, not an error (a
  * scene may keep them for the next run), but not silence either. */
 static void warn_unused(const ic_scene *sc, ic_plan *p) {
@@ -515,9 +499,12 @@ static void warn_unused(const ic_scene *sc, ic_plan *p) {
       why = "solver.n fixes the resolution";
     else if (k == IC_K_SOLVER_NONLINEAR && p->problem != IC_PROBLEM_FULL)
       why = "only the full problem (load.P given) is nonlinear";
-    if (why)
-      plan_warn(p, "%s: %s = %s has no effect: %s", sc->v[k].where ? sc->v[k].where : "<scene>",
-                ic_scene_name((ic_key)k), sc->v[k].text ? sc->v[k].text : "", why);
+    if (why) {
+      char w[512];
+      snprintf(w, sizeof w, "%s: %s = %s has no effect: %s", sc->v[k].where ? sc->v[k].where : "<scene>",
+               ic_scene_name((ic_key)k), sc->v[k].text ? sc->v[k].text : "", why);
+      ic_warning_add(p->warnings, &p->nwarnings, IC_MAX_WARNINGS, w);
+    }
   }
 }
 

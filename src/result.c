@@ -10,14 +10,12 @@
 #include "util.h"
 
 void ic_result_warn(ic_result *r, const char *fmt, ...) {
-  if (r->nwarnings >= IC_MAX_WARNINGS) return;
   char buf[512];
   va_list ap;
   va_start(ap, fmt);
   vsnprintf(buf, sizeof buf, fmt, ap);
   va_end(ap);
-  char *w = ic_strdup(buf);
-  if (w) r->warnings[r->nwarnings++] = w;
+  ic_warning_add(r->warnings, &r->nwarnings, IC_MAX_WARNINGS, buf);
 }
 
 void ic_result_free(ic_result *r) {

@@ -134,3 +134,9 @@ void ic_json_string(FILE *f, const char *s) {
 static once_flag gsl_once = ONCE_FLAG_INIT;
 static void gsl_off(void) { gsl_set_error_handler_off(); }
 void ic_gsl_quiet(void) { call_once(&gsl_once, gsl_off); }
+
+void ic_warning_add(char **list, size_t *n, size_t cap, const char *text) {
+  if (*n >= cap) return;
+  char *w = ic_strdup(text);
+  if (w) list[(*n)++] = w;
+}

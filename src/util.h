@@ -21,6 +21,8 @@ char *ic_format_double(char *buf, size_t len, double v);
 /* s as a JSON string, quotes included: '"' and '\\' escaped, control characters as \\u00XX.
  * The one escaper of every JSON writer (reports, sweeps, batch lines). */
 void ic_json_string(FILE *f, const char *s);
+/* Append a copy of text to list (of *n, at most cap; beyond, and out of memory, dropped). */
+void ic_warning_add(char **list, size_t *n, size_t cap, const char *text);
 /* Switch GSL's abort-on-error handler off, once per process (thread-safe). */
 void ic_gsl_quiet(void);
 
