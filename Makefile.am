@@ -258,9 +258,10 @@ fuzz:
 
 # `make check-valgrind`: the test programs and a few CLI runs under valgrind (not part of
 # `make check`: slow).  Needs a build without --enable-sanitizers.  VALGRIND_SKIP leaves out
-# test programs too slow under valgrind (test_stress: a ~30 s parameter sweep natively, well
-# over half an hour under valgrind; test_honesty: some 15 s); `make check-valgrind VALGRIND_SKIP=` runs them all.
-VALGRIND_SKIP = tests/test_stress tests/test_honesty
+# test programs too slow under valgrind (test_honesty: some 15 s natively; test_stress, half a
+# second since the mapped scheme takes its stiff cells, runs; test_punch_profiles takes about
+# 3 minutes); `make check-valgrind VALGRIND_SKIP=` runs them all.
+VALGRIND_SKIP = tests/test_honesty
 check-valgrind: $(check_PROGRAMS) src/impcontact$(EXEEXT)
 	@if test "x$(VALGRIND)" = xno; then \
 	  echo "check-valgrind: valgrind not found (apt-get install valgrind)" >&2; exit 1; fi
