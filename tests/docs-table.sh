@@ -32,6 +32,7 @@ convergence)
         print "| scheme | relative error of `lam` (at n) |"
         print "|---|---|"
         print "| `enriched` (default) | " err["enriched"] " |"
+        print "| `mapped` | " err["mapped"] " |"
         print "| `spectral` | " err["spectral"] " |"
         print "| `paper` | " err["paper"] " |"
       }' ;;
