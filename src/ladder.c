@@ -208,16 +208,24 @@ static int rough_estimate(ic_ladder *ld, size_t n, size_t nc, size_t ncc, const 
   return 1;
 }
 
+/* The triple's levels, and a rough punch's estimate from them: IC_OK to go on with the
+ * scheme's own estimate, -1 when rough_estimate has settled it (*reported = the finest
+ * level), else the solve's failure. */
+static int triple_or_rough(ic_ladder *ld, size_t n, size_t nc, size_t ncc, ic_level_values *a,
+                           ic_level_values *b, ic_level_values *c, ic_level_values *reported) {
+  int st = solve_triple(ld, n, nc, ncc, a, b, c);
+  if (st) return st;
+  if (!rough_estimate(ld, n, nc, ncc, a, b, c)) return IC_OK;
+  *reported = *c;
+  return -1;
+}
+
 int ic_estimate_order(ic_ladder *ld, size_t n, size_t nc, size_t ncc, ic_level_values *reported) {
   ic_result *r = ld->r;
   const ic_disc_type *t = ld->t;
   ic_level_values a, b, c;
-  int st = solve_triple(ld, n, nc, ncc, &a, &b, &c);
-  if (st) return st;
-  if (rough_estimate(ld, n, nc, ncc, &a, &b, &c)) {
-    *reported = c;
-    return IC_OK;
-  }
+  int st = triple_or_rough(ld, n, nc, ncc, &a, &b, &c, reported);
+  if (st) return st < 0 ? IC_OK : st;
   double rr = t->ratio(n, nc), rp = t->ratio(nc, ncc), q = t->order;
   size_t m = r->level.m;
   r->est_lam = estimate(c.lam, b.lam, a.lam, rr, rp, q, m);
@@ -231,12 +239,8 @@ int ic_estimate_richardson(ic_ladder *ld, size_t n, size_t nc, size_t ncc, ic_le
   ic_result *r = ld->r;
   const ic_disc_type *t = ld->t;
   ic_level_values a, b, c;
-  int st = solve_triple(ld, n, nc, ncc, &a, &b, &c);
-  if (st) return st;
-  if (rough_estimate(ld, n, nc, ncc, &a, &b, &c)) {
-    *reported = c;
-    return IC_OK;
-  }
+  int st = triple_or_rough(ld, n, nc, ncc, &a, &b, &c, reported);
+  if (st) return st < 0 ? IC_OK : st;
   double rr = t->ratio(n, nc), rp = t->ratio(nc, ncc), q = t->order;
   size_t m = r->level.m;
   ic_level_values ex = c;
