@@ -57,6 +57,7 @@
 #include "config.h"
 
 #include <math.h>
+#include <stddef.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -89,7 +90,7 @@ typedef struct {
   node *cache;         /* every panel's nodes without the alpha grading, */
   size_t *off, *cnt;   /* computed once per level: only exp() depends on alpha0 */
   double ph[MAX_NODES], w[MAX_NODES]; /* scratch for a panel graded on alpha0 */
-  node scratch[MAX_NODES];
+  node *scratch; /* MAX_NODES (94 KB), allocated by the first assembly that grades a panel */
 } spec_state;
 
 /* The enriched scheme's edge-singular functions E_j = sqrt(1-e^2) psi_j, at
@@ -179,13 +180,18 @@ static void enrich_integrals(void) {
 
 static void spec_free(spec_state *st) {
   free(st->s), free(st->th), free(st->row), free(st->drow), free(st->bp), free(st->ebp);
-  free(st->cache), free(st->off), free(st->cnt), free(st);
+  free(st->cache), free(st->off), free(st->cnt), free(st->scratch), free(st);
 }
 
 static int spec_init(ic_disc *d) {
   size_t N = d->n, P = N + 1; /* panels */
-  spec_state *st = calloc(1, sizeof *st);
+  /* malloc, not calloc: ph and w (27 KB) are scratch, written before they are read, and
+   * calloc's clearing would touch every page, a page fault each in a fresh process.
+   * Only the part before them, and the lazily allocated node scratch, are cleared. */
+  spec_state *st = malloc(sizeof *st);
   if (!st) return IC_ENOMEM;
+  memset(st, 0, offsetof(spec_state, ph));
+  st->scratch = NULL;
   st->E = d->type == &ic_disc_enriched ? N_ENRICH : 0;
   st->K0 = N - st->E;
   st->s = malloc(N * sizeof(double));
@@ -399,6 +405,11 @@ static int spec_kernel(const ic_disc *d, double alpha0, double *K, double *dK) {
   memset(K, 0, m * m * sizeof(double));
   if (dK) memset(dK, 0, m * m * sizeof(double));
   if (!(alpha0 > 0)) return IC_OK; /* alpha0 = 0: the kernel term vanishes */
+  /* the graded panels' node scratch, the first time an alpha0 needs one (panel_get):
+   * moderate alpha0 never does, and a level then does without its 94 KB */
+  for (size_t j = 0; j <= N && !st->scratch; j++)
+    if (st->ebp[j] - st->ebp[j + 1] > 4.0 * alpha0 && !(st->scratch = malloc(MAX_NODES * sizeof(node))))
+      return IC_ENOMEM;
   double *U = st->row, *U1 = dK ? st->drow : NULL;
   double a2 = alpha0 * alpha0;
   memset(U, 0, N * sizeof(double));
