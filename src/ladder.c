@@ -164,6 +164,7 @@ int ic_ladder_level(ic_ladder *ld, size_t n, ic_level_values *out, int keep) {
   }
   if (keep || !r->have_level) { /* a partner's matrices are not kept over the answer's */
     if (r->have_level) ic_level_free(&r->level);
+    ic_level_keep_solution(&L);
     r->level = L;
     r->have_level = 1;
     r->rcond = rcond;

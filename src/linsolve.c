@@ -18,7 +18,12 @@
 struct ic_lu {
   size_t m;
   int *Ap, *Ai;
-  double *Ax;
+  const double *Ax; /* the caller's matrix of the last factorisation (refinement reads it) */
+  /* umfpack_di_wsolve's work arrays (m ints, 5m doubles: enough with iterative
+   * refinement), allocated once with the level: umfpack_di_solve would allocate and
+   * free them in every call, and Newton's preconditioner solves many times per level. */
+  int *Wi;
+  double *W;
   void *symbolic, *numeric;
   double control[UMFPACK_CONTROL], control_plain[UMFPACK_CONTROL]; /* the latter: no refinement */
 };
@@ -29,8 +34,9 @@ int ic_lu_new(ic_lu **out, size_t m) {
   lu->m = m;
   lu->Ap = malloc((m + 1) * sizeof(int));
   lu->Ai = malloc(m * m * sizeof(int));
-  lu->Ax = malloc(m * m * sizeof(double));
-  if (!lu->Ap || !lu->Ai || !lu->Ax) {
+  lu->Wi = malloc(m * sizeof(int));
+  lu->W = malloc(5 * m * sizeof(double));
+  if (!lu->Ap || !lu->Ai || !lu->Wi || !lu->W) {
     ic_lu_free(lu);
     return IC_ENOMEM;
   }
@@ -65,7 +71,7 @@ void ic_lu_free(ic_lu *lu) {
   if (!lu) return;
   if (lu->numeric) umfpack_di_free_numeric(&lu->numeric);
   if (lu->symbolic) umfpack_di_free_symbolic(&lu->symbolic);
-  free(lu->Ap), free(lu->Ai), free(lu->Ax), free(lu);
+  free(lu->Ap), free(lu->Ai), free(lu->Wi), free(lu->W), free(lu);
 }
 
 
@@ -74,7 +80,7 @@ int ic_lu_factor(ic_lu *lu, const double *A, double *rcond) {
   double info[UMFPACK_INFO];
   for (size_t k = 0; k < m * m; k++)
     if (!isfinite(A[k])) return IC_ENONFINITE;
-  memcpy(lu->Ax, A, m * m * sizeof(double));
+  lu->Ax = A; /* no copy: the caller keeps A unchanged until it factors again */
   if (!lu->symbolic) {
     int st = umfpack_di_symbolic((int)m, (int)m, lu->Ap, lu->Ai, lu->Ax, &lu->symbolic,
                                  lu->control, info);
@@ -91,16 +97,16 @@ int ic_lu_factor(ic_lu *lu, const double *A, double *rcond) {
 
 int ic_lu_solve(ic_lu *lu, const double *b, double *x) {
   double info[UMFPACK_INFO];
-  int st = umfpack_di_solve(UMFPACK_A, lu->Ap, lu->Ai, lu->Ax, x, b, lu->numeric, lu->control,
-                            info);
+  int st = umfpack_di_wsolve(UMFPACK_A, lu->Ap, lu->Ai, lu->Ax, x, b, lu->numeric, lu->control,
+                             info, lu->Wi, lu->W);
   if (st == UMFPACK_WARNING_singular_matrix) return IC_ESING;
   return st == UMFPACK_OK ? IC_OK : IC_ESING;
 }
 
 int ic_lu_solve_unrefined(ic_lu *lu, const double *b, double *x) {
   double info[UMFPACK_INFO];
-  int st = umfpack_di_solve(UMFPACK_A, lu->Ap, lu->Ai, lu->Ax, x, b, lu->numeric,
-                            lu->control_plain, info);
+  int st = umfpack_di_wsolve(UMFPACK_A, lu->Ap, lu->Ai, lu->Ax, x, b, lu->numeric,
+                             lu->control_plain, info, lu->Wi, lu->W);
   if (st == UMFPACK_WARNING_singular_matrix) return IC_ESING;
   return st == UMFPACK_OK ? IC_OK : IC_ESING;
 }

@@ -14,7 +14,9 @@ typedef struct ic_lu ic_lu;
 int ic_lu_new(ic_lu **out, size_t m);
 void ic_lu_free(ic_lu *lu);
 /* Factor the dense column-major m*m matrix A.  *rcond receives UMFPACK's
- * reciprocal condition estimate (min/max |diag U|).  IC_ESING if singular. */
+ * reciprocal condition estimate (min/max |diag U|).  IC_ESING if singular.
+ * A is not copied: the solves' iterative refinement reads it, so it must stay
+ * unchanged (and allocated) until the next ic_lu_factor or ic_lu_free. */
 int ic_lu_factor(ic_lu *lu, const double *A, double *rcond);
 /* Solve A x = b with the last factorisation (x and b may not alias). */
 int ic_lu_solve(ic_lu *lu, const double *b, double *x);

@@ -304,6 +304,16 @@ static int solve_bracket_from(ic_level *L, const ic_scaling *sc, double rho0, do
                               double *rho_io, ic_nonlinear_stats *stats, char *msg,
                               size_t msglen);
 
+/* The linear solve at rho that gives Newton its initial pressure.  K is assembled with dK
+ * here: kinsol_run's first residual and J v are at the same rho and need dK, and
+ * assembling K alone first would assemble K twice at every level. */
+static int start_linear(ic_level *L, const ic_scaling *sc, double rho) {
+  int st = ic_level_follow_rho(L, rho);
+  if (st == IC_OK) st = ic_level_kernel(L, alpha_of(sc, rho), 1);
+  if (st == IC_OK) st = ic_level_solve_linear(L, coef_of(sc, rho), alpha_of(sc, rho));
+  return st;
+}
+
 static int solve_kinsol(ic_level *L, const ic_scaling *sc, double *rho_io,
                         ic_nonlinear_stats *stats, char *msg, size_t msglen) {
   full_data fd = {.L = L, .sc = *sc, .msg = msg, .msglen = msglen};
@@ -311,8 +321,7 @@ static int solve_kinsol(ic_level *L, const ic_scaling *sc, double *rho_io,
   if (SUNContext_Create(IC_SUN_COMM_NULL, &ctx) != 0) return IC_ENOMEM;
   /* Initial pressure: the linear solve at the start width. */
   double rho = *rho_io;
-  int st = ic_level_follow_rho(L, rho);
-  if (st == IC_OK) st = ic_level_solve_linear(L, coef_of(sc, rho), alpha_of(sc, rho));
+  int st = start_linear(L, sc, rho);
   if (st == IC_OK) st = kinsol_run(&fd, ctx, &rho, stats);
   if (st == IC_ENOCONV && stats->fnorm < 1e-6 && rho > 0) {
     /* Stalled at the residual's rounding floor (stiff scenes: the kernel terms
@@ -344,8 +353,7 @@ static int solve_kinsol(ic_level *L, const ic_scaling *sc, double *rho_io,
       s2.Chat = sc->Chat * pow(sigma, sc->cpow);
       fd.sc = s2;
       double r = rho;
-      if (steps == 0 && !(st = ic_level_follow_rho(L, r)))
-        st = ic_level_solve_linear(L, coef_of(&s2, r), alpha_of(&s2, r));
+      if (steps == 0) st = start_linear(L, &s2, r);
       if (st == IC_OK) st = kinsol_run(&fd, ctx, &r, stats);
       steps++;
       if (st == IC_OK) {

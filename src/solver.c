@@ -16,17 +16,21 @@ int ic_level_init(ic_level *L, const ic_disc_type *type, size_t n, const ic_punc
   int st = ic_disc_init(&L->d, type, n, punch);
   if (st) return st;
   size_t m = L->m = L->d.m;
-  L->M0 = malloc(m * m * sizeof(double));
-  L->K = malloc(m * m * sizeof(double));
-  L->dK = malloc(m * m * sizeof(double));
-  L->A = malloc(m * m * sizeof(double));
-  L->b = malloc(m * sizeof(double));
-  L->x = calloc(m, sizeof(double));
-  L->work = malloc(2 * m * sizeof(double));
-  if (!L->M0 || !L->K || !L->dK || !L->A || !L->b || !L->x || !L->work) {
+  /* M0, K, A, b, x and work in one block: one allocation per level instead of six, and
+   * the level's arrays side by side.  dK (the full problem's) comes with the first
+   * assembly that asks for it (ic_level_kernel): a simplified solve never needs it. */
+  L->block = malloc((3 * m * m + 4 * m) * sizeof(double));
+  if (!L->block) {
     ic_level_free(L);
     return IC_ENOMEM;
   }
+  L->x = L->block; /* first: ic_level_keep_solution shrinks the block to it */
+  L->work = L->x + m;
+  L->b = L->work + 2 * m;
+  L->M0 = L->b + m;
+  L->K = L->M0 + m * m;
+  L->A = L->K + m * m;
+  memset(L->x, 0, m * sizeof(double));
   if ((st = type->constant_part(&L->d, L->M0, L->b)) != IC_OK ||
       (st = ic_lu_new(&L->lu, m)) != IC_OK) {
     ic_level_free(L);
@@ -34,12 +38,12 @@ int ic_level_init(ic_level *L, const ic_disc_type *type, size_t n, const ic_punc
   }
   L->rho_col = L->d.punch.rho;
   if (!ic_punch_scale_free(punch)) {
-    L->dcol = malloc(m * sizeof(double));
-    L->scratch = malloc((m * m + m) * sizeof(double));
-    if (!L->dcol || !L->scratch) {
+    L->dcol = malloc((m * m + 2 * m) * sizeof(double));
+    if (!L->dcol) {
       ic_level_free(L);
       return IC_ENOMEM;
     }
+    L->scratch = L->dcol + m;
     L->rho_col = NAN; /* dcol is not filled yet */
   }
   return IC_OK;
@@ -74,14 +78,30 @@ int ic_level_follow_rho(ic_level *L, double rho) {
 
 void ic_level_free(ic_level *L) {
   ic_disc_release(&L->d);
-  free(L->M0), free(L->K), free(L->dK), free(L->A), free(L->b), free(L->x), free(L->work);
-  free(L->dcol), free(L->scratch);
+  free(L->block), free(L->dK), free(L->dcol); /* scratch lies in dcol's block */
   ic_lu_free(L->lu);
   memset(L, 0, sizeof *L);
 }
 
+void ic_level_keep_solution(ic_level *L) {
+  ic_lu_free(L->lu);
+  free(L->dK), free(L->dcol);
+  L->lu = NULL;
+  L->dK = L->dcol = L->scratch = NULL;
+  /* a shrinking realloc keeps x (the block's head) in place in practice; if it moves, x
+   * moves with it, and if it fails the block stays as it was */
+  double *x = realloc(L->block, L->m * sizeof(double));
+  if (x) L->block = L->x = x;
+  L->work = L->b = L->M0 = L->K = L->A = NULL;
+  L->have_K = L->have_dK = 0;
+}
+
 int ic_level_kernel(ic_level *L, double alpha, int want_dK) {
   if (L->have_K && L->alpha_K == alpha && (!want_dK || L->have_dK)) return IC_OK;
+  if (want_dK && !L->dK && !(L->dK = malloc(L->m * L->m * sizeof(double)))) {
+    L->have_K = 0;
+    return IC_ENOMEM;
+  }
   int st = L->d.type->kernel_part(&L->d, alpha, L->K, want_dK ? L->dK : NULL);
   if (st) {
     L->have_K = 0;

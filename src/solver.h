@@ -16,7 +16,8 @@
 typedef struct {
   ic_disc d;
   size_t m;
-  double *M0, *b, *K, *dK, *A, *x, *work;
+  double *M0, *b, *K, *dK, *A, *x, *work; /* all but dK in block; dK when first needed */
+  double *block;
   ic_lu *lu;
   double alpha_K; /* alpha0 at which K (and dK if have_dK) were assembled */
   int have_K, have_dK;
@@ -30,6 +31,11 @@ typedef struct {
  * and, in the full problem, lam(rho). */
 int ic_level_init(ic_level *L, const ic_disc_type *type, size_t n, const ic_punch *punch);
 void ic_level_free(ic_level *L);
+/* After the level's last solve: release the matrices, dK and the LU factors, keeping the
+ * scheme's state, the punch and x (what the pressure, the checks and the writers read).
+ * The ladder keeps its finest level so while it solves the next, which can then reuse
+ * that memory; and a result holds no more than it reads. */
+void ic_level_keep_solution(ic_level *L);
 /* The full problem at rho: rebuild M0's lam column (and dcol) from the punch at rho, through
  * the scheme's constant_part, unless the punch is scale-free or it is there already.
  * IC_ENOCONV where the punch cannot be at rho (punch.h: ic_punch_rho_ok). */
