@@ -153,10 +153,16 @@ int main(int argc, char **argv) {
     /* before anything else: the first solve of the process (fresh pages, empty caches) */
     double lam, est, n, t, t2;
     const char *nd = "[model]\nalpha0=0.5\nbeta0=2\n[solver]\ntol=1e-10\n";
+    /* page faults from getrusage around each solve: in a fresh process every first touch
+     * of a heap or library page is one, and they are most of the first solve's extra time */
+    long f0 = minor_faults();
     solve_once(nd, &lam, &est, &n, &t);
+    long f1 = minor_faults();
     solve_once(nd, &lam, &est, &n, &t2);
-    printf("# first solve in this process (alpha0 = 0.5, beta0 = 2, tol 1e-10, %s, n = %g): %.3f ms; "
-           "the second: %.3f ms\n", last_method, n, 1e3 * t, 1e3 * t2);
+    long f2 = minor_faults();
+    printf("# first solve in this process (alpha0 = 0.5, beta0 = 2, tol 1e-10, %s, n = %g): %.3f ms, "
+           "%ld page faults; the second: %.3f ms, %ld page faults\n", last_method, n, 1e3 * t, f1 - f0,
+           1e3 * t2, f2 - f1);
   }
   {
     int failed = 0, dishonest = 0;
@@ -206,7 +212,8 @@ int main(int argc, char **argv) {
                      "amplitude=1e-6\nperiod=1e-5\nH=1e-4\n[solver]\nn=%d\n";
   const char *simp = "[material]\nE=210e9\nnu=0.3\n[punch]\nR=0.01\n[load]\na0=%.17g\n[surface]\nprofile=sine\n"
                      "amplitude=1e-6\nperiod=1e-5\nH=1e-4\n[solver]\nn=%d\n";
-  printf("# full problem (default scene) against one simplified solve at the same n, medians of %d\n", reps);
+  printf("# full problem (default scene) against one simplified solve at the same n, medians of %d;\n"
+         "# page faults per solve (getrusage) of each\n", reps);
   printf("# (n <= 47: the enriched scheme, beyond: spectral)\n");
   static const int fulln[] = {23, 31, 47, 64, 128, 256};
   for (size_t q = 0; q < sizeof fulln / sizeof *fulln; q++) {
@@ -214,10 +221,14 @@ int main(int argc, char **argv) {
     double lam, nn, a0 = 9.0303e-05;
     int st;
     snprintf(text, sizeof text, full, n);
+    long f0 = minor_faults();
     double tf = median_time(text, reps, &lam, &nn, &st);
+    long f1 = minor_faults();
     snprintf(text, sizeof text, simp, a0, n);
     double tsimp = median_time(text, reps, &lam, &nn, &st);
-    printf("n = %4d  full %8.2f ms  simplified %8.2f ms  ratio %.2f\n", n, 1e3 * tf, 1e3 * tsimp, tf / tsimp);
+    long f2 = minor_faults();
+    printf("n = %4d  full %8.2f ms  simplified %8.2f ms  ratio %.2f  page faults per solve %.1f, %.1f\n", n,
+           1e3 * tf, 1e3 * tsimp, tf / tsimp, (double)(f1 - f0) / reps, (double)(f2 - f1) / reps);
   }
   return 0;
 }
