@@ -42,6 +42,8 @@
 #include "config.h"
 
 #include <math.h>
+#include <stddef.h>
+#include <stdint.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -76,56 +78,76 @@ typedef struct {
   double c2, sn; /* 2 cos(2 tau), sin(tau): the mode recurrence */
 } node;
 
-#define INV_CELLS 64 /* the table that starts map_inverse's Newton iteration */
+#define INV_CELLS 1024 /* the table that starts map_inverse's Newton step */
 
+/* What depends on K alone (a is fixed): the collocation, the panels' plain nodes, the
+ * normalisation and the Cauchy block of M0.  Built once per K and process (geom_get),
+ * shared read-only by every level of that K in every thread. */
 typedef struct {
   size_t K;
-  double a;
   double *s, *t;       /* collocation points and their mapped angles */
-  double gx[GL_POINTS], gw[GL_POINTS];
-  double *row, *drow;  /* sweep accumulators (K) */
   double *bp, *ebp;    /* panel breakpoints 0, t_0, ..., t_{K-1}, pi/2 and their e */
   node *cache;         /* the panels' nodes without the alpha grading */
   size_t *off, *cnt;
   double *norm;        /* N_k of (24) */
-  double inv_th[INV_CELLS + 1], inv_dg[INV_CELLS + 1]; /* g and g' at t = j pi/(2 INV_CELLS) */
+  double *cauchy;      /* cos((2k+1) t_i) + C_k(t_i), K x K, column k */
+} map_geom;
+
+typedef struct {
+  size_t K;
+  double a;
+  const map_geom *g;   /* shared, or owned (K beyond the cache) */
+  map_geom *own;
+  double *row, *drow;  /* sweep accumulators (K) */
   double tau[MAX_NODES], w[MAX_NODES]; /* scratch for a panel graded on alpha0 */
   /* every panel's nodes for the alpha0 of the last kernel assembly: both sweeps use them */
   node *graded;
   size_t graded_cap, *goff, *gcnt;
 } map_state;
 
-static void inverse_table(map_state *st) {
+/* The Gauss-Legendre rule of the panels and g, g' at t = j pi/(2 INV_CELLS) for
+ * map_inverse: the same for every K, made once (tables_once). */
+static double gl_x[GL_POINTS], gl_w[GL_POINTS];
+static double inv_th[INV_CELLS + 1], inv_dg[INV_CELLS + 1];
+
+static void inverse_table(void) {
   for (size_t j = 0; j <= INV_CELLS; j++) {
     double t = 0.5 * M_PI * (double)j / INV_CELLS;
-    st->inv_th[j] = map_g(st->a, t);
-    st->inv_dg[j] = map_dg(st->a, t);
+    inv_th[j] = map_g(MAP_A, t);
+    inv_dg[j] = map_dg(MAP_A, t);
   }
-  st->inv_th[INV_CELLS] = 0.5 * M_PI;
+  inv_th[INV_CELLS] = 0.5 * M_PI;
 }
 
 /* t in [0, pi/2] with g(t) = th, th in [0, pi/2]: the cubic Hermite interpolant of the
- * inverse between table points (slopes 1/g'), then two Newton steps.  Measured on 2e6
- * points: the interpolant is off by up to 5e-5 (near t = 0, where g' = 1 - a), one step
- * by 2e-8, two by 5e-15, the rounding level of t where g' is small. */
+ * inverse between table points (slopes 1/g'), then one Newton step.  Measured on 2e6
+ * points against four steps: with 64 cells the interpolant is off by up to 5e-5 (near t
+ * = 0, where g' = 1 - a), one step by 2e-8, two by 5e-15; with 1024 cells the
+ * interpolant by 9e-10 and one step by 1.3e-15, the rounding level of t where g' is
+ * small.  One sincos instead of two: p* is evaluated at 300-1000 points per level. */
 static double map_inverse(const map_state *st, double th) {
   size_t lo = 0, hi = INV_CELLS;
   while (hi - lo > 1) {
     size_t mid = (lo + hi) / 2;
-    if (st->inv_th[mid] <= th) lo = mid; else hi = mid;
+    if (inv_th[mid] <= th) lo = mid; else hi = mid;
   }
-  double h = st->inv_th[hi] - st->inv_th[lo], u = (th - st->inv_th[lo]) / h, cell = 0.5 * M_PI / INV_CELLS;
-  double m0 = h / st->inv_dg[lo], m1 = h / st->inv_dg[hi], u2 = u * u, u3 = u2 * u;
+  double h = inv_th[hi] - inv_th[lo], u = (th - inv_th[lo]) / h, cell = 0.5 * M_PI / INV_CELLS;
+  double m0 = h / inv_dg[lo], m1 = h / inv_dg[hi], u2 = u * u, u3 = u2 * u;
   double t = cell * (double)lo * (2 * u3 - 3 * u2 + 1) + m0 * (u3 - 2 * u2 + u) +
              cell * (double)hi * (-2 * u3 + 3 * u2) + m1 * (u3 - u2);
-  for (int it = 0; it < 2; it++) t -= (map_g(st->a, t) - th) / map_dg(st->a, t);
+  t -= (map_g(st->a, t) - th) / map_dg(st->a, t);
   return fmin(fmax(t, 0.0), 0.5 * M_PI);
 }
 
+static void geom_free(map_geom *g) {
+  if (!g) return;
+  free(g->s), free(g->t), free(g->bp), free(g->ebp), free(g->cache), free(g->off), free(g->cnt);
+  free(g->norm), free(g->cauchy), free(g);
+}
+
 static void map_free(map_state *st) {
-  free(st->s), free(st->t), free(st->row), free(st->drow), free(st->bp), free(st->ebp);
-  free(st->cache), free(st->off), free(st->cnt), free(st->norm);
-  free(st->graded), free(st->goff), free(st->gcnt), free(st);
+  geom_free(st->own);
+  free(st->row), free(st->drow), free(st->graded), free(st->goff), free(st->gcnt), free(st);
 }
 
 /* Two sincos per node: the double angle from tau's, then th = g(tau). */
@@ -150,21 +172,27 @@ static double tau_of_e(const map_state *st, double e) {
 /* Nodes and weights of the panel [lo, hi] (mapped angles), graded towards both ends in e
  * on the scale alpha: sub-panels of widths alpha, 2 alpha, 4 alpha, ... from each end, so
  * that the kernel varies by at most a factor e^(2^k) over a sub-panel where it is already
- * below e^(-2^k).  The weights exclude the Jacobian (node_fill adds it). */
+ * below e^(-2^k).  Only out to FAR alpha from the ends: the sweeps add a panel with the
+ * kernel's jump at one of its ends, so beyond that distance from both the kernel is below
+ * e^-FAR = 1.6e-28 (and no node is made there).  The weights exclude the Jacobian
+ * (node_fill adds it). */
+#define FAR 64.0
 static size_t panel_nodes(const map_state *st, double lo, double hi, double alpha, double *tau,
                           double *w) {
   double ea = cos(map_g(st->a, lo)), eb = cos(map_g(st->a, hi)), width = ea - eb;
   double cuts[2 * PANEL_CUTS + 2];
   size_t nc = 0;
   cuts[nc++] = lo;
+  size_t gap = SIZE_MAX; /* the sub-panel beyond FAR alpha from both ends, if any */
   if (width > 4.0 * alpha) {
-    double cl[PANEL_CUTS], ch[PANEL_CUTS];
+    double cl[PANEL_CUTS], ch[PANEL_CUTS], dist = alpha;
     size_t nl = 0;
-    for (double dist = alpha; dist < 0.5 * width && nl < PANEL_CUTS; dist *= 2.0) {
+    for (; dist < 0.5 * width && dist <= FAR * alpha && nl < PANEL_CUTS; dist *= 2.0) {
       cl[nl] = tau_of_e(st, ea - dist);
       ch[nl] = tau_of_e(st, eb + dist);
       nl++;
     }
+    if (dist < 0.5 * width && nl > 0 && nl < PANEL_CUTS) gap = nl;
     for (size_t k = 0; k < nl; k++) cuts[nc++] = cl[k];
     for (size_t k = nl; k-- > 0;) cuts[nc++] = ch[k];
   }
@@ -172,10 +200,10 @@ static size_t panel_nodes(const map_state *st, double lo, double hi, double alph
   size_t n = 0;
   for (size_t c = 0; c + 1 < nc; c++) {
     double half = 0.5 * (cuts[c + 1] - cuts[c]), mid = 0.5 * (cuts[c + 1] + cuts[c]);
-    if (!(half > 0)) continue;
+    if (!(half > 0) || c == gap) continue;
     for (size_t q = 0; q < GL_POINTS; q++) {
-      tau[n] = mid + half * st->gx[q];
-      w[n] = half * st->gw[q];
+      tau[n] = mid + half * gl_x[q];
+      w[n] = half * gl_w[q];
       n++;
     }
   }
@@ -186,66 +214,125 @@ static size_t panel_nodes(const map_state *st, double lo, double hi, double alph
  * half panel [t_{K-1}, pi/2] to e = 0 (the integrands are even in e: tau -> pi - tau
  * leaves sin((2k+1) tau), sin g and g' unchanged), each by plain Gauss–Legendre; and
  * from the same nodes the normalisation integrals N_k, twice the half [0, pi/2]. */
-static void panels_build(map_state *st) {
-  size_t K = st->K;
-  st->bp[0] = 0.0;
-  for (size_t j = 0; j < K; j++) st->bp[j + 1] = st->t[j];
-  st->bp[K + 1] = 0.5 * M_PI;
-  for (size_t j = 0; j <= K + 1; j++) st->ebp[j] = cos(map_g(st->a, st->bp[j]));
-  st->ebp[K + 1] = 0.0;
+static void panels_build(const map_state *st, map_geom *g) {
+  size_t K = g->K;
+  double tau[GL_POINTS], w[GL_POINTS];
+  g->bp[0] = 0.0;
+  for (size_t j = 0; j < K; j++) g->bp[j + 1] = g->t[j];
+  g->bp[K + 1] = 0.5 * M_PI;
+  for (size_t j = 0; j <= K + 1; j++) g->ebp[j] = cos(map_g(st->a, g->bp[j]));
+  g->ebp[K + 1] = 0.0;
   size_t total = 0;
-  memset(st->norm, 0, K * sizeof(double));
+  memset(g->norm, 0, K * sizeof(double));
   for (size_t j = 0; j <= K; j++) {
-    size_t nq = panel_nodes(st, st->bp[j], st->bp[j + 1], HUGE_VAL, st->tau, st->w);
-    node *nd = st->cache + total;
-    node_fill(st, st->tau, st->w, nq, nd);
+    size_t nq = panel_nodes(st, g->bp[j], g->bp[j + 1], HUGE_VAL, tau, w); /* one panel, GL_POINTS */
+    node *nd = g->cache + total;
+    node_fill(st, tau, w, nq, nd);
     for (size_t q = 0; q < nq; q++) {
       double sc = nd[q].sn, sp = -sc;
       for (size_t k = 0; k < K; k++) {
-        st->norm[k] += 2.0 * nd[q].w * sc;
+        g->norm[k] += 2.0 * nd[q].w * sc;
         double nx = nd[q].c2 * sc - sp;
         sp = sc, sc = nx;
       }
     }
-    st->off[j] = total;
-    st->cnt[j] = nq;
+    g->off[j] = total;
+    g->cnt[j] = nq;
     total += nq;
   }
 }
 
+static int cauchy_compute(const map_geom *g, double *C);
+
+/* The geometry of K: collocation, panels, normalisation, and the Cauchy block (the
+ * conjugate cos((2k+1) t_i), from a table of cos(j pi/(4K)), j = (2k+1)(2i+1) mod 8K,
+ * plus the correction C_k(t_i)). */
+static map_geom *geom_build(const map_state *st) {
+  size_t K = st->K, P = K + 1; /* panels */
+  map_geom *g = calloc(1, sizeof *g);
+  if (!g) return NULL;
+  g->K = K;
+  g->s = malloc(K * sizeof(double));
+  g->t = malloc(K * sizeof(double));
+  g->bp = malloc((P + 1) * sizeof(double));
+  g->ebp = malloc((P + 1) * sizeof(double));
+  g->off = malloc(P * sizeof(size_t));
+  g->cnt = malloc(P * sizeof(size_t));
+  g->norm = malloc(K * sizeof(double));
+  g->cache = malloc(P * GL_POINTS * sizeof(node));
+  g->cauchy = malloc(K * K * sizeof(double));
+  double *ct = malloc(8 * K * sizeof(double));
+  if (!g->s || !g->t || !g->bp || !g->ebp || !g->off || !g->cnt || !g->norm || !g->cache || !g->cauchy ||
+      !ct) {
+    free(ct);
+    geom_free(g);
+    return NULL;
+  }
+  for (size_t i = 0; i < K; i++) {
+    g->t[i] = (double)(2 * i + 1) * M_PI / (double)(4 * K);
+    g->s[i] = cos(map_g(st->a, g->t[i]));
+  }
+  panels_build(st, g);
+  if (cauchy_compute(g, g->cauchy)) {
+    free(ct);
+    geom_free(g);
+    return NULL;
+  }
+  for (size_t j = 0; j < 8 * K; j++) ct[j] = cos((double)j * M_PI / (double)(4 * K));
+  for (size_t k = 0; k < K; k++)
+    for (size_t i = 0; i < K; i++) g->cauchy[i + k * K] = ct[((2 * k + 1) * (2 * i + 1)) % (8 * K)] + g->cauchy[i + k * K];
+  free(ct);
+  return g;
+}
+
+/* The geometries of K <= CACHE_K_MAX, made once per K and process under a mutex (at K =
+ * 96 the Cauchy correction alone costs about as much as the rest of a level; the nodes
+ * and the normalisation cost a level 10-110 us at K = 16-64); an entry, once made, never
+ * changes, and lives until the process ends.  Larger K build their own per level. */
+#define CACHE_K_MAX 128
+static map_geom *geom_cache[CACHE_K_MAX + 1];
+static mtx_t geom_lock;
+static once_flag tables_once = ONCE_FLAG_INIT;
+static int tables_ok;
+static void tables_init(void) {
+  inverse_table();
+  gsl_integration_glfixed_table *gl = gsl_integration_glfixed_table_alloc(GL_POINTS);
+  if (!gl) return;
+  for (size_t q = 0; q < GL_POINTS; q++) gsl_integration_glfixed_point(-1, 1, q, &gl_x[q], &gl_w[q], gl);
+  gsl_integration_glfixed_table_free(gl);
+  tables_ok = mtx_init(&geom_lock, mtx_plain) == thrd_success;
+}
+
+static int geom_get(map_state *st) {
+  size_t K = st->K;
+  if (K <= CACHE_K_MAX) {
+    mtx_lock(&geom_lock);
+    if (!geom_cache[K]) geom_cache[K] = geom_build(st);
+    st->g = geom_cache[K];
+    mtx_unlock(&geom_lock);
+  } else
+    st->g = st->own = geom_build(st);
+  return st->g ? IC_OK : IC_ENOMEM;
+}
+
 static int map_init(ic_disc *d) {
   size_t K = d->n, P = K + 1; /* panels */
-  map_state *st = calloc(1, sizeof *st);
+  call_once(&tables_once, tables_init);
+  if (!tables_ok) return IC_ENOMEM;
+  map_state *st = malloc(sizeof *st);
   if (!st) return IC_ENOMEM;
+  memset(st, 0, offsetof(map_state, tau)); /* the scratch arrays need no zeros */
+  st->graded = NULL, st->graded_cap = 0;
   st->K = K;
   st->a = MAP_A;
-  st->s = malloc(K * sizeof(double));
-  st->t = malloc(K * sizeof(double));
   st->row = malloc(K * sizeof(double));
   st->drow = malloc(K * sizeof(double));
-  st->bp = malloc((P + 1) * sizeof(double));
-  st->ebp = malloc((P + 1) * sizeof(double));
-  st->off = malloc(P * sizeof(size_t));
-  st->cnt = malloc(P * sizeof(size_t));
-  st->norm = malloc(K * sizeof(double));
-  st->cache = malloc(P * GL_POINTS * sizeof(node));
   st->goff = malloc(P * sizeof(size_t));
   st->gcnt = malloc(P * sizeof(size_t));
-  gsl_integration_glfixed_table *gl = gsl_integration_glfixed_table_alloc(GL_POINTS);
-  if (!st->s || !st->t || !st->row || !st->drow || !st->bp || !st->ebp || !st->off || !st->cnt ||
-      !st->norm || !st->cache || !st->goff || !st->gcnt || !gl) {
+  if (!st->row || !st->drow || !st->goff || !st->gcnt || geom_get(st)) {
     map_free(st);
-    if (gl) gsl_integration_glfixed_table_free(gl);
     return IC_ENOMEM;
   }
-  for (size_t q = 0; q < GL_POINTS; q++) gsl_integration_glfixed_point(-1, 1, q, &st->gx[q], &st->gw[q], gl);
-  gsl_integration_glfixed_table_free(gl);
-  for (size_t i = 0; i < K; i++) {
-    st->t[i] = (double)(2 * i + 1) * M_PI / (double)(4 * K);
-    st->s[i] = cos(map_g(st->a, st->t[i]));
-  }
-  inverse_table(st);
-  panels_build(st);
   d->state = st;
   d->m = K + 1;
   return IC_OK;
@@ -263,11 +350,11 @@ static double cot_half(double c, double s) { return c >= 0 ? (1.0 + c) / s : s /
  * collocation angles; L from the strip of analyticity, so that the rule's error
  * exp(-M acosh(1/a)/2) is below rounding for the highest mode (lam unchanged to 2e-15
  * from 30 to 160 in place of the 40 below, on (0.01, 1e4) and (0.5, 2), K = 16-48). */
-static int cauchy_compute(const map_state *st, double *C) {
-  size_t K = st->K, L = (size_t)ceil((40.0 / acosh(1.0 / st->a) + 4.0 * (double)K) / (4.0 * (double)K));
+static int cauchy_compute(const map_geom *g, double *C) {
+  size_t K = g->K, L = (size_t)ceil((40.0 / acosh(1.0 / MAP_A) + 4.0 * (double)K) / (4.0 * (double)K));
   if (L % 2 == 0) L++;
   size_t M = 4 * K * L, J = M / 4; /* folded nodes j = 1..J */
-  double a = st->a, h = 2.0 * M_PI / (double)M;
+  double a = MAP_A, h = 2.0 * M_PI / (double)M;
   double *E = malloc(J * K * sizeof(double)), *S = malloc(M * sizeof(double));
   double *cg = malloc(5 * (J + 1) * sizeof(double));
   if (!E || !S || !cg) {
@@ -281,7 +368,7 @@ static int cauchy_compute(const map_state *st, double *C) {
     cg[j] = cos(th), sg[j] = sin(th), ct[j] = cos(tau), stt[j] = sin(tau), dgj[j] = map_dg(a, tau);
   }
   for (size_t i = 0; i < K; i++) {
-    double t = st->t[i], th = map_g(a, t), cth = cos(th), sth = sin(th), c1 = cos(t), s1 = sin(t);
+    double t = g->t[i], th = map_g(a, t), cth = cos(th), sth = sin(th), c1 = cos(t), s1 = sin(t);
     for (size_t j = 1; j <= J; j++) {
       /* D at tau, -tau, pi - tau, tau - pi (the last is -(pi - tau)):
        * g(-tau) = -g(tau), g(pi - tau) = pi - g(tau), g' even and pi-symmetric */
@@ -321,61 +408,15 @@ static int cauchy_compute(const map_state *st, double *C) {
   return IC_OK;
 }
 
-/* The corrections depend on K alone (a is fixed): computed once per K and process, under
- * a mutex, for the K the ladder visits (at K = 96 they cost about as much as the rest of
- * the level).  Larger K are computed per level. */
-#define CACHE_K_MAX 128
-static double *cauchy_cache[CACHE_K_MAX + 1];
-static mtx_t cauchy_lock;
-static once_flag cauchy_once = ONCE_FLAG_INIT;
-static int cauchy_lock_ok;
-static void cauchy_lock_init(void) { cauchy_lock_ok = mtx_init(&cauchy_lock, mtx_plain) == thrd_success; }
-
-static int cauchy_correction(const map_state *st, double *M0, size_t m) {
-  size_t K = st->K;
-  const double *C = NULL;
-  double *own = NULL;
-  int rc = IC_OK;
-  call_once(&cauchy_once, cauchy_lock_init);
-  int cached = K <= CACHE_K_MAX && cauchy_lock_ok;
-  if (cached) {
-    mtx_lock(&cauchy_lock);
-    if (!cauchy_cache[K]) {
-      double *fresh = malloc(K * K * sizeof(double));
-      if (fresh && (rc = cauchy_compute(st, fresh)) == IC_OK) cauchy_cache[K] = fresh;
-      else free(fresh), rc = rc ? rc : IC_ENOMEM;
-    }
-    C = cauchy_cache[K];
-    mtx_unlock(&cauchy_lock); /* an entry, once made, never changes */
-  } else {
-    own = malloc(K * K * sizeof(double));
-    if (!own) return IC_ENOMEM;
-    rc = cauchy_compute(st, own);
-    C = own;
-  }
-  if (!rc)
-    for (size_t k = 0; k < K; k++)
-      for (size_t i = 0; i < K; i++) M0[i + k * m] += C[i + k * K];
-  free(own);
-  return rc;
-}
-
 static int map_constant(const ic_disc *d, double *M0, double *b) {
   const map_state *st = d->state;
+  const map_geom *g = st->g;
   size_t K = st->K, m = d->m;
   memset(M0, 0, m * m * sizeof(double));
   memset(b, 0, m * sizeof(double));
-  /* cos((2k+1) t_i) = cos(j pi/(4K)), j = (2k+1)(2i+1) mod 8K, from a table of 8K */
-  double *ct = malloc(8 * K * sizeof(double));
-  if (!ct) return IC_ENOMEM;
-  for (size_t j = 0; j < 8 * K; j++) ct[j] = cos((double)j * M_PI / (double)(4 * K));
-  for (size_t k = 0; k < K; k++)
-    for (size_t i = 0; i < K; i++) M0[i + k * m] = ct[((2 * k + 1) * (2 * i + 1)) % (8 * K)];
-  free(ct);
-  int rc = cauchy_correction(st, M0, m);
-  if (rc) return rc;
-  for (size_t i = 0; i < K; i++) M0[i + K * m] = -ic_punch_rhs(&d->punch, st->s[i]);
-  for (size_t k = 0; k < K; k++) M0[K + k * m] = st->norm[k];
+  for (size_t k = 0; k < K; k++) memcpy(M0 + k * m, g->cauchy + k * K, K * sizeof(double));
+  for (size_t i = 0; i < K; i++) M0[i + K * m] = -ic_punch_rhs(&d->punch, g->s[i]);
+  for (size_t k = 0; k < K; k++) M0[K + k * m] = g->norm[k];
   b[K] = 1.0;
   return IC_OK;
 }
@@ -385,11 +426,11 @@ static int map_constant(const ic_disc *d, double *M0, double *b) {
 static int panels_for_alpha(map_state *st, double alpha) {
   size_t total = 0;
   for (size_t j = 0; j <= st->K; j++) {
-    if (st->ebp[j] - st->ebp[j + 1] <= 4.0 * alpha) {
+    if (st->g->ebp[j] - st->g->ebp[j + 1] <= 4.0 * alpha) {
       st->gcnt[j] = 0; /* the cached nodes */
       continue;
     }
-    size_t nq = panel_nodes(st, st->bp[j], st->bp[j + 1], alpha, st->tau, st->w);
+    size_t nq = panel_nodes(st, st->g->bp[j], st->g->bp[j + 1], alpha, st->tau, st->w);
     if (total + nq > st->graded_cap) {
       size_t cap = 2 * (total + nq);
       node *g = realloc(st->graded, cap * sizeof(node));
@@ -405,8 +446,8 @@ static int panels_for_alpha(map_state *st, double alpha) {
 
 static const node *panel_get(const map_state *st, size_t j, size_t *nq) {
   if (!st->gcnt[j]) {
-    *nq = st->cnt[j];
-    return st->cache + st->off[j];
+    *nq = st->g->cnt[j];
+    return st->g->cache + st->g->off[j];
   }
   *nq = st->gcnt[j];
   return st->graded + st->goff[j];
@@ -422,6 +463,9 @@ static void panel_add(const map_state *st, size_t j, double s, double sign, doub
     const node *n0 = nd + q, *n1 = n0 + 1, *n2 = n0 + 2, *n3 = n0 + 3;
     double z0 = fmax(sign * (n0->e - s), 0.0), z1 = fmax(sign * (n1->e - s), 0.0);
     double z2 = fmax(sign * (n2->e - s), 0.0), z3 = fmax(sign * (n3->e - s), 0.0);
+    /* the panel's far end for this sweep: its kernel is below e^-50 (the graded nodes
+     * out to FAR alpha from the other end) */
+    if (fmin(fmin(z0, z1), fmin(z2, z3)) > 50.0 * alpha) continue;
     double w0 = n0->w * exp(-z0 / alpha), w1 = n1->w * exp(-z1 / alpha);
     double w2 = n2->w * exp(-z2 / alpha), w3 = n3->w * exp(-z3 / alpha);
     double a0 = n0->c2, a1 = n1->c2, a2 = n2->c2, a3 = n3->c2;
@@ -460,18 +504,18 @@ static int map_kernel(const ic_disc *d, double alpha0, double *K, double *dK) {
   memset(U, 0, N * sizeof(double));
   if (U1) memset(U1, 0, N * sizeof(double));
   for (size_t i = 0; i < N; i++) {
-    if (i > 0) sweep_shift(U, U1, N, st->s[i - 1] - st->s[i], alpha0);
-    panel_add(st, i, st->s[i], +1.0, alpha0, U, U1);
+    if (i > 0) sweep_shift(U, U1, N, st->g->s[i - 1] - st->g->s[i], alpha0);
+    panel_add(st, i, st->g->s[i], +1.0, alpha0, U, U1);
     for (size_t k = 0; k < N; k++) {
       K[i + k * m] = -U[k];
       if (dK) dK[i + k * m] = -U1[k] / a2;
     }
   }
-  sweep_shift(U, U1, N, st->s[N - 1], alpha0);
+  sweep_shift(U, U1, N, st->g->s[N - 1], alpha0);
   panel_add(st, N, 0.0, +1.0, alpha0, U, U1);
   for (size_t j = N; j-- > 0;) {
-    sweep_shift(U, U1, N, st->s[j] - st->ebp[j + 2], alpha0);
-    panel_add(st, j + 1, st->s[j], -1.0, alpha0, U, U1);
+    sweep_shift(U, U1, N, st->g->s[j] - st->g->ebp[j + 2], alpha0);
+    panel_add(st, j + 1, st->g->s[j], -1.0, alpha0, U, U1);
     for (size_t k = 0; k < N; k++) {
       K[j + k * m] += U[k];
       if (dK) dK[j + k * m] += U1[k] / a2;
