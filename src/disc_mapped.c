@@ -27,7 +27,7 @@
  *
  * whose integrand is analytic and periodic: the trapezoidal rule converges
  * geometrically, at a rate set by the complex zeros of g' (Im tau = acosh(1/a)/2).  It
- * depends on a and K only: computed once per K and process (cauchy_correction).
+ * depends on a and K only: computed once per K and process (geom_get).
  *
  * Kernel part.  G_k(s) = int_0^pi sin((2k+1) tau) sin(g) g' sgn(s - e) exp(-|s - e|/alpha0)
  * dtau, e = cos g(tau): product integration by the spectral scheme's sweeps (its header
@@ -590,34 +590,70 @@ static void map_pressure_many(const ic_disc *d, const double *x, const double *s
   for (; i < count; i++) p[i] = map_pressure(d, x, s[i]);
 }
 
-/* The pair estimate (ic_estimate_pair), and for p_max not less than est_factor times the
- * sum of the pair's difference and the one before it.  The peak pressure (at s = 0 for
- * beta0 >> 1) can sit on a plateau of its error over several K while the differences
- * fall: at (alpha0, beta0) = (0.04, 2.8e4) its errors are 4.5e-9, 2.1e-9, 2.4e-9 at K =
- * 24, 28, 32 against differences 2.4e-9, 3.1e-10; lam, an integral, has no such
- * plateaus.  Simulated on the level sequences of 200 cells (alpha0 in 1e-4..1e3, beta0
- * in 1e-3..1e5) at tol 1e-6..1e-12: the pair rule alone fell below p_max's true error
- * twice, this one never. */
+/* The estimate of one quantity from the pair nb < nc and the level na just below it
+ * (relative differences d2 = |q_c - q_b|, d1 = |q_b - q_a|, each at least the rounding
+ * level 1e-15 m):
+ *  - d2 >= d1: the levels do not converge yet, d1 + d2 (d2 where both are at rounding);
+ *  - else d2, but not less than the d2 that convergence of order P_FAST would leave from
+ *    d1.  The scheme converges geometrically, with plateaus and crossings at small K (at
+ *    (alpha0, beta0) = (1.1e-4, 0.38) lam is 6.6e-11 and 6.5e-11 off at K = 12 and 16,
+ *    1e-13 apart; at (1e-3, 1e5) p_max is 5.2e-9 and 3.9e-9 off at K = 24 and 28): an
+ *    agreement closer than that order predicts is an accident of the plateau, and no
+ *    difference of the pair reveals it.
+ * Times est_factor.  This replaces the enriched scheme's pair rule (ic_estimate_pair),
+ * whose crossing guard at order 4 (the predicted d2 at an algebraic rate, 0.27 d1 for K =
+ * 24, 32, 40) and a p_max rule of d1 + d2 made the estimate 1e3-1e5 times the true error
+ * on the stiff cells at tol 1e-8 (the estimate is of the partner's error, and the
+ * partner is one step of 4 or 8 behind, where the error is 10-100 times larger).
+ * Simulated on the level sequences (K = 4..128, the truth K = 128 or 160) of 364 cells
+ * (the stress matrix, the 24-scene grid, 300 log-uniform cells of alpha0 in 1e-4..1e3,
+ * beta0 in 1e-3..1e5) with the ladder from the floor up at tol 1e-6..1e-12: est_factor
+ * 2.5 never fell below the true error of lam or p_max (above rounding, 3e-13 and 3e-12),
+ * 2 did once (the p_max plateau above); the median estimate/error fell from 330, 250, 17
+ * (the old rule at tol 1e-6, 1e-8, 1e-10) to 83, 104, 17. */
+#define P_FAST 12.0
+static double rel_diff(double a, double b, size_t m) {
+  double d = fabs(a - b) / fabs(a), floor_ = 1e-15 * (double)m;
+  return d > floor_ ? d : floor_;
+}
+static double geometric_diff(double qc, double qb, double qa, size_t na, size_t nb, size_t nc, double f,
+                             size_t m) {
+  double d2 = rel_diff(qc, qb, m);
+  if (na >= nb) return f * d2; /* no level below the pair */
+  double d1 = rel_diff(qb, qa, m);
+  if (d2 >= d1) return d1 > 1e-15 * (double)m ? f * (d1 + d2) : f * d2; /* both at rounding: d2 */
+  double a = (double)na, b = (double)nb, c = (double)nc;
+  double fastest = (pow(b, -P_FAST) - pow(c, -P_FAST)) / (pow(a, -P_FAST) - pow(b, -P_FAST));
+  return f * fmax(d2, fastest * d1);
+}
+
 static int mapped_estimate(ic_ladder *ld, size_t n, size_t nc, size_t ncc, ic_level_values *reported) {
-  int st = ic_estimate_pair(ld, n, nc, ncc, reported);
-  if (st || ncc >= nc || ncc < ld->t->n_min) return st;
+  ic_level_values a, b, c;
+  int st;
   /* the level just below the pair (ncc), solved if the ladder skipped it: a guard further
    * down would measure a difference the pair has long left behind */
-  ic_level_values a, b;
-  if ((st = ic_ladder_level(ld, ncc, &a, 0)) || (st = ic_ladder_level(ld, nc, &b, 0))) return st;
-  double pc = reported->pmax / reported->rho, pb = b.pmax / b.rho, pa = a.pmax / a.rho;
-  double sum = (fabs(pc - pb) + fabs(pb - pa)) / fabs(pc);
+  if ((ncc < nc && (st = ic_ladder_level(ld, ncc, &a, 0))) || (st = ic_ladder_level(ld, nc, &b, 0)) ||
+      (st = ic_ladder_level(ld, n, &c, 1)))
+    return st;
+  if (ncc >= nc) a = b;
   ic_result *r = ld->r;
-  r->est_pmax = fmax(r->est_pmax, ld->t->est_factor * sum);
+  double f = ld->t->est_factor, floor_n = 1e-15 * (double)n; /* mapped_rounding */
+  size_t m = r->level.m;
+  r->est_lam = fmax(geometric_diff(c.lam, b.lam, a.lam, ncc, nc, n, f, m), floor_n);
+  r->est_a0 = fmax(geometric_diff(c.rho, b.rho, a.rho, ncc, nc, n, f, m), floor_n);
+  r->est_pmax = fmax(geometric_diff(c.pmax / c.rho, b.pmax / b.rho, a.pmax / a.rho, ncc, nc, n, f, m), floor_n);
+  *reported = c;
   return IC_OK;
 }
 
 /* At beta0 >= 3e3 the levels below K = 24 can agree with one another on a plateau of
  * p_max's error: (alpha0, beta0) = (0.084, 1.05e4) has p_max within 5e-8 at K = 12, 16,
- * 20, all 2.5e-7 off, the next level 2e-7 away. */
+ * 20, all 2.5e-7 off, the next level 2e-7 away.  Below alpha0 = 1e-3 lam has plateaus
+ * at K = 12-16 (the shelf of width alpha0 at the edges is not yet resolved): (1.1e-4,
+ * 0.38) above, (3.5e-4, 1.8) 1.9e-10 off at K = 16 with the pair 6e-11 apart, in the
+ * simulation of mapped_estimate's comment 8 of the 300 random cells. */
 static size_t mapped_floor(double alpha0, double beta0) {
-  (void)alpha0;
-  return beta0 >= 3e3 ? 24 : 0;
+  return beta0 >= 3e3 || alpha0 < 1e-3 ? 24 : 0;
 }
 
 /* Where its estimate has been checked (tests/test_mapped.c, the stress matrix of
@@ -659,7 +695,7 @@ const ic_disc_type ic_disc_mapped = {
     .levels = 2,
     .estimate = mapped_estimate,
     .order = 4.0,
-    .est_factor = 2.0,
+    .est_factor = 2.5,
     .rounding = mapped_rounding,
     .resolve = 0.0, /* the map resolves the edge layers (no floor in th) */
     .n_trust = 16,
