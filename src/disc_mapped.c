@@ -637,7 +637,7 @@ static int mapped_estimate(ic_ladder *ld, size_t n, size_t nc, size_t ncc, ic_le
     return st;
   if (ncc >= nc) a = b;
   ic_result *r = ld->r;
-  double f = ld->t->est_factor, floor_n = 1e-15 * (double)n; /* mapped_rounding */
+  double f = ld->t->est_factor, floor_n = mapped_rounding(n, 0.0);
   size_t m = r->level.m;
   r->est_lam = fmax(geometric_diff(c.lam, b.lam, a.lam, ncc, nc, n, f, m), floor_n);
   r->est_a0 = fmax(geometric_diff(c.rho, b.rho, a.rho, ncc, nc, n, f, m), floor_n);
