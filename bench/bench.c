@@ -90,7 +90,8 @@ static int solve_once(const char *text, double *lam, double *est, double *n, dou
 static double stress_matrix(double tol, int reps, double beta_max, int *failed, int *dishonest) {
   static const double as[] = {1e-4, 1e-3, 1e-2, 0.1, 1, 10, 100, 1000}, bs[] = {0, 1e-3, 1, 1e2, 1e4, 1e5};
   char text[512];
-  double worst = 0.0;
+  double worst = 0.0, ratios[64];
+  size_t nratio = 0;
   printf("# stress matrix, tol %g: default method (median of %d) | before (auto without mapped, 1 solve)\n", tol, reps);
   printf("%-7s %-6s | %-11s %4s %9s %9s %9s %7s | %-8s %5s %9s %9s\n", "alpha0", "beta0", "scheme", "n",
          "estimate", "error", "warm ms", "faults", "scheme", "n", "error", "ms");
@@ -119,6 +120,7 @@ static double stress_matrix(double tol, int reps, double beta_max, int *failed, 
       double warm = tt[reps / 2];
       if (warm > worst) worst = warm;
       if (est < err - 2e-12) (*dishonest)++;
+      if (err > 1e-13 && nratio < 64) ratios[nratio++] = est / err; /* above rounding */
       printf("%-7g %-6g | %-11s %4.0f %9.2e %9.2e %9.3f %7.1f |", a, b, scheme, n, est, err, 1e3 * warm, faults);
       int enriched = a >= 0.01 && b <= 10;
       if (b == 0 || (enriched && !strcmp(scheme, "enriched")))
@@ -143,6 +145,11 @@ static double stress_matrix(double tol, int reps, double beta_max, int *failed, 
       }
       fflush(stdout);
     }
+  if (nratio) {
+    qsort(ratios, nratio, sizeof *ratios, cmp);
+    printf("# tol %g: estimate/error over the %zu cells with error > 1e-13: min %.2f, median %.1f, max %.0f\n", tol,
+           nratio, ratios[0], ratios[nratio / 2], ratios[nratio - 1]);
+  }
   return worst;
 }
 
