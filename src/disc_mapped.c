@@ -27,7 +27,7 @@
  *
  * whose integrand is analytic and periodic: the trapezoidal rule converges
  * geometrically, at a rate set by the complex zeros of g' (Im tau = acosh(1/a)/2).  It
- * depends on a and K only: computed once per K and process (cauchy_correction).
+ * depends on a and K only: computed once per K and process (geom_get).
  *
  * Kernel part.  G_k(s) = int_0^pi sin((2k+1) tau) sin(g) g' sgn(s - e) exp(-|s - e|/alpha0)
  * dtau, e = cos g(tau): product integration by the spectral scheme's sweeps (its header
@@ -42,6 +42,8 @@
 #include "config.h"
 
 #include <math.h>
+#include <stddef.h>
+#include <stdint.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -76,56 +78,76 @@ typedef struct {
   double c2, sn; /* 2 cos(2 tau), sin(tau): the mode recurrence */
 } node;
 
-#define INV_CELLS 64 /* the table that starts map_inverse's Newton iteration */
+#define INV_CELLS 1024 /* the table that starts map_inverse's Newton step */
 
+/* What depends on K alone (a is fixed): the collocation, the panels' plain nodes, the
+ * normalisation and the Cauchy block of M0.  Built once per K and process (geom_get),
+ * shared read-only by every level of that K in every thread. */
 typedef struct {
   size_t K;
-  double a;
   double *s, *t;       /* collocation points and their mapped angles */
-  double gx[GL_POINTS], gw[GL_POINTS];
-  double *row, *drow;  /* sweep accumulators (K) */
   double *bp, *ebp;    /* panel breakpoints 0, t_0, ..., t_{K-1}, pi/2 and their e */
   node *cache;         /* the panels' nodes without the alpha grading */
   size_t *off, *cnt;
   double *norm;        /* N_k of (24) */
-  double inv_th[INV_CELLS + 1], inv_dg[INV_CELLS + 1]; /* g and g' at t = j pi/(2 INV_CELLS) */
+  double *cauchy;      /* cos((2k+1) t_i) + C_k(t_i), K x K, column k */
+} map_geom;
+
+typedef struct {
+  size_t K;
+  double a;
+  const map_geom *g;   /* shared, or owned (K beyond the cache) */
+  map_geom *own;
+  double *row, *drow;  /* sweep accumulators (K) */
   double tau[MAX_NODES], w[MAX_NODES]; /* scratch for a panel graded on alpha0 */
   /* every panel's nodes for the alpha0 of the last kernel assembly: both sweeps use them */
   node *graded;
   size_t graded_cap, *goff, *gcnt;
 } map_state;
 
-static void inverse_table(map_state *st) {
+/* The Gauss-Legendre rule of the panels and g, g' at t = j pi/(2 INV_CELLS) for
+ * map_inverse: the same for every K, made once (tables_once). */
+static double gl_x[GL_POINTS], gl_w[GL_POINTS];
+static double inv_th[INV_CELLS + 1], inv_dg[INV_CELLS + 1];
+
+static void inverse_table(void) {
   for (size_t j = 0; j <= INV_CELLS; j++) {
     double t = 0.5 * M_PI * (double)j / INV_CELLS;
-    st->inv_th[j] = map_g(st->a, t);
-    st->inv_dg[j] = map_dg(st->a, t);
+    inv_th[j] = map_g(MAP_A, t);
+    inv_dg[j] = map_dg(MAP_A, t);
   }
-  st->inv_th[INV_CELLS] = 0.5 * M_PI;
+  inv_th[INV_CELLS] = 0.5 * M_PI;
 }
 
 /* t in [0, pi/2] with g(t) = th, th in [0, pi/2]: the cubic Hermite interpolant of the
- * inverse between table points (slopes 1/g'), then two Newton steps.  Measured on 2e6
- * points: the interpolant is off by up to 5e-5 (near t = 0, where g' = 1 - a), one step
- * by 2e-8, two by 5e-15, the rounding level of t where g' is small. */
+ * inverse between table points (slopes 1/g'), then one Newton step.  Measured on 2e6
+ * points against four steps: with 64 cells the interpolant is off by up to 5e-5 (near t
+ * = 0, where g' = 1 - a), one step by 2e-8, two by 5e-15; with 1024 cells the
+ * interpolant by 9e-10 and one step by 1.3e-15, the rounding level of t where g' is
+ * small.  One sincos instead of two: p* is evaluated at 300-1000 points per level. */
 static double map_inverse(const map_state *st, double th) {
   size_t lo = 0, hi = INV_CELLS;
   while (hi - lo > 1) {
     size_t mid = (lo + hi) / 2;
-    if (st->inv_th[mid] <= th) lo = mid; else hi = mid;
+    if (inv_th[mid] <= th) lo = mid; else hi = mid;
   }
-  double h = st->inv_th[hi] - st->inv_th[lo], u = (th - st->inv_th[lo]) / h, cell = 0.5 * M_PI / INV_CELLS;
-  double m0 = h / st->inv_dg[lo], m1 = h / st->inv_dg[hi], u2 = u * u, u3 = u2 * u;
+  double h = inv_th[hi] - inv_th[lo], u = (th - inv_th[lo]) / h, cell = 0.5 * M_PI / INV_CELLS;
+  double m0 = h / inv_dg[lo], m1 = h / inv_dg[hi], u2 = u * u, u3 = u2 * u;
   double t = cell * (double)lo * (2 * u3 - 3 * u2 + 1) + m0 * (u3 - 2 * u2 + u) +
              cell * (double)hi * (-2 * u3 + 3 * u2) + m1 * (u3 - u2);
-  for (int it = 0; it < 2; it++) t -= (map_g(st->a, t) - th) / map_dg(st->a, t);
+  t -= (map_g(st->a, t) - th) / map_dg(st->a, t);
   return fmin(fmax(t, 0.0), 0.5 * M_PI);
 }
 
+static void geom_free(map_geom *g) {
+  if (!g) return;
+  free(g->s), free(g->t), free(g->bp), free(g->ebp), free(g->cache), free(g->off), free(g->cnt);
+  free(g->norm), free(g->cauchy), free(g);
+}
+
 static void map_free(map_state *st) {
-  free(st->s), free(st->t), free(st->row), free(st->drow), free(st->bp), free(st->ebp);
-  free(st->cache), free(st->off), free(st->cnt), free(st->norm);
-  free(st->graded), free(st->goff), free(st->gcnt), free(st);
+  geom_free(st->own);
+  free(st->row), free(st->drow), free(st->graded), free(st->goff), free(st->gcnt), free(st);
 }
 
 /* Two sincos per node: the double angle from tau's, then th = g(tau). */
@@ -150,21 +172,27 @@ static double tau_of_e(const map_state *st, double e) {
 /* Nodes and weights of the panel [lo, hi] (mapped angles), graded towards both ends in e
  * on the scale alpha: sub-panels of widths alpha, 2 alpha, 4 alpha, ... from each end, so
  * that the kernel varies by at most a factor e^(2^k) over a sub-panel where it is already
- * below e^(-2^k).  The weights exclude the Jacobian (node_fill adds it). */
+ * below e^(-2^k).  Only out to FAR alpha from the ends: the sweeps add a panel with the
+ * kernel's jump at one of its ends, so beyond that distance from both the kernel is below
+ * e^-FAR = 1.6e-28 (and no node is made there).  The weights exclude the Jacobian
+ * (node_fill adds it). */
+#define FAR 64.0
 static size_t panel_nodes(const map_state *st, double lo, double hi, double alpha, double *tau,
                           double *w) {
   double ea = cos(map_g(st->a, lo)), eb = cos(map_g(st->a, hi)), width = ea - eb;
   double cuts[2 * PANEL_CUTS + 2];
   size_t nc = 0;
   cuts[nc++] = lo;
+  size_t gap = SIZE_MAX; /* the sub-panel beyond FAR alpha from both ends, if any */
   if (width > 4.0 * alpha) {
-    double cl[PANEL_CUTS], ch[PANEL_CUTS];
+    double cl[PANEL_CUTS], ch[PANEL_CUTS], dist = alpha;
     size_t nl = 0;
-    for (double dist = alpha; dist < 0.5 * width && nl < PANEL_CUTS; dist *= 2.0) {
+    for (; dist < 0.5 * width && dist <= FAR * alpha && nl < PANEL_CUTS; dist *= 2.0) {
       cl[nl] = tau_of_e(st, ea - dist);
       ch[nl] = tau_of_e(st, eb + dist);
       nl++;
     }
+    if (dist < 0.5 * width && nl > 0 && nl < PANEL_CUTS) gap = nl;
     for (size_t k = 0; k < nl; k++) cuts[nc++] = cl[k];
     for (size_t k = nl; k-- > 0;) cuts[nc++] = ch[k];
   }
@@ -172,10 +200,10 @@ static size_t panel_nodes(const map_state *st, double lo, double hi, double alph
   size_t n = 0;
   for (size_t c = 0; c + 1 < nc; c++) {
     double half = 0.5 * (cuts[c + 1] - cuts[c]), mid = 0.5 * (cuts[c + 1] + cuts[c]);
-    if (!(half > 0)) continue;
+    if (!(half > 0) || c == gap) continue;
     for (size_t q = 0; q < GL_POINTS; q++) {
-      tau[n] = mid + half * st->gx[q];
-      w[n] = half * st->gw[q];
+      tau[n] = mid + half * gl_x[q];
+      w[n] = half * gl_w[q];
       n++;
     }
   }
@@ -186,66 +214,125 @@ static size_t panel_nodes(const map_state *st, double lo, double hi, double alph
  * half panel [t_{K-1}, pi/2] to e = 0 (the integrands are even in e: tau -> pi - tau
  * leaves sin((2k+1) tau), sin g and g' unchanged), each by plain Gauss–Legendre; and
  * from the same nodes the normalisation integrals N_k, twice the half [0, pi/2]. */
-static void panels_build(map_state *st) {
-  size_t K = st->K;
-  st->bp[0] = 0.0;
-  for (size_t j = 0; j < K; j++) st->bp[j + 1] = st->t[j];
-  st->bp[K + 1] = 0.5 * M_PI;
-  for (size_t j = 0; j <= K + 1; j++) st->ebp[j] = cos(map_g(st->a, st->bp[j]));
-  st->ebp[K + 1] = 0.0;
+static void panels_build(const map_state *st, map_geom *g) {
+  size_t K = g->K;
+  double tau[GL_POINTS], w[GL_POINTS];
+  g->bp[0] = 0.0;
+  for (size_t j = 0; j < K; j++) g->bp[j + 1] = g->t[j];
+  g->bp[K + 1] = 0.5 * M_PI;
+  for (size_t j = 0; j <= K + 1; j++) g->ebp[j] = cos(map_g(st->a, g->bp[j]));
+  g->ebp[K + 1] = 0.0;
   size_t total = 0;
-  memset(st->norm, 0, K * sizeof(double));
+  memset(g->norm, 0, K * sizeof(double));
   for (size_t j = 0; j <= K; j++) {
-    size_t nq = panel_nodes(st, st->bp[j], st->bp[j + 1], HUGE_VAL, st->tau, st->w);
-    node *nd = st->cache + total;
-    node_fill(st, st->tau, st->w, nq, nd);
+    size_t nq = panel_nodes(st, g->bp[j], g->bp[j + 1], HUGE_VAL, tau, w); /* one panel, GL_POINTS */
+    node *nd = g->cache + total;
+    node_fill(st, tau, w, nq, nd);
     for (size_t q = 0; q < nq; q++) {
       double sc = nd[q].sn, sp = -sc;
       for (size_t k = 0; k < K; k++) {
-        st->norm[k] += 2.0 * nd[q].w * sc;
+        g->norm[k] += 2.0 * nd[q].w * sc;
         double nx = nd[q].c2 * sc - sp;
         sp = sc, sc = nx;
       }
     }
-    st->off[j] = total;
-    st->cnt[j] = nq;
+    g->off[j] = total;
+    g->cnt[j] = nq;
     total += nq;
   }
 }
 
+static int cauchy_compute(const map_geom *g, double *C);
+
+/* The geometry of K: collocation, panels, normalisation, and the Cauchy block (the
+ * conjugate cos((2k+1) t_i), from a table of cos(j pi/(4K)), j = (2k+1)(2i+1) mod 8K,
+ * plus the correction C_k(t_i)). */
+static map_geom *geom_build(const map_state *st) {
+  size_t K = st->K, P = K + 1; /* panels */
+  map_geom *g = calloc(1, sizeof *g);
+  if (!g) return NULL;
+  g->K = K;
+  g->s = malloc(K * sizeof(double));
+  g->t = malloc(K * sizeof(double));
+  g->bp = malloc((P + 1) * sizeof(double));
+  g->ebp = malloc((P + 1) * sizeof(double));
+  g->off = malloc(P * sizeof(size_t));
+  g->cnt = malloc(P * sizeof(size_t));
+  g->norm = malloc(K * sizeof(double));
+  g->cache = malloc(P * GL_POINTS * sizeof(node));
+  g->cauchy = malloc(K * K * sizeof(double));
+  double *ct = malloc(8 * K * sizeof(double));
+  if (!g->s || !g->t || !g->bp || !g->ebp || !g->off || !g->cnt || !g->norm || !g->cache || !g->cauchy ||
+      !ct) {
+    free(ct);
+    geom_free(g);
+    return NULL;
+  }
+  for (size_t i = 0; i < K; i++) {
+    g->t[i] = (double)(2 * i + 1) * M_PI / (double)(4 * K);
+    g->s[i] = cos(map_g(st->a, g->t[i]));
+  }
+  panels_build(st, g);
+  if (cauchy_compute(g, g->cauchy)) {
+    free(ct);
+    geom_free(g);
+    return NULL;
+  }
+  for (size_t j = 0; j < 8 * K; j++) ct[j] = cos((double)j * M_PI / (double)(4 * K));
+  for (size_t k = 0; k < K; k++)
+    for (size_t i = 0; i < K; i++) g->cauchy[i + k * K] = ct[((2 * k + 1) * (2 * i + 1)) % (8 * K)] + g->cauchy[i + k * K];
+  free(ct);
+  return g;
+}
+
+/* The geometries of K <= CACHE_K_MAX, made once per K and process under a mutex (at K =
+ * 96 the Cauchy correction alone costs about as much as the rest of a level; the nodes
+ * and the normalisation cost a level 10-110 us at K = 16-64); an entry, once made, never
+ * changes, and lives until the process ends.  Larger K build their own per level. */
+#define CACHE_K_MAX 128
+static map_geom *geom_cache[CACHE_K_MAX + 1];
+static mtx_t geom_lock;
+static once_flag tables_once = ONCE_FLAG_INIT;
+static int tables_ok;
+static void tables_init(void) {
+  inverse_table();
+  gsl_integration_glfixed_table *gl = gsl_integration_glfixed_table_alloc(GL_POINTS);
+  if (!gl) return;
+  for (size_t q = 0; q < GL_POINTS; q++) gsl_integration_glfixed_point(-1, 1, q, &gl_x[q], &gl_w[q], gl);
+  gsl_integration_glfixed_table_free(gl);
+  tables_ok = mtx_init(&geom_lock, mtx_plain) == thrd_success;
+}
+
+static int geom_get(map_state *st) {
+  size_t K = st->K;
+  if (K <= CACHE_K_MAX) {
+    mtx_lock(&geom_lock);
+    if (!geom_cache[K]) geom_cache[K] = geom_build(st);
+    st->g = geom_cache[K];
+    mtx_unlock(&geom_lock);
+  } else
+    st->g = st->own = geom_build(st);
+  return st->g ? IC_OK : IC_ENOMEM;
+}
+
 static int map_init(ic_disc *d) {
   size_t K = d->n, P = K + 1; /* panels */
-  map_state *st = calloc(1, sizeof *st);
+  call_once(&tables_once, tables_init);
+  if (!tables_ok) return IC_ENOMEM;
+  map_state *st = malloc(sizeof *st);
   if (!st) return IC_ENOMEM;
+  memset(st, 0, offsetof(map_state, tau)); /* the scratch arrays need no zeros */
+  st->graded = NULL, st->graded_cap = 0;
   st->K = K;
   st->a = MAP_A;
-  st->s = malloc(K * sizeof(double));
-  st->t = malloc(K * sizeof(double));
   st->row = malloc(K * sizeof(double));
   st->drow = malloc(K * sizeof(double));
-  st->bp = malloc((P + 1) * sizeof(double));
-  st->ebp = malloc((P + 1) * sizeof(double));
-  st->off = malloc(P * sizeof(size_t));
-  st->cnt = malloc(P * sizeof(size_t));
-  st->norm = malloc(K * sizeof(double));
-  st->cache = malloc(P * GL_POINTS * sizeof(node));
   st->goff = malloc(P * sizeof(size_t));
   st->gcnt = malloc(P * sizeof(size_t));
-  gsl_integration_glfixed_table *gl = gsl_integration_glfixed_table_alloc(GL_POINTS);
-  if (!st->s || !st->t || !st->row || !st->drow || !st->bp || !st->ebp || !st->off || !st->cnt ||
-      !st->norm || !st->cache || !st->goff || !st->gcnt || !gl) {
+  if (!st->row || !st->drow || !st->goff || !st->gcnt || geom_get(st)) {
     map_free(st);
-    if (gl) gsl_integration_glfixed_table_free(gl);
     return IC_ENOMEM;
   }
-  for (size_t q = 0; q < GL_POINTS; q++) gsl_integration_glfixed_point(-1, 1, q, &st->gx[q], &st->gw[q], gl);
-  gsl_integration_glfixed_table_free(gl);
-  for (size_t i = 0; i < K; i++) {
-    st->t[i] = (double)(2 * i + 1) * M_PI / (double)(4 * K);
-    st->s[i] = cos(map_g(st->a, st->t[i]));
-  }
-  inverse_table(st);
-  panels_build(st);
   d->state = st;
   d->m = K + 1;
   return IC_OK;
@@ -263,11 +350,11 @@ static double cot_half(double c, double s) { return c >= 0 ? (1.0 + c) / s : s /
  * collocation angles; L from the strip of analyticity, so that the rule's error
  * exp(-M acosh(1/a)/2) is below rounding for the highest mode (lam unchanged to 2e-15
  * from 30 to 160 in place of the 40 below, on (0.01, 1e4) and (0.5, 2), K = 16-48). */
-static int cauchy_compute(const map_state *st, double *C) {
-  size_t K = st->K, L = (size_t)ceil((40.0 / acosh(1.0 / st->a) + 4.0 * (double)K) / (4.0 * (double)K));
+static int cauchy_compute(const map_geom *g, double *C) {
+  size_t K = g->K, L = (size_t)ceil((40.0 / acosh(1.0 / MAP_A) + 4.0 * (double)K) / (4.0 * (double)K));
   if (L % 2 == 0) L++;
   size_t M = 4 * K * L, J = M / 4; /* folded nodes j = 1..J */
-  double a = st->a, h = 2.0 * M_PI / (double)M;
+  double a = MAP_A, h = 2.0 * M_PI / (double)M;
   double *E = malloc(J * K * sizeof(double)), *S = malloc(M * sizeof(double));
   double *cg = malloc(5 * (J + 1) * sizeof(double));
   if (!E || !S || !cg) {
@@ -281,7 +368,7 @@ static int cauchy_compute(const map_state *st, double *C) {
     cg[j] = cos(th), sg[j] = sin(th), ct[j] = cos(tau), stt[j] = sin(tau), dgj[j] = map_dg(a, tau);
   }
   for (size_t i = 0; i < K; i++) {
-    double t = st->t[i], th = map_g(a, t), cth = cos(th), sth = sin(th), c1 = cos(t), s1 = sin(t);
+    double t = g->t[i], th = map_g(a, t), cth = cos(th), sth = sin(th), c1 = cos(t), s1 = sin(t);
     for (size_t j = 1; j <= J; j++) {
       /* D at tau, -tau, pi - tau, tau - pi (the last is -(pi - tau)):
        * g(-tau) = -g(tau), g(pi - tau) = pi - g(tau), g' even and pi-symmetric */
@@ -321,61 +408,15 @@ static int cauchy_compute(const map_state *st, double *C) {
   return IC_OK;
 }
 
-/* The corrections depend on K alone (a is fixed): computed once per K and process, under
- * a mutex, for the K the ladder visits (at K = 96 they cost about as much as the rest of
- * the level).  Larger K are computed per level. */
-#define CACHE_K_MAX 128
-static double *cauchy_cache[CACHE_K_MAX + 1];
-static mtx_t cauchy_lock;
-static once_flag cauchy_once = ONCE_FLAG_INIT;
-static int cauchy_lock_ok;
-static void cauchy_lock_init(void) { cauchy_lock_ok = mtx_init(&cauchy_lock, mtx_plain) == thrd_success; }
-
-static int cauchy_correction(const map_state *st, double *M0, size_t m) {
-  size_t K = st->K;
-  const double *C = NULL;
-  double *own = NULL;
-  int rc = IC_OK;
-  call_once(&cauchy_once, cauchy_lock_init);
-  int cached = K <= CACHE_K_MAX && cauchy_lock_ok;
-  if (cached) {
-    mtx_lock(&cauchy_lock);
-    if (!cauchy_cache[K]) {
-      double *fresh = malloc(K * K * sizeof(double));
-      if (fresh && (rc = cauchy_compute(st, fresh)) == IC_OK) cauchy_cache[K] = fresh;
-      else free(fresh), rc = rc ? rc : IC_ENOMEM;
-    }
-    C = cauchy_cache[K];
-    mtx_unlock(&cauchy_lock); /* an entry, once made, never changes */
-  } else {
-    own = malloc(K * K * sizeof(double));
-    if (!own) return IC_ENOMEM;
-    rc = cauchy_compute(st, own);
-    C = own;
-  }
-  if (!rc)
-    for (size_t k = 0; k < K; k++)
-      for (size_t i = 0; i < K; i++) M0[i + k * m] += C[i + k * K];
-  free(own);
-  return rc;
-}
-
 static int map_constant(const ic_disc *d, double *M0, double *b) {
   const map_state *st = d->state;
+  const map_geom *g = st->g;
   size_t K = st->K, m = d->m;
   memset(M0, 0, m * m * sizeof(double));
   memset(b, 0, m * sizeof(double));
-  /* cos((2k+1) t_i) = cos(j pi/(4K)), j = (2k+1)(2i+1) mod 8K, from a table of 8K */
-  double *ct = malloc(8 * K * sizeof(double));
-  if (!ct) return IC_ENOMEM;
-  for (size_t j = 0; j < 8 * K; j++) ct[j] = cos((double)j * M_PI / (double)(4 * K));
-  for (size_t k = 0; k < K; k++)
-    for (size_t i = 0; i < K; i++) M0[i + k * m] = ct[((2 * k + 1) * (2 * i + 1)) % (8 * K)];
-  free(ct);
-  int rc = cauchy_correction(st, M0, m);
-  if (rc) return rc;
-  for (size_t i = 0; i < K; i++) M0[i + K * m] = -ic_punch_rhs(&d->punch, st->s[i]);
-  for (size_t k = 0; k < K; k++) M0[K + k * m] = st->norm[k];
+  for (size_t k = 0; k < K; k++) memcpy(M0 + k * m, g->cauchy + k * K, K * sizeof(double));
+  for (size_t i = 0; i < K; i++) M0[i + K * m] = -ic_punch_rhs(&d->punch, g->s[i]);
+  for (size_t k = 0; k < K; k++) M0[K + k * m] = g->norm[k];
   b[K] = 1.0;
   return IC_OK;
 }
@@ -385,11 +426,11 @@ static int map_constant(const ic_disc *d, double *M0, double *b) {
 static int panels_for_alpha(map_state *st, double alpha) {
   size_t total = 0;
   for (size_t j = 0; j <= st->K; j++) {
-    if (st->ebp[j] - st->ebp[j + 1] <= 4.0 * alpha) {
+    if (st->g->ebp[j] - st->g->ebp[j + 1] <= 4.0 * alpha) {
       st->gcnt[j] = 0; /* the cached nodes */
       continue;
     }
-    size_t nq = panel_nodes(st, st->bp[j], st->bp[j + 1], alpha, st->tau, st->w);
+    size_t nq = panel_nodes(st, st->g->bp[j], st->g->bp[j + 1], alpha, st->tau, st->w);
     if (total + nq > st->graded_cap) {
       size_t cap = 2 * (total + nq);
       node *g = realloc(st->graded, cap * sizeof(node));
@@ -405,8 +446,8 @@ static int panels_for_alpha(map_state *st, double alpha) {
 
 static const node *panel_get(const map_state *st, size_t j, size_t *nq) {
   if (!st->gcnt[j]) {
-    *nq = st->cnt[j];
-    return st->cache + st->off[j];
+    *nq = st->g->cnt[j];
+    return st->g->cache + st->g->off[j];
   }
   *nq = st->gcnt[j];
   return st->graded + st->goff[j];
@@ -422,6 +463,9 @@ static void panel_add(const map_state *st, size_t j, double s, double sign, doub
     const node *n0 = nd + q, *n1 = n0 + 1, *n2 = n0 + 2, *n3 = n0 + 3;
     double z0 = fmax(sign * (n0->e - s), 0.0), z1 = fmax(sign * (n1->e - s), 0.0);
     double z2 = fmax(sign * (n2->e - s), 0.0), z3 = fmax(sign * (n3->e - s), 0.0);
+    /* the panel's far end for this sweep: its kernel is below e^-50 (the graded nodes
+     * out to FAR alpha from the other end) */
+    if (fmin(fmin(z0, z1), fmin(z2, z3)) > 50.0 * alpha) continue;
     double w0 = n0->w * exp(-z0 / alpha), w1 = n1->w * exp(-z1 / alpha);
     double w2 = n2->w * exp(-z2 / alpha), w3 = n3->w * exp(-z3 / alpha);
     double a0 = n0->c2, a1 = n1->c2, a2 = n2->c2, a3 = n3->c2;
@@ -460,18 +504,18 @@ static int map_kernel(const ic_disc *d, double alpha0, double *K, double *dK) {
   memset(U, 0, N * sizeof(double));
   if (U1) memset(U1, 0, N * sizeof(double));
   for (size_t i = 0; i < N; i++) {
-    if (i > 0) sweep_shift(U, U1, N, st->s[i - 1] - st->s[i], alpha0);
-    panel_add(st, i, st->s[i], +1.0, alpha0, U, U1);
+    if (i > 0) sweep_shift(U, U1, N, st->g->s[i - 1] - st->g->s[i], alpha0);
+    panel_add(st, i, st->g->s[i], +1.0, alpha0, U, U1);
     for (size_t k = 0; k < N; k++) {
       K[i + k * m] = -U[k];
       if (dK) dK[i + k * m] = -U1[k] / a2;
     }
   }
-  sweep_shift(U, U1, N, st->s[N - 1], alpha0);
+  sweep_shift(U, U1, N, st->g->s[N - 1], alpha0);
   panel_add(st, N, 0.0, +1.0, alpha0, U, U1);
   for (size_t j = N; j-- > 0;) {
-    sweep_shift(U, U1, N, st->s[j] - st->ebp[j + 2], alpha0);
-    panel_add(st, j + 1, st->s[j], -1.0, alpha0, U, U1);
+    sweep_shift(U, U1, N, st->g->s[j] - st->g->ebp[j + 2], alpha0);
+    panel_add(st, j + 1, st->g->s[j], -1.0, alpha0, U, U1);
     for (size_t k = 0; k < N; k++) {
       K[j + k * m] += U[k];
       if (dK) dK[j + k * m] += U1[k] / a2;
@@ -546,34 +590,70 @@ static void map_pressure_many(const ic_disc *d, const double *x, const double *s
   for (; i < count; i++) p[i] = map_pressure(d, x, s[i]);
 }
 
-/* The pair estimate (ic_estimate_pair), and for p_max not less than est_factor times the
- * sum of the pair's difference and the one before it.  The peak pressure (at s = 0 for
- * beta0 >> 1) can sit on a plateau of its error over several K while the differences
- * fall: at (alpha0, beta0) = (0.04, 2.8e4) its errors are 4.5e-9, 2.1e-9, 2.4e-9 at K =
- * 24, 28, 32 against differences 2.4e-9, 3.1e-10; lam, an integral, has no such
- * plateaus.  Simulated on the level sequences of 200 cells (alpha0 in 1e-4..1e3, beta0
- * in 1e-3..1e5) at tol 1e-6..1e-12: the pair rule alone fell below p_max's true error
- * twice, this one never. */
+/* The estimate of one quantity from the pair nb < nc and the level na just below it
+ * (relative differences d2 = |q_c - q_b|, d1 = |q_b - q_a|, each at least the rounding
+ * level 1e-15 m):
+ *  - d2 >= d1: the levels do not converge yet, d1 + d2 (d2 where both are at rounding);
+ *  - else d2, but not less than the d2 that convergence of order P_FAST would leave from
+ *    d1.  The scheme converges geometrically, with plateaus and crossings at small K (at
+ *    (alpha0, beta0) = (1.1e-4, 0.38) lam is 6.6e-11 and 6.5e-11 off at K = 12 and 16,
+ *    1e-13 apart; at (1e-3, 1e5) p_max is 5.2e-9 and 3.9e-9 off at K = 24 and 28): an
+ *    agreement closer than that order predicts is an accident of the plateau, and no
+ *    difference of the pair reveals it.
+ * Times est_factor.  This replaces the enriched scheme's pair rule (ic_estimate_pair),
+ * whose crossing guard at order 4 (the predicted d2 at an algebraic rate, 0.27 d1 for K =
+ * 24, 32, 40) and a p_max rule of d1 + d2 made the estimate 1e3-1e5 times the true error
+ * on the stiff cells at tol 1e-8 (the estimate is of the partner's error, and the
+ * partner is one step of 4 or 8 behind, where the error is 10-100 times larger).
+ * Simulated on the level sequences (K = 4..128, the truth K = 128 or 160) of 364 cells
+ * (the stress matrix, the 24-scene grid, 300 log-uniform cells of alpha0 in 1e-4..1e3,
+ * beta0 in 1e-3..1e5) with the ladder from the floor up at tol 1e-6..1e-12: est_factor
+ * 2.5 never fell below the true error of lam or p_max (above rounding, 3e-13 and 3e-12),
+ * 2 did once (the p_max plateau above); the median estimate/error fell from 330, 250, 17
+ * (the old rule at tol 1e-6, 1e-8, 1e-10) to 83, 104, 17. */
+#define P_FAST 12.0
+static double rel_diff(double a, double b, size_t m) {
+  double d = fabs(a - b) / fabs(a), floor_ = 1e-15 * (double)m;
+  return d > floor_ ? d : floor_;
+}
+static double geometric_diff(double qc, double qb, double qa, size_t na, size_t nb, size_t nc, double f,
+                             size_t m) {
+  double d2 = rel_diff(qc, qb, m);
+  if (na >= nb) return f * d2; /* no level below the pair */
+  double d1 = rel_diff(qb, qa, m);
+  if (d2 >= d1) return d1 > 1e-15 * (double)m ? f * (d1 + d2) : f * d2; /* both at rounding: d2 */
+  double a = (double)na, b = (double)nb, c = (double)nc;
+  double fastest = (pow(b, -P_FAST) - pow(c, -P_FAST)) / (pow(a, -P_FAST) - pow(b, -P_FAST));
+  return f * fmax(d2, fastest * d1);
+}
+
 static int mapped_estimate(ic_ladder *ld, size_t n, size_t nc, size_t ncc, ic_level_values *reported) {
-  int st = ic_estimate_pair(ld, n, nc, ncc, reported);
-  if (st || ncc >= nc || ncc < ld->t->n_min) return st;
+  ic_level_values a, b, c;
+  int st;
   /* the level just below the pair (ncc), solved if the ladder skipped it: a guard further
    * down would measure a difference the pair has long left behind */
-  ic_level_values a, b;
-  if ((st = ic_ladder_level(ld, ncc, &a, 0)) || (st = ic_ladder_level(ld, nc, &b, 0))) return st;
-  double pc = reported->pmax / reported->rho, pb = b.pmax / b.rho, pa = a.pmax / a.rho;
-  double sum = (fabs(pc - pb) + fabs(pb - pa)) / fabs(pc);
+  if ((ncc < nc && (st = ic_ladder_level(ld, ncc, &a, 0))) || (st = ic_ladder_level(ld, nc, &b, 0)) ||
+      (st = ic_ladder_level(ld, n, &c, 1)))
+    return st;
+  if (ncc >= nc) a = b;
   ic_result *r = ld->r;
-  r->est_pmax = fmax(r->est_pmax, ld->t->est_factor * sum);
+  double f = ld->t->est_factor, floor_n = mapped_rounding(n, 0.0);
+  size_t m = r->level.m;
+  r->est_lam = fmax(geometric_diff(c.lam, b.lam, a.lam, ncc, nc, n, f, m), floor_n);
+  r->est_a0 = fmax(geometric_diff(c.rho, b.rho, a.rho, ncc, nc, n, f, m), floor_n);
+  r->est_pmax = fmax(geometric_diff(c.pmax / c.rho, b.pmax / b.rho, a.pmax / a.rho, ncc, nc, n, f, m), floor_n);
+  *reported = c;
   return IC_OK;
 }
 
 /* At beta0 >= 3e3 the levels below K = 24 can agree with one another on a plateau of
  * p_max's error: (alpha0, beta0) = (0.084, 1.05e4) has p_max within 5e-8 at K = 12, 16,
- * 20, all 2.5e-7 off, the next level 2e-7 away. */
+ * 20, all 2.5e-7 off, the next level 2e-7 away.  Below alpha0 = 1e-3 lam has plateaus
+ * at K = 12-16 (the shelf of width alpha0 at the edges is not yet resolved): (1.1e-4,
+ * 0.38) above, (3.5e-4, 1.8) 1.9e-10 off at K = 16 with the pair 6e-11 apart, in the
+ * simulation of mapped_estimate's comment 8 of the 300 random cells. */
 static size_t mapped_floor(double alpha0, double beta0) {
-  (void)alpha0;
-  return beta0 >= 3e3 ? 24 : 0;
+  return beta0 >= 3e3 || alpha0 < 1e-3 ? 24 : 0;
 }
 
 /* Where its estimate has been checked (tests/test_mapped.c, the stress matrix of
@@ -615,7 +695,7 @@ const ic_disc_type ic_disc_mapped = {
     .levels = 2,
     .estimate = mapped_estimate,
     .order = 4.0,
-    .est_factor = 2.0,
+    .est_factor = 2.5,
     .rounding = mapped_rounding,
     .resolve = 0.0, /* the map resolves the edge layers (no floor in th) */
     .n_trust = 16,
