@@ -19,7 +19,7 @@ libimpcontact_la_SOURCES = \
 	src/scene.c src/scene.h \
 	src/plan.c src/result.h \
 	src/microgeometry.c src/microgeometry.h \
-	src/punch.c src/punch.h \
+	src/punch.c src/punch.h src/complete.c src/complete.h \
 	src/discretisation.c src/discretisation.h \
 	src/disc_paper.c src/disc_spectral.c src/disc_winkler.c src/disc_mapped.c \
 	src/linsolve.c src/linsolve.h \

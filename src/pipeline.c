@@ -28,6 +28,38 @@ static void closed_form(ic_result *r) {
   r->est_lam = r->est_a0 = r->est_pmax = 0.0;
 }
 
+/* A flat with sharp corners: complete contact over the flat (complete.c), at the alpha0 and
+ * beta0 of a0 = b (the plan's, rho = 1); no scheme, no Newton: the width is known. */
+static int solve_complete(ic_result *r) {
+  const ic_plan *p = r->plan;
+  int two = p->model == IC_MODEL_TWO_PARAMETER;
+  /* its own ceiling: the dense collocation costs m^2 quadratures and an m^3 solve */
+  size_t n_max = p->n_max < 384 ? p->n_max : 384;
+  int st = ic_complete_solve(two ? p->alpha0 : 1.0, two ? p->beta0 : 0.0, p->n_fixed, n_max, p->tol,
+                             &r->complete, r->msg, sizeof r->msg);
+  if (st == IC_ETOL) {
+    size_t l = strlen(r->msg);
+    snprintf(r->msg + l, sizeof r->msg - l,
+             "; the edge coefficient of complete contact converges like n^-2 (impcontact(5), "
+             "punch.R): loosen solver.tol");
+  }
+  if (st) {
+    ic_complete_free(&r->complete);
+    return st;
+  }
+  r->have_complete = 1;
+  r->stages |= IC_STAGE_DISCRETISATION | IC_STAGE_LINEAR;
+  r->n = r->complete.m;
+  r->lam = 1.0;
+  r->rho = 1.0;
+  r->pstar_max = INFINITY; /* square-root singular corners */
+  r->s_max = 1.0;
+  r->have_estimate = r->complete.have_estimate;
+  r->est_lam = r->est_a0 = 0.0; /* the width is the flat's, the load is given */
+  r->est_pmax = NAN;
+  return IC_OK;
+}
+
 /* Both candidates failed to meet the tolerance: the first one's account, which came
  * closer, with the fallback's. */
 static void both_failed(ic_result *r, const char *first, const ic_disc_type *t, int st) {
@@ -82,6 +114,12 @@ static void finish_values(ic_result *r) {
     r->beta0 = p->beta0;
     r->kappa = p->kappa;
   }
+  if (p->complete) {
+    r->a_H = r->a0 = r->aH_load = p->flat_b;
+    r->P = r->P_H = p->P;
+    r->p_max = r->p_H_max = NAN; /* infinite at the corners: the edge coefficient instead */
+    return;
+  }
   if (p->physical) {
     r->a_H = p->a_H;
     r->a0 = r->rho * p->a_H;
@@ -112,7 +150,8 @@ static int finish(ic_result *r) {
   ic_checks_run(r, &f);
   r->stages |= IC_STAGE_CHECKS;
   for (size_t i = 0; i < f.n; i++) ic_result_warn(r, "%s", f.text[i]);
-  double vals[] = {r->lam, r->rho, r->pstar_max, r->alpha0, r->beta0, r->kappa};
+  double vals[] = {r->lam, r->rho, r->have_complete ? r->complete.edge : r->pstar_max, r->alpha0, r->beta0,
+                   r->kappa};
   for (size_t i = 0; i < sizeof vals / sizeof *vals; i++)
     if (!isfinite(vals[i])) {
       snprintf(r->msg, sizeof r->msg, "a computed value is not finite (NaN or Inf)");
@@ -147,11 +186,13 @@ int ic_plan_execute(const ic_plan *p, const ic_hint *hint, ic_result **out) {
   r->time_microgeometry_s = p->time_microgeometry_s;
   r->scheme = p->ncandidates ? p->candidates[0] : NULL;
   int st = IC_OK;
-  if (p->model == IC_MODEL_HERTZ && ic_punch_is_cylinder(&p->punch))
+  if (p->complete)
+    st = solve_complete(r);
+  else if (p->model == IC_MODEL_HERTZ && ic_punch_is_cylinder(&p->punch))
     closed_form(r);
   else
     st = solve_discrete(r);
-  if (st == IC_ETOL && !ic_punch_smooth(&p->punch)) {
+  if (st == IC_ETOL && !p->complete && !ic_punch_smooth(&p->punch)) {
     size_t l = strlen(r->msg);
     snprintf(r->msg + l, sizeof r->msg - l,
              "; the %s punch's right-hand side is not analytic, so the schemes converge only "

@@ -21,6 +21,10 @@
 #include "result.h"
 #include "util.h"
 
+/* The smallest relative width (a - b)/a of the rounded corners' band that the flat punch's
+ * incomplete contact is solved at (below it: refused, complete contact suggested). */
+#define IC_FLAT_BAND_MIN 1e-3
+
 typedef struct {
   const ic_scene *sc;
   int user_model, user_a0, user_P, user_layer, user_mu, user_E, user_surface, user_physical;
@@ -241,7 +245,18 @@ static int punch_keys(const ctx *c, ic_plan *p, char *msg, size_t len) {
     p->punch = ic_punch_power(ic_scene_num(sc, IC_K_PUNCH_COEFFICIENT), k);
     break;
   }
-  case IC_PUNCH_FLAT: p->punch = ic_punch_flat(ic_scene_num(sc, IC_K_PUNCH_FLAT_HALFWIDTH), p->R); break;
+  case IC_PUNCH_FLAT:
+    p->flat_b = ic_scene_num(sc, IC_K_PUNCH_FLAT_HALFWIDTH);
+    p->punch = ic_punch_flat(p->flat_b, p->R);
+    if (p->R == 0) {
+      /* sharp corners: the contact covers the flat (complete.c); no R to compare a0 with */
+      if (!(p->flat_b > 0))
+        return ic_scene_fail(sc, msg, len, IC_K_PUNCH_FLAT_HALFWIDTH,
+                             "a flat with sharp corners (punch.R = 0) needs a flat of half-width > 0");
+      p->complete = 1;
+      p->R = NAN;
+    }
+    break;
   case IC_PUNCH_TABLE: {
     const mg_table *t;
     int st = load_table(sc, IC_K_PUNCH_TABLE, p->cache, &t, msg, len);
@@ -252,7 +267,10 @@ static int punch_keys(const ctx *c, ic_plan *p, char *msg, size_t len) {
                            "punch has two unknown contact ends, not yet supported");
     break;
   }
-  default: p->punch = ic_punch_cylinder_of_radius(p->R);
+  default:
+    if (!(p->R > 0))
+      return ic_scene_fail(sc, msg, len, IC_K_PUNCH_R, "out of range (expected a finite number > 0 (m))");
+    p->punch = ic_punch_cylinder_of_radius(p->R);
   }
   return IC_OK;
 }
@@ -285,6 +303,16 @@ static int material_and_load(const ctx *c, ic_plan *p, char *msg, size_t len) {
     return conflict(sc, msg, len, IC_K_LOAD_P, IC_K_LOAD_A0,
                     "load.a0 prescribes the half-width (simplified problem), load.P the load "
                     "(full problem): give one");
+  if (p->complete) {
+    if (active(c, IC_K_LOAD_A0))
+      return ic_scene_fail(sc, msg, len, IC_K_LOAD_A0,
+                           "a flat with sharp corners (punch.R = 0) is in complete contact over its "
+                           "flat: the half-width is punch.flat_halfwidth; give the load (load.P)");
+    p->problem = IC_PROBLEM_FULL;
+    p->P = ic_scene_num(sc, IC_K_LOAD_P);
+    p->a_H = p->flat_b; /* the contact's width is the flat's, on any boundary */
+    return IC_OK;
+  }
   if (active(c, IC_K_LOAD_A0)) {
     p->problem = IC_PROBLEM_SIMPLIFIED;
     p->a0_given = ic_scene_num(sc, IC_K_LOAD_A0);
@@ -297,6 +325,19 @@ static int material_and_load(const ctx *c, ic_plan *p, char *msg, size_t len) {
     p->problem = IC_PROBLEM_FULL;
     p->P = ic_scene_num(sc, IC_K_LOAD_P);
     p->a_H = ic_punch_width_from_load(&p->punch, p->mu, p->nu, p->P);
+  }
+  if (c->punch_profile == IC_PUNCH_FLAT) {
+    /* The rounded corners carry the pressure from the flat's edge b to the contact's edge a:
+     * a band of relative width (a - b)/a.  Below 1e-3 the schemes' finest levels (n_max) no
+     * longer resolve it, and the contact is, to that resolution, complete. */
+    double b = ic_scene_num(sc, IC_K_PUNCH_FLAT_HALFWIDTH), band = (p->a_H - b) / p->a_H;
+    if (b > 0 && band < IC_FLAT_BAND_MIN)
+      return ic_scene_fail(sc, msg, len, IC_K_PUNCH_R,
+                           "the corners are so sharp that the contact (plane-boundary half-width "
+                           "%.6g m) reaches only %.2g of it beyond the flat (half-width %.6g m): the "
+                           "incomplete contact cannot be told from complete contact at the solver's "
+                           "resolution; set punch.R = 0 to solve it as complete contact",
+                           p->a_H, band, b);
   }
   double X = ic_punch_range(&p->punch);
   if (!(p->a_H <= X))
@@ -551,6 +592,12 @@ static int prepare(const ic_scene *sc, ic_plan *p, int numbers_only, unsigned *r
     if ((st = microgeometry(p, msg, len))) return st;
   }
   layer_parameters(p);
+  if (p->complete && p->model == IC_MODEL_WINKLER)
+    return ic_scene_fail(sc, msg, len, IC_K_PUNCH_R,
+                         "a flat with sharp corners (punch.R = 0) is in complete contact with "
+                         "square-root singular edges, which the Winkler layer (t = 0) cannot carry: "
+                         "its displacement p/k would be infinite at the corners; round them "
+                         "(punch.R > 0) or give the layer a shear stiffness (t > 0)");
   return candidates(&c, p, msg, len);
 }
 

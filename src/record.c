@@ -18,7 +18,7 @@ static size_t collect(const ic_result *r, named *out) {
   static const ic_plan unplanned; /* a blank result (the names alone): nothing present */
   const ic_plan *p = r->plan ? r->plan : &unplanned;
   int phys = p->physical, full = p->problem == IC_PROBLEM_FULL;
-  int disc = r->have_level, layer2 = p->model == IC_MODEL_TWO_PARAMETER;
+  int cc = p->complete, disc = r->have_level || r->have_complete, layer2 = p->model == IC_MODEL_TWO_PARAMETER;
   int tk = phys && p->model != IC_MODEL_HERTZ;
   /* another punch than the cylinder: its plane-boundary reference under the names of the
    * general punch (the a_H names stay, in the same meaning: the plane width of the load) */
@@ -31,16 +31,16 @@ static size_t collect(const ic_result *r, named *out) {
   PUT("lam", r->lam, 1);
   PUT("P_over_PH", 1.0 / r->lam, 1);
   PUT("a0_over_aH", r->rho, 1);
-  PUT("pstar_max", r->pstar_max, 1);
+  PUT("pstar_max", r->pstar_max, !cc);
   PUT("n", r->n, disc);
   PUT("time_s", r->time_s, 1);
-  PUT("rcond", r->rcond, disc);
+  PUT("rcond", r->rcond, r->have_level);
   PUT("a0", r->a0, phys);
   PUT("a_H", r->a_H, phys);
   PUT("P", r->P, phys);
   PUT("P_H", r->P_H, phys);
-  PUT("p_max", r->p_max, phys);
-  PUT("p_H_max", r->p_H_max, phys);
+  PUT("p_max", r->p_max, phys && !cc);
+  PUT("p_H_max", r->p_H_max, phys && !cc);
   PUT("t", p->t, tk);
   PUT("k", p->k, tk);
   PUT("ell", r->ell, tk && layer2);
@@ -52,12 +52,23 @@ static size_t collect(const ic_result *r, named *out) {
   PUT("time_microgeometry_s", r->time_microgeometry_s, p->averaging);
   PUT("error_estimate.lam", r->est_lam, r->have_estimate);
   PUT("error_estimate.a0", r->est_a0, r->have_estimate && full);
-  PUT("error_estimate.p_max", r->est_pmax, r->have_estimate);
+  PUT("error_estimate.p_max", r->est_pmax, r->have_estimate && !cc);
   /* only where present: the batch TSV's columns are those of a blank result, a fixed
    * schema that the corpus records (adding columns there changes every batch table) */
   if (plane) {
     PUT("a_plane", r->aH_load, 1);
-    PUT("p_plane_max", r->p_H_max, 1);
+    PUT("p_plane_max", r->p_H_max, !cc);
+  }
+  /* complete contact (a flat with sharp corners): the edge coefficient
+   * C = lim sqrt(b^2 - x^2) p(x) (C/P = 1/pi on a plane boundary) and the centre pressure */
+  if (cc) {
+    const ic_complete *k = &r->complete;
+    PUT("edge_coefficient", k->edge * r->P, 1);
+    PUT("edge_coefficient_star", k->edge, 1);
+    PUT("p_centre", k->centre * r->P / r->a0, 1);
+    PUT("pstar_centre", k->centre, 1);
+    PUT("error_estimate.edge_coefficient", k->est_edge, k->have_estimate);
+    PUT("error_estimate.p_centre", k->est_centre, k->have_estimate);
   }
 #undef PUT
   return n;
@@ -95,7 +106,8 @@ const char *ic_value_unit(const char *name) {
   } u[] = {{"a0", "m"},      {"a_H", "m"},       {"P", "N/m"},     {"P_H", "N/m"},
            {"p_max", "Pa"},  {"p_H_max", "Pa"},  {"t", "N/m"},     {"k", "Pa/m"},
            {"ell", "m"},     {"mu", "Pa"},       {"lambda", "Pa"}, {"E", "Pa"},
-           {"R", "m"},       {"a_plane", "m"},   {"p_plane_max", "Pa"}};
+           {"R", "m"},       {"a_plane", "m"},   {"p_plane_max", "Pa"},
+           {"edge_coefficient", "N/m"},          {"p_centre", "Pa"}};
   for (size_t i = 0; i < sizeof u / sizeof *u; i++)
     if (!strcmp(u[i].name, name)) return u[i].unit;
   return "";
@@ -114,6 +126,10 @@ static const char *model_name(int model) {
  * (physical), or (2/pi) sqrt(1 - s^2) in the nondimensional variables. */
 static double plane_pressure(const ic_result *r, double s) {
   const ic_punch *pu = &r->plan->punch;
+  if (r->plan->complete) { /* p = P/(pi sqrt(b^2 - x^2)), p* = 1/(pi sqrt(1 - s^2)) */
+    double ps = fabs(s) < 1.0 ? 1.0 / (M_PI * sqrt(1.0 - s * s)) : fabs(s) == 1.0 ? INFINITY : 0.0;
+    return r->plan->physical ? ps * r->P / r->a0 : ps;
+  }
   if (r->plan->physical) return ic_punch_plane_pressure(pu, r->P, r->aH_load, s * r->a0);
   return ic_punch_plane_pstar(pu, s);
 }
@@ -159,7 +175,8 @@ int ic_record_make(const ic_result *r, int samples, ic_record *rec) {
   rec->nvalues = ic_result_collect(r, v, IC_RECORD_MAX_VALUES);
   for (size_t i = 0; i < rec->nvalues; i++)
     rec->values[i] = (ic_field){v[i].name, ic_value_unit(v[i].name), v[i].value, v[i].present};
-  rec->have_level = r->have_level, rec->have_estimate = r->have_estimate;
+  rec->have_level = r->have_level || r->have_complete, rec->have_estimate = r->have_estimate;
+  rec->complete = p->complete;
   rec->n = r->n;
   rec->s_max = r->s_max, rec->tol = p->tol;
   rec->stages = r->stages;

@@ -39,6 +39,7 @@ typedef struct {
   char method[16];             /* the scheme that ran (ic_result_method) */
   int model_id;                /* IC_MODEL_* */
   int full, physical, averaging;
+  int complete; /* a flat with sharp corners in complete contact (edge_coefficient, p_centre) */
   const char *plane_label; /* "Hertz" for the cylinder, "plane" for another punch (a_H's meaning) */
   ic_field values[IC_RECORD_MAX_VALUES];
   size_t nvalues;

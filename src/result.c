@@ -21,6 +21,7 @@ void ic_result_warn(ic_result *r, const char *fmt, ...) {
 void ic_result_free(ic_result *r) {
   if (!r) return;
   if (r->have_level) ic_level_free(&r->level);
+  if (r->have_complete) ic_complete_free(&r->complete);
   ic_plan_unref(r->plan);
   for (size_t i = 0; i < r->nwarnings; i++) free(r->warnings[i]);
   free(r);
@@ -29,6 +30,7 @@ void ic_result_free(ic_result *r) {
 const char *ic_result_message(const ic_result *r) { return r ? r->msg : "out of memory"; }
 
 const char *ic_result_method(const ic_result *r) {
+  if (r && r->plan && r->plan->complete) return "complete";
   if (!r || !r->plan || !r->scheme) return "";
   return r->plan->model == IC_MODEL_HERTZ && ic_punch_is_cylinder(&r->plan->punch) ? "closed-form"
                                                                                     : r->scheme->name;
@@ -42,6 +44,10 @@ const char *ic_result_warning(const ic_result *r, size_t i) {
 
 int ic_result_pressure(const ic_result *r, double s, double *p) {
   if (r->status) return r->status;
+  if (r->have_complete) {
+    *p = ic_complete_pstar(r->complete.c, r->complete.m, s);
+    return IC_OK;
+  }
   if (fabs(s) >= 1.0) {
     *p = 0.0;
     return IC_OK;

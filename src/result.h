@@ -15,6 +15,7 @@
 #include "scene.h"
 #include "punch.h"
 #include "solver.h"
+#include "complete.h"
 
 enum { IC_PROBLEM_SIMPLIFIED = 0, IC_PROBLEM_FULL };
 enum { IC_MODEL_HERTZ = 0, IC_MODEL_TWO_PARAMETER, IC_MODEL_WINKLER };
@@ -63,6 +64,10 @@ typedef struct ic_plan {
   mg_averages avg;
   double time_microgeometry_s;
   ic_punch punch; /* its shape, right-hand side and plane-boundary law (punch.h) */
+  /* a flat with sharp corners (punch.R = 0): complete contact over the flat, a0 = b,
+   * solved by complete.c instead of the schemes; b its half-width (m) */
+  int complete;
+  double flat_b;
   double E, nu, mu, lambda, R, a0_given, P;
   double t, k, ell;
   double alpha0, beta0, kappa; /* simplified problem */
@@ -115,6 +120,8 @@ struct ic_result {
   ic_nonlinear_stats nl;
   ic_hint hint;
   ic_level level; /* final level, for the pressure (empty for Hertz) */
+  ic_complete complete; /* complete contact (plan->complete): its expansion and estimates */
+  int have_complete;
   int have_level;
   char *warnings[IC_MAX_WARNINGS];
   size_t nwarnings;

@@ -60,8 +60,9 @@ static const key_info keys[IC_NKEYS] = {
                           0.5, NULL, "Poisson's ratio; -1 < nu < 0.5"},
     [IC_K_MATERIAL_MU] = {"material.mu", T_REAL, "Pa", R_LO | R_LO_OPEN, 0, 0, NULL,
                           "shear modulus; > 0; instead of material.E"},
-    [IC_K_PUNCH_R] = {"punch.R", T_REAL, "m", R_LO | R_LO_OPEN, 0, 0, NULL,
-                      "cylinder radius, or the flat punch's corner radius; > 0"},
+    [IC_K_PUNCH_R] = {"punch.R", T_REAL, "m", R_LO, 0, 0, NULL,
+                      "cylinder radius (> 0), or the flat punch's corner radius (>= 0; 0: sharp "
+                      "corners, complete contact over the flat)"},
     [IC_K_PUNCH_PROFILE] = {"punch.profile", T_CHOICE, "", 0, 0, 0, punches,
                             "punch shape: cylinder (default; R), power (coefficient |x|^exponent), "
                             "flat (flat_halfwidth, corners of radius R), table (punch.table)"},

@@ -39,6 +39,7 @@ static void put_values(FILE *f, const ic_record *rec, const char *sep) {
     num(f, v->value);
   }
   if (!rec->have_level) fprintf(f, "%s\"n\": null", sep);
+  if (rec->complete) fprintf(f, "%s\"contact\": \"complete\"", sep);
   fprintf(f, "%s\"error_estimate\": ", sep);
   if (rec->have_estimate) {
     fputs("{\"lam\": ", f);
@@ -47,8 +48,15 @@ static void put_values(FILE *f, const ic_record *rec, const char *sep) {
       fputs(", \"a0\": ", f);
       num(f, ic_record_value(rec, "error_estimate.a0"));
     }
-    fputs(", \"p_max\": ", f);
-    num(f, ic_record_value(rec, "error_estimate.p_max"));
+    if (rec->complete) {
+      fputs(", \"edge_coefficient\": ", f);
+      num(f, ic_record_value(rec, "error_estimate.edge_coefficient"));
+      fputs(", \"p_centre\": ", f);
+      num(f, ic_record_value(rec, "error_estimate.p_centre"));
+    } else {
+      fputs(", \"p_max\": ", f);
+      num(f, ic_record_value(rec, "error_estimate.p_max"));
+    }
     fputs("}", f);
   } else
     fputs("null", f);

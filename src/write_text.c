@@ -29,6 +29,16 @@ static const char *plane_label(const ic_record *rec) { return rec->plane_label ?
 
 /* The answer: load, half-width and peak pressure beside Hertz's, or the nondimensional lam. */
 static void put_answer(FILE *f, const ic_record *rec) {
+  if (rec->complete) {
+    fprintf(f, "  load             P = %.6g N/m\n", V("P"));
+    fprintf(f, "  contact          complete: the whole flat, half-width a0 = b = %.10g m, with "
+               "square-root singular edges\n", V("a0"));
+    fprintf(f, "  edge coefficient C = lim sqrt(b^2 - x^2) p = %.10g N/m (C/P = %.10f; plane P/pi)\n",
+            V("edge_coefficient"), V("edge_coefficient_star"));
+    fprintf(f, "  centre pressure  p(0) = %.10g Pa (plane %.10g Pa)\n", V("p_centre"),
+            V("P") / (3.14159265358979323846 * V("a0")));
+    return;
+  }
   if (rec->physical && rec->full) {
     fprintf(f, "  load             P = %.6g N/m\n", V("P"));
     fprintf(f, "  half-width       a0 = %.10g m     (%s a_H = %.10g m)\n", V("a0"), plane_label(rec), V("a_H"));
@@ -50,7 +60,12 @@ static void put_answer(FILE *f, const ic_record *rec) {
 
 /* How the answer was found: its error estimate, the iterations, the time. */
 static void put_solve(FILE *f, const ic_record *rec) {
-  if (rec->have_estimate && rec->have_level) {
+  if (rec->complete && rec->have_estimate)
+    fprintf(f, "  error estimate   %.2g (edge coefficient), %.2g (p(0)), relative; tolerance %g\n",
+            V("error_estimate.edge_coefficient"), V("error_estimate.p_centre"), rec->tol);
+  else if (rec->complete)
+    ;
+  else if (rec->have_estimate && rec->have_level) {
     fprintf(f, "  error estimate   %.2g (lam)", V("error_estimate.lam"));
     if (rec->full) fprintf(f, ", %.2g (a0)", V("error_estimate.a0"));
     fprintf(f, ", %.2g (p_max), relative; tolerance %g\n", V("error_estimate.p_max"), rec->tol);
