@@ -23,7 +23,7 @@
 
 /* The smallest relative width (a - b)/a of the rounded corners' band that the flat punch's
  * incomplete contact is solved at (below it: refused, complete contact suggested). */
-#define IC_FLAT_BAND_MIN 1e-3
+#define IC_FLAT_BAND_MIN 1e-2
 
 typedef struct {
   const ic_scene *sc;
@@ -328,8 +328,9 @@ static int material_and_load(const ctx *c, ic_plan *p, char *msg, size_t len) {
   }
   if (c->punch_profile == IC_PUNCH_FLAT) {
     /* The rounded corners carry the pressure from the flat's edge b to the contact's edge a:
-     * a band of relative width (a - b)/a.  Below 1e-3 the schemes' finest levels (n_max) no
-     * longer resolve it, and the contact is, to that resolution, complete. */
+     * a band of relative width (a - b)/a.  Below 1e-2 the schemes' first levels have no node
+     * in it (the right-hand side vanishes at every node: singular at n = 3 or 8 on the plane,
+     * measured for b = 0.2 mm), and the contact is, to that resolution, complete. */
     double b = ic_scene_num(sc, IC_K_PUNCH_FLAT_HALFWIDTH), band = (p->a_H - b) / p->a_H;
     if (b > 0 && band < IC_FLAT_BAND_MIN)
       return ic_scene_fail(sc, msg, len, IC_K_PUNCH_R,
