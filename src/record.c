@@ -53,23 +53,20 @@ static size_t collect(const ic_result *r, named *out) {
   PUT("error_estimate.lam", r->est_lam, r->have_estimate);
   PUT("error_estimate.a0", r->est_a0, r->have_estimate && full);
   PUT("error_estimate.p_max", r->est_pmax, r->have_estimate && !cc);
-  /* only where present: the batch TSV's columns are those of a blank result, a fixed
-   * schema that the corpus records (adding columns there changes every batch table) */
-  if (plane) {
-    PUT("a_plane", r->aH_load, 1);
-    PUT("p_plane_max", r->p_H_max, !cc);
-  }
+  /* Listed always, present only for their punches: the batch TSV's columns are those of a
+   * blank result (one header for every line), so a flat or power punch's line fills these
+   * columns and a cylinder's says NA (its plane references are a_H and p_H_max). */
+  PUT("a_plane", r->aH_load, plane);
+  PUT("p_plane_max", r->p_H_max, plane && !cc);
   /* complete contact (a flat with sharp corners): the edge coefficient
    * C = lim sqrt(b^2 - x^2) p(x) (C/P = 1/pi on a plane boundary) and the centre pressure */
-  if (cc) {
-    const ic_complete *k = &r->complete;
-    PUT("edge_coefficient", k->edge * r->P, 1);
-    PUT("edge_coefficient_star", k->edge, 1);
-    PUT("p_centre", k->centre * r->P / r->a0, 1);
-    PUT("pstar_centre", k->centre, 1);
-    PUT("error_estimate.edge_coefficient", k->est_edge, k->have_estimate);
-    PUT("error_estimate.p_centre", k->est_centre, k->have_estimate);
-  }
+  const ic_complete *k = &r->complete;
+  PUT("edge_coefficient", k->edge * r->P, cc);
+  PUT("edge_coefficient_star", k->edge, cc);
+  PUT("p_centre", cc ? k->centre * r->P / r->a0 : NAN, cc);
+  PUT("pstar_centre", k->centre, cc);
+  PUT("error_estimate.edge_coefficient", k->est_edge, cc && k->have_estimate);
+  PUT("error_estimate.p_centre", k->est_centre, cc && k->have_estimate);
 #undef PUT
   return n;
 }

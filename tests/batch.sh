@@ -179,6 +179,29 @@ for k in 1 2 3; do
 done
 cat "$tmp/slurm"/part-*.jsonl | notime | sort | cmp -s - "$tmp/nd1.sorted"; ok $? "batch-slurm.sh: three array tasks = the whole study"
 
+# other punches: one header for every line; a flat's and a power law's line fill a_plane and
+# p_plane_max (the cylinder's says NA there: its references are a_H and p_H_max); a sharp flat
+# (punch.R = 0) fills the complete contact's edge_coefficient and p_centre
+cat > "$tmp/punches.jsonl" <<'EOF2'
+{"id": "cyl"}
+{"id": "flat", "punch.profile": "flat", "punch.flat_halfwidth": 2e-4, "punch.R": 0.01, "solver.tol": 1e-3}
+{"id": "power", "punch.profile": "power", "punch.exponent": 3, "punch.coefficient": 1e3, "solver.tol": 1e-4}
+{"id": "sharp", "punch.profile": "flat", "punch.flat_halfwidth": 2e-4, "punch.R": 0, "solver.tol": 1e-3}
+EOF2
+"$IMPCONTACT" --batch "$tmp/punches.jsonl" --format=tsv -q "$ex/steel.scene" > "$tmp/punches.tsv" 2> "$tmp/e"; rc=$?
+awk -F'\t' 'NR==1{nf=NF; for(i=1;i<=NF;i++) c[$i]=i; if(!c["a_plane"]||!c["p_plane_max"]||!c["edge_coefficient"]||!c["p_centre"]) bad=1; next}
+  NF!=nf{bad=1}
+  $1=="cyl" && !($(c["a_plane"])=="NA" && $(c["a_H"])!="NA" && $(c["edge_coefficient"])=="NA") {bad=1}
+  ($1=="flat"||$1=="power") && !($(c["a_plane"])==$(c["a_H"]) && $(c["p_plane_max"])==$(c["p_H_max"]) && $(c["p_plane_max"])>0) {bad=1}
+  $1=="sharp" && !($(c["method"])=="complete" && $(c["a0"])==0.0002 && $(c["edge_coefficient"])>0 && $(c["p_centre"])>0) {bad=1}
+  END{exit bad || NR!=5}' "$tmp/punches.tsv"
+r2=$?; [ $rc = 0 ] && [ $r2 = 0 ]; ok $? "batch TSV: a_plane, p_plane_max for flat and power lines, edge_coefficient for a sharp flat, one header (exit $rc)"
+# a sweep over a punch key, for the flat and for the power law
+"$IMPCONTACT" --sweep punch.R=0.005,0.01 -s punch.profile=flat -s punch.flat_halfwidth=2e-4 -s solver.tol=1e-3 --format=tsv "$ex/steel.scene" > "$tmp/sw1" 2> "$tmp/e"; rc=$?
+[ $rc = 0 ] && [ "$(wc -l < "$tmp/sw1")" = 3 ] && head -1 "$tmp/sw1" | grep -q 'a_plane_m' && awk -F'\t' 'NR>1 && $1+0 <= 0 {bad=1} END{exit bad}' "$tmp/sw1"; ok $? "sweep over punch.R of a flat (exit $rc)"
+"$IMPCONTACT" --sweep punch.exponent=3,4 -s punch.profile=power -s punch.coefficient=1e3 -s solver.tol=1e-4 --format=tsv "$ex/steel.scene" > "$tmp/sw2" 2> "$tmp/e"; rc=$?
+[ $rc = 0 ] && [ "$(wc -l < "$tmp/sw2")" = 3 ] && head -1 "$tmp/sw2" | grep -q 'a_plane_m'; ok $? "sweep over punch.exponent of a power law (exit $rc)"
+
 # the GNU parallel recipe
 if command -v parallel > /dev/null 2>&1; then
   IMPCONTACT=$IMPCONTACT sh "$ex/batch-parallel.sh" "$tmp/nd.jsonl" "$tmp/par" 3 -q -s solver.tol=1e-8 2> "$tmp/e"; rc=$?

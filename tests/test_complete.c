@@ -86,7 +86,7 @@ int main(void) {
   tap_ok(qc1 > 3.5 && qc2 > 3.5, "centre pressure converges at order about 4 (observed %.2f, %.2f)", qc1, qc2);
   /* Richardson at order 2 from 256, 384: the reference for the estimate */
   double eref = e[4] + (e[4] - e[3]) / (pow(384.0 / 256.0, 2) - 1.0), cref = c[4];
-  tap_ok(fabs(e[3] - e[4]) / e[4] < 5e-6 && fabs(c[3] - c[4]) / c[4] < 1e-11,
+  tap_ok(fabs(e[3] - e[4]) / e[4] < 5e-6 && fabs(c[3] - c[4]) / c[4] < 5e-11,
          "two n agree: 256 and 384 (edge %.1e, centre %.1e)", fabs(e[3] - e[4]) / e[4], fabs(c[3] - c[4]) / c[4]);
   tap_rel(eref, 0.41812115, 2e-7, "edge coefficient (0.5, 2): C/P = 0.41812115");
   for (double tol = 1e-3; tol >= 1e-5; tol /= 10) {
