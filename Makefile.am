@@ -72,7 +72,7 @@ TEST_LIBS = libimpcontact.la $(SUNDIALS_LIBS) $(UMFPACK_LIBS) $(GSL_LIBS) -lm
 check_PROGRAMS = tests/test_microgeometry tests/test_winkler tests/test_schemes tests/test_full \
 	tests/test_checks tests/test_stress \
 	tests/test_threads tests/test_honesty tests/test_messages tests/test_batch tests/test_record \
-	tests/test_punch tests/test_plan tests/test_roundtrip tests/test_punch_profiles tests/test_mapped tests/test_complete
+	tests/test_punch tests/test_plan tests/test_roundtrip tests/test_punch_profiles tests/test_mapped tests/test_complete tests/test_punch_orders
 tests_test_mapped_SOURCES = tests/test_mapped.c tests/tap.h
 tests_test_mapped_CFLAGS = $(AM_CFLAGS) -pthread
 tests_test_mapped_LDFLAGS = -static -pthread
@@ -93,6 +93,9 @@ tests_test_stress_SOURCES = tests/test_stress.c tests/tap.h
 tests_test_stress_LDFLAGS = -static
 tests_test_stress_LDADD = $(TEST_LIBS)
 tests_test_punch_profiles_SOURCES = tests/test_punch_profiles.c tests/tap.h
+tests_test_punch_orders_SOURCES = tests/test_punch_orders.c tests/tap.h
+tests_test_punch_orders_LDFLAGS = -static
+tests_test_punch_orders_LDADD = $(TEST_LIBS)
 tests_test_complete_SOURCES = tests/test_complete.c tests/tap.h
 tests_test_complete_LDFLAGS = -static
 tests_test_complete_LDADD = $(TEST_LIBS)
@@ -203,14 +206,18 @@ symbols:
 # pressure profile, from the scenes in examples/, drawn by gnuplot into doc/.
 # `make report`: the work-precision diagram (error against run time, all three methods).
 FIGURE_SCENES = fig2 fig3 load-width
+# Punches other than the cylinder: the pressure beside the same punch's on a plane boundary
+# (examples/punch.gp), one doc/SCENE.png each.
+FIGURE_PUNCH_SCENES = fretting-pad wedge sharp-flat
 EXAMPLE_FILES = examples/README.md examples/fig2.scene examples/fig3.scene \
 	examples/steel.scene examples/measured.scene examples/measured.tab examples/winkler.scene \
-	examples/load-width.scene examples/fretting-pad.scene examples/wedge.scene examples/fig2.gp examples/fig3.gp examples/load-width.gp \
+	examples/load-width.scene examples/fretting-pad.scene examples/wedge.scene examples/sharp-flat.scene examples/punch.gp \
+	examples/fig2.gp examples/fig3.gp examples/load-width.gp \
 	examples/pressure.gp examples/work-precision.gp \
 	examples/batch-study.sh examples/batch-slurm.sh examples/batch-parallel.sh \
 	examples/batch-example.c
 EXTRA_DIST += $(EXAMPLE_FILES) doc/fig2.png doc/fig3.png doc/load-width.png \
-	doc/pressure.png doc/work-precision.png
+	doc/pressure.png doc/work-precision.png $(FIGURE_PUNCH_SCENES:%=doc/%.png)
 
 if HAVE_GNUPLOT
 figures: src/impcontact$(EXEEXT)
@@ -223,6 +230,12 @@ figures: src/impcontact$(EXEEXT)
 	@echo "  FIGURE   doc/pressure.png"
 	@./src/impcontact$(EXEEXT) --format=tsv -s output.points=201 $(srcdir)/examples/steel.scene > doc/pressure.tsv && \
 	  $(GNUPLOT) -e "in='doc/pressure.tsv'; out='doc/pressure.png'" $(srcdir)/examples/pressure.gp
+	@for f in $(FIGURE_PUNCH_SCENES); do \
+	  echo "  FIGURE   doc/$$f.png"; \
+	  ./src/impcontact$(EXEEXT) --no-progress -q --format=tsv -s output.points=401 $(srcdir)/examples/$$f.scene > doc/$$f.tsv && \
+	  $(GNUPLOT) -e "in='doc/$$f.tsv'; out='doc/$$f.png'; name='$$f'" \
+	    $$(case $$f in wedge|sharp-flat) echo "-e ymax=1500";; esac) $(srcdir)/examples/punch.gp || exit 1; \
+	done
 
 report: src/impcontact$(EXEEXT)
 	@$(MKDIR_P) doc

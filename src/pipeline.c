@@ -142,9 +142,17 @@ static int finish(ic_result *r) {
   finish_values(r);
   if (r->have_level && !ic_punch_pressure_bounded(&r->plan->punch)) {
     r->est_pmax = INFINITY;
-    ic_result_warn(r, "the wedge's pressure is log-singular at its apex: p_max is the discretisation's "
-                      "at n = %zu (it grows like log n), not a converged value",
-                   r->n);
+    const ic_punch *pu = &r->plan->punch;
+    double k = pu->type == &ic_punch_type_power ? pu->param[1] : 1.0;
+    if (k < 1)
+      ic_result_warn(r, "the pressure of a power punch of exponent %g < 1 is singular at its apex like "
+                        "|x|^(%g): p_max is the discretisation's at n = %zu (it grows with n), not a "
+                        "converged value, and the sampled pressure oscillates about the exact one "
+                        "within a0/2 of the apex (solver.tol judges lam and a0 only)", k, k - 1.0, r->n);
+    else
+      ic_result_warn(r, "the wedge's pressure is log-singular at its apex: p_max is the discretisation's "
+                        "at n = %zu (it grows like log n), not a converged value",
+                     r->n);
   }
   ic_findings f = {.n = 0};
   ic_checks_run(r, &f);

@@ -239,9 +239,9 @@ static int punch_keys(const ctx *c, ic_plan *p, char *msg, size_t len) {
   switch (c->punch_profile) {
   case IC_PUNCH_POWER: {
     double k = ic_scene_num(sc, IC_K_PUNCH_EXPONENT);
-    if (k < 1)
-      return ic_scene_fail(sc, msg, len, IC_K_PUNCH_EXPONENT,
-                           "an exponent below 1 (a slope infinite at the apex) is not supported");
+    /* 0 < k < 1: the slope is infinite at the apex but integrable; the schemes collocate
+     * f away from s = 0 and converge algebraically (a0 about like n^-1.5 at k = 0.5,
+     * tests/test_punch_orders.c), the pressure is singular there like |x|^(k-1) */
     p->punch = ic_punch_power(ic_scene_num(sc, IC_K_PUNCH_COEFFICIENT), k);
     break;
   }

@@ -294,9 +294,9 @@ static double pow_plane_pstar(const ic_punch *pu, double s) {
   return plane_pstar_quadrature(pu, u);
 }
 static double pow_plane_pstar_max(const ic_punch *pu, double *s_at) {
-  if (pu->param[POW_K] == 1.0) {
+  if (pu->param[POW_K] <= 1.0) {
     if (s_at) *s_at = 0.0;
-    return INFINITY; /* the wedge's apex */
+    return INFINITY; /* the wedge's apex (log), or |x|^(k-1) below 1 */
   }
   return pstar_max_search(pu, s_at);
 }

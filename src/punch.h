@@ -91,7 +91,7 @@ struct ic_punch {
 };
 
 extern const ic_punch_type ic_punch_type_cylinder; /* g = x^2/(2R): Hertz */
-extern const ic_punch_type ic_punch_type_power;    /* g = A |x|^k, k >= 1 (1: the wedge) */
+extern const ic_punch_type ic_punch_type_power;    /* g = A |x|^k, k > 0 (1: the wedge) */
 extern const ic_punch_type ic_punch_type_flat;     /* flat of half-width b, corners of radius R */
 extern const ic_punch_type ic_punch_type_table;    /* g tabulated (x, g), symmetric about x = 0 */
 
@@ -101,7 +101,8 @@ const ic_punch *ic_punch_cylinder(void);
 /* A cylinder of radius R (m), for the physical laws too. */
 ic_punch ic_punch_cylinder_of_radius(double R);
 
-/* g = coefficient |x|^exponent (exponent >= 1; 1 is the wedge g = |x| cot(alpha)). */
+/* g = coefficient |x|^exponent (exponent > 0; 1 is the wedge g = |x| cot(alpha); below 1 the
+ * slope and the pressure are infinite at the apex, the pressure like |x|^(k-1)). */
 ic_punch ic_punch_power(double coefficient, double exponent);
 /* g = 0 on |x| <= b, (|x| - b)^2/(2R) beyond (Ciavarella, Hills & Monno 1998). */
 ic_punch ic_punch_flat(double b, double R);

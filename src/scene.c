@@ -67,7 +67,7 @@ static const key_info keys[IC_NKEYS] = {
                             "punch shape: cylinder (default; R), power (coefficient |x|^exponent), "
                             "flat (flat_halfwidth, corners of radius R), table (punch.table)"},
     [IC_K_PUNCH_EXPONENT] = {"punch.exponent", T_REAL, "", R_LO | R_LO_OPEN, 0, 0, NULL,
-                             "power-law exponent k of g = coefficient |x|^k; >= 1 (1 is the wedge)"},
+                             "power-law exponent k of g = coefficient |x|^k; > 0 (1 is the wedge)"},
     [IC_K_PUNCH_COEFFICIENT] = {"punch.coefficient", T_REAL, "", R_LO | R_LO_OPEN, 0, 0, NULL,
                                 "power-law coefficient in m^(1-exponent) (wedge: cot of its half-angle); > 0"},
     [IC_K_PUNCH_FLAT_HALFWIDTH] = {"punch.flat_halfwidth", T_REAL, "m", R_LO, 0, 0, NULL,
