@@ -234,7 +234,7 @@ figures: src/impcontact$(EXEEXT)
 	  echo "  FIGURE   doc/$$f.png"; \
 	  ./src/impcontact$(EXEEXT) --no-progress -q --format=tsv -s output.points=401 $(srcdir)/examples/$$f.scene > doc/$$f.tsv && \
 	  $(GNUPLOT) -e "in='doc/$$f.tsv'; out='doc/$$f.png'; name='$$f'" \
-	    $$(case $$f in wedge|sharp-flat) echo "-e ymax=1500";; esac) $(srcdir)/examples/punch.gp || exit 1; \
+	    $$(case $$f in wedge) echo "-e ymax=6000";; sharp-flat) echo "-e ymax=1500";; esac) $(srcdir)/examples/punch.gp || exit 1; \
 	done
 
 report: src/impcontact$(EXEEXT)
