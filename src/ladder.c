@@ -205,6 +205,23 @@ static int rough_estimate(ic_ladder *ld, size_t n, size_t nc, size_t ncc, const 
   r->est_lam = diff_estimate(c->lam, b->lam, a->lam, ncc, nc, n, q, f, m);
   r->est_a0 = diff_estimate(c->rho, b->rho, a->rho, ncc, nc, n, q, f, m);
   r->est_pmax = diff_estimate(c->pmax / c->rho, b->pmax / b->rho, a->pmax / a->rho, ncc, nc, n, q, f, m);
+  /* The ladder's level before the triple as a guard: the flat punch's error changes sign
+   * with where |s| = b/a0 falls between the nodes, so a triple of close n can agree by
+   * accident (plane boundary, b/R = 0.02, n = 2048: a0 off by 1.9e-8 against the closed
+   * form, the triple 910, 1365, 2048 estimates 2.5e-9; the level before, n = 710, is 1.5e-7
+   * away).  The estimate is not less than f times what that difference says of the error
+   * at order q, d / ((n/n_prev)^q - 1) (6e-8 there; a steady order, the wedge's, gives
+   * about the triple's own estimate). */
+  const ic_level_values *prev = NULL;
+  size_t nprev = 0;
+  for (size_t i = 0; i < ld->nrec; i++)
+    if (ld->rec[i].n < ncc && ld->rec[i].n > nprev) nprev = ld->rec[i].n, prev = &ld->rec[i].v;
+  if (prev) {
+    double w = f / (pow((double)n / (double)nprev, q) - 1.0);
+    r->est_lam = fmax(r->est_lam, w * rel_diff(c->lam, prev->lam, m));
+    r->est_a0 = fmax(r->est_a0, w * rel_diff(c->rho, prev->rho, m));
+    r->est_pmax = fmax(r->est_pmax, w * rel_diff(c->pmax / c->rho, prev->pmax / prev->rho, m));
+  }
   return 1;
 }
 

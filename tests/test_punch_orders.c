@@ -74,6 +74,16 @@ int main(void) {
     errors(k4, "32", &a, &p);
     tap_ok(a < 1e-13 && p < 1e-13, "k = 4: a0 and p_max at rounding by n = 32 (%.1e, %.1e)", a, p);
   }
+  /* the flat punch's errors change sign between levels: its estimate at the ladder's ceiling
+   * (a triple that agrees by accident) still covers the error (ladder.c, rough_estimate) */
+  {
+    const char *flat[] = {"punch.profile", "flat", "punch.flat_halfwidth", "2e-4", "punch.R", "0.01", NULL};
+    ic_result *r = run(flat, NULL, "1e-5");
+    double err = fabs(get(r, "a0") / get(r, "a_plane") - 1.0), est = get(r, "error_estimate.a0");
+    tap_ok(r && est >= err, "flat b/R = 0.02, tol 1e-5: a0 error %.2e <= estimate %.2e (n = %g)", err, est,
+           get(r, "n"));
+    ic_result_free(r);
+  }
   /* 0 < k < 1: an infinite but integrable slope at the apex */
   const char *half[] = {"punch.profile", "power", "punch.exponent", "0.5", "punch.coefficient", "0.005", NULL};
   const char *tols[] = {"1e-3", "1e-4", NULL};

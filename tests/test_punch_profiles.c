@@ -281,15 +281,14 @@ int main(void) {
       const char *key, *value, *extra_key, *extra_value, *word;
     } bad[] = {
         {"punch.tilt", "0.001", NULL, NULL, "punch.tilt"},
-        {"punch.profile", "power", "punch.exponent", "0.5", "punch.exponent"},
+        /* (an exponent below 1 is solved now: tests/test_punch_orders.c) */
         {"punch.profile", "flat", "punch.flat_halfwidth", "1e-3", "load.a0"},
     };
     for (size_t i = 0; i < sizeof bad / sizeof *bad; i++) {
       const char *sets[12] = {bad[i].key, bad[i].value};
       size_t k = 2;
       if (bad[i].extra_key) sets[k++] = bad[i].extra_key, sets[k++] = bad[i].extra_value;
-      if (i == 1) sets[k++] = "punch.coefficient", sets[k++] = "1";
-      if (i == 2) sets[k++] = "load.a0", sets[k++] = "1e-4";
+      if (i == 1) sets[k++] = "load.a0", sets[k++] = "1e-4";
       sets[k] = NULL;
       ic_result *r;
       int st = run(sets, &r);
