@@ -276,8 +276,10 @@ fuzz:
 # `make check`: slow).  Needs a build without --enable-sanitizers.  VALGRIND_SKIP leaves out
 # test programs too slow under valgrind (test_honesty: some 15 s natively; test_stress, half a
 # second since the mapped scheme takes its stiff cells, runs; test_punch_profiles takes about
-# 3 minutes); `make check-valgrind VALGRIND_SKIP=` runs them all.
-VALGRIND_SKIP = tests/test_honesty
+# 3 minutes; test_complete, some 17 s natively, and test_punch_orders, solves up to n = 2048,
+# are skipped too: their code paths run under valgrind as CLI runs of examples/sharp-flat.scene
+# in tests/valgrind.sh); `make check-valgrind VALGRIND_SKIP=` runs them all.
+VALGRIND_SKIP = tests/test_honesty tests/test_complete tests/test_punch_orders
 check-valgrind: $(check_PROGRAMS) src/impcontact$(EXEEXT)
 	@if test "x$(VALGRIND)" = xno; then \
 	  echo "check-valgrind: valgrind not found (apt-get install valgrind)" >&2; exit 1; fi

@@ -108,6 +108,10 @@ if [ -x "$IMPCONTACT" ]; then
       -s surface.shape_table="$srcdir/tests/fuzz/tables/shape.tab"
   fi
   check "impcontact --convergence" 0 "$IMPCONTACT" --convergence -s model.alpha0=0.5 -s model.beta0=2
+  check "impcontact complete contact of a sharp flat (JSON, pressure)" 0 "$IMPCONTACT" --format=json \
+    -s solver.tol=1e-3 -s output.pressure=1 "$srcdir/examples/sharp-flat.scene"
+  check "impcontact power punch, exponent 0.5" 0 "$IMPCONTACT" -s punch.profile=power -s punch.exponent=0.5 \
+    -s punch.coefficient=0.005 -s solver.tol=1e-3
   ln -s report.txt "$logdir/link"
   IMPCONTACT_PROGRESS_DELAY=0; export IMPCONTACT_PROGRESS_DELAY # the progress thread at once
   check "impcontact -o through a link, premise warnings, the progress thread" 0 "$IMPCONTACT" --progress \
