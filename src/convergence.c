@@ -98,6 +98,11 @@ int ic_convergence_write(const ic_scene *sc, FILE *f, ic_format format, char *ms
   if (p->model == IC_MODEL_HERTZ && ic_punch_is_cylinder(&p->punch)) { /* other punches are solved */
     snprintf(msg, msglen, "the scene is solved in closed form (Hertz); nothing converges");
     st = IC_EUNSUP;
+  } else if (p->complete) { /* no scheme solves it: the study's rows would all be complete.c's */
+    snprintf(msg, msglen, "a flat with sharp corners (punch.R = 0) is in complete contact, solved by its own "
+                          "expansion, not by the schemes this study compares: its estimate is in the report "
+                          "(edge coefficient like n^-2, centre pressure like n^-4)");
+    st = IC_EUNSUP;
   }
   if (!st) st = solve_reference(p, &t.reference, msg, msglen);
   if (!st) st = solve_rows(p, rows, &t.nrows, msg, msglen);

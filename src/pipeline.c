@@ -35,6 +35,12 @@ static int solve_complete(ic_result *r) {
   int two = p->model == IC_MODEL_TWO_PARAMETER;
   /* its own ceiling: the dense collocation costs m^2 quadratures and an m^3 solve */
   size_t n_max = p->n_max < 384 ? p->n_max : 384;
+  if (p->n_fixed > 384) {
+    snprintf(r->msg, sizeof r->msg,
+             "solver.n = %zu: the complete contact's expansion (a flat with sharp corners) goes up to n = 384",
+             p->n_fixed);
+    return IC_EINVAL;
+  }
   int st = ic_complete_solve(two ? p->alpha0 : 1.0, two ? p->beta0 : 0.0, p->n_fixed, n_max, p->tol,
                              &r->complete, r->msg, sizeof r->msg);
   if (st == IC_ETOL) {

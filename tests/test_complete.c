@@ -121,6 +121,26 @@ int main(void) {
   tap_ok(dev[1] < dev[0] && dev[1] < 0.015, "R -> 0: the rounded flat's p(0) tends to the sharp one (%.3f, %.3f off)",
          dev[0], dev[1]);
   /* refusals */
+  {
+    ic_scene *sc;
+    ic_scene_new(&sc);
+    for (size_t i = 0; FLAT[i]; i += 2) ic_scene_set(sc, FLAT[i], FLAT[i + 1]);
+    ic_scene_set(sc, "punch.R", "0");
+    char msg[512] = "";
+    FILE *devnull = fopen("/dev/null", "w");
+    st = ic_convergence_write(sc, devnull, IC_FORMAT_TEXT, msg, sizeof msg);
+    tap_ok(st == IC_EUNSUP && strstr(msg, "complete contact"), "the convergence study refuses complete contact: %s", msg);
+    ic_scene_set(sc, "solver.n", "500");
+    st = ic_solve(sc, &r);
+    tap_ok(st == IC_EINVAL && strstr(ic_result_message(r), "384"), "solver.n = 500 refused: %s", ic_result_message(r));
+    ic_result_free(r);
+    ic_scene_set(sc, "solver.n", "40");
+    st = ic_solve(sc, &r);
+    tap_ok(st == IC_OK && get(r, "n") == 40, "solver.n = 40 solves at n = 40");
+    ic_result_free(r);
+    fclose(devnull);
+    ic_scene_free(sc);
+  }
   st = run(FLAT, (const char *[]){"punch.R", "0", "layer.t", "0", "layer.k", "1e15", NULL}, NULL, &r);
   tap_ok(st == IC_EINVAL && strstr(ic_result_message(r), "Winkler"), "Winkler refused: %s", ic_result_message(r));
   ic_result_free(r);
