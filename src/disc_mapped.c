@@ -672,6 +672,12 @@ static int mapped_applicable(const ic_disc_regime *g, char *why, size_t len) {
   return 0;
 }
 
+/* Warm medians over the 24-scene grid as for the enriched scheme (disc_spectral.c): from
+ * tol 1e-9 down the mapped scheme is the faster one there (its n grows more slowly). */
+static const double mapped_cost_rows[][2] = {{1e-6, 0.21}, {1e-8, 0.22}, {1e-9, 0.265}, {1e-10, 0.27},
+                                             {1e-12, 0.44}, {1e-14, 1.0}, {0, 0}};
+static double mapped_cost(const ic_disc_regime *g) { return ic_disc_cost_from(mapped_cost_rows, g->tol); }
+
 /* the convergence study's rows: its ladder up to where the stiff cells converge */
 static const size_t mapped_study[] = {8, 12, 16, 20, 24, 28, 32, 40, 48, 64, 80, 0};
 
@@ -705,5 +711,6 @@ const ic_disc_type ic_disc_mapped = {
     .cap = 1.5,
     .one_step = 1,
     .applicable = mapped_applicable,
+    .cost = mapped_cost,
     .study_n = mapped_study,
 };

@@ -2,6 +2,7 @@
  * and the resolution sequences they share. */
 #include "config.h"
 
+#include <math.h>
 #include <stdio.h>
 #include <string.h>
 
@@ -70,4 +71,14 @@ int ic_disc_smooth_only(const ic_disc_regime *g, const char *scheme, char *why, 
            "the order its levels show)",
            g->rough, scheme);
   return 0;
+}
+
+double ic_disc_cost_from(const double (*rows)[2], double tol) {
+  if (!(tol < rows[0][0])) return rows[0][1];
+  for (size_t i = 1; rows[i][0] > 0; i++) {
+    if (tol < rows[i][0]) continue;
+    double w = log(rows[i - 1][0] / tol) / log(rows[i - 1][0] / rows[i][0]);
+    return (1 - w) * rows[i - 1][1] + w * rows[i][1];
+  }
+  return INFINITY;
 }

@@ -38,6 +38,7 @@ typedef struct {
   double alpha0, beta0;     /* as the scene states them (full problem: at a0 = a_H) */
   double alpha_lo, beta_hi; /* their extremes over the a0 the solve may reach */
   const char *rough;        /* the punch's name if its f is not analytic (punch.h), else NULL */
+  double tol;               /* solver.tol: what the solve must reach */
 } ic_disc_regime;
 
 enum { IC_DISC_KERNEL = 1 << 0, IC_DISC_WINKLER = 1 << 1 }; /* ic_disc_type.models */
@@ -61,7 +62,7 @@ typedef struct ic_disc_type {
   unsigned models;    /* IC_DISC_KERNEL and/or IC_DISC_WINKLER: the layer models it solves */
   /* The scheme that takes its place for the Winkler model (t = 0); NULL: none (refused). */
   const struct ic_disc_type *winkler_form;
-  int automatic;      /* a candidate of solver.method = auto (tried in ic_schemes order) */
+  int automatic;      /* a candidate of solver.method = auto (tried by cost, below) */
   size_t n_min, n_max;/* accepted n */
   size_t n_max_default; /* solver.n_max when the scene names this scheme (0: 2048) */
   size_t n_first;     /* where the automatic ladder starts */
@@ -90,6 +91,10 @@ typedef struct ic_disc_type {
   /* NULL or: does the scheme's estimate hold for this scene?  0 with the reason in why
    * (solver.method = auto then tries the next candidate; named, it warns). */
   int (*applicable)(const ic_disc_regime *g, char *why, size_t len);
+  /* NULL or: the predicted warm time (ms) of a solve to g->tol where the scheme applies,
+   * INFINITY where it cannot reach g->tol.  solver.method = auto tries its candidates
+   * cheapest first (a NULL cost counts as infinite; ties keep the ic_schemes order). */
+  double (*cost)(const ic_disc_regime *g);
   const size_t *study_n; /* the rows of the convergence study (--convergence), 0-terminated */
   size_t study_reference_n; /* > 0: the study's reference is this scheme at this n */
 } ic_disc_type;
@@ -120,6 +125,11 @@ int ic_estimate_pair(ic_ladder *ld, size_t n, size_t nc, size_t ncc, struct ic_l
 
 /* For applicable(): 1 if the punch's f is analytic, else 0 with the reason in why. */
 int ic_disc_smooth_only(const ic_disc_regime *g, const char *scheme, char *why, size_t len);
+
+/* For cost(): the time at tol by interpolation in log tol between rows {tol, ms} of a
+ * table sorted by decreasing tol and ended by {0, 0}; the first row's time above it,
+ * INFINITY below the last (a tolerance the scheme was not seen to reach). */
+double ic_disc_cost_from(const double (*rows)[2], double tol);
 
 /* Every scheme, NULL-terminated, in the order solver.method = auto tries its candidates
  * and the convergence study lists them.  Adding a scheme: its file, and a line here. */

@@ -479,6 +479,23 @@ static void layer_parameters(ic_plan *p) {
   }
 }
 
+static double cost_of(const ic_disc_type *t, const ic_disc_regime *g) {
+  return t->cost ? t->cost(g) : INFINITY;
+}
+
+/* solver.method = auto: the candidates cheapest first at the regime's tolerance (insertion
+ * sort: stable, so equal costs keep the ic_schemes order; the spectral scheme, which has no
+ * cost, stays the last resort). */
+static void by_cost(ic_plan *p) {
+  for (size_t i = 1; i < p->ncandidates; i++) {
+    const ic_disc_type *t = p->candidates[i];
+    double c = cost_of(t, &p->regime);
+    size_t j = i;
+    for (; j > 0 && cost_of(p->candidates[j - 1], &p->regime) > c; j--) p->candidates[j] = p->candidates[j - 1];
+    p->candidates[j] = t;
+  }
+}
+
 /* The schemes to try, in order, and the regime they judge by.  solver.method = auto: every
  * automatic scheme of the model whose range of n holds solver.n; a named scheme: itself,
  * or the scheme that takes its place for the Winkler model. */
@@ -516,7 +533,9 @@ static int candidates(const ctx *c, ic_plan *p, char *msg, size_t len) {
       .alpha_lo = full ? p->scaling.Ahat / 1.3 : p->alpha0,
       .beta_hi = full ? p->scaling.Chat * 1.3 : p->beta0,
       .rough = ic_punch_smooth(&p->punch) ? NULL : p->punch.type->name,
+      .tol = p->tol,
   };
+  if (p->automatic) by_cost(p);
   return IC_OK;
 }
 

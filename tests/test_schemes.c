@@ -245,9 +245,11 @@ int main(void) {
     const struct {
       const char *method;
       double tol, floor_;
-    } runs[] = {{"auto", 1e-8, 1e-12},     {"auto", 1e-10, 1e-12},     {"enriched", 1e-8, 1e-12},
-                {"enriched", 1e-10, 1e-12}, {"spectral", 1e-8, 1e-13}, {"spectral", 1e-10, 1e-13},
-                {"paper", 1e-5, 1e-13}};
+      const char *want; /* the scheme that solves it: auto picks by predicted cost at tol */
+    } runs[] = {{"auto", 1e-8, 1e-12, "enriched"},      {"auto", 1e-10, 1e-12, "mapped"},
+                {"enriched", 1e-8, 1e-12, "enriched"},  {"enriched", 1e-10, 1e-12, "enriched"},
+                {"mapped", 1e-10, 1e-12, "mapped"},     {"spectral", 1e-8, 1e-13, "spectral"},
+                {"spectral", 1e-10, 1e-13, "spectral"}, {"paper", 1e-5, 1e-13, "paper"}};
     enum { NRUNS = sizeof runs / sizeof *runs };
     double lo[NRUNS], hi[NRUNS];
     int bad[NRUNS] = {0};
@@ -261,8 +263,7 @@ int main(void) {
           snprintf(lines, sizeof lines, "method = %s\ntol = %g\n", runs[m].method, runs[m].tol);
           solved o = solve_ab(alphas[i], betas[j], lines);
           double err = fabs(o.lam - ref) / ref, ratio = o.est / err;
-          const char *want = !strcmp(runs[m].method, "auto") ? "enriched" : runs[m].method;
-          /* auto stays with the enriched scheme on this grid */
+          const char *want = runs[m].want;
           int ok = o.st == IC_OK && err <= o.est && o.est <= 100 * fmax(err, runs[m].floor_) &&
                    !strcmp(o.method, want);
           if (!ok) {
@@ -279,13 +280,13 @@ int main(void) {
       tap_ok(!bad[m], "%s tol %g, 12 scenes: estimate / true error from %.3g at %s to %.3g at %s (>= 1; <= 100 "
              "above a floor of %g)", runs[m].method, runs[m].tol, lo[m], lo_at[m], hi[m], hi_at[m], runs[m].floor_);
   }
-  /* The default (auto = enriched) at solver.tol = 1e-10 reproduces doc/theory.md §5. */
+  /* The default (auto: the mapped scheme at this tolerance) at solver.tol = 1e-10 reproduces doc/theory.md §5. */
   {
     const double rows[][4] = {{0.5, 2.0, 1.77027555755, 0.61458540266}, {0.1, 0.5, 1.01873168696, 0.63841754834}};
     for (size_t i = 0; i < 2; i++) {
       solved o = solve_ab(rows[i][0], rows[i][1], "tol = 1e-10\n");
       double el = fabs(o.lam - rows[i][2]) / rows[i][2], ep = fabs(o.p0 - rows[i][3]) / rows[i][3];
-      tap_ok(o.st == IC_OK && el <= 1e-10 && ep <= 1e-10 && !strcmp(o.method, "enriched"),
+      tap_ok(o.st == IC_OK && el <= 1e-10 && ep <= 1e-10 && !strcmp(o.method, "mapped"),
              "default tol = 1e-10 (%g, %g): scheme %s, n = %g, lam %.12f (rel err %.1e), p*(0) %.12f "
              "(rel err %.1e), both <= 1e-10",
              rows[i][0], rows[i][1], o.method, o.n, o.lam, el, o.p0, ep);
