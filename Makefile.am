@@ -23,7 +23,7 @@ libimpcontact_la_SOURCES = \
 	src/discretisation.c src/discretisation.h \
 	src/disc_paper.c src/disc_spectral.c src/disc_winkler.c src/disc_mapped.c \
 	src/linsolve.c src/linsolve.h \
-	src/solver.c src/solver.h src/newton.c \
+	src/solver.c src/solver.h src/newton.c src/asymmetric.c \
 	src/pipeline.c src/ladder.c src/ladder.h src/result.c \
 	src/checks.c src/report.c src/convergence.c src/sweep.c \
 	src/record.c src/record.h src/write_text.c src/write_json.c src/write_tsv.c \

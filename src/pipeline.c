@@ -147,7 +147,9 @@ int ic_plan_execute(const ic_plan *p, const ic_hint *hint, ic_result **out) {
   r->time_microgeometry_s = p->time_microgeometry_s;
   r->scheme = p->ncandidates ? p->candidates[0] : NULL;
   int st = IC_OK;
-  if (p->model == IC_MODEL_HERTZ && ic_punch_is_cylinder(&p->punch))
+  if (p->asym)
+    st = ic_asym_solve(r);
+  else if (p->model == IC_MODEL_HERTZ && ic_punch_is_cylinder(&p->punch))
     closed_form(r);
   else
     st = solve_discrete(r);

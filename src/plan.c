@@ -227,9 +227,7 @@ static void punch_missing(const ctx *c, missing_set *m) {
  * NAN for a power law (the checks that compare a0 with R then stay silent). */
 static int punch_keys(const ctx *c, ic_plan *p, char *msg, size_t len) {
   const ic_scene *sc = c->sc;
-  if (active(c, IC_K_PUNCH_TILT) && ic_scene_num(sc, IC_K_PUNCH_TILT) != 0)
-    return ic_scene_fail(sc, msg, len, IC_K_PUNCH_TILT,
-                         "a tilted punch (two unknown contact ends) is not yet supported");
+  p->tilt = active(c, IC_K_PUNCH_TILT) ? ic_scene_num(sc, IC_K_PUNCH_TILT) : 0.0;
   int no_R = c->punch_profile == IC_PUNCH_POWER || c->punch_profile == IC_PUNCH_TABLE;
   p->R = no_R ? NAN : ic_scene_num(sc, IC_K_PUNCH_R);
   switch (c->punch_profile) {
@@ -254,6 +252,36 @@ static int punch_keys(const ctx *c, ic_plan *p, char *msg, size_t len) {
   }
   default: p->punch = ic_punch_cylinder_of_radius(p->R);
   }
+  return IC_OK;
+}
+
+/* The asymmetric contact: punch.tilt set by the user (even to 0: a sweep over the tilt keeps
+ * one path and one set of outputs), or a moment (load.M, or load.eccentricity e: M = P e) with
+ * the tilt unknown.  Both need the full problem; M and e exclude each other and a given tilt. */
+static int asym_keys(const ctx *c, ic_plan *p, char *msg, size_t len) {
+  const ic_scene *sc = c->sc;
+  int tilt = ic_scene_user_set(sc, IC_K_PUNCH_TILT), M = active(c, IC_K_LOAD_M),
+      e = active(c, IC_K_LOAD_ECCENTRICITY);
+  if (M && e)
+    return conflict(sc, msg, len, IC_K_LOAD_ECCENTRICITY, IC_K_LOAD_M,
+                    "give the moment as load.M or as load.eccentricity (M = P e), not both");
+  ic_key mk = M ? IC_K_LOAD_M : IC_K_LOAD_ECCENTRICITY;
+  if ((M || e) && tilt)
+    return conflict(sc, msg, len, mk, IC_K_PUNCH_TILT,
+                    "a given moment leaves the punch free to rotate, so its tilt is solved for: "
+                    "give punch.tilt or the moment, not both");
+  if (!tilt && !M && !e) return IC_OK;
+  if (p->problem != IC_PROBLEM_FULL)
+    return ic_scene_fail(sc, msg, len, tilt ? IC_K_PUNCH_TILT : mk,
+                         "the asymmetric contact (two unknown ends) is solved for a given load: "
+                         "set load.P instead of load.a0");
+  if (active(c, IC_K_SOLVER_NONLINEAR) && ic_scene_choice(sc, IC_K_SOLVER_NONLINEAR) == IC_NONLINEAR_BRACKET)
+    return ic_scene_fail(sc, msg, len, IC_K_SOLVER_NONLINEAR,
+                         "the asymmetric contact has two or three unknowns besides the pressure, "
+                         "which the bracketing path (one unknown) cannot solve: use kinsol");
+  p->asym = 1;
+  p->moment_given = M || e;
+  p->M = M ? ic_scene_num(sc, IC_K_LOAD_M) : e ? p->P * ic_scene_num(sc, IC_K_LOAD_ECCENTRICITY) : 0.0;
   return IC_OK;
 }
 
@@ -298,6 +326,8 @@ static int material_and_load(const ctx *c, ic_plan *p, char *msg, size_t len) {
     p->P = ic_scene_num(sc, IC_K_LOAD_P);
     p->a_H = ic_punch_width_from_load(&p->punch, p->mu, p->nu, p->P);
   }
+  int st2 = asym_keys(c, p, msg, len);
+  if (st2) return st2;
   double X = ic_punch_range(&p->punch);
   if (!(p->a_H <= X))
     return ic_scene_fail(sc, msg, len, p->problem == IC_PROBLEM_FULL ? IC_K_LOAD_P : IC_K_LOAD_A0,
@@ -416,7 +446,7 @@ static int microgeometry(ic_plan *p, char *msg, size_t len) {
 /* alpha0, beta0 (eq. 23) or kappa of the physical scene, and the full problem's scaling in
  * rho = a0/a_H; a layer without shear stiffness (t = 0) is the Winkler model. */
 static void layer_parameters(ic_plan *p) {
-  if (p->physical && p->model == IC_MODEL_HERTZ && !ic_punch_is_cylinder(&p->punch)) {
+  if (p->physical && p->model == IC_MODEL_HERTZ && (!ic_punch_is_cylinder(&p->punch) || p->asym)) {
     /* the plane boundary of another punch is solved, not looked up: coef = 0 (the kernel's
      * alpha0 = 1 is then immaterial) */
     p->scaling = (ic_scaling){.Ahat = 1.0, .Chat = 0.0, .cpow = 1.0};
@@ -497,6 +527,9 @@ static void warn_unused(const ic_scene *sc, ic_plan *p) {
       why = "surface.decay is not sinh";
     else if (k == IC_K_SOLVER_N_MAX && p->n_fixed)
       why = "solver.n fixes the resolution";
+    else if (p->asym && k == IC_K_SOLVER_METHOD && ic_scene_choice(sc, IC_K_SOLVER_METHOD) != IC_METHOD_AUTO)
+      why = "the asymmetric contact (punch.tilt, load.M or load.eccentricity) is solved on its own "
+            "unreduced Chebyshev basis";
     else if (k == IC_K_SOLVER_NONLINEAR && p->problem != IC_PROBLEM_FULL)
       why = "only the full problem (load.P given) is nonlinear";
     if (why) {

@@ -59,6 +59,17 @@ static size_t collect(const ic_result *r, named *out) {
     PUT("a_plane", r->aH_load, 1);
     PUT("p_plane_max", r->p_H_max, 1);
   }
+  /* the asymmetric contact (punch.tilt, load.M or load.eccentricity): its ends, centre and
+   * half-width, the tilt (given or solved) and the moment about x = 0 */
+  if (p->asym) {
+    PUT("contact_left", r->centre - r->a0, 1);
+    PUT("contact_right", r->centre + r->a0, 1);
+    PUT("centre", r->centre, 1);
+    PUT("tilt", r->tilt, 1);
+    PUT("M", r->moment, 1);
+    PUT("error_estimate.centre", r->est_centre, r->have_estimate);
+    PUT("error_estimate.tilt", r->est_tilt, r->have_estimate && p->moment_given);
+  }
 #undef PUT
   return n;
 }
@@ -95,7 +106,9 @@ const char *ic_value_unit(const char *name) {
   } u[] = {{"a0", "m"},      {"a_H", "m"},       {"P", "N/m"},     {"P_H", "N/m"},
            {"p_max", "Pa"},  {"p_H_max", "Pa"},  {"t", "N/m"},     {"k", "Pa/m"},
            {"ell", "m"},     {"mu", "Pa"},       {"lambda", "Pa"}, {"E", "Pa"},
-           {"R", "m"},       {"a_plane", "m"},   {"p_plane_max", "Pa"}};
+           {"R", "m"},       {"a_plane", "m"},   {"p_plane_max", "Pa"},
+           {"contact_left", "m"}, {"contact_right", "m"}, {"centre", "m"}, {"tilt", "rad"},
+           {"M", "N"}, {"error_estimate.centre", ""}};
   for (size_t i = 0; i < sizeof u / sizeof *u; i++)
     if (!strcmp(u[i].name, name)) return u[i].unit;
   return "";
@@ -114,6 +127,12 @@ static const char *model_name(int model) {
  * (physical), or (2/pi) sqrt(1 - s^2) in the nondimensional variables. */
 static double plane_pressure(const ic_result *r, double s) {
   const ic_punch *pu = &r->plan->punch;
+  /* asymmetric: the plane boundary's tilted cylinder is Hertz shifted by R tilt; another
+   * punch's tilted plane pressure has no closed form here */
+  if (r->asym)
+    return ic_punch_is_cylinder(pu) ? ic_punch_plane_pressure(pu, r->P, r->aH_load,
+                                                              r->centre + s * r->a0 - r->plan->R * r->tilt)
+                                    : NAN;
   if (r->plan->physical) return ic_punch_plane_pressure(pu, r->P, r->aH_load, s * r->a0);
   return ic_punch_plane_pstar(pu, s);
 }
@@ -130,7 +149,7 @@ static int sample_pressure(const ic_result *r, ic_pressure_samples *ps) {
     ic_result_pressure(r, s, &pstar);
     ps->s[i] = s;
     ps->pstar[i] = pstar;
-    ps->x[i] = r->plan->physical ? s * r->a0 : s;
+    ps->x[i] = r->plan->physical ? (r->asym ? r->centre + s * r->a0 : s * r->a0) : s;
     ps->p[i] = r->plan->physical ? pstar * r->P / r->a0 : pstar;
     ps->p_plane[i] = plane_pressure(r, s);
   }

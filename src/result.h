@@ -68,6 +68,10 @@ typedef struct ic_plan {
   double alpha0, beta0, kappa; /* simplified problem */
   ic_scaling scaling;          /* full problem */
   double a_H;
+  /* the asymmetric contact (asymmetric.c): punch.tilt set, or a moment given (load.M or
+   * load.eccentricity; the tilt is then unknown) */
+  int asym, moment_given;
+  double tilt, M;
   int method;
   int automatic; /* solver.method = auto: candidates are passed over and fall back */
   /* The schemes to try in order (solver.method = auto: every automatic one that solves
@@ -106,6 +110,10 @@ struct ic_result {
   double alpha0, beta0, kappa, lam, rho;
   double a0, a_H, P, P_H, p_max, p_H_max, pstar_max, s_max;
   double aH_load; /* Hertz half-width for the load P (= a_H in the full problem) */
+  /* the asymmetric contact: on (centre - a0, centre + a0), the tilt (given or solved), the
+   * moment about x = 0, and the estimates of the centre (relative to a0) and the tilt */
+  int asym;
+  double centre, tilt, moment, est_centre, est_tilt;
   size_t n, n_prev;
   int have_estimate;
   double est_lam, est_a0, est_pmax;
@@ -145,6 +153,11 @@ int ic_plan_with_scheme(const ic_plan *p, const ic_disc_type *t, size_t n, ic_pl
                         char *msg, size_t msglen);
 /* Execute a prepared plan from the warm start hint (may be NULL). */
 int ic_plan_execute(const ic_plan *p, const ic_hint *hint, ic_result **out);
+
+/* The asymmetric contact (asymmetric.c): both ends and the centre (and the tilt, for a given
+ * moment) as one KINSOL system on the unreduced Chebyshev basis, its own ladder and estimate. */
+int ic_asym_solve(ic_result *r);
+extern const ic_disc_type ic_disc_asymmetric;
 
 /* Findings of the checks after a solve (checks.c): warnings, in order. */
 typedef struct {

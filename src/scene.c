@@ -74,11 +74,18 @@ static const key_info keys[IC_NKEYS] = {
     [IC_K_PUNCH_TABLE] = {"punch.table", T_PATH, "", 0, 0, 0, NULL,
                           "punch table file (x in m, g in m), symmetric about x = 0"},
     [IC_K_PUNCH_TILT] = {"punch.tilt", T_REAL, "rad", R_NONE, 0, 0, NULL,
-                         "tilt of the punch; only 0 so far (tilted punches are not yet supported)"},
+                         "tilt of the punch, g(x) - tilt x; default 0; set (even to 0), the "
+                         "contact is solved with both ends unknown (needs load.P)"},
     [IC_K_LOAD_A0] = {"load.a0", T_REAL, "m", R_LO | R_LO_OPEN, 0, 0, NULL,
                       "prescribed contact half-width; > 0; selects the simplified problem"},
     [IC_K_LOAD_P] = {"load.P", T_REAL, "N/m", R_LO | R_LO_OPEN, 0, 0, NULL,
                      "load per unit length; > 0; selects the full problem"},
+    [IC_K_LOAD_M] = {"load.M", T_REAL, "N", R_NONE, 0, 0, NULL,
+                     "moment per unit length about x = 0 (M = P e); the punch is free to "
+                     "rotate and its tilt is solved for; needs load.P"},
+    [IC_K_LOAD_ECCENTRICITY] = {"load.eccentricity", T_REAL, "m", R_NONE, 0, 0, NULL,
+                                "eccentricity e of the load about x = 0 (M = P e), instead of "
+                                "load.M; needs load.P"},
     [IC_K_SURFACE_PROFILE] = {"surface.profile", T_CHOICE, "", 0, 0, 0, profiles,
                               "boundary profile h0: none (plane, Hertz), sine, triangle, table"},
     [IC_K_SURFACE_AMPLITUDE] = {"surface.amplitude", T_REAL, "m", R_LO, 0, 0, NULL,

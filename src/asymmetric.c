@@ -1,0 +1,643 @@
+/* src/asymmetric.c — the asymmetric contact: a tilted punch, or a moment (eccentric load) with
+ * the tilt unknown; both contact ends unknown (doc/theory.md, general punches).
+ *
+ * Contact on (c - a, c + a), s = (x - c)/a, p*(s) = a p(c + a s)/P.  The equation is
+ *
+ *   (1/pi) PV int p*(e)/(s-e) de + L[p*](s) = (mu a/((1-nu) P)) (g'(c + a s) - tilt),
+ *   int p* = 1 (24),   p*(+-1) = 0 (25),
+ *
+ * L the layer's term: beta0 int p*(e) sgn(s-e) e^{-|s-e|/alpha0} de (two-parameter model,
+ * alpha0 = sqrt(2t/k)/a, beta0 = a mu/(4t(1-nu))) or -2 kappa p*'(s) (Winkler, kappa =
+ * mu/(2k(1-nu)a)).  With a moment M about x = 0 given, the tilt is unknown and
+ *
+ *   M = int p x dx = P (c + a int s p*(s) ds).
+ *
+ * Basis: the unreduced Chebyshev-U expansion p* = sqrt(1-s^2) sum_{j<N} c_j U_j(s), i.e.
+ * p*(cos th) = sum c_j sin((j+1) th): both ends bounded and zero, so (25) is built in at both
+ * ends.  Its Cauchy image is exact, (1/pi) PV int sqrt(1-e^2) U_j(e)/(s-e) de = T_{j+1}(s);
+ * int p* = (pi/2) c_0, so (24) fixes c_0 = 2/pi; int s p* = (pi/4) c_1.  The layer's columns
+ *
+ *   G_j(s) = int_0^pi sin(ph) sin((j+1) ph) sgn(s - cos ph) e^{-|s - cos ph|/alpha0} dph
+ *
+ * are integrated by product integration over the whole of [0, pi] (no symmetry): at each
+ * collocation angle th_i the integral is split at ph = th_i, where the kernel jumps, and each
+ * side is covered by Gauss-Legendre panels graded geometrically from th_i (first panel
+ * alpha0/4, the kernel's scale in ph is at least alpha0) up to a width that resolves the
+ * highest mode; the side is cut off where e^{-|s - cos ph|/alpha0} < e^{-40}.  dG/dalpha0
+ * comes from the same sums.  Winkler: -2 p*' of mode j is 2 (j+1) cos((j+1) th)/sin th.
+ *
+ * Unknowns (full problem, P given; a_H the plane width of the load, the plan's rho scale):
+ * u = (c_1 .. c_{N-1}, rho = a/a_H, xi = c/a_H[, tilt]); equations: collocation at the N+1
+ * zeros s_i of T_{N+1}[, the moment equation].  One coupled system, solved by KINSOL
+ * (Newton-Krylov with line search; the preconditioner is the exact dense Jacobian, factored
+ * by UMFPACK, so SPGMR needs one iteration).  The Jacobian's columns: the matrix itself for
+ * the coefficients; for rho the layer's dependence through alpha0 = Ahat/rho and beta0 =
+ * Bhat rho (kappa = Khat/rho) with dG/dalpha0, and the right-hand side's; for xi and the tilt
+ * the right-hand side's, with g'' by a central difference of the punch's slope.
+ *
+ * Adaptivity: levels N = 8, 12, 18, 27, ... (growth 3/2), each started from the one below.
+ * The estimate of a level is the difference to the level below it (relative: a and lam to
+ * themselves, the centre to a, the tilt to itself, p_max/a to itself); it is accepted only
+ * when that difference does not exceed the previous level's (the sequence is converging), and
+ * at convergence order p the difference overestimates the finer level's error by the factor
+ * 1.5^p - 1 (>= 1 for p >= 1.71, which every test shows: tests/test_asymmetric.c).
+ * What a plain Chebyshev basis cannot resolve within solver.n_max (stiff layers: an edge
+ * layer about beta0^(-1/2) wide in the angle, a kernel scale alpha0) is refused.
+ */
+#include "config.h"
+
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include <gsl/gsl_integration.h>
+#include <kinsol/kinsol.h>
+#include <nvector/nvector_serial.h>
+#include <sundials/sundials_context.h>
+#include <sunlinsol/sunlinsol_spgmr.h>
+
+#include "impcontact.h"
+#include "result.h"
+#include "util.h"
+
+#if SUNDIALS_VERSION_MAJOR >= 7
+#define IC_SUN_COMM_NULL SUN_COMM_NULL
+typedef sunbooleantype ic_sunbool;
+#else
+#define IC_SUN_COMM_NULL NULL
+typedef booleantype ic_sunbool;
+#endif
+
+enum { ASYM_N_FIRST = 8, ASYM_N_MIN = 4, ASYM_N_CAP = 400, ASYM_GL = 12 };
+
+/* ---------------------------------------------------------------- the basis as a scheme table
+ * so that the level, the checks and the record read the solution as any other scheme's:
+ * x[j] = c_j, j < N. */
+static int gen_init(ic_disc *d) {
+  d->m = d->n;
+  d->state = NULL;
+  return IC_OK;
+}
+static void gen_release(ic_disc *d) { (void)d; }
+
+static double gen_pressure(const ic_disc *d, const double *x, double s) {
+  if (!(fabs(s) < 1.0)) return 0.0;
+  double b1 = 0.0, b2 = 0.0; /* Clenshaw for sum c_j U_j(s) */
+  for (size_t k = d->n; k-- > 0;) {
+    double b0 = x[k] + 2.0 * s * b1 - b2;
+    b2 = b1, b1 = b0;
+  }
+  return sqrt((1.0 - s) * (1.0 + s)) * b1;
+}
+
+const ic_disc_type ic_disc_asymmetric = {
+    .name = "asymmetric",
+    .init = gen_init,
+    .release = gen_release,
+    .pressure = gen_pressure,
+    .models = IC_DISC_KERNEL | IC_DISC_WINKLER,
+    .n_min = ASYM_N_MIN,
+    .n_max = ASYM_N_CAP,
+};
+
+/* The punch as the checks see the asymmetric level: f(s) = scale (g'(c + a s) - tilt) with
+ * lam = 1 folded into scale (param: a, c, tilt, scale; data: the plan's punch). */
+static double view_rhs(const ic_punch *pu, double s) {
+  const ic_punch *base = pu->data;
+  return pu->param[3] * (ic_punch_slope(base, pu->param[1] + pu->param[0] * s) - pu->param[2]);
+}
+static const ic_punch_type view_type = {.name = "asymmetric", .symmetric = 0, .scale_free = 1, .rhs = view_rhs};
+
+/* ---------------------------------------------------------------- the system */
+
+typedef struct {
+  const ic_plan *p;
+  size_t N, nu; /* coefficients; unknowns (= equations) */
+  int moment, winkler, kernel;
+  double Q;     /* mu a_H/((1-nu) P): the right-hand side per unit slope and rho */
+  double aH, tilt_given, MP; /* M/(P a_H) */
+  double cscale;             /* continuation factor on the layer coefficient */
+  double *s, *th, *T, *K, *dK; /* (N+1) x N, column-major with leading dimension N+1 */
+  double alpha_K;
+  int have_K;
+  double *J, *Ju, *y; /* Jacobian (nu x nu) at Ju */
+  int have_J;
+  ic_lu *lu;
+  double rcond;
+  gsl_integration_glfixed_table *gl;
+  char *msg;
+  size_t msglen;
+  char kinsol_msg[512];
+} asys;
+
+static void sys_free(asys *A) {
+  free(A->s), free(A->th), free(A->T), free(A->K), free(A->dK), free(A->J), free(A->Ju), free(A->y);
+  ic_lu_free(A->lu);
+  if (A->gl) gsl_integration_glfixed_table_free(A->gl);
+  memset(A, 0, sizeof *A);
+}
+
+static int sys_init(asys *A, const ic_plan *p, size_t N, char *msg, size_t msglen) {
+  memset(A, 0, sizeof *A);
+  A->p = p, A->N = N, A->msg = msg, A->msglen = msglen;
+  A->moment = p->moment_given;
+  A->nu = N + 1 + (size_t)A->moment;
+  A->winkler = p->model == IC_MODEL_WINKLER;
+  A->kernel = p->model == IC_MODEL_TWO_PARAMETER;
+  A->aH = p->a_H;
+  A->Q = p->mu * p->a_H / ((1.0 - p->nu) * p->P);
+  A->tilt_given = p->tilt;
+  A->MP = p->M / (p->P * p->a_H);
+  A->cscale = 1.0;
+  size_t R = N + 1, nu = A->nu;
+  A->s = malloc(R * sizeof(double));
+  A->th = malloc(R * sizeof(double));
+  A->T = malloc(R * N * sizeof(double));
+  A->K = calloc(R * N, sizeof(double));
+  A->dK = calloc(R * N, sizeof(double));
+  A->J = malloc(nu * nu * sizeof(double));
+  A->Ju = malloc(nu * sizeof(double));
+  A->y = malloc(nu * sizeof(double));
+  A->gl = gsl_integration_glfixed_table_alloc(ASYM_GL);
+  if (!A->s || !A->th || !A->T || !A->K || !A->dK || !A->J || !A->Ju || !A->y || !A->gl ||
+      ic_lu_new(&A->lu, nu) != IC_OK) {
+    sys_free(A);
+    return IC_ENOMEM;
+  }
+  for (size_t i = 0; i < R; i++) {
+    A->th[i] = M_PI * (2.0 * (double)i + 1.0) / (2.0 * (double)R);
+    A->s[i] = cos(A->th[i]);
+    for (size_t j = 0; j < N; j++) A->T[i + j * R] = cos((double)(j + 1) * A->th[i]);
+  }
+  if (A->winkler)
+    for (size_t i = 0; i < R; i++)
+      for (size_t j = 0; j < N; j++)
+        A->K[i + j * R] = 2.0 * (double)(j + 1) * cos((double)(j + 1) * A->th[i]) / sin(A->th[i]);
+  return IC_OK;
+}
+
+/* G_j(s_i) and dG_j/dalpha (two-parameter model), product integration in ph. */
+static void kernel_assemble(asys *A, double alpha) {
+  size_t N = A->N, R = N + 1;
+  memset(A->K, 0, R * N * sizeof(double));
+  memset(A->dK, 0, R * N * sizeof(double));
+  double hmax = fmin(1.5 * M_PI / (double)R, 0.25), h0 = fmin(alpha / 4.0, hmax);
+  for (size_t i = 0; i < R; i++) {
+    double th = A->th[i], s = A->s[i];
+    double *Ki = A->K + i, *dKi = A->dK + i;
+    for (int side = -1; side <= 1; side += 2) { /* side -1: ph < th, sgn = -1 */
+      double Lside = side > 0 ? M_PI - th : th, t = 0.0, h = h0;
+      while (t < Lside) {
+        double t1 = fmin(t + h, Lside);
+        if (fabs(s - cos(th + side * t)) > 40.0 * alpha) break;
+        for (size_t q = 0; q < ASYM_GL; q++) {
+          double tq, wq;
+          gsl_integration_glfixed_point(t, t1, q, &tq, &wq, A->gl);
+          double ph = th + side * tq, d = fabs(s - cos(ph)), e = exp(-d / alpha);
+          double f = side * wq * sin(ph) * e, fd = f * d / (alpha * alpha);
+          double c2 = 2.0 * cos(ph), sm1 = 0.0, s0 = sin(ph);
+          for (size_t j = 0; j < N; j++) {
+            Ki[j * R] += f * s0;
+            dKi[j * R] += fd * s0;
+            double sn = c2 * s0 - sm1;
+            sm1 = s0, s0 = sn;
+          }
+        }
+        t = t1;
+        h = fmin(2.0 * h, hmax);
+      }
+    }
+  }
+  A->alpha_K = alpha;
+  A->have_K = 1;
+}
+
+static double tilt_of(const asys *A, const double *u) { return A->moment ? u[A->N + 1] : A->tilt_given; }
+
+/* F(u) and, if J != NULL, the Jacobian (column-major nu x nu).  1: recoverable (KINSOL
+ * backtracks), 0: done. */
+static int sys_eval(asys *A, const double *u, double *F, double *J) {
+  const ic_plan *p = A->p;
+  const ic_punch *pu = &p->punch;
+  size_t N = A->N, R = N + 1, nu = A->nu;
+  double rho = u[N - 1], xi = u[N], tilt = tilt_of(A, u);
+  if (!(rho > 0) || !isfinite(rho) || !isfinite(xi) || !isfinite(tilt)) return 1;
+  const ic_scaling *sc = &p->scaling;
+  double coef = A->kernel || A->winkler ? A->cscale * sc->Chat * pow(rho, sc->cpow) : 0.0;
+  double alpha = A->kernel ? sc->Ahat / rho : 0.0;
+  double dcoef = sc->cpow * coef / rho, dalpha = -alpha / rho;
+  if (coef != 0.0 && A->kernel && !(alpha > 0)) return 1;
+  if (coef != 0.0 && A->kernel && (!A->have_K || alpha != A->alpha_K)) kernel_assemble(A, alpha);
+  double Q = A->Q, aH = A->aH, h = 1e-6 * aH * rho;
+  if (J) memset(J, 0, nu * nu * sizeof(double));
+  for (size_t i = 0; i < R; i++) {
+    double x = aH * (xi + rho * A->s[i]);
+    double gp = ic_punch_slope(pu, x) - tilt;
+    double sum = 0.0, dsum = 0.0;
+    for (size_t j = 0; j < N; j++) {
+      double cj = j == 0 ? 2.0 / M_PI : u[j - 1];
+      double kij = coef != 0.0 ? A->K[i + j * R] : 0.0;
+      double aij = A->T[i + j * R] + coef * kij;
+      sum += cj * aij;
+      if (J) {
+        if (coef != 0.0) dsum += cj * (dcoef * kij + (A->kernel ? coef * dalpha * A->dK[i + j * R] : 0.0));
+        if (j >= 1) J[i + (j - 1) * nu] = aij;
+      }
+    }
+    F[i] = sum - Q * rho * gp;
+    if (J) {
+      double gpp = (ic_punch_slope(pu, x + h) - ic_punch_slope(pu, x - h)) / (2.0 * h);
+      J[i + (N - 1) * nu] = dsum - Q * gp - Q * rho * gpp * aH * A->s[i];
+      J[i + N * nu] = -Q * rho * gpp * aH;
+      if (A->moment) J[i + (N + 1) * nu] = Q * rho;
+    }
+  }
+  if (A->moment) {
+    double c1 = N > 1 ? u[0] : 0.0;
+    F[N + 1] = xi + rho * (M_PI / 4.0) * c1 - A->MP;
+    if (J) {
+      if (N > 1) J[N + 1] = rho * M_PI / 4.0;
+      J[N + 1 + (N - 1) * nu] = M_PI / 4.0 * c1;
+      J[N + 1 + N * nu] = 1.0;
+    }
+  }
+  for (size_t i = 0; i < nu; i++)
+    if (!isfinite(F[i])) return 1;
+  return 0;
+}
+
+static int cb_residual(N_Vector uu, N_Vector ff, void *data) {
+  return sys_eval(data, N_VGetArrayPointer(uu), N_VGetArrayPointer(ff), NULL);
+}
+
+static int jacobian_at(asys *A, const double *u) {
+  if (A->have_J && !memcmp(A->Ju, u, A->nu * sizeof(double))) return 0;
+  int st = sys_eval(A, u, A->y, A->J);
+  if (st) return st;
+  memcpy(A->Ju, u, A->nu * sizeof(double));
+  A->have_J = 1;
+  return 0;
+}
+
+static int cb_jtimes(N_Vector vv, N_Vector Jv, N_Vector uu, ic_sunbool *new_u, void *data) {
+  asys *A = data;
+  (void)new_u;
+  double *v = N_VGetArrayPointer(vv), *jv = N_VGetArrayPointer(Jv);
+  int st = jacobian_at(A, N_VGetArrayPointer(uu));
+  if (st) return st;
+  size_t nu = A->nu;
+  memset(jv, 0, nu * sizeof(double));
+  for (size_t j = 0; j < nu; j++) {
+    const double *col = A->J + j * nu;
+    for (size_t i = 0; i < nu; i++) jv[i] += col[i] * v[j];
+  }
+  return 0;
+}
+
+static int cb_psetup(N_Vector uu, N_Vector us, N_Vector ff, N_Vector fs, void *data) {
+  asys *A = data;
+  (void)us, (void)ff, (void)fs;
+  int st = jacobian_at(A, N_VGetArrayPointer(uu));
+  if (st) return st;
+  st = ic_lu_factor(A->lu, A->J, &A->rcond);
+  return st == IC_OK ? 0 : (st == IC_ESING ? 1 : -1);
+}
+
+static int cb_psolve(N_Vector uu, N_Vector us, N_Vector ff, N_Vector fs, N_Vector vv, void *data) {
+  asys *A = data;
+  (void)uu, (void)us, (void)ff, (void)fs;
+  double *v = N_VGetArrayPointer(vv);
+  if (ic_lu_solve_unrefined(A->lu, v, A->y)) return 1;
+  memcpy(v, A->y, A->nu * sizeof(double));
+  return 0;
+}
+
+#if SUNDIALS_VERSION_MAJOR < 7
+static void kinsol_quiet(int code, const char *module, const char *function, char *text, void *data) {
+  asys *A = data;
+  (void)code, (void)module;
+  snprintf(A->kinsol_msg, sizeof A->kinsol_msg, "%s: %s", function, text);
+}
+#else
+static void kinsol_quiet(int line, const char *func, const char *file, const char *msg, SUNErrCode code,
+                         void *data, SUNContext ctx) {
+  asys *A = data;
+  (void)line, (void)file, (void)code, (void)ctx;
+  snprintf(A->kinsol_msg, sizeof A->kinsol_msg, "%s: %s", func ? func : "?", msg ? msg : "");
+}
+#endif
+
+/* One KINSOL run from u (in place on success). */
+static int kinsol_run(asys *A, SUNContext ctx, double *uio, ic_nonlinear_stats *stats) {
+  size_t nu = A->nu;
+  int result = IC_ENOMEM;
+  void *kmem = NULL;
+  SUNLinearSolver LS = NULL;
+  N_Vector u = N_VNew_Serial((sunindextype)nu, ctx), scale = N_VNew_Serial((sunindextype)nu, ctx);
+  N_Vector fscale = N_VNew_Serial((sunindextype)nu, ctx), cons = N_VNew_Serial((sunindextype)nu, ctx);
+  if (!u || !scale || !fscale || !cons) goto done;
+  double *ud = N_VGetArrayPointer(u);
+  memcpy(ud, uio, nu * sizeof(double));
+  N_VConst(1.0, scale);
+  N_VConst(0.0, cons);
+  N_VGetArrayPointer(cons)[A->N - 1] = 2.0; /* rho > 0 */
+  /* rows scaled by the size of their terms at the start (the kernel's are large at large
+   * beta0, and their rounding sets the residual's floor) */
+  {
+    double *fs = N_VGetArrayPointer(fscale);
+    result = IC_ENOCONV;
+    A->have_J = 0;
+    if (jacobian_at(A, ud)) {
+      snprintf(A->msg, A->msglen, "the asymmetric system could not be evaluated at its start");
+      goto done;
+    }
+    for (size_t i = 0; i < nu; i++) {
+      double t = fabs(A->y[i]);
+      for (size_t j = 0; j < nu; j++) t += fabs(A->J[i + j * nu] * (j < A->N - 1 ? ud[j] : 1.0));
+      if (i <= A->N) t += 2.0 / M_PI * fabs(A->T[i]);
+      fs[i] = 1.0 / (t > 1e-300 ? t : 1.0);
+    }
+  }
+  kmem = KINCreate(ctx);
+  if (!kmem) goto done;
+#if SUNDIALS_VERSION_MAJOR < 7
+  KINSetErrHandlerFn(kmem, kinsol_quiet, A);
+#else
+  SUNContext_ClearErrHandlers(ctx);
+  SUNContext_PushErrHandler(ctx, kinsol_quiet, A);
+#endif
+  LS = SUNLinSol_SPGMR(u, SUN_PREC_RIGHT, 10, ctx);
+  if (!LS) goto done;
+  if (KINInit(kmem, cb_residual, u) != KIN_SUCCESS || KINSetUserData(kmem, A) != KIN_SUCCESS ||
+      KINSetLinearSolver(kmem, LS, NULL) != KIN_SUCCESS ||
+      KINSetPreconditioner(kmem, cb_psetup, cb_psolve) != KIN_SUCCESS ||
+      KINSetJacTimesVecFn(kmem, cb_jtimes) != KIN_SUCCESS || KINSetConstraints(kmem, cons) != KIN_SUCCESS ||
+      KINSetFuncNormTol(kmem, 1e-13) != KIN_SUCCESS || KINSetScaledStepTol(kmem, 1e-15) != KIN_SUCCESS ||
+      KINSetMaxSetupCalls(kmem, 1) != KIN_SUCCESS || KINSetEtaForm(kmem, KIN_ETACONSTANT) != KIN_SUCCESS ||
+      KINSetEtaConstValue(kmem, 1e-10) != KIN_SUCCESS || KINSetNumMaxIters(kmem, 100) != KIN_SUCCESS) {
+    snprintf(A->msg, A->msglen, "KINSOL could not be set up");
+    goto done;
+  }
+  int flag = KINSol(kmem, u, KIN_LINESEARCH, scale, fscale);
+  long nni = 0, nli = 0, npe = 0, nfe = 0;
+  double fnorm = NAN;
+  KINGetNumNonlinSolvIters(kmem, &nni);
+  KINGetNumLinIters(kmem, &nli);
+  KINGetNumPrecEvals(kmem, &npe);
+  KINGetNumFuncEvals(kmem, &nfe);
+  KINGetFuncNorm(kmem, &fnorm);
+  stats->nni += nni, stats->nli += nli, stats->npe += npe, stats->nfe += nfe;
+  stats->fnorm = fnorm, stats->flag = flag;
+  int ok = flag == KIN_SUCCESS || flag == KIN_INITIAL_GUESS_OK ||
+           ((flag == KIN_STEP_LT_STPTOL || flag == KIN_LINESEARCH_NONCONV) && fnorm < 1e-11);
+  if (!ok) {
+    snprintf(A->msg, A->msglen, "Newton-Krylov failed on the asymmetric contact (KINSOL flag %d%s%s)", flag,
+             A->kinsol_msg[0] ? ": " : "", A->kinsol_msg);
+    goto done;
+  }
+  memcpy(uio, ud, nu * sizeof(double));
+  result = IC_OK;
+done:
+  if (kmem) KINFree(&kmem);
+  if (LS) SUNLinSolFree(LS);
+  if (u) N_VDestroy(u);
+  if (scale) N_VDestroy(scale);
+  if (fscale) N_VDestroy(fscale);
+  if (cons) N_VDestroy(cons);
+  return result;
+}
+
+/* Solve at the system's N from u; on failure, continuation in the layer's coefficient
+ * (from the plane boundary, where the start is close). */
+static int level_solve(asys *A, SUNContext ctx, double *u, ic_nonlinear_stats *stats) {
+  double *u0 = malloc(A->nu * sizeof(double));
+  if (!u0) return IC_ENOMEM;
+  memcpy(u0, u, A->nu * sizeof(double));
+  int st = kinsol_run(A, ctx, u, stats);
+  if (st == IC_ENOCONV && (A->kernel || A->winkler)) {
+    char first[512];
+    snprintf(first, sizeof first, "%s", A->msg);
+    memcpy(u, u0, A->nu * sizeof(double));
+    double t = 0.0, step = 0.125;
+    int halvings = 0;
+    st = IC_OK;
+    while (st == IC_OK || halvings < 12) {
+      A->cscale = t;
+      memcpy(u0, u, A->nu * sizeof(double));
+      st = kinsol_run(A, ctx, u, stats);
+      stats->continuation_steps++;
+      if (st == IC_OK) {
+        if (t == 1.0) break;
+        t = fmin(1.0, t + step);
+        step *= 1.5;
+      } else if (st == IC_ENOCONV && t > 0.0 && halvings < 12) {
+        memcpy(u, u0, A->nu * sizeof(double));
+        step *= 0.5;
+        t -= step;
+        halvings++;
+      } else
+        break;
+    }
+    A->cscale = 1.0;
+    if (st) {
+      char second[512];
+      snprintf(second, sizeof second, "%s", A->msg);
+      snprintf(A->msg, A->msglen, "%.400s; continuation in the layer's stiffness also failed (%.300s)", first,
+               second);
+    }
+  }
+  free(u0);
+  return st;
+}
+
+/* ---------------------------------------------------------------- levels and estimate */
+
+typedef struct {
+  size_t N;
+  double rho, xi, tilt, lam, pmax, s_max, rcond;
+  double *c; /* c_0 .. c_{N-1} */
+} asym_level;
+
+/* Where g'(x) = tilt (the tilted punch's lowest point; bisection on the monotone slope):
+ * the centre of the contact on a plane boundary for a symmetric shape. */
+static double lowest_point(const ic_punch *pu, double tilt, double scale) {
+  double lo = -scale, hi = scale;
+  for (int k = 0; k < 60 && ic_punch_slope(pu, lo) - tilt > 0; k++) lo *= 2.0;
+  for (int k = 0; k < 60 && ic_punch_slope(pu, hi) - tilt < 0; k++) hi *= 2.0;
+  for (int k = 0; k < 200; k++) {
+    double m = 0.5 * (lo + hi);
+    if (ic_punch_slope(pu, m) - tilt < 0) lo = m;
+    else hi = m;
+  }
+  return 0.5 * (lo + hi);
+}
+
+static size_t grow(size_t n) { return (3 * n + 1) / 2; }
+
+/* Resolution the plain Chebyshev basis needs for the layer (edge layer about beta0^(-1/2)
+ * wide in the angle; the kernel's scale alpha0; Winkler: kappa^(1/2)), at the widest and
+ * narrowest contact the solve may reach. */
+static double n_needed(const ic_plan *p) {
+  const ic_disc_regime *g = &p->regime;
+  if (p->model == IC_MODEL_TWO_PARAMETER)
+    return 3.0 * fmax(M_PI * sqrt(fmax(g->beta_hi, 0.0)), g->alpha_lo > 0 ? 2.0 / g->alpha_lo : INFINITY);
+  if (p->model == IC_MODEL_WINKLER) return 3.0 * M_PI / sqrt(p->scaling.Chat / 1.3);
+  return 0.0;
+}
+
+static double rel(double a, double b, double scale) { return fabs(a - b) / fmax(fabs(scale), 1e-300); }
+
+int ic_asym_solve(ic_result *r) {
+  const ic_plan *p = r->plan;
+  r->stages |= IC_STAGE_DISCRETISATION | IC_STAGE_NEWTON;
+  r->scheme = &ic_disc_asymmetric;
+  r->asym = 1;
+  size_t cap = p->n_max < ASYM_N_CAP ? p->n_max : ASYM_N_CAP;
+  if (p->n_fixed && (p->n_fixed < ASYM_N_MIN || p->n_fixed > ASYM_N_CAP)) {
+    snprintf(r->msg, sizeof r->msg, "solver.n = %zu is out of range for the asymmetric contact (expected %d..%d)",
+             p->n_fixed, ASYM_N_MIN, ASYM_N_CAP);
+    return IC_EINVAL;
+  }
+  double need = n_needed(p);
+  if (!p->n_fixed && need > (double)cap) {
+    if (p->model == IC_MODEL_TWO_PARAMETER)
+      snprintf(r->msg, sizeof r->msg,
+               "the asymmetric contact's plain Chebyshev basis cannot resolve this layer (alpha0 = %.3g, "
+               "beta0 = %.3g: about n = %.0f needed, solver.n_max allows %zu)",
+               p->regime.alpha0, p->regime.beta0, need, cap);
+    else
+      snprintf(r->msg, sizeof r->msg,
+               "the asymmetric contact's plain Chebyshev basis cannot resolve this Winkler layer (kappa = %.3g: "
+               "about n = %.0f needed, solver.n_max allows %zu)",
+               p->scaling.Chat, need, cap);
+    return IC_ETOL;
+  }
+  /* the levels: a fixed n with its partner 2n/3 (for the estimate), or the ladder */
+  size_t seq[32], nseq = 0;
+  if (p->n_fixed) {
+    size_t nc = 2 * p->n_fixed / 3;
+    if (nc >= ASYM_N_MIN) seq[nseq++] = nc;
+    seq[nseq++] = p->n_fixed;
+  } else {
+    size_t n0 = ASYM_N_FIRST;
+    if (need > 0) while (grow(n0) <= need / 3.0 && grow(n0) <= cap) n0 = grow(n0);
+    for (size_t n = n0; n <= cap && nseq < 32; n = grow(n)) seq[nseq++] = n;
+  }
+  SUNContext ctx = NULL;
+  if (SUNContext_Create(IC_SUN_COMM_NULL, &ctx) != 0) return IC_ENOMEM;
+  asym_level lv[32];
+  memset(lv, 0, sizeof lv);
+  size_t nl = 0;
+  int st = IC_OK, met = 0;
+  double d_prev = INFINITY;
+  /* the start: the centred width, the contact centred on the tilted punch's lowest point */
+  double rho0 = r->hint.rho > 0 ? r->hint.rho : 1.0;
+  double tilt0 = p->tilt, c0;
+  if (p->moment_given) {
+    c0 = p->M / p->P;
+    tilt0 = ic_punch_slope(&p->punch, c0);
+  } else
+    c0 = lowest_point(&p->punch, p->tilt, p->a_H);
+  r->have_nonlinear = 1;
+  for (size_t k = 0; k < nseq; k++) {
+    size_t N = seq[k];
+    asys A;
+    if ((st = sys_init(&A, p, N, r->msg, sizeof r->msg))) break;
+    double *u = calloc(A.nu, sizeof(double));
+    if (!u) {
+      sys_free(&A);
+      st = IC_ENOMEM;
+      break;
+    }
+    if (nl) {
+      const asym_level *b = &lv[nl - 1];
+      for (size_t j = 1; j < N && j < b->N; j++) u[j - 1] = b->c[j];
+      u[N - 1] = b->rho, u[N] = b->xi;
+      if (A.moment) u[N + 1] = b->tilt;
+    } else {
+      u[N - 1] = rho0, u[N] = c0 / p->a_H;
+      if (A.moment) u[N + 1] = tilt0;
+    }
+    st = level_solve(&A, ctx, u, &r->nl);
+    if (st) {
+      free(u);
+      sys_free(&A);
+      break;
+    }
+    asym_level *L = &lv[nl++];
+    L->N = N;
+    L->c = malloc(N * sizeof(double));
+    if (!L->c) {
+      free(u);
+      sys_free(&A);
+      st = IC_ENOMEM;
+      break;
+    }
+    L->c[0] = 2.0 / M_PI;
+    for (size_t j = 1; j < N; j++) L->c[j] = u[j - 1];
+    L->rho = u[N - 1], L->xi = u[N], L->tilt = tilt_of(&A, u);
+    L->lam = ic_punch_is_cylinder(&p->punch) ? L->rho * L->rho : ic_punch_lam(&p->punch, L->rho);
+    L->rcond = A.rcond;
+    ic_level tmp = {.d = {.type = &ic_disc_asymmetric, .n = N, .m = N}, .x = L->c};
+    L->pmax = ic_level_pressure_max(&tmp, &L->s_max);
+    free(u);
+    sys_free(&A);
+    if (nl >= 2) {
+      const asym_level *b = &lv[nl - 2];
+      r->est_a0 = rel(L->rho, b->rho, L->rho);
+      r->est_lam = rel(L->lam, b->lam, L->lam);
+      r->est_pmax = rel(L->pmax / L->rho, b->pmax / b->rho, L->pmax / L->rho);
+      r->est_centre = rel(L->xi, b->xi, L->rho);
+      /* the tilt relative to itself, or to the slope scale of the contact, 1/Q ((1-nu) P/(mu a_H):
+       * a_H/R for the cylinder), where it is near 0 */
+      double Q = p->mu * p->a_H / ((1.0 - p->nu) * p->P);
+      r->est_tilt = p->moment_given ? rel(L->tilt, b->tilt, fmax(fabs(L->tilt), 1.0 / Q)) : 0.0;
+      r->have_estimate = 1;
+      double d = fmax(fmax(r->est_a0, r->est_lam), fmax(r->est_centre, r->est_tilt));
+      if (ic_punch_pressure_bounded(&p->punch)) d = fmax(d, r->est_pmax);
+      r->n_prev = b->N;
+      if (!p->n_fixed && d <= p->tol && d <= d_prev) {
+        met = 1;
+        break;
+      }
+      d_prev = d;
+    }
+  }
+  SUNContext_Free(&ctx);
+  if (!st && nl) {
+    asym_level *L = &lv[nl - 1];
+    r->n = L->N;
+    r->rho = L->rho;
+    r->lam = L->lam;
+    r->pstar_max = L->pmax;
+    r->s_max = L->s_max;
+    r->rcond = L->rcond;
+    r->centre = L->xi * p->a_H;
+    r->tilt = L->tilt;
+    double int_s = (M_PI / 4.0) * (L->N > 1 ? L->c[1] : 0.0);
+    r->moment = p->P * (r->centre + L->rho * p->a_H * int_s);
+    /* the level the pressure, the checks and the record read */
+    ic_level *R = &r->level;
+    memset(R, 0, sizeof *R);
+    R->d = (ic_disc){.type = &ic_disc_asymmetric, .n = L->N, .m = L->N};
+    R->m = L->N;
+    R->x = L->c;
+    R->rcond = L->rcond;
+    L->c = NULL;
+    ic_punch view = {.type = &view_type, .data = &p->punch};
+    view.param[0] = L->rho * p->a_H, view.param[1] = r->centre, view.param[2] = r->tilt;
+    view.param[3] = p->mu * L->rho * p->a_H / ((1.0 - p->nu) * p->P) / r->lam;
+    R->d.punch = view;
+    r->have_level = 1;
+    if (!p->n_fixed && !met) {
+      snprintf(r->msg, sizeof r->msg,
+               "the asymmetric contact did not meet solver.tol = %.3g within n = %zu (estimate %.3g)", p->tol, r->n,
+               fmax(fmax(r->est_a0, r->est_lam), fmax(r->est_centre, r->est_tilt)));
+      st = IC_ETOL;
+    }
+  } else if (!st)
+    st = IC_ENOCONV;
+  for (size_t k = 0; k < nl; k++) free(lv[k].c);
+  return st;
+}
