@@ -72,7 +72,8 @@ TEST_LIBS = libimpcontact.la $(SUNDIALS_LIBS) $(UMFPACK_LIBS) $(GSL_LIBS) -lm
 check_PROGRAMS = tests/test_microgeometry tests/test_winkler tests/test_schemes tests/test_full \
 	tests/test_checks tests/test_stress \
 	tests/test_threads tests/test_honesty tests/test_messages tests/test_batch tests/test_record \
-	tests/test_punch tests/test_plan tests/test_roundtrip tests/test_punch_profiles tests/test_mapped
+	tests/test_punch tests/test_plan tests/test_roundtrip tests/test_punch_profiles tests/test_mapped \
+	tests/test_asymmetric
 tests_test_mapped_SOURCES = tests/test_mapped.c tests/tap.h
 tests_test_mapped_CFLAGS = $(AM_CFLAGS) -pthread
 tests_test_mapped_LDFLAGS = -static -pthread
@@ -92,6 +93,9 @@ tests_test_schemes_LDADD = $(TEST_LIBS)
 tests_test_stress_SOURCES = tests/test_stress.c tests/tap.h
 tests_test_stress_LDFLAGS = -static
 tests_test_stress_LDADD = $(TEST_LIBS)
+tests_test_asymmetric_SOURCES = tests/test_asymmetric.c tests/tap.h
+tests_test_asymmetric_LDFLAGS = -static
+tests_test_asymmetric_LDADD = $(TEST_LIBS)
 tests_test_punch_profiles_SOURCES = tests/test_punch_profiles.c tests/tap.h
 tests_test_punch_profiles_LDFLAGS = -static
 tests_test_punch_profiles_LDADD = $(TEST_LIBS)

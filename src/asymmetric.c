@@ -36,11 +36,12 @@
  * the right-hand side's, with g'' by a central difference of the punch's slope.
  *
  * Adaptivity: levels N = 8, 12, 18, 27, ... (growth 3/2), each started from the one below.
- * The estimate of a level is the difference to the level below it (relative: a and lam to
- * themselves, the centre to a, the tilt to itself, p_max/a to itself); it is accepted only
- * when that difference does not exceed the previous level's (the sequence is converging), and
- * at convergence order p the difference overestimates the finer level's error by the factor
- * 1.5^p - 1 (>= 1 for p >= 1.71, which every test shows: tests/test_asymmetric.c).
+ * The estimate of a level is its difference to the level below (relative: a and lam to
+ * themselves, the centre to a, the tilt to itself or the contact's slope scale, p_max/a to
+ * itself), checked against the level before: where the differences fall at an observed order
+ * p, the finer level's error is d/(r^p - 1), and the estimate is d max(1, 2/(r^p - 1)); where
+ * they do not fall (oscillating convergence), 2 d.  Measured: 4x the true error for the
+ * cylinder (order 4), about 2x for the Winkler layer (order about 2): tests/test_asymmetric.c.
  * What a plain Chebyshev basis cannot resolve within solver.n_max (stiff layers: an edge
  * layer about beta0^(-1/2) wide in the angle, a kernel scale alpha0) is refused.
  */
@@ -577,7 +578,10 @@ int ic_asym_solve(ic_result *r) {
     L->c[0] = 2.0 / M_PI;
     for (size_t j = 1; j < N; j++) L->c[j] = u[j - 1];
     L->rho = u[N - 1], L->xi = u[N], L->tilt = tilt_of(&A, u);
-    L->lam = ic_punch_is_cylinder(&p->punch) ? L->rho * L->rho : ic_punch_lam(&p->punch, L->rho);
+    /* lam = P_plane(a)/P, the centred plane-boundary load of the half-width a over P; NAN where
+     * there is none (a tilted flat in contact over less than its flat's width) */
+    L->lam = ic_punch_is_cylinder(&p->punch) ? L->rho * L->rho
+             : ic_punch_rho_ok(&p->punch, L->rho) ? ic_punch_lam(&p->punch, L->rho) : NAN;
     L->rcond = A.rcond;
     ic_level tmp = {.d = {.type = &ic_disc_asymmetric, .n = N, .m = N}, .x = L->c};
     L->pmax = ic_level_pressure_max(&tmp, &L->s_max);
@@ -585,19 +589,31 @@ int ic_asym_solve(ic_result *r) {
     sys_free(&A);
     if (nl >= 2) {
       const asym_level *b = &lv[nl - 2];
-      r->est_a0 = rel(L->rho, b->rho, L->rho);
-      r->est_lam = rel(L->lam, b->lam, L->lam);
-      r->est_pmax = rel(L->pmax / L->rho, b->pmax / b->rho, L->pmax / L->rho);
-      r->est_centre = rel(L->xi, b->xi, L->rho);
       /* the tilt relative to itself, or to the slope scale of the contact, 1/Q ((1-nu) P/(mu a_H):
        * a_H/R for the cylinder), where it is near 0 */
       double Q = p->mu * p->a_H / ((1.0 - p->nu) * p->P);
-      r->est_tilt = p->moment_given ? rel(L->tilt, b->tilt, fmax(fabs(L->tilt), 1.0 / Q)) : 0.0;
+      double e[5] = {rel(L->rho, b->rho, L->rho), rel(L->lam, b->lam, L->lam),
+                     rel(L->pmax / L->rho, b->pmax / b->rho, L->pmax / L->rho), rel(L->xi, b->xi, L->rho),
+                     p->moment_given ? rel(L->tilt, b->tilt, fmax(fabs(L->tilt), 1.0 / Q)) : 0.0};
+      double d = fmax(fmax(e[0], e[1]), fmax(e[3], e[4]));
+      if (ic_punch_pressure_bounded(&p->punch)) d = fmax(d, e[2]);
+      /* The difference to the level below, times a factor: where the last two differences fall
+       * at an observed order p, 2/(r^p - 1) (at least 1: the finer level's error is d/(r^p - 1)
+       * if the order holds, so the margin is 2); where they do not fall (the first pair, or
+       * oscillating convergence: the flat punch's log terms), 2. */
+      double r_n = (double)L->N / (double)b->N, factor = 2.0;
+      if (isfinite(d_prev) && d < d_prev && d > 0) {
+        double pobs = log(d_prev / d) / log(r_n);
+        factor = fmax(1.0, 2.0 / (pow(r_n, pobs) - 1.0));
+      }
+      r->est_a0 = factor * e[0];
+      r->est_lam = factor * e[1];
+      r->est_pmax = factor * e[2];
+      r->est_centre = factor * e[3];
+      r->est_tilt = factor * e[4];
       r->have_estimate = 1;
-      double d = fmax(fmax(r->est_a0, r->est_lam), fmax(r->est_centre, r->est_tilt));
-      if (ic_punch_pressure_bounded(&p->punch)) d = fmax(d, r->est_pmax);
       r->n_prev = b->N;
-      if (!p->n_fixed && d <= p->tol && d <= d_prev) {
+      if (!p->n_fixed && nl >= 3 && factor * d <= p->tol) {
         met = 1;
         break;
       }
@@ -609,7 +625,8 @@ int ic_asym_solve(ic_result *r) {
     asym_level *L = &lv[nl - 1];
     r->n = L->N;
     r->rho = L->rho;
-    r->lam = L->lam;
+    r->no_lam = !isfinite(L->lam);
+    r->lam = r->no_lam ? 1.0 : L->lam; /* the checks' lam f is the right-hand side either way */
     r->pstar_max = L->pmax;
     r->s_max = L->s_max;
     r->rcond = L->rcond;

@@ -28,8 +28,8 @@ static size_t collect(const ic_result *r, named *out) {
   PUT("alpha0", r->alpha0, p->model != IC_MODEL_WINKLER);
   PUT("beta0", r->beta0, p->model != IC_MODEL_WINKLER);
   PUT("kappa", r->kappa, p->model == IC_MODEL_WINKLER);
-  PUT("lam", r->lam, 1);
-  PUT("P_over_PH", 1.0 / r->lam, 1);
+  PUT("lam", r->lam, !r->no_lam);
+  PUT("P_over_PH", 1.0 / r->lam, !r->no_lam);
   PUT("a0_over_aH", r->rho, 1);
   PUT("pstar_max", r->pstar_max, 1);
   PUT("n", r->n, disc);

@@ -112,7 +112,7 @@ struct ic_result {
   double aH_load; /* Hertz half-width for the load P (= a_H in the full problem) */
   /* the asymmetric contact: on (centre - a0, centre + a0), the tilt (given or solved), the
    * moment about x = 0, and the estimates of the centre (relative to a0) and the tilt */
-  int asym;
+  int asym, no_lam; /* no_lam: lam (P_plane/P) undefined for this contact: not reported */
   double centre, tilt, moment, est_centre, est_tilt;
   size_t n, n_prev;
   int have_estimate;

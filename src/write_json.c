@@ -49,6 +49,14 @@ static void put_values(FILE *f, const ic_record *rec, const char *sep) {
     }
     fputs(", \"p_max\": ", f);
     num(f, ic_record_value(rec, "error_estimate.p_max"));
+    /* the asymmetric contact's centre and solved tilt */
+    for (size_t i = 0; i < rec->nvalues; i++) {
+      const ic_field *v = &rec->values[i];
+      if (v->present && (!strcmp(v->name, "error_estimate.centre") || !strcmp(v->name, "error_estimate.tilt"))) {
+        fprintf(f, ", \"%s\": ", v->name + strlen("error_estimate."));
+        num(f, v->value);
+      }
+    }
     fputs("}", f);
   } else
     fputs("null", f);

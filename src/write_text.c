@@ -34,6 +34,11 @@ static void put_answer(FILE *f, const ic_record *rec) {
     fprintf(f, "  half-width       a0 = %.10g m     (%s a_H = %.10g m)\n", V("a0"), plane_label(rec), V("a_H"));
     fprintf(f, "  a0/a_H           %.12f\n", V("a0_over_aH"));
     fprintf(f, "  peak pressure    p_max = %.10g Pa (%s %.10g Pa)\n", V("p_max"), plane_label(rec), V("p_H_max"));
+    if (!isnan(V("centre"))) { /* the asymmetric contact */
+      fprintf(f, "  contact          %.10g m .. %.10g m, centre %.10g m\n", V("contact_left"),
+              V("contact_right"), V("centre"));
+      fprintf(f, "  tilt, moment     tilt = %.10g rad, M = %.10g N (about x = 0)\n", V("tilt"), V("M"));
+    }
   } else if (rec->physical) {
     fprintf(f, "  half-width       a0 = %.10g m (prescribed)\n", V("a0"));
     fprintf(f, "  load             P = %.10g N/m   (%s P_H = %.10g N/m)\n", V("P"), plane_label(rec), V("P_H"));
@@ -48,12 +53,22 @@ static void put_answer(FILE *f, const ic_record *rec) {
   }
 }
 
+static int rec_present(const ic_record *rec, const char *name) {
+  for (size_t i = 0; i < rec->nvalues; i++)
+    if (!strcmp(rec->values[i].name, name)) return rec->values[i].present;
+  return 0;
+}
+
 /* How the answer was found: its error estimate, the iterations, the time. */
 static void put_solve(FILE *f, const ic_record *rec) {
   if (rec->have_estimate && rec->have_level) {
     fprintf(f, "  error estimate   %.2g (lam)", V("error_estimate.lam"));
     if (rec->full) fprintf(f, ", %.2g (a0)", V("error_estimate.a0"));
-    fprintf(f, ", %.2g (p_max), relative; tolerance %g\n", V("error_estimate.p_max"), rec->tol);
+    fprintf(f, ", %.2g (p_max)", V("error_estimate.p_max"));
+    if (!isnan(V("error_estimate.centre"))) fprintf(f, ", %.2g (centre)", V("error_estimate.centre"));
+    if (!isnan(V("error_estimate.tilt")) && rec_present(rec, "error_estimate.tilt"))
+      fprintf(f, ", %.2g (tilt)", V("error_estimate.tilt"));
+    fprintf(f, ", relative; tolerance %g\n", rec->tol);
   } else if (!rec->have_level)
     fprintf(f, "  exact            closed-form Hertz solution\n");
   if (rec->kinsol)

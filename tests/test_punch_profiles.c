@@ -280,7 +280,7 @@ int main(void) {
     struct {
       const char *key, *value, *extra_key, *extra_value, *word;
     } bad[] = {
-        {"punch.tilt", "0.001", NULL, NULL, "punch.tilt"},
+        {"punch.tilt", "0.001", "load.M", "1", "punch.tilt"},
         {"punch.profile", "power", "punch.exponent", "0.5", "punch.exponent"},
         {"punch.profile", "flat", "punch.flat_halfwidth", "1e-3", "load.a0"},
     };

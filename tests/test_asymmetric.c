@@ -1,0 +1,324 @@
+/* tests/test_asymmetric.c — the asymmetric contact (src/asymmetric.c): a tilted punch, or a
+ * moment (load.M, load.eccentricity) with the tilt unknown.
+ *
+ *  - The layer's kernel is a convolution, so a tilted (or eccentrically loaded) cylinder on the
+ *    micro-undulated boundary is the centred solution shifted by c = R tilt: both ends, the
+ *    width, p_max and the pressure, for the two-parameter and the Winkler model, to the
+ *    estimates (the centred solve by the symmetric schemes: an independent method).
+ *  - Plane boundary: the tilted cylinder is Hertz shifted by R tilt, M = P c (closed form).
+ *  - load.M and punch.tilt agree: the M of a tilted solve, given back, gives the same tilt,
+ *    ends and pressure (a tilted flat punch with rounded corners on the layer: not a shift).
+ *  - The tilted flat punch on the plane boundary against Muskhelishvili's formulas for
+ *    incomplete contact on (A, B), evaluated by GSL quadrature: the two end conditions, the
+ *    load and the pressure.
+ *  - The estimate is honest (not below the true error) on the ladder, and the observed order.
+ *  - Refusals name their keys. */
+#include "config.h"
+
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include <gsl/gsl_errno.h>
+#include <gsl/gsl_integration.h>
+
+#include "impcontact.h"
+#include "tap.h"
+
+static const double E = 210e9, NU = 0.3, R = 0.01;
+
+static int run(const char **sets, ic_result **r) {
+  ic_scene *sc;
+  ic_scene_new(&sc);
+  int st = ic_scene_load_default(sc);
+  for (size_t i = 0; st == IC_OK && sets[i]; i += 2) st = ic_scene_set(sc, sets[i], sets[i + 1]);
+  if (st == IC_OK) st = ic_solve(sc, r);
+  else *r = NULL;
+  ic_scene_free(sc);
+  return st;
+}
+
+static double get(const ic_result *r, const char *name) {
+  double v = NAN;
+  if (r) ic_result_get(r, name, &v);
+  return v;
+}
+
+/* max over s in (-1, 1) of |p*_a(s) - p*_b(s)| / max p*_b */
+static double pressure_diff(const ic_result *a, const ic_result *b) {
+  double worst = 0.0, pm = get(b, "pstar_max");
+  for (double s = -0.995; s < 1.0; s += 0.01) {
+    double pa, pb;
+    ic_result_pressure(a, s, &pa);
+    ic_result_pressure(b, s, &pb);
+    worst = fmax(worst, fabs(pa - pb) / pm);
+  }
+  return worst;
+}
+
+/* The shift: a tilted (or eccentric) cylinder against the centred one. */
+static void shift_case(const char *what, const char **base, const char *key, const char *value, double c_want,
+                       const char *tol, double p_tol) {
+  const char *sets[24];
+  size_t k = 0;
+  for (; base[k]; k++) sets[k] = base[k];
+  sets[k] = NULL;
+  ic_result *rc, *rt;
+  int sc = run(sets, &rc);
+  sets[k] = key, sets[k + 1] = value, sets[k + 2] = "solver.tol", sets[k + 3] = tol, sets[k + 4] = NULL;
+  int st = run(sets, &rt);
+  tap_ok(sc == IC_OK && st == IC_OK, "%s: centred and %s = %s solve (%s; %s)", what, key, value,
+         ic_result_message(rc), ic_result_message(rt));
+  if (sc || st) {
+    ic_result_free(rc), ic_result_free(rt);
+    return;
+  }
+  double a = get(rc, "a0"), at = get(rt, "a0"), ct = get(rt, "centre");
+  double ea = get(rt, "error_estimate.a0") + get(rc, "error_estimate.a0");
+  double ec = get(rt, "error_estimate.centre");
+  double ep = get(rt, "error_estimate.p_max") + get(rc, "error_estimate.p_max");
+  double da = fabs(at - a) / a, dc = fabs(ct - c_want) / a;
+  double dl = fabs(get(rt, "contact_left") - (c_want - a)) / a, dr = fabs(get(rt, "contact_right") - (c_want + a)) / a;
+  double dp = fabs(get(rt, "p_max") - get(rc, "p_max")) / get(rc, "p_max");
+  double dP = fabs(get(rt, "M") - get(rt, "P") * c_want) / (get(rt, "P") * a);
+  tap_ok(da <= ea && dl <= ea + ec && dr <= ea + ec, "%s: ends and width shifted by c: |da|/a = %.2g, left %.2g, right %.2g (estimate %.2g)", what,
+         da, dl, dr, ea + ec);
+  tap_ok(dc <= fmax(ec, 1e-14), "%s: centre = %.10g m against %.10g m: %.2g of a0 (estimate %.2g)", what, ct, c_want, dc, ec);
+  tap_ok(dp <= ep, "%s: p_max the centred one's: %.2g (estimate %.2g)", what, dp, ep);
+  tap_ok(dP <= 1e-12 + ea, "%s: M = P c: %.2g of P a0", what, dP);
+  double pd = pressure_diff(rt, rc);
+  tap_ok(pd <= p_tol, "%s: p*(s) the centred one's (same s): max %.2g of p*_max (n = %zu vs the centred %s)", what,
+         pd, (size_t)get(rt, "n"), ic_result_method(rc));
+  ic_result_free(rc), ic_result_free(rt);
+}
+
+/* Muskhelishvili, plane boundary, incomplete contact on (A, B) = (c - a, c + a): with
+ * t = c + a cos(ph), x = c + a cos(th),
+ *   int_0^pi (g'(t) - tilt) dph = 0,  P = (Es/2) int_0^pi t (g'(t) - tilt) dph,
+ *   p(x) = (Es/(2 pi)) sin(th) PV int_0^pi g'(t)/(cos ph - cos th) dph. */
+typedef struct {
+  double b, Rc, c, a, tilt, th;
+  int which;
+} mk_ctx;
+
+static double flat_slope(double x, double b, double Rc) {
+  return fabs(x) <= b ? 0.0 : (x > 0 ? x - b : x + b) / Rc;
+}
+
+static double mk_f(double ph, void *data) {
+  const mk_ctx *m = data;
+  double t = m->c + m->a * cos(ph), g = flat_slope(t, m->b, m->Rc) - m->tilt;
+  if (m->which == 0) return g;
+  if (m->which == 1) return t * g;
+  /* PV part: g'(t)/(cos ph - cos th) = f(ph)/(ph - th) with f smooth */
+  double d = cos(ph) - cos(m->th);
+  double q = fabs(ph - m->th) < 1e-7 ? -1.0 / sin(m->th) : (ph - m->th) / d;
+  return (g + m->tilt) * q;
+}
+
+static double pressure_vs_mk(const ic_result *r, mk_ctx *m, gsl_integration_workspace *ws, double P) {
+  double Es = E / (1 - NU * NU), worst = 0.0, pmax = get(r, "p_max");
+  gsl_function F = {mk_f, m};
+  m->which = 2;
+  for (double s = -0.9; s <= 0.91; s += 0.1) {
+    m->th = acos(s);
+    double pv, err, ps;
+    gsl_integration_qawc(&F, 0, M_PI, m->th, 1e-12, 1e-10, 1000, ws, &pv, &err);
+    double p_mk = Es / (2 * M_PI) * sin(m->th) * pv;
+    ic_result_pressure(r, s, &ps);
+    worst = fmax(worst, fabs(ps * P / m->a - p_mk) / pmax);
+  }
+  return worst;
+}
+
+static void muskhelishvili_case(void) {
+  double b = 2e-4, Rc = 0.01, tilt = 0.002, P = 1e5;
+  const char *sets[] = {"surface.profile", "none", "punch.profile", "flat", "punch.flat_halfwidth", "2e-4",
+                        "punch.R", "0.01", "punch.tilt", "0.002", "solver.n", "210", NULL};
+  ic_result *r;
+  int st = run(sets, &r);
+  tap_ok(st == IC_OK, "tilted flat punch, plane boundary: solves (%s)", ic_result_message(r));
+  if (st) {
+    ic_result_free(r);
+    return;
+  }
+  double Es = E / (1 - NU * NU);
+  mk_ctx m = {b, Rc, get(r, "centre"), get(r, "a0"), tilt, 0, 0};
+  gsl_integration_workspace *ws = gsl_integration_workspace_alloc(1000);
+  gsl_function F = {mk_f, &m};
+  double v0, v1, err, scale;
+  m.which = 0;
+  gsl_integration_qag(&F, 0, M_PI, 1e-14, 1e-12, 1000, GSL_INTEG_GAUSS61, ws, &v0, &err);
+  scale = m.a / Rc;
+  m.which = 1;
+  gsl_integration_qag(&F, 0, M_PI, 1e-14, 1e-12, 1000, GSL_INTEG_GAUSS61, ws, &v1, &err);
+  double Pm = 0.5 * Es * v1;
+  double ea = get(r, "error_estimate.a0"), ec = get(r, "error_estimate.centre");
+  tap_ok(fabs(v0) / scale <= ea + ec, "tilted flat: Muskhelishvili's end condition int (g' - tilt) = 0: %.2g of a0/R (estimate %.2g)",
+         fabs(v0) / scale, ea + ec);
+  tap_ok(fabs(Pm - P) / P <= 2 * (ea + ec), "tilted flat: load from Muskhelishvili's condition %.10g N/m against P: %.2g (estimate %.2g)",
+         Pm, fabs(Pm - P) / P, 2 * (ea + ec));
+  /* the pressure at interior points, at n = 62 and the solve's n = 210: it converges to
+   * Muskhelishvili's (algebraically: the curvature jumps at x = +-b, log terms) */
+  double worst = pressure_vs_mk(r, &m, ws, P);
+  ic_result *r62;
+  const char *s62[] = {"surface.profile", "none", "punch.profile", "flat", "punch.flat_halfwidth", "2e-4",
+                       "punch.R", "0.01", "punch.tilt", "0.002", "solver.n", "62", NULL};
+  double w62 = INFINITY;
+  if (run(s62, &r62) == IC_OK) {
+    mk_ctx m62 = {b, Rc, get(r62, "centre"), get(r62, "a0"), tilt, 0, 2};
+    w62 = pressure_vs_mk(r62, &m62, ws, P);
+  }
+  ic_result_free(r62);
+  tap_ok(worst <= 1e-3 && worst * pow(210.0 / 62.0, 1.5) <= w62,
+         "tilted flat: pressure against Muskhelishvili's at s = -0.9..0.9: max %.2g of p_max at n = 62, %.2g at "
+         "n = 210 (order %.2f)",
+         w62, worst, log(w62 / worst) / log(210.0 / 62.0));
+  /* asymmetric indeed: the contact leans to the side of the tilt */
+  tap_ok(get(r, "centre") > 0 && get(r, "contact_right") > b && get(r, "contact_left") > -b,
+         "tilted flat: contact %.4g .. %.4g m leans towards +x (flat |x| <= %g)", get(r, "contact_left"),
+         get(r, "contact_right"), b);
+  gsl_integration_workspace_free(ws);
+  ic_result_free(r);
+}
+
+/* load.M given back from a tilted solve. */
+static void moment_tilt_case(void) {
+  const char *sets[] = {"punch.profile", "flat", "punch.flat_halfwidth", "5e-5", "punch.R", "0.01",
+                        "punch.tilt", "0.003", "solver.tol", "1e-4", NULL, NULL, NULL, NULL};
+  ic_result *rt, *rm;
+  int st = run(sets, &rt);
+  tap_ok(st == IC_OK, "tilted flat punch on the layer: solves (%s)", ic_result_message(rt));
+  if (st) {
+    ic_result_free(rt);
+    return;
+  }
+  char Mtext[64];
+  snprintf(Mtext, sizeof Mtext, "%.17g", get(rt, "M"));
+  const char *sets2[] = {"punch.profile", "flat", "punch.flat_halfwidth", "5e-5", "punch.R", "0.01",
+                         "load.M", Mtext, "solver.tol", "1e-4", NULL};
+  st = run(sets2, &rm);
+  tap_ok(st == IC_OK, "the same flat punch with load.M = %s: solves (%s)", Mtext, ic_result_message(rm));
+  if (!st) {
+    double e = get(rt, "error_estimate.a0") + get(rm, "error_estimate.a0") + get(rt, "error_estimate.centre") +
+               get(rm, "error_estimate.centre");
+    double dtilt = fabs(get(rm, "tilt") - 0.003) / 0.003;
+    double et = get(rm, "error_estimate.tilt");
+    double a = get(rt, "a0");
+    double dl = fabs(get(rm, "contact_left") - get(rt, "contact_left")) / a;
+    double dr = fabs(get(rm, "contact_right") - get(rt, "contact_right")) / a;
+    tap_ok(dtilt <= fmax(et, 1e-12) + e, "load.M gives the tilt back: %.12g rad, %.2g relative (estimate %.2g)", get(rm, "tilt"), dtilt,
+           et + e);
+    tap_ok(dl <= e && dr <= e, "load.M gives the ends back: %.2g, %.2g of a0 (estimate %.2g)", dl, dr, e);
+    double pd = pressure_diff(rm, rt);
+    tap_ok(pd <= 1e-6, "load.M gives the pressure back: %.2g of p*_max", pd);
+    tap_ok(fabs(get(rt, "centre")) > 1e-2 * a, "not a shift of the centred flat: centre %.4g m, a0 %.4g m", get(rt, "centre"), a);
+  }
+  ic_result_free(rt), ic_result_free(rm);
+}
+
+/* The ladder's estimate against the true error (reference: the centred solution, shifted). */
+static void honesty_case(void) {
+  ic_result *rc;
+  const char *ref[] = {"solver.tol", "1e-11", NULL};
+  int st = run(ref, &rc);
+  tap_ok(st == IC_OK, "reference: the centred cylinder at tol 1e-11 (%s)", ic_result_message(rc));
+  if (st) {
+    ic_result_free(rc);
+    return;
+  }
+  size_t ns[] = {18, 27, 41, 62, 93, 140};
+  double err[6], a = get(rc, "a0");
+  int honest = 1;
+  char line[512] = "";
+  for (size_t i = 0; i < 6; i++) {
+    char n[16];
+    snprintf(n, sizeof n, "%zu", ns[i]);
+    const char *sets[] = {"punch.tilt", "0.001", "solver.n", n, NULL};
+    ic_result *r;
+    err[i] = NAN;
+    if (run(sets, &r) == IC_OK) {
+      err[i] = fabs(get(r, "a0") - a) / a;
+      double est = get(r, "error_estimate.a0");
+      if (!(est >= err[i])) honest = 0;
+      size_t l = strlen(line);
+      snprintf(line + l, sizeof line - l, " n=%zu err %.2g est %.2g;", ns[i], err[i], est);
+    } else
+      honest = 0;
+    ic_result_free(r);
+  }
+  tap_ok(honest, "tilted cylinder on the layer: estimate >= true error of a0 at every n:%s", line);
+  double order = log(err[2] / err[5]) / log(140.0 / 41.0);
+  tap_ok(order > 3.0, "observed order of a0 over n = 41..140: %.2f (expected about 4: the (1-s) log(1-s) edge terms)", order);
+  ic_result_free(rc);
+}
+
+int main(void) {
+  gsl_set_error_handler_off();
+  /* the shift, two-parameter model (the default scene: steel on sine undulations) */
+  {
+    const char *base[] = {"solver.tol", "1e-11", NULL};
+    shift_case("two-parameter, tilt 0.002", base, "punch.tilt", "0.002", R * 0.002, "1e-7", 1e-6);
+    shift_case("two-parameter, tilt -0.004", base, "punch.tilt", "-0.004", R * -0.004, "1e-7", 1e-6);
+    shift_case("two-parameter, eccentricity 2e-5 m", base, "load.eccentricity", "2e-5", 2e-5, "1e-7", 1e-6);
+  }
+  /* Winkler (t = 0, k given) */
+  {
+    const char *base[] = {"layer.t", "0", "layer.k", "1e15", "solver.tol", "1e-10", NULL};
+    shift_case("Winkler, tilt 0.002", base, "punch.tilt", "0.002", R * 0.002, "1e-4", 1e-3);
+  }
+  /* plane boundary: Hertz shifted, closed form */
+  {
+    const char *sets[] = {"surface.profile", "none", "punch.tilt", "0.003", NULL};
+    ic_result *r;
+    int st = run(sets, &r);
+    double P = 1e5, Es = E / (1 - NU * NU), aH = sqrt(4 * P * R / (M_PI * Es)), c = R * 0.003;
+    tap_ok(st == IC_OK, "plane boundary, tilt 0.003: solves (%s)", ic_result_message(r));
+    tap_ok(fabs(get(r, "a0") - aH) / aH < 1e-8 && fabs(get(r, "centre") - c) / aH < 1e-8 &&
+               fabs(get(r, "M") - P * c) / (P * aH) < 1e-8,
+           "plane boundary: a0 = a_H (%.2g), centre = R tilt (%.2g), M = P c (%.2g)", fabs(get(r, "a0") - aH) / aH,
+           fabs(get(r, "centre") - c) / aH, fabs(get(r, "M") - P * c) / (P * aH));
+    double worst = 0;
+    for (double s = -0.99; s < 1; s += 0.03) {
+      double ps;
+      ic_result_pressure(r, s, &ps);
+      worst = fmax(worst, fabs(ps - 2 / M_PI * sqrt(1 - s * s)) / (2 / M_PI));
+    }
+    tap_ok(worst < 1e-8, "plane boundary: p* is Hertz's (2/pi) sqrt(1-s^2) about the centre: %.2g", worst);
+    ic_result_free(r);
+    const char *sets2[] = {"surface.profile", "none", "load.M", "3", NULL};
+    st = run(sets2, &r);
+    tap_ok(st == IC_OK && fabs(get(r, "tilt") - 3.0 / (P * R)) < 1e-10 && fabs(get(r, "centre") - 3.0 / P) < 1e-8 * aH,
+           "plane boundary, load.M = 3 N: tilt = M/(P R) = %.12g rad, centre M/P", get(r, "tilt"));
+    ic_result_free(r);
+  }
+  muskhelishvili_case();
+  moment_tilt_case();
+  honesty_case();
+  /* refusals, naming the keys */
+  {
+    struct {
+      const char *k1, *v1, *k2, *v2, *w1, *w2;
+      int status;
+    } bad[] = {
+        {"load.M", "1", "load.eccentricity", "1e-5", "load.M", "load.eccentricity", IC_EINVAL},
+        {"load.M", "1", "punch.tilt", "0.001", "load.M", "punch.tilt", IC_EINVAL},
+        {"load.eccentricity", "1e-5", "punch.tilt", "0", "load.eccentricity", "punch.tilt", IC_EINVAL},
+        {"punch.tilt", "0.001", "load.a0", "1e-4", "punch.tilt", "load.P", IC_EINVAL},
+        {"load.M", "1", "load.a0", "1e-4", "load.M", "load.P", IC_EINVAL},
+        {"punch.tilt", "0.001", "solver.nonlinear", "bracket", "solver.nonlinear", "kinsol", IC_EINVAL},
+        {"punch.tilt", "0.001", "layer.t", "1e-2", "n_max", "beta0", IC_ETOL},
+    };
+    for (size_t i = 0; i < sizeof bad / sizeof *bad; i++) {
+      const char *sets[] = {bad[i].k1, bad[i].v1, bad[i].k2, bad[i].v2, i == 6 ? "layer.k" : NULL, "1e15", NULL};
+      ic_result *r;
+      int st = run(sets, &r);
+      const char *m = r ? ic_result_message(r) : "";
+      tap_ok(st == bad[i].status && strstr(m, bad[i].w1) && strstr(m, bad[i].w2), "refused (%s, %s), naming %s and %s: %s",
+             bad[i].k1, bad[i].k2, bad[i].w1, bad[i].w2, m);
+      ic_result_free(r);
+    }
+  }
+  return tap_done();
+}
