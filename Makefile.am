@@ -206,7 +206,7 @@ symbols:
 FIGURE_SCENES = fig2 fig3 load-width
 EXAMPLE_FILES = examples/README.md examples/fig2.scene examples/fig3.scene \
 	examples/steel.scene examples/measured.scene examples/measured.tab examples/winkler.scene \
-	examples/load-width.scene examples/fretting-pad.scene examples/wedge.scene examples/fig2.gp examples/fig3.gp examples/load-width.gp \
+	examples/load-width.scene examples/fretting-pad.scene examples/wedge.scene examples/tilted-cylinder.scene examples/moment-flat.scene examples/fig2.gp examples/fig3.gp examples/load-width.gp \
 	examples/pressure.gp examples/work-precision.gp \
 	examples/batch-study.sh examples/batch-slurm.sh examples/batch-parallel.sh \
 	examples/batch-example.c

@@ -99,6 +99,12 @@ int ic_convergence_write(const ic_scene *sc, FILE *f, ic_format format, char *ms
     snprintf(msg, msglen, "the scene is solved in closed form (Hertz); nothing converges");
     st = IC_EUNSUP;
   }
+  if (!st && p->asym) { /* the study compares the symmetric schemes, which do not solve it */
+    snprintf(msg, msglen,
+             "the asymmetric contact (punch.tilt, load.M or load.eccentricity) is solved by one scheme "
+             "only; the convergence study compares the symmetric ones (use solver.n for a level)");
+    st = IC_EUNSUP;
+  }
   if (!st) st = solve_reference(p, &t.reference, msg, msglen);
   if (!st) st = solve_rows(p, rows, &t.nrows, msg, msglen);
   ic_plan_unref(p);

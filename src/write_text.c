@@ -109,6 +109,7 @@ static const struct {
     {"lam", "%-16.12f ", 16},         {"P_over_PH", "%-16.12f ", 16},
     {"a0_over_aH", "%-16.12f ", 16},  {"a0", "%-18.10e ", 18},
     {"p_max", "%-18.10e ", 18},       {"n", "%-5.0f ", 5},
+    {"centre", "%-18.10e ", 18},      {"tilt", "%-18.10e ", 18}, /* the asymmetric contact */
     {"error_estimate.lam", "%-18.1e ", 18}, {"time_s", "%-8.2e ", 8},
 };
 enum { N_SWEEP_COLUMNS = sizeof sweep_columns / sizeof *sweep_columns };
