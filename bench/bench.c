@@ -219,5 +219,32 @@ int main(int argc, char **argv) {
     double tsimp = median_time(text, reps, &lam, &nn, &st);
     printf("n = %4d  full %8.2f ms  simplified %8.2f ms  ratio %.2f\n", n, 1e3 * tf, 1e3 * tsimp, tf / tsimp);
   }
+  /* The asymmetric contact (src/asymmetric.c): the tilted default cylinder to tolerance,
+   * against the centred one (the same answer shifted by R tilt), and the moment-loaded flat. */
+  const char *tilted = "[material]\nE=210e9\nnu=0.3\n[punch]\nR=0.01\ntilt=%g\n[load]\nP=1e5\n[surface]\n"
+                       "profile=sine\namplitude=1e-6\nperiod=1e-5\nH=1e-4\n[solver]\ntol=%g\n";
+  const char *centred = "[material]\nE=210e9\nnu=0.3\n[punch]\nR=0.01\n[load]\nP=1e5\n[surface]\n"
+                        "profile=sine\namplitude=1e-6\nperiod=1e-5\nH=1e-4\n[solver]\ntol=%g\n";
+  printf("# asymmetric contact: tilted default cylinder (tilt 0.002) against the centred one, medians of %d\n", reps);
+  static const double atols[] = {1e-4, 1e-6, 1e-8};
+  for (size_t q = 0; q < sizeof atols / sizeof *atols; q++) {
+    double lam, na, nc;
+    int st;
+    snprintf(text, sizeof text, tilted, 0.002, atols[q]);
+    double ta = median_time(text, reps, &lam, &na, &st);
+    snprintf(text, sizeof text, centred, atols[q]);
+    double tc = median_time(text, reps, &lam, &nc, &st);
+    printf("tol %-6g tilted %8.2f ms (n = %3.0f)  centred %8.2f ms (n = %3.0f, %s)  ratio %.0f\n", atols[q], 1e3 * ta, na,
+           1e3 * tc, nc, last_method, ta / tc);
+  }
+  {
+    double lam, na;
+    int st;
+    const char *flat = "[material]\nE=210e9\nnu=0.3\n[punch]\nprofile=flat\nflat_halfwidth=5e-5\nR=0.01\n"
+                       "[load]\nP=1e5\nM=5\n[surface]\nprofile=sine\namplitude=1e-6\nperiod=1e-5\nH=1e-4\n"
+                       "[solver]\ntol=1e-4\n";
+    double tf = median_time(flat, reps, &lam, &na, &st);
+    printf("moment-loaded flat (examples/moment-flat.scene, tol 1e-4): %8.2f ms (n = %3.0f)\n", 1e3 * tf, na);
+  }
   return 0;
 }

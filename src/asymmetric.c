@@ -22,8 +22,8 @@
  * are integrated by product integration over the whole of [0, pi] (no symmetry): at each
  * collocation angle th_i the integral is split at ph = th_i, where the kernel jumps, and each
  * side is covered by Gauss-Legendre panels graded geometrically from th_i (first panel
- * alpha0/4, the kernel's scale in ph is at least alpha0) up to a width that resolves the
- * highest mode; the side is cut off where e^{-|s - cos ph|/alpha0} < e^{-40}.  dG/dalpha0
+ * alpha0/4, the kernel's scale in ph is at least alpha0) up to 3 pi/(N+1), 1.5 periods of the
+ * highest mode per 12-point panel (halving it changes lam at rounding level); the side is cut off where e^{-|s - cos ph|/alpha0} < e^{-40}.  dG/dalpha0
  * comes from the same sums.  Winkler: -2 p*' of mode j is 2 (j+1) cos((j+1) th)/sin th.
  *
  * Unknowns (full problem, P given; a_H the plane width of the load, the plan's rho scale):
@@ -183,7 +183,7 @@ static void kernel_assemble(asys *A, double alpha) {
   size_t N = A->N, R = N + 1;
   memset(A->K, 0, R * N * sizeof(double));
   memset(A->dK, 0, R * N * sizeof(double));
-  double hmax = fmin(1.5 * M_PI / (double)R, 0.25), h0 = fmin(alpha / 4.0, hmax);
+  double hmax = fmin(3.0 * M_PI / (double)R, 0.25), h0 = fmin(alpha / 4.0, hmax);
   for (size_t i = 0; i < R; i++) {
     double th = A->th[i], s = A->s[i];
     double *Ki = A->K + i, *dKi = A->dK + i;
