@@ -24,11 +24,16 @@
  * side is covered by Gauss-Legendre panels graded geometrically from th_i (first panel
  * alpha0/4, the kernel's scale in ph is at least alpha0) up to 3 pi/(N+1), 1.5 periods of the
  * highest mode per 12-point panel (halving it changes lam at rounding level); the side is cut off where e^{-|s - cos ph|/alpha0} < e^{-40}.  dG/dalpha0
- * comes from the same sums.  Winkler: -2 p*' of mode j is 2 (j+1) cos((j+1) th)/sin th.
+ * comes from the same sums.
+ *
+ * The Winkler layer makes p* vanish linearly at the edges (src/disc_winkler.c), which the
+ * square-root basis resolves only like n^-2; there the basis is p* = (1-s^2) sum c_j U_j(s)
+ * (both ends zero), its Cauchy image exact by a log term and Gauss-Legendre (sys_init), (24)
+ * an equation (all c_j free), and -2 p*' exact: lam and a0 converge like n^-4 again.
  *
  * Unknowns (full problem, P given; a_H the plane width of the load, the plan's rho scale):
  * u = (c_1 .. c_{N-1}, rho = a/a_H, xi = c/a_H[, tilt]); equations: collocation at the N+1
- * zeros s_i of T_{N+1}[, the moment equation].  One coupled system, solved by KINSOL
+ * zeros s_i of T_{N+1}[, the moment equation] (Winkler: c_0 too, and (24)).  One coupled system, solved by KINSOL
  * (Newton-Krylov with line search; the preconditioner is the exact dense Jacobian, factored
  * by UMFPACK, so SPGMR needs one iteration).  The Jacobian's columns: the matrix itself for
  * the coefficients; for rho the layer's dependence through alpha0 = Ahat/rho and beta0 =
@@ -40,8 +45,8 @@
  * themselves, the centre to a, the tilt to itself or the contact's slope scale, p_max/a to
  * itself), checked against the level before: where the differences fall at an observed order
  * p, the finer level's error is d/(r^p - 1), and the estimate is d max(1, 2/(r^p - 1)); where
- * they do not fall (oscillating convergence), 2 d.  Measured: 4x the true error for the
- * cylinder (order 4), about 2x for the Winkler layer (order about 2): tests/test_asymmetric.c.
+ * they do not fall (oscillating convergence), 2 d.  Measured: 4x to 8x the true error for the
+ * cylinder on either layer (order 4): tests/test_asymmetric.c.
  * What a plain Chebyshev basis cannot resolve within solver.n_max (stiff layers: an edge
  * layer about beta0^(-1/2) wide in the angle, a kernel scale alpha0) is refused.
  */
@@ -92,6 +97,27 @@ static double gen_pressure(const ic_disc *d, const double *x, double s) {
   return sqrt((1.0 - s) * (1.0 + s)) * b1;
 }
 
+/* The Winkler basis: p* = (1-s^2) sum c_j U_j(s). */
+static double gen_pressure_w(const ic_disc *d, const double *x, double s) {
+  if (!(fabs(s) < 1.0)) return 0.0;
+  double b1 = 0.0, b2 = 0.0;
+  for (size_t k = d->n; k-- > 0;) {
+    double b0 = x[k] + 2.0 * s * b1 - b2;
+    b2 = b1, b1 = b0;
+  }
+  return (1.0 - s) * (1.0 + s) * b1;
+}
+
+static const ic_disc_type disc_asymmetric_w = {
+    .name = "asymmetric",
+    .init = gen_init,
+    .release = gen_release,
+    .pressure = gen_pressure_w,
+    .models = IC_DISC_WINKLER,
+    .n_min = ASYM_N_MIN,
+    .n_max = ASYM_N_CAP,
+};
+
 const ic_disc_type ic_disc_asymmetric = {
     .name = "asymmetric",
     .init = gen_init,
@@ -116,6 +142,13 @@ typedef struct {
   const ic_plan *p;
   size_t N, nu; /* coefficients; unknowns (= equations) */
   int moment, winkler, kernel;
+  /* the basis: wb = 0, sqrt(1-s^2) U_j (c_0 = 2/pi fixed by (24)); wb = 1 (Winkler),
+   * (1-s^2) U_j, with (24) as an equation.  Unknowns: the free coefficients c_{j0} ..
+   * c_{N-1} at 0 .. nc-1, then rho, xi[, tilt]; rows: collocation 0..N, [(24) at N+1,]
+   * [the moment]. */
+  int wb;
+  size_t j0, nc, irho, ixi, itilt, inorm, imom;
+  double *m0, *m1; /* int p_j, int s p_j */
   double Q;     /* mu a_H/((1-nu) P): the right-hand side per unit slope and rho */
   double aH, tilt_given, MP; /* M/(P a_H) */
   double cscale;             /* continuation factor on the layer coefficient */
@@ -133,6 +166,7 @@ typedef struct {
 } asys;
 
 static void sys_free(asys *A) {
+  free(A->m0), free(A->m1);
   free(A->s), free(A->th), free(A->T), free(A->K), free(A->dK), free(A->J), free(A->Ju), free(A->y);
   ic_lu_free(A->lu);
   if (A->gl) gsl_integration_glfixed_table_free(A->gl);
@@ -143,8 +177,13 @@ static int sys_init(asys *A, const ic_plan *p, size_t N, char *msg, size_t msgle
   memset(A, 0, sizeof *A);
   A->p = p, A->N = N, A->msg = msg, A->msglen = msglen;
   A->moment = p->moment_given;
-  A->nu = N + 1 + (size_t)A->moment;
   A->winkler = p->model == IC_MODEL_WINKLER;
+  A->wb = A->winkler;
+  A->j0 = A->wb ? 0 : 1;
+  A->nc = N - A->j0;
+  A->irho = A->nc, A->ixi = A->nc + 1, A->itilt = A->nc + 2;
+  A->inorm = N + 1, A->imom = N + 1 + (size_t)A->wb;
+  A->nu = A->nc + 2 + (size_t)A->moment;
   A->kernel = p->model == IC_MODEL_TWO_PARAMETER;
   A->aH = p->a_H;
   A->Q = p->mu * p->a_H / ((1.0 - p->nu) * p->P);
@@ -160,8 +199,10 @@ static int sys_init(asys *A, const ic_plan *p, size_t N, char *msg, size_t msgle
   A->J = malloc(nu * nu * sizeof(double));
   A->Ju = malloc(nu * sizeof(double));
   A->y = malloc(nu * sizeof(double));
+  A->m0 = calloc(N, sizeof(double));
+  A->m1 = calloc(N, sizeof(double));
   A->gl = gsl_integration_glfixed_table_alloc(ASYM_GL);
-  if (!A->s || !A->th || !A->T || !A->K || !A->dK || !A->J || !A->Ju || !A->y || !A->gl ||
+  if (!A->s || !A->th || !A->T || !A->K || !A->dK || !A->J || !A->Ju || !A->y || !A->gl || !A->m0 || !A->m1 ||
       ic_lu_new(&A->lu, nu) != IC_OK) {
     sys_free(A);
     return IC_ENOMEM;
@@ -169,12 +210,49 @@ static int sys_init(asys *A, const ic_plan *p, size_t N, char *msg, size_t msgle
   for (size_t i = 0; i < R; i++) {
     A->th[i] = M_PI * (2.0 * (double)i + 1.0) / (2.0 * (double)R);
     A->s[i] = cos(A->th[i]);
-    for (size_t j = 0; j < N; j++) A->T[i + j * R] = cos((double)(j + 1) * A->th[i]);
   }
-  if (A->winkler)
+  if (!A->wb) {
+    A->m0[0] = M_PI / 2.0;
+    if (N > 1) A->m1[1] = M_PI / 4.0;
     for (size_t i = 0; i < R; i++)
-      for (size_t j = 0; j < N; j++)
-        A->K[i + j * R] = 2.0 * (double)(j + 1) * cos((double)(j + 1) * A->th[i]) / sin(A->th[i]);
+      for (size_t j = 0; j < N; j++) A->T[i + j * R] = cos((double)(j + 1) * A->th[i]);
+    return IC_OK;
+  }
+  /* The Winkler basis p_j = (1-s^2) U_j(s) = sin(th) sin((j+1) th): p* vanishes linearly at
+   * the edges, as the Winkler layer makes it (src/disc_winkler.c).  Its Cauchy image
+   *   (1/pi) PV int p_j(e)/(s-e) de = (1/pi) [p_j(s) log((1+s)/(1-s)) + int (p_j(e) - p_j(s))/(s-e) de],
+   * the last integral of a polynomial of degree j+1 in e, exact by Gauss-Legendre with
+   * an even count (no node at a collocation point's s = 0); int p_j and int s p_j likewise.
+   * The layer's -2 p_j' = 2 (cos th sin((j+1) th)/sin th + (j+1) cos((j+1) th)). */
+  size_t ng = N + 4 + (N % 2);
+  gsl_integration_glfixed_table *g = gsl_integration_glfixed_table_alloc(ng);
+  double *eq = malloc(ng * sizeof(double)), *wq = malloc(ng * sizeof(double)), *pq = malloc(ng * N * sizeof(double));
+  if (!g || !eq || !wq || !pq) {
+    if (g) gsl_integration_glfixed_table_free(g);
+    free(eq), free(wq), free(pq);
+    sys_free(A);
+    return IC_ENOMEM;
+  }
+  for (size_t q = 0; q < ng; q++) {
+    gsl_integration_glfixed_point(-1.0, 1.0, q, &eq[q], &wq[q], g);
+    double ph = acos(eq[q]);
+    for (size_t j = 0; j < N; j++) {
+      pq[q + j * ng] = sin(ph) * sin((double)(j + 1) * ph);
+      A->m0[j] += wq[q] * pq[q + j * ng];
+      A->m1[j] += wq[q] * eq[q] * pq[q + j * ng];
+    }
+  }
+  for (size_t i = 0; i < R; i++) {
+    double th = A->th[i], si = A->s[i], lg = log((1.0 + si) / (1.0 - si));
+    for (size_t j = 0; j < N; j++) {
+      double kk = (double)(j + 1), pj = sin(th) * sin(kk * th), sum = 0.0;
+      for (size_t q = 0; q < ng; q++) sum += wq[q] * (pq[q + j * ng] - pj) / (si - eq[q]);
+      A->T[i + j * R] = (pj * lg + sum) / M_PI;
+      A->K[i + j * R] = 2.0 * (cos(th) * sin(kk * th) / sin(th) + kk * cos(kk * th));
+    }
+  }
+  gsl_integration_glfixed_table_free(g);
+  free(eq), free(wq), free(pq);
   return IC_OK;
 }
 
@@ -214,7 +292,11 @@ static void kernel_assemble(asys *A, double alpha) {
   A->have_K = 1;
 }
 
-static double tilt_of(const asys *A, const double *u) { return A->moment ? u[A->N + 1] : A->tilt_given; }
+static double tilt_of(const asys *A, const double *u) { return A->moment ? u[A->itilt] : A->tilt_given; }
+/* c_j from the unknowns */
+static double coef_j(const asys *A, const double *u, size_t j) {
+  return j < A->j0 ? 2.0 / M_PI : u[j - A->j0];
+}
 
 /* F(u) and, if J != NULL, the Jacobian (column-major nu x nu).  1: recoverable (KINSOL
  * backtracks), 0: done. */
@@ -222,7 +304,7 @@ static int sys_eval(asys *A, const double *u, double *F, double *J) {
   const ic_plan *p = A->p;
   const ic_punch *pu = &p->punch;
   size_t N = A->N, R = N + 1, nu = A->nu;
-  double rho = u[N - 1], xi = u[N], tilt = tilt_of(A, u);
+  double rho = u[A->irho], xi = u[A->ixi], tilt = tilt_of(A, u);
   if (!(rho > 0) || !isfinite(rho) || !isfinite(xi) || !isfinite(tilt)) return 1;
   const ic_scaling *sc = &p->scaling;
   double coef = A->kernel || A->winkler ? A->cscale * sc->Chat * pow(rho, sc->cpow) : 0.0;
@@ -237,30 +319,41 @@ static int sys_eval(asys *A, const double *u, double *F, double *J) {
     double gp = ic_punch_slope(pu, x) - tilt;
     double sum = 0.0, dsum = 0.0;
     for (size_t j = 0; j < N; j++) {
-      double cj = j == 0 ? 2.0 / M_PI : u[j - 1];
+      double cj = coef_j(A, u, j);
       double kij = coef != 0.0 ? A->K[i + j * R] : 0.0;
       double aij = A->T[i + j * R] + coef * kij;
       sum += cj * aij;
       if (J) {
         if (coef != 0.0) dsum += cj * (dcoef * kij + (A->kernel ? coef * dalpha * A->dK[i + j * R] : 0.0));
-        if (j >= 1) J[i + (j - 1) * nu] = aij;
+        if (j >= A->j0) J[i + (j - A->j0) * nu] = aij;
       }
     }
     F[i] = sum - Q * rho * gp;
     if (J) {
       double gpp = (ic_punch_slope(pu, x + h) - ic_punch_slope(pu, x - h)) / (2.0 * h);
-      J[i + (N - 1) * nu] = dsum - Q * gp - Q * rho * gpp * aH * A->s[i];
-      J[i + N * nu] = -Q * rho * gpp * aH;
-      if (A->moment) J[i + (N + 1) * nu] = Q * rho;
+      J[i + A->irho * nu] = dsum - Q * gp - Q * rho * gpp * aH * A->s[i];
+      J[i + A->ixi * nu] = -Q * rho * gpp * aH;
+      if (A->moment) J[i + A->itilt * nu] = Q * rho;
     }
   }
-  if (A->moment) {
-    double c1 = N > 1 ? u[0] : 0.0;
-    F[N + 1] = xi + rho * (M_PI / 4.0) * c1 - A->MP;
+  if (A->wb) { /* (24) */
+    double m = 0.0;
+    for (size_t j = 0; j < N; j++) {
+      m += A->m0[j] * coef_j(A, u, j);
+      if (J && j >= A->j0) J[A->inorm + (j - A->j0) * nu] = A->m0[j];
+    }
+    F[A->inorm] = m - 1.0;
+  }
+  if (A->moment) { /* xi + rho int s p* = M/(P a_H) */
+    double m1 = 0.0;
+    for (size_t j = 0; j < N; j++) {
+      m1 += A->m1[j] * coef_j(A, u, j);
+      if (J && j >= A->j0) J[A->imom + (j - A->j0) * nu] = rho * A->m1[j];
+    }
+    F[A->imom] = xi + rho * m1 - A->MP;
     if (J) {
-      if (N > 1) J[N + 1] = rho * M_PI / 4.0;
-      J[N + 1 + (N - 1) * nu] = M_PI / 4.0 * c1;
-      J[N + 1 + N * nu] = 1.0;
+      J[A->imom + A->irho * nu] = m1;
+      J[A->imom + A->ixi * nu] = 1.0;
     }
   }
   for (size_t i = 0; i < nu; i++)
@@ -342,7 +435,7 @@ static int kinsol_run(asys *A, SUNContext ctx, double *uio, ic_nonlinear_stats *
   memcpy(ud, uio, nu * sizeof(double));
   N_VConst(1.0, scale);
   N_VConst(0.0, cons);
-  N_VGetArrayPointer(cons)[A->N - 1] = 2.0; /* rho > 0 */
+  N_VGetArrayPointer(cons)[A->irho] = 2.0; /* rho > 0 */
   /* rows scaled by the size of their terms at the start (the kernel's are large at large
    * beta0, and their rounding sets the residual's floor) */
   {
@@ -355,8 +448,8 @@ static int kinsol_run(asys *A, SUNContext ctx, double *uio, ic_nonlinear_stats *
     }
     for (size_t i = 0; i < nu; i++) {
       double t = fabs(A->y[i]);
-      for (size_t j = 0; j < nu; j++) t += fabs(A->J[i + j * nu] * (j < A->N - 1 ? ud[j] : 1.0));
-      if (i <= A->N) t += 2.0 / M_PI * fabs(A->T[i]);
+      for (size_t j = 0; j < nu; j++) t += fabs(A->J[i + j * nu] * (j < A->nc ? ud[j] : 1.0));
+      if (i <= A->N && !A->wb) t += 2.0 / M_PI * fabs(A->T[i]);
       fs[i] = 1.0 / (t > 1e-300 ? t : 1.0);
     }
   }
@@ -458,6 +551,7 @@ typedef struct {
   size_t N;
   double rho, xi, tilt, lam, pmax, s_max, rcond;
   double *c; /* c_0 .. c_{N-1} */
+  double m1; /* int s p* ds */
 } asym_level;
 
 /* Where g'(x) = tilt (the tilted punch's lowest point; bisection on the monotone slope):
@@ -553,12 +647,13 @@ int ic_asym_solve(ic_result *r) {
     }
     if (nl) {
       const asym_level *b = &lv[nl - 1];
-      for (size_t j = 1; j < N && j < b->N; j++) u[j - 1] = b->c[j];
-      u[N - 1] = b->rho, u[N] = b->xi;
-      if (A.moment) u[N + 1] = b->tilt;
+      for (size_t j = A.j0; j < N && j < b->N; j++) u[j - A.j0] = b->c[j];
+      u[A.irho] = b->rho, u[A.ixi] = b->xi;
+      if (A.moment) u[A.itilt] = b->tilt;
     } else {
-      u[N - 1] = rho0, u[N] = c0 / p->a_H;
-      if (A.moment) u[N + 1] = tilt0;
+      if (A.wb) u[0] = 0.75; /* p* = (3/4)(1 - s^2) */
+      u[A.irho] = rho0, u[A.ixi] = c0 / p->a_H;
+      if (A.moment) u[A.itilt] = tilt0;
     }
     st = level_solve(&A, ctx, u, &r->nl);
     if (st) {
@@ -575,15 +670,17 @@ int ic_asym_solve(ic_result *r) {
       st = IC_ENOMEM;
       break;
     }
-    L->c[0] = 2.0 / M_PI;
-    for (size_t j = 1; j < N; j++) L->c[j] = u[j - 1];
-    L->rho = u[N - 1], L->xi = u[N], L->tilt = tilt_of(&A, u);
+    for (size_t j = 0; j < N; j++) L->c[j] = coef_j(&A, u, j);
+    L->rho = u[A.irho], L->xi = u[A.ixi], L->tilt = tilt_of(&A, u);
+    L->m1 = 0.0;
+    for (size_t j = 0; j < N; j++) L->m1 += A.m1[j] * L->c[j];
     /* lam = P_plane(a)/P, the centred plane-boundary load of the half-width a over P; NAN where
      * there is none (a tilted flat in contact over less than its flat's width) */
     L->lam = ic_punch_is_cylinder(&p->punch) ? L->rho * L->rho
              : ic_punch_rho_ok(&p->punch, L->rho) ? ic_punch_lam(&p->punch, L->rho) : NAN;
     L->rcond = A.rcond;
-    ic_level tmp = {.d = {.type = &ic_disc_asymmetric, .n = N, .m = N}, .x = L->c};
+    const ic_disc_type *dt = A.wb ? &disc_asymmetric_w : &ic_disc_asymmetric;
+    ic_level tmp = {.d = {.type = dt, .n = N, .m = N}, .x = L->c};
     L->pmax = ic_level_pressure_max(&tmp, &L->s_max);
     free(u);
     sys_free(&A);
@@ -632,12 +729,11 @@ int ic_asym_solve(ic_result *r) {
     r->rcond = L->rcond;
     r->centre = L->xi * p->a_H;
     r->tilt = L->tilt;
-    double int_s = (M_PI / 4.0) * (L->N > 1 ? L->c[1] : 0.0);
-    r->moment = p->P * (r->centre + L->rho * p->a_H * int_s);
+    r->moment = p->P * (r->centre + L->rho * p->a_H * L->m1);
     /* the level the pressure, the checks and the record read */
     ic_level *R = &r->level;
     memset(R, 0, sizeof *R);
-    R->d = (ic_disc){.type = &ic_disc_asymmetric, .n = L->N, .m = L->N};
+    R->d = (ic_disc){.type = p->model == IC_MODEL_WINKLER ? &disc_asymmetric_w : &ic_disc_asymmetric, .n = L->N, .m = L->N};
     R->m = L->N;
     R->x = L->c;
     R->rcond = L->rcond;

@@ -87,6 +87,9 @@ static void shift_case(const char *what, const char **base, const char *key, con
   tap_ok(dc <= fmax(ec, 1e-14), "%s: centre = %.10g m against %.10g m: %.2g of a0 (estimate %.2g)", what, ct, c_want, dc, ec);
   tap_ok(dp <= ep, "%s: p_max the centred one's: %.2g (estimate %.2g)", what, dp, ep);
   tap_ok(dP <= 1e-12 + ea, "%s: M = P c: %.2g of P a0", what, dP);
+  tap_ok(ic_result_warning_count(rt) == ic_result_warning_count(rc),
+         "%s: the checks (tensile pressure, gap on both sides) find what they find centred: %zu warnings", what,
+         ic_result_warning_count(rt));
   double pd = pressure_diff(rt, rc);
   tap_ok(pd <= p_tol, "%s: p*(s) the centred one's (same s): max %.2g of p*_max (n = %zu vs the centred %s)", what,
          pd, (size_t)get(rt, "n"), ic_result_method(rc));
@@ -266,7 +269,8 @@ int main(void) {
   /* Winkler (t = 0, k given) */
   {
     const char *base[] = {"layer.t", "0", "layer.k", "1e15", "solver.tol", "1e-10", NULL};
-    shift_case("Winkler, tilt 0.002", base, "punch.tilt", "0.002", R * 0.002, "1e-4", 1e-3);
+    shift_case("Winkler, tilt 0.002", base, "punch.tilt", "0.002", R * 0.002, "1e-7", 1e-6);
+    shift_case("Winkler, eccentricity -3e-5 m", base, "load.eccentricity", "-3e-5", -3e-5, "1e-7", 1e-6);
   }
   /* plane boundary: Hertz shifted, closed form */
   {
