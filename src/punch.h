@@ -27,9 +27,9 @@
  * its derivative from ic_punch_at_drho(rho) (solver.c: ic_level_follow_rho), through the
  * scheme's own constant_part, so no scheme needs to know.
  *
- * Tilted or asymmetric punches (symmetric = 0: the centre c becomes an unknown fixed by the
- * second end condition) fit the table, but no scheme solves for c yet, so ic_disc_init
- * refuses them.
+ * Tilted punches and moments (the contact asymmetric: the centre c is an unknown fixed by the
+ * second end condition) are solved by src/asymmetric.c from the shape's slope alone; the
+ * schemes (ic_disc_init) refuse a punch whose table is not symmetric.
  */
 #ifndef IC_PUNCH_H
 #define IC_PUNCH_H
