@@ -187,12 +187,12 @@ static void muskhelishvili_case(void) {
 }
 
 /* load.M given back from a tilted solve. */
-static void moment_tilt_case(void) {
+static void moment_tilt_case(const char *what, const char *k1, const char *v1, const char *k2, const char *v2) {
   const char *sets[] = {"punch.profile", "flat", "punch.flat_halfwidth", "5e-5", "punch.R", "0.01",
-                        "punch.tilt", "0.003", "solver.tol", "1e-4", NULL, NULL, NULL, NULL};
+                        "punch.tilt", "0.003", "solver.tol", "1e-4", k1, v1, k2, v2, NULL};
   ic_result *rt, *rm;
   int st = run(sets, &rt);
-  tap_ok(st == IC_OK, "tilted flat punch on the layer: solves (%s)", ic_result_message(rt));
+  tap_ok(st == IC_OK, "%s: tilted flat punch solves (%s)", what, ic_result_message(rt));
   if (st) {
     ic_result_free(rt);
     return;
@@ -200,9 +200,9 @@ static void moment_tilt_case(void) {
   char Mtext[64];
   snprintf(Mtext, sizeof Mtext, "%.17g", get(rt, "M"));
   const char *sets2[] = {"punch.profile", "flat", "punch.flat_halfwidth", "5e-5", "punch.R", "0.01",
-                         "load.M", Mtext, "solver.tol", "1e-4", NULL};
+                         "load.M", Mtext, "solver.tol", "1e-4", k1, v1, k2, v2, NULL};
   st = run(sets2, &rm);
-  tap_ok(st == IC_OK, "the same flat punch with load.M = %s: solves (%s)", Mtext, ic_result_message(rm));
+  tap_ok(st == IC_OK, "%s: the same flat punch with load.M = %s: solves (%s)", what, Mtext, ic_result_message(rm));
   if (!st) {
     double e = get(rt, "error_estimate.a0") + get(rm, "error_estimate.a0") + get(rt, "error_estimate.centre") +
                get(rm, "error_estimate.centre");
@@ -211,12 +211,12 @@ static void moment_tilt_case(void) {
     double a = get(rt, "a0");
     double dl = fabs(get(rm, "contact_left") - get(rt, "contact_left")) / a;
     double dr = fabs(get(rm, "contact_right") - get(rt, "contact_right")) / a;
-    tap_ok(dtilt <= fmax(et, 1e-12) + e, "load.M gives the tilt back: %.12g rad, %.2g relative (estimate %.2g)", get(rm, "tilt"), dtilt,
+    tap_ok(dtilt <= fmax(et, 1e-12) + e, "%s: load.M gives the tilt back: %.12g rad, %.2g relative (estimate %.2g)", what, get(rm, "tilt"), dtilt,
            et + e);
-    tap_ok(dl <= e && dr <= e, "load.M gives the ends back: %.2g, %.2g of a0 (estimate %.2g)", dl, dr, e);
+    tap_ok(dl <= e && dr <= e, "%s: load.M gives the ends back: %.2g, %.2g of a0 (estimate %.2g)", what, dl, dr, e);
     double pd = pressure_diff(rm, rt);
-    tap_ok(pd <= 1e-6, "load.M gives the pressure back: %.2g of p*_max", pd);
-    tap_ok(fabs(get(rt, "centre")) > 1e-2 * a, "not a shift of the centred flat: centre %.4g m, a0 %.4g m", get(rt, "centre"), a);
+    tap_ok(pd <= 1e-6, "%s: load.M gives the pressure back: %.2g of p*_max", what, pd);
+    tap_ok(fabs(get(rt, "centre")) > 1e-2 * a, "%s: not a shift of the centred flat: centre %.4g m, a0 %.4g m", what, get(rt, "centre"), a);
   }
   ic_result_free(rt), ic_result_free(rm);
 }
@@ -298,7 +298,8 @@ int main(void) {
     ic_result_free(r);
   }
   muskhelishvili_case();
-  moment_tilt_case();
+  moment_tilt_case("two-parameter", NULL, NULL, NULL, NULL);
+  moment_tilt_case("Winkler", "layer.t", "0", "layer.k", "1e15");
   honesty_case();
   /* refusals, naming the keys */
   {
