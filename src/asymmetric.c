@@ -31,6 +31,9 @@
  * (both ends zero), its Cauchy image exact by a log term and Gauss-Legendre (sys_init), (24)
  * an equation (all c_j free), and -2 p*' exact: lam and a0 converge like n^-4 again.
  *
+ * The simplified problem (load.a0, a tilt): a = a0 is fixed and q = P_ref/P (P_ref the centred
+ * plane-boundary load of a0; lam's meaning there) takes rho's place among the unknowns.
+ *
  * Unknowns (full problem, P given; a_H the plane width of the load, the plan's rho scale):
  * u = (c_1 .. c_{N-1}, rho = a/a_H, xi = c/a_H[, tilt]); equations: collocation at the N+1
  * zeros s_i of T_{N+1}[, the moment equation] (Winkler: c_0 too, and (24)).  One coupled system, solved by KINSOL
@@ -147,6 +150,9 @@ typedef struct {
    * c_{N-1} at 0 .. nc-1, then rho, xi[, tilt]; rows: collocation 0..N, [(24) at N+1,]
    * [the moment]. */
   int wb;
+  /* simp: the simplified problem (load.a0: a = a_H fixed); the unknown at irho is then
+   * q = P_ref/P (P_ref the centred plane-boundary load of a0), lam's meaning there */
+  int simp;
   size_t j0, nc, irho, ixi, itilt, inorm, imom;
   double *m0, *m1; /* int p_j, int s p_j */
   double Q;     /* mu a_H/((1-nu) P): the right-hand side per unit slope and rho */
@@ -186,9 +192,11 @@ static int sys_init(asys *A, const ic_plan *p, size_t N, char *msg, size_t msgle
   A->nu = A->nc + 2 + (size_t)A->moment;
   A->kernel = p->model == IC_MODEL_TWO_PARAMETER;
   A->aH = p->a_H;
-  A->Q = p->mu * p->a_H / ((1.0 - p->nu) * p->P);
+  A->simp = p->problem != IC_PROBLEM_FULL;
+  double Pref = A->simp ? ic_punch_load_from_width(&p->punch, p->mu, p->nu, p->a_H) : p->P;
+  A->Q = p->mu * p->a_H / ((1.0 - p->nu) * Pref);
   A->tilt_given = p->tilt;
-  A->MP = p->M / (p->P * p->a_H);
+  A->MP = A->moment ? p->M / (p->P * p->a_H) : 0.0;
   A->cscale = 1.0;
   size_t R = N + 1, nu = A->nu;
   A->s = malloc(R * sizeof(double));
@@ -304,12 +312,15 @@ static int sys_eval(asys *A, const double *u, double *F, double *J) {
   const ic_plan *p = A->p;
   const ic_punch *pu = &p->punch;
   size_t N = A->N, R = N + 1, nu = A->nu;
-  double rho = u[A->irho], xi = u[A->ixi], tilt = tilt_of(A, u);
-  if (!(rho > 0) || !isfinite(rho) || !isfinite(xi) || !isfinite(tilt)) return 1;
+  double w = u[A->irho], xi = u[A->ixi], tilt = tilt_of(A, u);
+  if (!(w > 0) || !isfinite(w) || !isfinite(xi) || !isfinite(tilt)) return 1;
+  /* rho = a/a_H (the layer and the geometry follow it) and the right-hand side's factor
+   * fac = Q rho (full problem), or rho = 1 and fac = Q q (simplified) */
+  double rho = A->simp ? 1.0 : w, fac = A->Q * w;
   const ic_scaling *sc = &p->scaling;
   double coef = A->kernel || A->winkler ? A->cscale * sc->Chat * pow(rho, sc->cpow) : 0.0;
   double alpha = A->kernel ? sc->Ahat / rho : 0.0;
-  double dcoef = sc->cpow * coef / rho, dalpha = -alpha / rho;
+  double dcoef = A->simp ? 0.0 : sc->cpow * coef / rho, dalpha = A->simp ? 0.0 : -alpha / rho;
   if (coef != 0.0 && A->kernel && !(alpha > 0)) return 1;
   if (coef != 0.0 && A->kernel && (!A->have_K || alpha != A->alpha_K)) kernel_assemble(A, alpha);
   double Q = A->Q, aH = A->aH, h = 1e-6 * aH * rho;
@@ -328,12 +339,12 @@ static int sys_eval(asys *A, const double *u, double *F, double *J) {
         if (j >= A->j0) J[i + (j - A->j0) * nu] = aij;
       }
     }
-    F[i] = sum - Q * rho * gp;
+    F[i] = sum - fac * gp;
     if (J) {
       double gpp = (ic_punch_slope(pu, x + h) - ic_punch_slope(pu, x - h)) / (2.0 * h);
-      J[i + A->irho * nu] = dsum - Q * gp - Q * rho * gpp * aH * A->s[i];
-      J[i + A->ixi * nu] = -Q * rho * gpp * aH;
-      if (A->moment) J[i + A->itilt * nu] = Q * rho;
+      J[i + A->irho * nu] = A->simp ? -Q * gp : dsum - Q * gp - Q * rho * gpp * aH * A->s[i];
+      J[i + A->ixi * nu] = -fac * gpp * aH;
+      if (A->moment) J[i + A->itilt * nu] = fac;
     }
   }
   if (A->wb) { /* (24) */
@@ -594,6 +605,11 @@ int ic_asym_solve(ic_result *r) {
              p->n_fixed, ASYM_N_MIN, ASYM_N_CAP);
     return IC_EINVAL;
   }
+  if (p->problem != IC_PROBLEM_FULL && !(ic_punch_load_from_width(&p->punch, p->mu, p->nu, p->a_H) > 0)) {
+    snprintf(r->msg, sizeof r->msg, "the tilted punch's prescribed half-width has no centred plane-boundary load to "
+                                    "measure the load in (a flat punch: load.a0 must exceed the flat)");
+    return IC_EINVAL;
+  }
   double need = n_needed(p);
   if (!p->n_fixed && need > (double)cap) {
     if (p->model == IC_MODEL_TWO_PARAMETER)
@@ -671,12 +687,13 @@ int ic_asym_solve(ic_result *r) {
       break;
     }
     for (size_t j = 0; j < N; j++) L->c[j] = coef_j(&A, u, j);
-    L->rho = u[A.irho], L->xi = u[A.ixi], L->tilt = tilt_of(&A, u);
+    L->rho = A.simp ? 1.0 : u[A.irho], L->xi = u[A.ixi], L->tilt = tilt_of(&A, u);
     L->m1 = 0.0;
     for (size_t j = 0; j < N; j++) L->m1 += A.m1[j] * L->c[j];
     /* lam = P_plane(a)/P, the centred plane-boundary load of the half-width a over P; NAN where
      * there is none (a tilted flat in contact over less than its flat's width) */
-    L->lam = ic_punch_is_cylinder(&p->punch) ? L->rho * L->rho
+    L->lam = A.simp ? u[A.irho] /* q = P_H/P */
+             : ic_punch_is_cylinder(&p->punch) ? L->rho * L->rho
              : ic_punch_rho_ok(&p->punch, L->rho) ? ic_punch_lam(&p->punch, L->rho) : NAN;
     L->rcond = A.rcond;
     const ic_disc_type *dt = A.wb ? &disc_asymmetric_w : &ic_disc_asymmetric;
@@ -729,7 +746,9 @@ int ic_asym_solve(ic_result *r) {
     r->rcond = L->rcond;
     r->centre = L->xi * p->a_H;
     r->tilt = L->tilt;
-    r->moment = p->P * (r->centre + L->rho * p->a_H * L->m1);
+    /* the load: given, or (simplified) the centred plane load of a0 over lam = q */
+    double P = p->problem == IC_PROBLEM_FULL ? p->P : ic_punch_load_from_width(&p->punch, p->mu, p->nu, p->a_H) / L->lam;
+    r->moment = P * (r->centre + L->rho * p->a_H * L->m1);
     /* the level the pressure, the checks and the record read */
     ic_level *R = &r->level;
     memset(R, 0, sizeof *R);
@@ -740,7 +759,7 @@ int ic_asym_solve(ic_result *r) {
     L->c = NULL;
     ic_punch view = {.type = &view_type, .data = &p->punch};
     view.param[0] = L->rho * p->a_H, view.param[1] = r->centre, view.param[2] = r->tilt;
-    view.param[3] = p->mu * L->rho * p->a_H / ((1.0 - p->nu) * p->P) / r->lam;
+    view.param[3] = p->mu * L->rho * p->a_H / ((1.0 - p->nu) * P) / r->lam;
     R->d.punch = view;
     r->have_level = 1;
     if (!p->n_fixed && !met) {

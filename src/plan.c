@@ -271,10 +271,9 @@ static int asym_keys(const ctx *c, ic_plan *p, char *msg, size_t len) {
                     "a given moment leaves the punch free to rotate, so its tilt is solved for: "
                     "give punch.tilt or the moment, not both");
   if (!tilt && !M && !e) return IC_OK;
-  if (p->problem != IC_PROBLEM_FULL)
-    return ic_scene_fail(sc, msg, len, tilt ? IC_K_PUNCH_TILT : mk,
-                         "the asymmetric contact (two unknown ends) is solved for a given load: "
-                         "set load.P instead of load.a0");
+  if (p->problem != IC_PROBLEM_FULL && (M || e))
+    return ic_scene_fail(sc, msg, len, mk,
+                         "a moment is given with its load: set load.P instead of load.a0");
   if (active(c, IC_K_SOLVER_NONLINEAR) && ic_scene_choice(sc, IC_K_SOLVER_NONLINEAR) == IC_NONLINEAR_BRACKET)
     return ic_scene_fail(sc, msg, len, IC_K_SOLVER_NONLINEAR,
                          "the asymmetric contact has two or three unknowns besides the pressure, "

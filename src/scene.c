@@ -75,7 +75,7 @@ static const key_info keys[IC_NKEYS] = {
                           "punch table file (x in m, g in m), symmetric about x = 0"},
     [IC_K_PUNCH_TILT] = {"punch.tilt", T_REAL, "rad", R_NONE, 0, 0, NULL,
                          "tilt of the punch, g(x) - tilt x; default 0; set (even to 0), the "
-                         "contact is solved with both ends unknown (needs load.P)"},
+                         "contact is solved with both ends unknown"},
     [IC_K_LOAD_A0] = {"load.a0", T_REAL, "m", R_LO | R_LO_OPEN, 0, 0, NULL,
                       "prescribed contact half-width; > 0; selects the simplified problem"},
     [IC_K_LOAD_P] = {"load.P", T_REAL, "N/m", R_LO | R_LO_OPEN, 0, 0, NULL,

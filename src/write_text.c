@@ -34,18 +34,19 @@ static void put_answer(FILE *f, const ic_record *rec) {
     fprintf(f, "  half-width       a0 = %.10g m     (%s a_H = %.10g m)\n", V("a0"), plane_label(rec), V("a_H"));
     fprintf(f, "  a0/a_H           %.12f\n", V("a0_over_aH"));
     fprintf(f, "  peak pressure    p_max = %.10g Pa (%s %.10g Pa)\n", V("p_max"), plane_label(rec), V("p_H_max"));
-    if (!isnan(V("centre"))) { /* the asymmetric contact */
-      fprintf(f, "  contact          %.10g m .. %.10g m, centre %.10g m\n", V("contact_left"),
-              V("contact_right"), V("centre"));
-      fprintf(f, "  tilt, moment     tilt = %.10g rad, M = %.10g N (about x = 0)\n", V("tilt"), V("M"));
-    }
   } else if (rec->physical) {
     fprintf(f, "  half-width       a0 = %.10g m (prescribed)\n", V("a0"));
     fprintf(f, "  load             P = %.10g N/m   (%s P_H = %.10g N/m)\n", V("P"), plane_label(rec), V("P_H"));
     fprintf(f, "  P/P_H            %.12f\n", V("P_over_PH"));
     fprintf(f, "  peak pressure    p_max = %.10g Pa (%s %.10g Pa for the same load)\n",
             V("p_max"), plane_label(rec), V("p_H_max"));
-  } else {
+  }
+  if (rec->physical && !isnan(V("centre"))) { /* the asymmetric contact */
+    fprintf(f, "  contact          %.10g m .. %.10g m, centre %.10g m\n", V("contact_left"),
+            V("contact_right"), V("centre"));
+    fprintf(f, "  tilt, moment     tilt = %.10g rad, M = %.10g N (about x = 0)\n", V("tilt"), V("M"));
+  }
+  if (!rec->physical) {
     fprintf(f, "  lam = P_H/P      %.12f\n", V("lam"));
     fprintf(f, "  P/P_H            %.12f\n", V("P_over_PH"));
     fprintf(f, "  max p*           %.12f at s = %.6f\n", V("pstar_max"),

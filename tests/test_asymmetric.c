@@ -297,6 +297,26 @@ int main(void) {
            "plane boundary, load.M = 3 N: tilt = M/(P R) = %.12g rad, centre M/P", get(r, "tilt"));
     ic_result_free(r);
   }
+  /* the simplified problem (load.a0): the tilted cylinder's load and pressure are the centred
+   * one's, its contact shifted by R tilt */
+  {
+    const char *sc_[] = {"load.a0", "9e-5", "solver.tol", "1e-11", NULL};
+    const char *st_[] = {"load.a0", "9e-5", "punch.tilt", "0.002", "solver.tol", "1e-8", NULL};
+    ic_result *rc, *rt;
+    int a = run(sc_, &rc), b = run(st_, &rt);
+    tap_ok(a == IC_OK && b == IC_OK, "simplified problem, tilt 0.002: solves (%s; %s)", ic_result_message(rc),
+           ic_result_message(rt));
+    if (!a && !b) {
+      double dP = fabs(get(rt, "P") - get(rc, "P")) / get(rc, "P");
+      double e = get(rt, "error_estimate.lam") + get(rc, "error_estimate.lam");
+      tap_ok(dP <= e, "simplified: P the centred one's: %.2g (estimate %.2g)", dP, e);
+      tap_ok(fabs(get(rt, "centre") - R * 0.002) <= 1e-12 * 9e-5 && fabs(get(rt, "contact_left") - (R * 0.002 - 9e-5)) < 1e-18,
+             "simplified: centre %.12g m = R tilt, ends c -+ a0", get(rt, "centre"));
+      double pd = pressure_diff(rt, rc);
+      tap_ok(pd <= 1e-6, "simplified: p*(s) the centred one's: %.2g of p*_max", pd);
+    }
+    ic_result_free(rc), ic_result_free(rt);
+  }
   muskhelishvili_case();
   moment_tilt_case("two-parameter", NULL, NULL, NULL, NULL);
   moment_tilt_case("Winkler", "layer.t", "0", "layer.k", "1e15");
@@ -310,13 +330,12 @@ int main(void) {
         {"load.M", "1", "load.eccentricity", "1e-5", "load.M", "load.eccentricity", IC_EINVAL},
         {"load.M", "1", "punch.tilt", "0.001", "load.M", "punch.tilt", IC_EINVAL},
         {"load.eccentricity", "1e-5", "punch.tilt", "0", "load.eccentricity", "punch.tilt", IC_EINVAL},
-        {"punch.tilt", "0.001", "load.a0", "1e-4", "punch.tilt", "load.P", IC_EINVAL},
         {"load.M", "1", "load.a0", "1e-4", "load.M", "load.P", IC_EINVAL},
         {"punch.tilt", "0.001", "solver.nonlinear", "bracket", "solver.nonlinear", "kinsol", IC_EINVAL},
         {"punch.tilt", "0.001", "layer.t", "1e-2", "n_max", "beta0", IC_ETOL},
     };
     for (size_t i = 0; i < sizeof bad / sizeof *bad; i++) {
-      const char *sets[] = {bad[i].k1, bad[i].v1, bad[i].k2, bad[i].v2, i == 6 ? "layer.k" : NULL, "1e15", NULL};
+      const char *sets[] = {bad[i].k1, bad[i].v1, bad[i].k2, bad[i].v2, !strcmp(bad[i].k2, "layer.t") ? "layer.k" : NULL, "1e15", NULL};
       ic_result *r;
       int st = run(sets, &r);
       const char *m = r ? ic_result_message(r) : "";
