@@ -10,7 +10,8 @@
  *    ends and pressure (a tilted flat punch with rounded corners on the layer: not a shift).
  *  - The tilted flat punch on the plane boundary against Muskhelishvili's formulas for
  *    incomplete contact on (A, B), evaluated by GSL quadrature: the two end conditions, the
- *    load and the pressure.
+ *    load and the pressure.  Likewise the tilted power punch x^4 (smooth, so to 1e-8): the
+ *    plane-boundary cylinder's start is already its answer (no iterations), this one's is not.
  *  - The estimate is honest (not below the true error) on the ladder, and the observed order.
  *  - Refusals name their keys. */
 #include "config.h"
@@ -103,15 +104,21 @@ static void shift_case(const char *what, const char **base, const char *key, con
 typedef struct {
   double b, Rc, c, a, tilt, th;
   int which;
+  double kpow, Cpow; /* kpow > 0: the power punch g = Cpow |x|^kpow instead of the flat */
 } mk_ctx;
 
 static double flat_slope(double x, double b, double Rc) {
   return fabs(x) <= b ? 0.0 : (x > 0 ? x - b : x + b) / Rc;
 }
 
+static double mk_slope(const mk_ctx *m, double x) {
+  if (m->kpow > 0) return m->kpow * m->Cpow * pow(fabs(x), m->kpow - 1) * (x < 0 ? -1.0 : 1.0);
+  return flat_slope(x, m->b, m->Rc);
+}
+
 static double mk_f(double ph, void *data) {
   const mk_ctx *m = data;
-  double t = m->c + m->a * cos(ph), g = flat_slope(t, m->b, m->Rc) - m->tilt;
+  double t = m->c + m->a * cos(ph), g = mk_slope(m, t) - m->tilt;
   if (m->which == 0) return g;
   if (m->which == 1) return t * g;
   /* PV part: g'(t)/(cos ph - cos th) = f(ph)/(ph - th) with f smooth */
@@ -147,7 +154,7 @@ static void muskhelishvili_case(void) {
     return;
   }
   double Es = E / (1 - NU * NU);
-  mk_ctx m = {b, Rc, get(r, "centre"), get(r, "a0"), tilt, 0, 0};
+  mk_ctx m = {b, Rc, get(r, "centre"), get(r, "a0"), tilt, 0, 0, 0, 0};
   gsl_integration_workspace *ws = gsl_integration_workspace_alloc(1000);
   gsl_function F = {mk_f, &m};
   double v0, v1, err, scale;
@@ -170,7 +177,7 @@ static void muskhelishvili_case(void) {
                        "punch.R", "0.01", "punch.tilt", "0.002", "solver.n", "62", NULL};
   double w62 = INFINITY;
   if (run(s62, &r62) == IC_OK) {
-    mk_ctx m62 = {b, Rc, get(r62, "centre"), get(r62, "a0"), tilt, 0, 2};
+    mk_ctx m62 = {b, Rc, get(r62, "centre"), get(r62, "a0"), tilt, 0, 2, 0, 0};
     w62 = pressure_vs_mk(r62, &m62, ws, P);
   }
   ic_result_free(r62);
@@ -182,6 +189,45 @@ static void muskhelishvili_case(void) {
   tap_ok(get(r, "centre") > 0 && get(r, "contact_right") > b && get(r, "contact_left") > -b,
          "tilted flat: contact %.4g .. %.4g m leans towards +x (flat |x| <= %g)", get(r, "contact_left"),
          get(r, "contact_right"), b);
+  gsl_integration_workspace_free(ws);
+  ic_result_free(r);
+}
+
+/* A tilted power punch g = C x^4 on the plane boundary (smooth: the Chebyshev solution is
+ * exact in a few modes) against Muskhelishvili's formulas to 1e-8: the contact is not a shift
+ * of the centred one, and the start (centred on the lowest point, the centred width) is not the
+ * answer, so KINSOL iterates. */
+static void power_case(void) {
+  double C = 2.5e9, tilt = 0.002, P = 1e5, Es = E / (1 - NU * NU);
+  const char *sets[] = {"surface.profile", "none", "punch.profile", "power", "punch.exponent", "4",
+                        "punch.coefficient", "2.5e9", "punch.tilt", "0.002", "solver.tol", "1e-10", NULL};
+  ic_result *r;
+  int st = run(sets, &r);
+  tap_ok(st == IC_OK, "tilted power punch x^4, plane boundary: solves (%s)", ic_result_message(r));
+  if (st) {
+    ic_result_free(r);
+    return;
+  }
+  double c = get(r, "centre"), a = get(r, "a0"), nni = get(r, "kinsol.nonlinear_iterations");
+  mk_ctx m = {0, 0, c, a, tilt, 0, 0, 4, C};
+  gsl_integration_workspace *ws = gsl_integration_workspace_alloc(1000);
+  gsl_function F = {mk_f, &m};
+  double v0, v1, err;
+  m.which = 0;
+  gsl_integration_qag(&F, 0, M_PI, 1e-16, 1e-13, 1000, GSL_INTEG_GAUSS61, ws, &v0, &err);
+  m.which = 1;
+  gsl_integration_qag(&F, 0, M_PI, 1e-20, 1e-13, 1000, GSL_INTEG_GAUSS61, ws, &v1, &err);
+  double scale = 4 * C * a * a * a, Pm = 0.5 * Es * v1;
+  tap_ok(nni >= 2, "tilted power x^4: KINSOL iterates from its start (%.0f Newton iterations)", nni);
+  tap_ok(fabs(v0) / scale < 1e-8, "tilted power x^4: end condition int (g' - tilt) = 0: %.2g of g'(a)", fabs(v0) / scale);
+  tap_ok(fabs(Pm - P) / P < 1e-8, "tilted power x^4: load from Muskhelishvili's condition %.12g N/m against P: %.2g", Pm,
+         fabs(Pm - P) / P);
+  double worst = pressure_vs_mk(r, &m, ws, P);
+  tap_ok(worst < 1e-8, "tilted power x^4: pressure against Muskhelishvili's at s = -0.9..0.9: max %.2g of p_max", worst);
+  /* not a shift: the centre is not the lowest point (tilt/(4C))^(1/3) */
+  double low = cbrt(tilt / (4 * C));
+  tap_ok(c > 0 && fabs(c - low) > 1e-3 * a, "tilted power x^4: centre %.6g m, off the lowest point %.6g m, a0 %.6g m", c,
+         low, a);
   gsl_integration_workspace_free(ws);
   ic_result_free(r);
 }
@@ -318,6 +364,7 @@ int main(void) {
     ic_result_free(rc), ic_result_free(rt);
   }
   muskhelishvili_case();
+  power_case();
   moment_tilt_case("two-parameter", NULL, NULL, NULL, NULL);
   moment_tilt_case("Winkler", "layer.t", "0", "layer.k", "1e15");
   honesty_case();
