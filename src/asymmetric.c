@@ -773,3 +773,40 @@ int ic_asym_solve(ic_result *r) {
   for (size_t k = 0; k < nl; k++) free(lv[k].c);
   return st;
 }
+
+/* The plane-boundary reference: the plan with the layer off (the model Hertz: no kernel, no
+ * Winkler term) and the full problem for the load r->P found, the same moment or tilt.  Cheap
+ * (no kernel).  A failure leaves have_plane = 0 (the reference is then not reported). */
+int ic_asym_plane(ic_result *r) {
+  const ic_plan *p = r->plan;
+  if (p->model == IC_MODEL_HERTZ) { /* the solve is its own reference */
+    r->plane_known = 1;
+    r->plane_a = r->a0, r->plane_centre = r->centre, r->plane_pmax = r->p_max;
+    return IC_OK;
+  }
+  ic_plan q = *p;
+  q.model = IC_MODEL_HERTZ;
+  q.problem = IC_PROBLEM_FULL;
+  q.P = r->P;
+  double aH = ic_punch_width_from_load(&p->punch, p->mu, p->nu, r->P);
+  q.a_H = aH > 0 && isfinite(aH) ? aH : r->a0;
+  memset(&q.scaling, 0, sizeof q.scaling);
+  ic_result *t = calloc(1, sizeof *t);
+  if (!t) return IC_ENOMEM;
+  t->plan = &q;
+  int st = ic_asym_solve(t);
+  if (st == IC_OK) {
+    r->have_plane = r->plane_known = 1;
+    r->plane_a = t->rho * q.a_H;
+    r->plane_centre = t->centre;
+    r->plane_pmax = t->pstar_max * r->P / r->plane_a;
+    r->plane_level = t->level;
+    r->plane_level.d.punch.data = &p->punch; /* the view's punch: p's, not the copy's */
+  } else {
+    if (t->have_level) ic_level_free(&t->level);
+    ic_result_warn(r, "the plane-boundary reference of the asymmetric contact was not found: %s", t->msg);
+    st = st == IC_ENOMEM ? st : IC_OK;
+  }
+  free(t);
+  return st;
+}

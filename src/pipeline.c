@@ -102,6 +102,16 @@ static void finish_values(ic_result *r) {
 
 static int finish(ic_result *r) {
   finish_values(r);
+  if (r->asym && r->plan->physical) {
+    int st = ic_asym_plane(r);
+    if (st) return st;
+    /* another punch than the cylinder: a_plane and p_plane_max are the tilted (or eccentric)
+     * plane contact's, not the centred one's (the cylinder's are Hertz's, shifted) */
+    if (!ic_punch_is_cylinder(&r->plan->punch)) {
+      r->aH_load = r->plane_known ? r->plane_a : NAN;
+      r->p_H_max = r->plane_known ? r->plane_pmax : NAN;
+    }
+  }
   if (r->have_level && !ic_punch_pressure_bounded(&r->plan->punch)) {
     r->est_pmax = INFINITY;
     ic_result_warn(r, "the wedge's pressure is log-singular at its apex: p_max is the discretisation's "

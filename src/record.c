@@ -56,8 +56,8 @@ static size_t collect(const ic_result *r, named *out) {
   /* only where present: the batch TSV's columns are those of a blank result, a fixed
    * schema that the corpus records (adding columns there changes every batch table) */
   if (plane) {
-    PUT("a_plane", r->aH_load, 1);
-    PUT("p_plane_max", r->p_H_max, 1);
+    PUT("a_plane", r->aH_load, !isnan(r->aH_load));
+    PUT("p_plane_max", r->p_H_max, !isnan(r->p_H_max));
   }
   /* the asymmetric contact (punch.tilt, load.M or load.eccentricity): its ends, centre and
    * half-width, the tilt (given or solved) and the moment about x = 0 */
@@ -67,6 +67,9 @@ static size_t collect(const ic_result *r, named *out) {
     PUT("centre", r->centre, 1);
     PUT("tilt", r->tilt, 1);
     PUT("M", r->moment, 1);
+    /* the plane-boundary contact for the same punch and load (the same solver, layer off) */
+    PUT("contact_left_plane", r->plane_centre - r->plane_a, phys && r->plane_known);
+    PUT("contact_right_plane", r->plane_centre + r->plane_a, phys && r->plane_known);
     PUT("error_estimate.centre", r->est_centre, r->have_estimate);
     PUT("error_estimate.tilt", r->est_tilt, r->have_estimate && p->moment_given);
   }
@@ -108,7 +111,7 @@ const char *ic_value_unit(const char *name) {
            {"ell", "m"},     {"mu", "Pa"},       {"lambda", "Pa"}, {"E", "Pa"},
            {"R", "m"},       {"a_plane", "m"},   {"p_plane_max", "Pa"},
            {"contact_left", "m"}, {"contact_right", "m"}, {"centre", "m"}, {"tilt", "rad"},
-           {"M", "N"}, {"error_estimate.centre", ""}};
+           {"M", "N"}, {"contact_left_plane", "m"}, {"contact_right_plane", "m"}, {"error_estimate.centre", ""}};
   for (size_t i = 0; i < sizeof u / sizeof *u; i++)
     if (!strcmp(u[i].name, name)) return u[i].unit;
   return "";
@@ -128,11 +131,16 @@ static const char *model_name(int model) {
 static double plane_pressure(const ic_result *r, double s) {
   const ic_punch *pu = &r->plan->punch;
   /* asymmetric: the plane boundary's tilted cylinder is Hertz shifted by R tilt; another
-   * punch's tilted plane pressure has no closed form here */
-  if (r->asym)
-    return ic_punch_is_cylinder(pu) ? ic_punch_plane_pressure(pu, r->P, r->aH_load,
-                                                              r->centre + s * r->a0 - r->plan->R * r->tilt)
-                                    : NAN;
+   * punch's tilted plane pressure is the plane-boundary solve's (ic_asym_plane), at the same x */
+  if (r->asym) {
+    if (ic_punch_is_cylinder(pu))
+      return ic_punch_plane_pressure(pu, r->P, r->aH_load, r->centre + s * r->a0 - r->plan->R * r->tilt);
+    if (!r->plane_known || !r->plan->physical) return NAN;
+    double sp = (r->centre + s * r->a0 - r->plane_centre) / r->plane_a;
+    if (!(fabs(sp) < 1.0)) return 0.0;
+    const ic_level *L = r->have_plane ? &r->plane_level : &r->level;
+    return ic_level_pressure(L, sp) * r->P / r->plane_a;
+  }
   if (r->plan->physical) return ic_punch_plane_pressure(pu, r->P, r->aH_load, s * r->a0);
   return ic_punch_plane_pstar(pu, s);
 }

@@ -21,6 +21,7 @@ void ic_result_warn(ic_result *r, const char *fmt, ...) {
 void ic_result_free(ic_result *r) {
   if (!r) return;
   if (r->have_level) ic_level_free(&r->level);
+  if (r->have_plane) ic_level_free(&r->plane_level);
   ic_plan_unref(r->plan);
   for (size_t i = 0; i < r->nwarnings; i++) free(r->warnings[i]);
   free(r);

@@ -114,6 +114,11 @@ struct ic_result {
    * moment about x = 0, and the estimates of the centre (relative to a0) and the tilt */
   int asym, no_lam; /* no_lam: lam (P_plane/P) undefined for this contact: not reported */
   double centre, tilt, moment, est_centre, est_tilt;
+  /* its plane-boundary reference for the same punch and load (ic_asym_plane): the same
+   * solver with the layer off, on (plane_centre - plane_a, plane_centre + plane_a) */
+  int have_plane, plane_known; /* have_plane: plane_level is owned; plane_known: the values */
+  double plane_a, plane_centre, plane_pmax;
+  ic_level plane_level;
   size_t n, n_prev;
   int have_estimate;
   double est_lam, est_a0, est_pmax;
@@ -157,6 +162,9 @@ int ic_plan_execute(const ic_plan *p, const ic_hint *hint, ic_result **out);
 /* The asymmetric contact (asymmetric.c): both ends and the centre (and the tilt, for a given
  * moment) as one KINSOL system on the unreduced Chebyshev basis, its own ladder and estimate. */
 int ic_asym_solve(ic_result *r);
+/* Its plane-boundary reference (after the solve, r->P known): the same solver on the plane
+ * boundary for the same punch, load and moment (or tilt); have_plane = 0 where it fails. */
+int ic_asym_plane(ic_result *r);
 extern const ic_disc_type ic_disc_asymmetric;
 
 /* Findings of the checks after a solve (checks.c): warnings, in order. */

@@ -31,7 +31,12 @@ static const char *plane_label(const ic_record *rec) { return rec->plane_label ?
 static void put_answer(FILE *f, const ic_record *rec) {
   if (rec->physical && rec->full) {
     fprintf(f, "  load             P = %.6g N/m\n", V("P"));
-    fprintf(f, "  half-width       a0 = %.10g m     (%s a_H = %.10g m)\n", V("a0"), plane_label(rec), V("a_H"));
+    /* an asymmetric punch other than the cylinder: beside a0 the tilted plane contact's
+     * half-width (a_plane), not the centred one's a_H */
+    if (!isnan(V("centre")) && !isnan(V("a_plane")))
+      fprintf(f, "  half-width       a0 = %.10g m     (plane %.10g m)\n", V("a0"), V("a_plane"));
+    else
+      fprintf(f, "  half-width       a0 = %.10g m     (%s a_H = %.10g m)\n", V("a0"), plane_label(rec), V("a_H"));
     fprintf(f, "  a0/a_H           %.12f\n", V("a0_over_aH"));
     fprintf(f, "  peak pressure    p_max = %.10g Pa (%s %.10g Pa)\n", V("p_max"), plane_label(rec), V("p_H_max"));
   } else if (rec->physical) {
@@ -44,6 +49,9 @@ static void put_answer(FILE *f, const ic_record *rec) {
   if (rec->physical && !isnan(V("centre"))) { /* the asymmetric contact */
     fprintf(f, "  contact          %.10g m .. %.10g m, centre %.10g m\n", V("contact_left"),
             V("contact_right"), V("centre"));
+    if (!isnan(V("contact_left_plane")))
+      fprintf(f, "  plane contact    %.10g m .. %.10g m (the same punch and load on the plane boundary)\n",
+              V("contact_left_plane"), V("contact_right_plane"));
     fprintf(f, "  tilt, moment     tilt = %.10g rad, M = %.10g N (about x = 0)\n", V("tilt"), V("M"));
   }
   if (!rec->physical) {

@@ -12,6 +12,8 @@
  *    incomplete contact on (A, B), evaluated by GSL quadrature: the two end conditions, the
  *    load and the pressure.  Likewise the tilted power punch x^4 (smooth, so to 1e-8): the
  *    plane-boundary cylinder's start is already its answer (no iterations), this one's is not.
+ *  - The plane-boundary reference (the same solver with the layer off): Hertz shifted for the
+ *    tilted, eccentric or moment-loaded cylinder; the plane solve's own values for a flat.
  *  - The estimate is honest (not below the true error) on the ladder, and the observed order.
  *  - Refusals name their keys. */
 #include "config.h"
@@ -232,6 +234,51 @@ static void power_case(void) {
   ic_result_free(r);
 }
 
+/* The plane-boundary reference of an asymmetric solve on the layer (contact_left_plane,
+ * contact_right_plane, a_plane, p_plane_max: the same solver with the layer off): for the
+ * tilted or eccentric cylinder Hertz shifted (closed form); for the moment-loaded flat punch the
+ * scene solved on the plane boundary itself. */
+static void plane_reference_case(void) {
+  double P = 1e5, Es = E / (1 - NU * NU), aH = sqrt(4 * P * R / (M_PI * Es));
+  struct {
+    const char *key, *value;
+    double c;
+  } cyl[] = {{"punch.tilt", "0.002", R * 0.002}, {"load.eccentricity", "-3e-5", -3e-5}, {"load.M", "2", 2.0 / P}};
+  for (size_t i = 0; i < 3; i++) {
+    const char *sets[] = {cyl[i].key, cyl[i].value, "solver.tol", "1e-6", NULL};
+    ic_result *r;
+    int st = run(sets, &r);
+    double dl = fabs(get(r, "contact_left_plane") - (cyl[i].c - aH)) / aH;
+    double dr = fabs(get(r, "contact_right_plane") - (cyl[i].c + aH)) / aH;
+    tap_ok(st == IC_OK && dl < 1e-12 && dr < 1e-12,
+           "plane reference, cylinder with %s = %s on the layer: ends c -+ a_H (Hertz shifted): %.2g, %.2g of a_H", cyl[i].key,
+           cyl[i].value, dl, dr);
+    ic_result_free(r);
+  }
+  const char *lay[] = {"punch.profile", "flat", "punch.flat_halfwidth", "5e-5", "load.M", "5", "solver.tol", "1e-4", NULL};
+  const char *pl[] = {"punch.profile", "flat", "punch.flat_halfwidth", "5e-5", "load.M", "5", "solver.tol", "1e-4",
+                      "surface.profile", "none", NULL};
+  ic_result *rl, *rp;
+  int a = run(lay, &rl), b = run(pl, &rp);
+  tap_ok(a == IC_OK && b == IC_OK, "plane reference, moment-loaded flat: solves on the layer and on the plane (%s; %s)",
+         ic_result_message(rl), ic_result_message(rp));
+  if (!a && !b) {
+    double a0 = get(rp, "a0");
+    double dl = fabs(get(rl, "contact_left_plane") - get(rp, "contact_left")) / a0;
+    double dr = fabs(get(rl, "contact_right_plane") - get(rp, "contact_right")) / a0;
+    double da = fabs(get(rl, "a_plane") - a0) / a0, dp = fabs(get(rl, "p_plane_max") - get(rp, "p_max")) / get(rp, "p_max");
+    tap_ok(dl < 1e-14 && dr < 1e-14 && da < 1e-14 && dp < 1e-14,
+           "plane reference, moment-loaded flat: ends, a_plane and p_plane_max the plane solve's (%.2g %.2g %.2g %.2g)", dl, dr,
+           da, dp);
+    tap_ok(fabs(get(rp, "contact_left_plane") - get(rp, "contact_left")) < 1e-20 && get(rp, "a_plane") == a0,
+           "plane reference on the plane boundary: the solve itself");
+    tap_ok(fabs(get(rl, "a_plane") - get(rl, "a_H")) > 1e-3 * a0,
+           "plane reference, moment-loaded flat: a_plane %.6g m is the tilted contact's, not the centred a_H %.6g m",
+           get(rl, "a_plane"), get(rl, "a_H"));
+  }
+  ic_result_free(rl), ic_result_free(rp);
+}
+
 /* load.M given back from a tilted solve. */
 static void moment_tilt_case(const char *what, const char *k1, const char *v1, const char *k2, const char *v2) {
   const char *sets[] = {"punch.profile", "flat", "punch.flat_halfwidth", "5e-5", "punch.R", "0.01",
@@ -365,6 +412,7 @@ int main(void) {
   }
   muskhelishvili_case();
   power_case();
+  plane_reference_case();
   moment_tilt_case("two-parameter", NULL, NULL, NULL, NULL);
   moment_tilt_case("Winkler", "layer.t", "0", "layer.k", "1e15");
   honesty_case();
