@@ -50,6 +50,9 @@
  * p, the finer level's error is d/(r^p - 1), and the estimate is d max(1, 2/(r^p - 1)); where
  * they do not fall (oscillating convergence), 2 d.  Measured: 4x to 8x the true error for the
  * cylinder on either layer (order 4): tests/test_asymmetric.c.
+ * The plane-boundary reference (ic_asym_plane) is the same solve with the layer off, for the
+ * same punch, load and moment or tilt: cheap (no kernel), exact in a few modes for smooth
+ * punches.  A tabulated punch (symmetric or not) must keep the contact within its samples.
  * What a plain Chebyshev basis cannot resolve within solver.n_max (stiff layers: an edge
  * layer about beta0^(-1/2) wide in the angle, a kernel scale alpha0) is refused.
  */
@@ -67,6 +70,7 @@
 #include <sunlinsol/sunlinsol_spgmr.h>
 
 #include "impcontact.h"
+#include "punch.h"
 #include "result.h"
 #include "util.h"
 
@@ -771,6 +775,19 @@ int ic_asym_solve(ic_result *r) {
   } else if (!st)
     st = IC_ENOCONV;
   for (size_t k = 0; k < nl; k++) free(lv[k].c);
+  /* a tabulated punch: the contact must stay within the samples (beyond them the profile is
+   * the interpolant's linear extension, not the punch) */
+  double x0, x1;
+  if ((!st || st == IC_ETOL) && r->have_level && ic_punch_table_span(&p->punch, &x0, &x1)) {
+    double left = r->centre - r->rho * p->a_H, right = r->centre + r->rho * p->a_H;
+    if (left < x0 || right > x1) {
+      snprintf(r->msg, sizeof r->msg,
+               "punch.table: the contact %.6g m .. %.6g m leaves the table's range %.6g m .. %.6g m: extend "
+               "punch.table",
+               left, right, x0, x1);
+      st = IC_EINVAL;
+    }
+  }
   return st;
 }
 

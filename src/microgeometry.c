@@ -306,7 +306,8 @@ static int mg_table_check(const mg_table_reader *rd, const mg_table *out, char *
   return IC_OK;
 }
 
-int mg_table_read(const char *path, mg_table *out, char *msg, size_t msglen)
+/* periodic: the surface's tables (one period, closed); else a punch's (any ends). */
+static int mg_table_read_any(const char *path, mg_table *out, char *msg, size_t msglen, int periodic)
 {
   if (!out)
     return mg_fail(msg, msglen, IC_EINVAL, "mg_table_read: no output table");
@@ -352,7 +353,11 @@ int mg_table_read(const char *path, mg_table *out, char *msg, size_t msglen)
       strerror_r(e ? e : EIO, buf, sizeof buf);
       st = mg_fail(msg, msglen, IC_EIO, "%s:%zu: read error: %s", path, rd.lineno + 1, buf);
     } else {
-      st = mg_table_check(&rd, out, msg, msglen);
+      st = periodic ? mg_table_check(&rd, out, msg, msglen)
+           : out->n < MG_TABLE_MIN_POINTS
+               ? mg_fail(msg, msglen, IC_EINVAL, "%s:%zu: %zu data rows, need at least %d", path, rd.lineno,
+                         out->n, MG_TABLE_MIN_POINTS)
+               : IC_OK;
     }
   }
   fclose(f);
@@ -361,6 +366,16 @@ int mg_table_read(const char *path, mg_table *out, char *msg, size_t msglen)
   else
     mg_clear(msg, msglen);
   return st;
+}
+
+int mg_table_read(const char *path, mg_table *out, char *msg, size_t msglen)
+{
+  return mg_table_read_any(path, out, msg, msglen, 1);
+}
+
+int mg_table_read_open(const char *path, mg_table *out, char *msg, size_t msglen)
+{
+  return mg_table_read_any(path, out, msg, msglen, 0);
 }
 
 void mg_table_free(mg_table *t)

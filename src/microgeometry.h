@@ -67,6 +67,9 @@ typedef struct {
 /* Read a two-column table (x1, value; '#' comments; blank lines ignored).
  * On failure returns IC_EIO / IC_EINVAL with "path:line: what" in msg. */
 int mg_table_read(const char *path, mg_table *out, char *msg, size_t msglen);
+/* The same reader and rules without the period's closure (the last row need not repeat the
+ * first): a punch's table, which need not be periodic nor symmetric. */
+int mg_table_read_open(const char *path, mg_table *out, char *msg, size_t msglen);
 void mg_table_free(mg_table *t);
 
 /* Validate the surface description (A >= 0, l > 0, H > 2A (max h0 < H),

@@ -96,6 +96,7 @@ struct ic_plan_cache {
   struct {
     char *path;
     mg_table table;
+    int periodic; /* read as a surface's (one closed period) or a punch's table */
   } tables[CACHE_TABLES];
   size_t ntables, reads, averagings;
   int have_avg; /* the averages of surface (tables compared by identity) */
@@ -125,13 +126,13 @@ size_t ic_plan_cache_reads(const ic_plan_cache *c) { return c ? c->reads : 0; }
 size_t ic_plan_cache_averagings(const ic_plan_cache *c) { return c ? c->averagings : 0; }
 
 /* The table of key k, read once per cache (a full cache reads again, into a table the
- * plan then owns through the cache as well). */
-static int load_table(const ic_scene *sc, ic_key k, ic_plan_cache *c, const mg_table **t,
+ * plan then owns through the cache as well); periodic: a surface's, else a punch's (any ends). */
+static int load_table(const ic_scene *sc, ic_key k, ic_plan_cache *c, const mg_table **t, int periodic,
                       char *msg, size_t len) {
   char *path = ic_path_join(sc->dir, ic_scene_text(sc, k));
   if (!path) return IC_ENOMEM;
   for (size_t i = 0; i < c->ntables; i++)
-    if (!strcmp(c->tables[i].path, path)) {
+    if (!strcmp(c->tables[i].path, path) && c->tables[i].periodic == periodic) {
       free(path);
       *t = &c->tables[i].table;
       return IC_OK;
@@ -142,7 +143,7 @@ static int load_table(const ic_scene *sc, ic_key k, ic_plan_cache *c, const mg_t
   }
   char why[700];
   mg_table tab;
-  int st = mg_table_read(path, &tab, why, sizeof why);
+  int st = periodic ? mg_table_read(path, &tab, why, sizeof why) : mg_table_read_open(path, &tab, why, sizeof why);
   c->reads++;
   if (st) {
     free(path);
@@ -150,6 +151,7 @@ static int load_table(const ic_scene *sc, ic_key k, ic_plan_cache *c, const mg_t
   }
   c->tables[c->ntables].path = path;
   c->tables[c->ntables].table = tab;
+  c->tables[c->ntables].periodic = periodic;
   *t = &c->tables[c->ntables++].table;
   return IC_OK;
 }
@@ -242,12 +244,10 @@ static int punch_keys(const ctx *c, ic_plan *p, char *msg, size_t len) {
   case IC_PUNCH_FLAT: p->punch = ic_punch_flat(ic_scene_num(sc, IC_K_PUNCH_FLAT_HALFWIDTH), p->R); break;
   case IC_PUNCH_TABLE: {
     const mg_table *t;
-    int st = load_table(sc, IC_K_PUNCH_TABLE, p->cache, &t, msg, len);
+    int st = load_table(sc, IC_K_PUNCH_TABLE, p->cache, &t, 0, msg, len);
     if (st) return st;
-    if (!ic_punch_table(t, &p->punch))
-      return ic_scene_fail(sc, msg, len, IC_K_PUNCH_TABLE,
-                           "the table is not symmetric about x = 0 (x and g mirrored): an asymmetric "
-                           "punch has two unknown contact ends, not yet supported");
+    /* a table not symmetric about x = 0 is solved as the asymmetric contact (asym_keys) */
+    ic_punch_table(t, &p->punch);
     break;
   }
   default: p->punch = ic_punch_cylinder_of_radius(p->R);
@@ -270,7 +270,9 @@ static int asym_keys(const ctx *c, ic_plan *p, char *msg, size_t len) {
     return conflict(sc, msg, len, mk, IC_K_PUNCH_TILT,
                     "a given moment leaves the punch free to rotate, so its tilt is solved for: "
                     "give punch.tilt or the moment, not both");
-  if (!tilt && !M && !e) return IC_OK;
+  /* an asymmetric punch (a table not symmetric about x = 0) has two unknown ends even untilted */
+  int asym_punch = !ic_punch_symmetric(&p->punch);
+  if (!tilt && !M && !e && !asym_punch) return IC_OK;
   if (p->problem != IC_PROBLEM_FULL && (M || e))
     return ic_scene_fail(sc, msg, len, mk,
                          "a moment is given with its load: set load.P instead of load.a0");
@@ -381,12 +383,12 @@ static int surface_keys(const ctx *c, ic_plan *p, int prof, char *msg, size_t le
   if (prof == IC_PROFILE_TABLE) {
     if (!active(c, IC_K_SURFACE_TABLE))
       return missing(sc, msg, len, IC_K_SURFACE_TABLE, "profile = table needs the table file");
-    if ((st = load_table(sc, IC_K_SURFACE_TABLE, p->cache, &s->profile_table, msg, len))) return st;
+    if ((st = load_table(sc, IC_K_SURFACE_TABLE, p->cache, &s->profile_table, 1, msg, len))) return st;
   }
   if (s->shape == MG_SHAPE_TABLE) {
     if (!active(c, IC_K_SURFACE_SHAPE_TABLE))
       return missing(sc, msg, len, IC_K_SURFACE_SHAPE_TABLE, "shape = table needs the table file");
-    if ((st = load_table(sc, IC_K_SURFACE_SHAPE_TABLE, p->cache, &s->shape_table, msg, len))) return st;
+    if ((st = load_table(sc, IC_K_SURFACE_SHAPE_TABLE, p->cache, &s->shape_table, 1, msg, len))) return st;
   }
   char why[700];
   if (mg_surface_check(s, why, sizeof why)) return surface_failed(c, why, msg, len);

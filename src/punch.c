@@ -465,7 +465,8 @@ ic_punch ic_punch_flat(double b, double R) {
 }
 
 int ic_punch_rho_ok(const ic_punch *pu, double rho) {
-  if (pu->type == &ic_punch_type_table) return rho > 0 && rho * pu->a_ref <= ic_punch_range(pu);
+  if (pu->type == &ic_punch_type_table || pu->type == &ic_punch_type_table_asym)
+    return rho > 0 && rho * pu->a_ref <= ic_punch_range(pu);
   if (pu->type != &ic_punch_type_flat) return rho > 0;
   return rho > 0 && pu->param[FLAT_B] < rho * pu->a_ref;
 }
@@ -515,29 +516,33 @@ static double tab_eval(const mg_table *t, double x, int deriv) {
 typedef struct {
   const mg_table *t;
   double a;
+  int full;
 } tab_q_data;
 
 static double tab_q_integrand(double th, void *v) {
   const tab_q_data *d = v;
   double st = sin(th);
-  return 2.0 * d->a * tab_eval(d->t, d->a * st, 1) * st;
+  return (d->full ? 1.0 : 2.0) * d->a * tab_eval(d->t, d->a * st, 1) * st;
 }
 
-/* Q(a), with the samples inside (0, a) as break points (g'' jumps there). */
-static double tab_Q(const mg_table *t, double a) {
+/* Q(a), with the samples inside (0, a) as break points (g'' jumps there).  An asymmetric
+ * table's (full): int_{-pi/2}^{pi/2} a g'(a sin th) sin th d th, the samples inside (-a, a)
+ * the break points: the load of the contact (-a, a) on the plane boundary, which measures its
+ * width (a_H, lam) though the contact itself is shifted. */
+static double tab_Q_any(const mg_table *t, double a, int full) {
   enum { LIMIT = 1000 };
   size_t np = 2;
-  for (size_t i = 0; i < t->n; i++) np += t->x[i] > 0 && t->x[i] < a;
+  for (size_t i = 0; i < t->n; i++) np += (full ? t->x[i] > -a : t->x[i] > 0) && t->x[i] < a;
   double *pts = malloc(np * sizeof *pts);
   gsl_integration_workspace *w = gsl_integration_workspace_alloc(LIMIT);
   double Q = NAN, err;
   if (pts && w) {
     size_t k = 0;
-    pts[k++] = 0.0;
+    pts[k++] = full ? -M_PI / 2 : 0.0;
     for (size_t i = 0; i < t->n; i++)
-      if (t->x[i] > 0 && t->x[i] < a) pts[k++] = asin(t->x[i] / a);
+      if ((full ? t->x[i] > -a : t->x[i] > 0) && t->x[i] < a) pts[k++] = asin(t->x[i] / a);
     pts[k++] = M_PI / 2;
-    tab_q_data d = {t, a};
+    tab_q_data d = {t, a, full};
     gsl_function F = {tab_q_integrand, &d};
     int st = gsl_integration_qagp(&F, pts, k, 0.0, 1e-13, LIMIT, w, &Q, &err);
     if (st && st != GSL_EROUND) Q = NAN;
@@ -547,12 +552,15 @@ static double tab_Q(const mg_table *t, double a) {
   return Q;
 }
 
+extern const ic_punch_type ic_punch_type_table_asym;
+static int tab_full(const ic_punch *pu) { return pu->type == &ic_punch_type_table_asym; }
+static double tab_Q(const ic_punch *pu, double a) { return tab_Q_any(pu->data, a, tab_full(pu)); }
+
 static void tab_at(ic_punch *pu) {
-  const mg_table *t = pu->data;
   double a = pu->a_ref * pu->rho;
-  pu->cache[TC_Q] = tab_Q(t, a);
-  pu->cache[TC_QP] = tab_Q(t, a * (1.0 + TAB_H));
-  pu->cache[TC_QM] = tab_Q(t, a * (1.0 - TAB_H));
+  pu->cache[TC_Q] = tab_Q(pu, a);
+  pu->cache[TC_QP] = tab_Q(pu, a * (1.0 + TAB_H));
+  pu->cache[TC_QM] = tab_Q(pu, a * (1.0 - TAB_H));
   if (pu->rho == 1.0) pu->param[TAB_QREF] = pu->cache[TC_Q]; /* lam's denominator */
 }
 
@@ -572,7 +580,7 @@ static double tab_rhs_any(const ic_punch *pu, double s, int primitive) {
 static double tab_rhs(const ic_punch *pu, double s) { return tab_rhs_any(pu, s, 0); }
 static double tab_rhs_primitive(const ic_punch *pu, double s) { return tab_rhs_any(pu, s, 1); }
 static double tab_lam(const ic_punch *pu, double rho) {
-  return tab_Q(pu->data, rho * pu->a_ref) / pu->param[TAB_QREF];
+  return tab_Q(pu, rho * pu->a_ref) / pu->param[TAB_QREF];
 }
 static double tab_dlam(const ic_punch *pu, double rho) {
   double d = rho * TAB_H;
@@ -580,14 +588,21 @@ static double tab_dlam(const ic_punch *pu, double rho) {
 }
 
 double ic_punch_range(const ic_punch *pu) {
-  if (pu->type != &ic_punch_type_table) return INFINITY;
+  if (pu->type != &ic_punch_type_table && !tab_full(pu)) return INFINITY;
   const mg_table *t = pu->data;
-  return t->x[t->n - 1];
+  return tab_full(pu) ? fmin(t->x[t->n - 1], -t->x[0]) : t->x[t->n - 1];
+}
+
+int ic_punch_table_span(const ic_punch *pu, double *x_first, double *x_last) {
+  if (pu->type != &ic_punch_type_table && !tab_full(pu)) return 0;
+  const mg_table *t = pu->data;
+  *x_first = t->x[0], *x_last = t->x[t->n - 1];
+  return 1;
 }
 
 static double tab_load_from_width(const ic_punch *pu, double mu, double nu, double a) {
   if (!(a > 0 && a <= ic_punch_range(pu))) return NAN;
-  return mu * tab_Q(pu->data, a) / (1.0 - nu);
+  return mu * tab_Q(pu, a) / (1.0 - nu);
 }
 /* P_plane grows with a for a convex punch: bisection on (0, X]; NAN beyond the table. */
 static double tab_width_from_load(const ic_punch *pu, double mu, double nu, double P) {
@@ -635,13 +650,56 @@ const ic_punch_type ic_punch_type_table = {
     .at = tab_at,
 };
 
+/* The asymmetric table: the same interpolant, solved only by the asymmetric contact (both
+ * ends unknown); its centred plane-boundary laws (the symmetric quadratures) do not apply,
+ * the plane reference is solved (ic_asym_plane). */
+static double tab_nan4(const ic_punch *pu, double P, double a, double x) {
+  (void)pu, (void)P, (void)a, (void)x;
+  return NAN;
+}
+static double tab_nan3(const ic_punch *pu, double P, double a) {
+  (void)pu, (void)P, (void)a;
+  return NAN;
+}
+static double tab_nan_s(const ic_punch *pu, double s) {
+  (void)pu, (void)s;
+  return NAN;
+}
+static double tab_nan_max(const ic_punch *pu, double *s_at) {
+  (void)pu;
+  if (s_at) *s_at = NAN;
+  return NAN;
+}
+
+const ic_punch_type ic_punch_type_table_asym = {
+    .name = "table",
+    .param_names = {"Q_ref"},
+    .symmetric = 0,
+    .scale_free = 0,
+    .smooth = never,
+    .height = tab_height,
+    .slope = tab_slope,
+    .rhs = tab_rhs,
+    .rhs_primitive = tab_rhs_primitive,
+    .lam = tab_lam,
+    .dlam = tab_dlam,
+    .width_from_load = tab_width_from_load,
+    .load_from_width = tab_load_from_width,
+    .peak_pressure = tab_nan3,
+    .plane_pressure = tab_nan4,
+    .plane_pstar = tab_nan_s,
+    .plane_pstar_max = tab_nan_max,
+    .at = tab_at,
+};
+
 int ic_punch_table(const void *samples, ic_punch *out) {
   const mg_table *t = samples;
   size_t n = t->n;
   double span = t->x[n - 1] - t->x[0], gmax = 0.0;
+  int sym = 1;
   for (size_t i = 0; i < n; i++) gmax = fmax(gmax, fabs(t->y[i] - t->y[n / 2]));
   for (size_t i = 0; i < n; i++)
-    if (fabs(t->x[i] + t->x[n - 1 - i]) > 1e-9 * span || fabs(t->y[i] - t->y[n - 1 - i]) > 1e-9 * gmax) return 0;
-  *out = (ic_punch){.type = &ic_punch_type_table, .a_ref = NAN, .rho = 1.0, .data = t};
-  return 1;
+    if (fabs(t->x[i] + t->x[n - 1 - i]) > 1e-9 * span || fabs(t->y[i] - t->y[n - 1 - i]) > 1e-9 * gmax) sym = 0;
+  *out = (ic_punch){.type = sym ? &ic_punch_type_table : &ic_punch_type_table_asym, .a_ref = NAN, .rho = 1.0, .data = t};
+  return sym ? 1 : 2;
 }

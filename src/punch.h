@@ -105,12 +105,17 @@ ic_punch ic_punch_cylinder_of_radius(double R);
 ic_punch ic_punch_power(double coefficient, double exponent);
 /* g = 0 on |x| <= b, (|x| - b)^2/(2R) beyond (Ciavarella, Hills & Monno 1998). */
 ic_punch ic_punch_flat(double b, double R);
-/* g from samples x (increasing), g over [-X, X], symmetric (g(-x) = g(x)): a cubic Hermite
- * interpolant (Catmull-Rom slopes, so g' is continuous and odd).  x, g must outlive the punch.
- * NULL table (0 returned) if the samples are not symmetric about x = 0. */
+/* g from samples x (increasing): a cubic Hermite interpolant (Catmull-Rom slopes, so g' is
+ * continuous, and odd for symmetric samples).  x, g must outlive the punch.  Returns 1 for
+ * samples symmetric about x = 0 (g(-x) = g(x), ic_punch_type_table), 2 for others
+ * (ic_punch_type_table_asym: symmetric = 0, for the asymmetric contact only; its centred
+ * plane-boundary laws are NAN, its width measured by the centred plane load of (-a, a)). */
 int ic_punch_table(const void *mg_table_samples, ic_punch *out);
-/* The largest half-width the table covers (m); INFINITY for the other profiles. */
+extern const ic_punch_type ic_punch_type_table_asym;
+/* The largest centred half-width the table covers (m); INFINITY for the other profiles. */
 double ic_punch_range(const ic_punch *pu);
+/* A table's first and last abscissa (1), or 0 for the other profiles. */
+int ic_punch_table_span(const ic_punch *pu, double *x_first, double *x_last);
 
 /* The width rho is measured in (m): the plan sets it once a_H (its plane width) is known.
  * NAN for a width the punch cannot be in incomplete contact at (flat: a_ref <= b). */

@@ -72,7 +72,7 @@ static const key_info keys[IC_NKEYS] = {
     [IC_K_PUNCH_FLAT_HALFWIDTH] = {"punch.flat_halfwidth", T_REAL, "m", R_LO, 0, 0, NULL,
                                    "half-width b of the flat punch's flat face; >= 0"},
     [IC_K_PUNCH_TABLE] = {"punch.table", T_PATH, "", 0, 0, 0, NULL,
-                          "punch table file (x in m, g in m), symmetric about x = 0"},
+                          "punch table file (x in m, g in m); not symmetric about x = 0: the asymmetric contact"},
     [IC_K_PUNCH_TILT] = {"punch.tilt", T_REAL, "rad", R_NONE, 0, 0, NULL,
                          "tilt of the punch, g(x) - tilt x; default 0; set (even to 0), the "
                          "contact is solved with both ends unknown"},

@@ -14,6 +14,8 @@
  *    plane-boundary cylinder's start is already its answer (no iterations), this one's is not.
  *  - The plane-boundary reference (the same solver with the layer off): Hertz shifted for the
  *    tilted, eccentric or moment-loaded cylinder; the plane solve's own values for a flat.
+ *  - A punch table not symmetric about x = 0 (a tilted cylinder sampled) is the tilted
+ *    cylinder; a contact beyond the table's range is refused.
  *  - The estimate is honest (not below the true error) on the ladder, and the observed order.
  *  - Refusals name their keys. */
 #include "config.h"
@@ -22,6 +24,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <unistd.h>
 
 #include <gsl/gsl_errno.h>
 #include <gsl/gsl_integration.h>
@@ -279,6 +282,66 @@ static void plane_reference_case(void) {
   ic_result_free(rl), ic_result_free(rp);
 }
 
+/* A punch table not symmetric about x = 0 (sampled from the cylinder tilted by 0.004:
+ * g = x^2/(2R) - 0.004 x, x in [x0, x1]) goes to the asymmetric contact and equals the
+ * analytic tilted cylinder (the Catmull-Rom slopes of a quadratic on a uniform grid are exact,
+ * so to the estimates); a contact leaving the table's range is refused naming punch.table. */
+static int write_table(char *path, double x0, double x1, double h, double tilt) {
+  int fd = mkstemp(path);
+  if (fd < 0) return 0;
+  FILE *f = fdopen(fd, "w");
+  if (!f) return 0;
+  fprintf(f, "# a cylinder R = %g m tilted by %g rad\n", R, tilt);
+  size_t n = (size_t)llround((x1 - x0) / h);
+  for (size_t i = 0; i <= n; i++) {
+    double x = x0 + (x1 - x0) * (double)i / (double)n;
+    fprintf(f, "%.17g %.17g\n", x, x * x / (2 * R) - tilt * x);
+  }
+  return fclose(f) == 0;
+}
+
+static void table_case(void) {
+  char path[] = "/tmp/test_asymmetric_tableXXXXXX", narrow[] = "/tmp/test_asymmetric_tableXXXXXX";
+  int ok = write_table(path, -4e-4, 4.4e-4, 2e-6, 0.004) && write_table(narrow, -3e-4, 1.1e-4, 2e-6, 0.004);
+  tap_ok(ok, "asymmetric punch tables written (%s, %s)", path, narrow);
+  if (!ok) return;
+  const char *st_[] = {"punch.profile", "table", "punch.table", path, "solver.tol", "1e-8", NULL};
+  const char *sc_[] = {"punch.tilt", "0.004", "solver.tol", "1e-8", NULL};
+  ic_result *rt, *rc;
+  int a = run(st_, &rt), b = run(sc_, &rc);
+  tap_ok(a == IC_OK && b == IC_OK, "asymmetric table and the tilted cylinder: solve (%s; %s)", ic_result_message(rt),
+         ic_result_message(rc));
+  if (!a && !b) {
+    double a0 = get(rc, "a0");
+    double e = get(rt, "error_estimate.a0") + get(rc, "error_estimate.a0") + get(rt, "error_estimate.centre") +
+               get(rc, "error_estimate.centre");
+    double dl = fabs(get(rt, "contact_left") - get(rc, "contact_left")) / a0;
+    double dr = fabs(get(rt, "contact_right") - get(rc, "contact_right")) / a0;
+    double dp = fabs(get(rt, "p_max") - get(rc, "p_max")) / get(rc, "p_max");
+    tap_ok(!strcmp(ic_result_method(rt), "asymmetric") && get(rt, "tilt") == 0,
+           "asymmetric table: solved by the %s contact, untilted (tilt %g)", ic_result_method(rt), get(rt, "tilt"));
+    tap_ok(dl <= e && dr <= e && e < 1e-7, "asymmetric table: ends the tilted cylinder's: %.2g, %.2g of a0 (estimate %.2g)",
+           dl, dr, e);
+    tap_ok(dp <= get(rt, "error_estimate.p_max") + get(rc, "error_estimate.p_max"),
+           "asymmetric table: p_max the tilted cylinder's: %.2g", dp);
+    double pd = pressure_diff(rt, rc);
+    tap_ok(pd <= 1e-6, "asymmetric table: p*(s) the tilted cylinder's: %.2g of p*_max", pd);
+    double Pp = 1e5, Es = E / (1 - NU * NU), aH = sqrt(4 * Pp * R / (M_PI * Es)), c = R * 0.004;
+    double el = fabs(get(rt, "contact_left_plane") - (c - aH)) / aH, er = fabs(get(rt, "contact_right_plane") - (c + aH)) / aH;
+    double ea = fabs(get(rt, "a_plane") - aH) / aH, ep = fabs(get(rt, "p_plane_max") - 2 * Pp / (M_PI * aH)) / (2 * Pp / (M_PI * aH));
+    tap_ok(el < 1e-10 && er < 1e-10 && ea < 1e-10 && ep < 1e-10,
+           "asymmetric table: its plane reference is Hertz shifted by R tilt (%.2g %.2g %.2g %.2g)", el, er, ea, ep);
+  }
+  ic_result_free(rt), ic_result_free(rc);
+  const char *sn[] = {"punch.profile", "table", "punch.table", narrow, NULL};
+  int st = run(sn, &rt);
+  const char *m = ic_result_message(rt);
+  tap_ok(st == IC_EINVAL && strstr(m, "punch.table") && strstr(m, "range"),
+         "asymmetric table: a contact leaving the table's range is refused: %s", m);
+  ic_result_free(rt);
+  remove(path), remove(narrow);
+}
+
 /* load.M given back from a tilted solve. */
 static void moment_tilt_case(const char *what, const char *k1, const char *v1, const char *k2, const char *v2) {
   const char *sets[] = {"punch.profile", "flat", "punch.flat_halfwidth", "5e-5", "punch.R", "0.01",
@@ -413,6 +476,7 @@ int main(void) {
   muskhelishvili_case();
   power_case();
   plane_reference_case();
+  table_case();
   moment_tilt_case("two-parameter", NULL, NULL, NULL, NULL);
   moment_tilt_case("Winkler", "layer.t", "0", "layer.k", "1e15");
   honesty_case();
