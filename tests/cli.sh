@@ -101,5 +101,11 @@ lw=$(lam 0); l5=$(lam 1e5); l4=$(lam 1e4); l3=$(lam 1e3)
 awk -v w="$lw" -v a="$l5" -v b="$l4" -v c="$l3" 'BEGIN{d1=w-a; d2=w-b; d3=w-c; exit !(d1>0 && d2>0 && d3>0 && d2<0.6*d1 && d3<0.6*d2 && d3<0.05*w)}'
 ok $? "t = 1e5, 1e4, 1e3 N/m: lam = $l5, $l4, $l3 approaches the Winkler lam = $lw"
 
+# ---- the asymmetric contact's TSV plane column: the tilted plane contact's pressure (solved
+# with the layer off), finite and carrying the load P = 1e5 N/m (trapezoid over 2001 samples)
+"$IMPCONTACT" -f tsv -s output.points=2001 "${srcdir:-.}/examples/moment-flat.scene" > "$tmp/mf.tsv" 2> "$tmp/e"; rc=$?
+res=$(awk 'NR>1{if($3=="nan")bad=1; if(NR>2)I+=($1-x)*($3+q)/2; x=$1;q=$3} END{d=(I-1e5)/1e5; if(d<0)d=-d; printf "%s %.8g %d", bad?"nan":"finite", I, (!bad && d<1e-4)}' "$tmp/mf.tsv")
+[ $rc = 0 ] && [ "${res##* }" = 1 ]; ok $? "moment-loaded flat: the TSV plane column is the plane contact's pressure ($res: its integral against P)"
+
 echo "1..$n"
 [ $failed = 0 ]
