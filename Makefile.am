@@ -23,7 +23,7 @@ libimpcontact_la_SOURCES = \
 	src/discretisation.c src/discretisation.h \
 	src/disc_paper.c src/disc_spectral.c src/disc_winkler.c src/disc_mapped.c \
 	src/linsolve.c src/linsolve.h \
-	src/solver.c src/solver.h src/newton.c \
+	src/solver.c src/solver.h src/newton.c src/asymmetric.c \
 	src/pipeline.c src/ladder.c src/ladder.h src/result.c \
 	src/checks.c src/report.c src/convergence.c src/sweep.c \
 	src/record.c src/record.h src/write_text.c src/write_json.c src/write_tsv.c \
@@ -72,7 +72,8 @@ TEST_LIBS = libimpcontact.la $(SUNDIALS_LIBS) $(UMFPACK_LIBS) $(GSL_LIBS) -lm
 check_PROGRAMS = tests/test_microgeometry tests/test_winkler tests/test_schemes tests/test_full \
 	tests/test_checks tests/test_stress \
 	tests/test_threads tests/test_honesty tests/test_messages tests/test_batch tests/test_record \
-	tests/test_punch tests/test_plan tests/test_roundtrip tests/test_punch_profiles tests/test_mapped tests/test_complete tests/test_punch_orders
+	tests/test_punch tests/test_plan tests/test_roundtrip tests/test_punch_profiles tests/test_mapped \
+	tests/test_complete tests/test_punch_orders tests/test_asymmetric
 tests_test_mapped_SOURCES = tests/test_mapped.c tests/tap.h
 tests_test_mapped_CFLAGS = $(AM_CFLAGS) -pthread
 tests_test_mapped_LDFLAGS = -static -pthread
@@ -92,6 +93,9 @@ tests_test_schemes_LDADD = $(TEST_LIBS)
 tests_test_stress_SOURCES = tests/test_stress.c tests/tap.h
 tests_test_stress_LDFLAGS = -static
 tests_test_stress_LDADD = $(TEST_LIBS)
+tests_test_asymmetric_SOURCES = tests/test_asymmetric.c tests/tap.h
+tests_test_asymmetric_LDFLAGS = -static
+tests_test_asymmetric_LDADD = $(TEST_LIBS)
 tests_test_punch_profiles_SOURCES = tests/test_punch_profiles.c tests/tap.h
 tests_test_punch_orders_SOURCES = tests/test_punch_orders.c tests/tap.h
 tests_test_punch_orders_LDFLAGS = -static
@@ -208,10 +212,11 @@ symbols:
 FIGURE_SCENES = fig2 fig3 load-width
 # Punches other than the cylinder: the pressure beside the same punch's on a plane boundary
 # (examples/punch.gp), one doc/SCENE.png each.
-FIGURE_PUNCH_SCENES = fretting-pad wedge sharp-flat
+FIGURE_PUNCH_SCENES = fretting-pad wedge sharp-flat tilted-cylinder moment-flat
 EXAMPLE_FILES = examples/README.md examples/fig2.scene examples/fig3.scene \
 	examples/steel.scene examples/measured.scene examples/measured.tab examples/winkler.scene \
-	examples/load-width.scene examples/fretting-pad.scene examples/wedge.scene examples/sharp-flat.scene examples/punch.gp \
+	examples/load-width.scene examples/fretting-pad.scene examples/wedge.scene examples/sharp-flat.scene \
+	examples/tilted-cylinder.scene examples/moment-flat.scene examples/punch.gp \
 	examples/fig2.gp examples/fig3.gp examples/load-width.gp \
 	examples/pressure.gp examples/work-precision.gp \
 	examples/batch-study.sh examples/batch-slurm.sh examples/batch-parallel.sh \

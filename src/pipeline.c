@@ -146,6 +146,16 @@ static void finish_values(ic_result *r) {
 
 static int finish(ic_result *r) {
   finish_values(r);
+  if (r->asym && r->plan->physical) {
+    int st = ic_asym_plane(r);
+    if (st) return st;
+    /* another punch than the cylinder: a_plane and p_plane_max are the tilted (or eccentric)
+     * plane contact's, not the centred one's (the cylinder's are Hertz's, shifted) */
+    if (!ic_punch_is_cylinder(&r->plan->punch)) {
+      r->aH_load = r->plane_known ? r->plane_a : NAN;
+      r->p_H_max = r->plane_known ? r->plane_pmax : NAN;
+    }
+  }
   if (r->have_level && !ic_punch_pressure_bounded(&r->plan->punch)) {
     r->est_pmax = INFINITY;
     const ic_punch *pu = &r->plan->punch;
@@ -202,6 +212,8 @@ int ic_plan_execute(const ic_plan *p, const ic_hint *hint, ic_result **out) {
   int st = IC_OK;
   if (p->complete)
     st = solve_complete(r);
+  else if (p->asym)
+    st = ic_asym_solve(r);
   else if (p->model == IC_MODEL_HERTZ && ic_punch_is_cylinder(&p->punch))
     closed_form(r);
   else

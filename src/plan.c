@@ -100,6 +100,7 @@ struct ic_plan_cache {
   struct {
     char *path;
     mg_table table;
+    int periodic; /* read as a surface's (one closed period) or a punch's table */
   } tables[CACHE_TABLES];
   size_t ntables, reads, averagings;
   int have_avg; /* the averages of surface (tables compared by identity) */
@@ -129,13 +130,13 @@ size_t ic_plan_cache_reads(const ic_plan_cache *c) { return c ? c->reads : 0; }
 size_t ic_plan_cache_averagings(const ic_plan_cache *c) { return c ? c->averagings : 0; }
 
 /* The table of key k, read once per cache (a full cache reads again, into a table the
- * plan then owns through the cache as well). */
-static int load_table(const ic_scene *sc, ic_key k, ic_plan_cache *c, const mg_table **t,
+ * plan then owns through the cache as well); periodic: a surface's, else a punch's (any ends). */
+static int load_table(const ic_scene *sc, ic_key k, ic_plan_cache *c, const mg_table **t, int periodic,
                       char *msg, size_t len) {
   char *path = ic_path_join(sc->dir, ic_scene_text(sc, k));
   if (!path) return IC_ENOMEM;
   for (size_t i = 0; i < c->ntables; i++)
-    if (!strcmp(c->tables[i].path, path)) {
+    if (!strcmp(c->tables[i].path, path) && c->tables[i].periodic == periodic) {
       free(path);
       *t = &c->tables[i].table;
       return IC_OK;
@@ -146,7 +147,7 @@ static int load_table(const ic_scene *sc, ic_key k, ic_plan_cache *c, const mg_t
   }
   char why[700];
   mg_table tab;
-  int st = mg_table_read(path, &tab, why, sizeof why);
+  int st = periodic ? mg_table_read(path, &tab, why, sizeof why) : mg_table_read_open(path, &tab, why, sizeof why);
   c->reads++;
   if (st) {
     free(path);
@@ -154,6 +155,7 @@ static int load_table(const ic_scene *sc, ic_key k, ic_plan_cache *c, const mg_t
   }
   c->tables[c->ntables].path = path;
   c->tables[c->ntables].table = tab;
+  c->tables[c->ntables].periodic = periodic;
   *t = &c->tables[c->ntables++].table;
   return IC_OK;
 }
@@ -231,9 +233,7 @@ static void punch_missing(const ctx *c, missing_set *m) {
  * NAN for a power law (the checks that compare a0 with R then stay silent). */
 static int punch_keys(const ctx *c, ic_plan *p, char *msg, size_t len) {
   const ic_scene *sc = c->sc;
-  if (active(c, IC_K_PUNCH_TILT) && ic_scene_num(sc, IC_K_PUNCH_TILT) != 0)
-    return ic_scene_fail(sc, msg, len, IC_K_PUNCH_TILT,
-                         "a tilted punch (two unknown contact ends) is not yet supported");
+  p->tilt = active(c, IC_K_PUNCH_TILT) ? ic_scene_num(sc, IC_K_PUNCH_TILT) : 0.0;
   int no_R = c->punch_profile == IC_PUNCH_POWER || c->punch_profile == IC_PUNCH_TABLE;
   p->R = no_R ? NAN : ic_scene_num(sc, IC_K_PUNCH_R);
   switch (c->punch_profile) {
@@ -259,12 +259,10 @@ static int punch_keys(const ctx *c, ic_plan *p, char *msg, size_t len) {
     break;
   case IC_PUNCH_TABLE: {
     const mg_table *t;
-    int st = load_table(sc, IC_K_PUNCH_TABLE, p->cache, &t, msg, len);
+    int st = load_table(sc, IC_K_PUNCH_TABLE, p->cache, &t, 0, msg, len);
     if (st) return st;
-    if (!ic_punch_table(t, &p->punch))
-      return ic_scene_fail(sc, msg, len, IC_K_PUNCH_TABLE,
-                           "the table is not symmetric about x = 0 (x and g mirrored): an asymmetric "
-                           "punch has two unknown contact ends, not yet supported");
+    /* a table not symmetric about x = 0 is solved as the asymmetric contact (asym_keys) */
+    ic_punch_table(t, &p->punch);
     break;
   }
   default:
@@ -272,6 +270,43 @@ static int punch_keys(const ctx *c, ic_plan *p, char *msg, size_t len) {
       return ic_scene_fail(sc, msg, len, IC_K_PUNCH_R, "out of range (expected a finite number > 0 (m))");
     p->punch = ic_punch_cylinder_of_radius(p->R);
   }
+  return IC_OK;
+}
+
+/* The asymmetric contact: punch.tilt set by the user (even to 0: a sweep over the tilt keeps
+ * one path and one set of outputs), or a moment (load.M, or load.eccentricity e: M = P e) with
+ * the tilt unknown.  Both need the full problem; M and e exclude each other and a given tilt. */
+static int asym_keys(const ctx *c, ic_plan *p, char *msg, size_t len) {
+  const ic_scene *sc = c->sc;
+  int tilt = ic_scene_user_set(sc, IC_K_PUNCH_TILT), M = active(c, IC_K_LOAD_M),
+      e = active(c, IC_K_LOAD_ECCENTRICITY);
+  if (M && e)
+    return conflict(sc, msg, len, IC_K_LOAD_ECCENTRICITY, IC_K_LOAD_M,
+                    "give the moment as load.M or as load.eccentricity (M = P e), not both");
+  ic_key mk = M ? IC_K_LOAD_M : IC_K_LOAD_ECCENTRICITY;
+  if ((M || e) && tilt)
+    return conflict(sc, msg, len, mk, IC_K_PUNCH_TILT,
+                    "a given moment leaves the punch free to rotate, so its tilt is solved for: "
+                    "give punch.tilt or the moment, not both");
+  /* an asymmetric punch (a table not symmetric about x = 0) has two unknown ends even untilted */
+  int asym_punch = !ic_punch_symmetric(&p->punch);
+  if (!tilt && !M && !e && !asym_punch) return IC_OK;
+  if (p->problem != IC_PROBLEM_FULL && (M || e))
+    return ic_scene_fail(sc, msg, len, mk,
+                         "a moment is given with its load: set load.P instead of load.a0");
+  if (active(c, IC_K_SOLVER_NONLINEAR) && ic_scene_choice(sc, IC_K_SOLVER_NONLINEAR) == IC_NONLINEAR_BRACKET)
+    return ic_scene_fail(sc, msg, len, IC_K_SOLVER_NONLINEAR,
+                         "the asymmetric contact has two or three unknowns besides the pressure, "
+                         "which the bracketing path (one unknown) cannot solve: use kinsol");
+  if (p->complete)
+    return ic_scene_fail(sc, msg, len, tilt ? IC_K_PUNCH_TILT : mk,
+                         "a flat with sharp corners (punch.R = 0) is solved in complete contact "
+                         "only centred and untilted: under a tilt or a moment one corner may lift "
+                         "off, a contact singular at one end and bounded at the other, which is "
+                         "not supported; give the corners a radius (punch.R > 0)");
+  p->asym = 1;
+  p->moment_given = M || e;
+  p->M = M ? ic_scene_num(sc, IC_K_LOAD_M) : e ? p->P * ic_scene_num(sc, IC_K_LOAD_ECCENTRICITY) : 0.0;
   return IC_OK;
 }
 
@@ -340,6 +375,8 @@ static int material_and_load(const ctx *c, ic_plan *p, char *msg, size_t len) {
                            "resolution; set punch.R = 0 to solve it as complete contact",
                            p->a_H, band, b);
   }
+  int st2 = asym_keys(c, p, msg, len);
+  if (st2) return st2;
   double X = ic_punch_range(&p->punch);
   if (!(p->a_H <= X))
     return ic_scene_fail(sc, msg, len, p->problem == IC_PROBLEM_FULL ? IC_K_LOAD_P : IC_K_LOAD_A0,
@@ -394,12 +431,12 @@ static int surface_keys(const ctx *c, ic_plan *p, int prof, char *msg, size_t le
   if (prof == IC_PROFILE_TABLE) {
     if (!active(c, IC_K_SURFACE_TABLE))
       return missing(sc, msg, len, IC_K_SURFACE_TABLE, "profile = table needs the table file");
-    if ((st = load_table(sc, IC_K_SURFACE_TABLE, p->cache, &s->profile_table, msg, len))) return st;
+    if ((st = load_table(sc, IC_K_SURFACE_TABLE, p->cache, &s->profile_table, 1, msg, len))) return st;
   }
   if (s->shape == MG_SHAPE_TABLE) {
     if (!active(c, IC_K_SURFACE_SHAPE_TABLE))
       return missing(sc, msg, len, IC_K_SURFACE_SHAPE_TABLE, "shape = table needs the table file");
-    if ((st = load_table(sc, IC_K_SURFACE_SHAPE_TABLE, p->cache, &s->shape_table, msg, len))) return st;
+    if ((st = load_table(sc, IC_K_SURFACE_SHAPE_TABLE, p->cache, &s->shape_table, 1, msg, len))) return st;
   }
   char why[700];
   if (mg_surface_check(s, why, sizeof why)) return surface_failed(c, why, msg, len);
@@ -458,7 +495,7 @@ static int microgeometry(ic_plan *p, char *msg, size_t len) {
 /* alpha0, beta0 (eq. 23) or kappa of the physical scene, and the full problem's scaling in
  * rho = a0/a_H; a layer without shear stiffness (t = 0) is the Winkler model. */
 static void layer_parameters(ic_plan *p) {
-  if (p->physical && p->model == IC_MODEL_HERTZ && !ic_punch_is_cylinder(&p->punch)) {
+  if (p->physical && p->model == IC_MODEL_HERTZ && (!ic_punch_is_cylinder(&p->punch) || p->asym)) {
     /* the plane boundary of another punch is solved, not looked up: coef = 0 (the kernel's
      * alpha0 = 1 is then immaterial) */
     p->scaling = (ic_scaling){.Ahat = 1.0, .Chat = 0.0, .cpow = 1.0};
@@ -558,6 +595,9 @@ static void warn_unused(const ic_scene *sc, ic_plan *p) {
       why = "surface.decay is not sinh";
     else if (k == IC_K_SOLVER_N_MAX && p->n_fixed)
       why = "solver.n fixes the resolution";
+    else if (p->asym && k == IC_K_SOLVER_METHOD && ic_scene_choice(sc, IC_K_SOLVER_METHOD) != IC_METHOD_AUTO)
+      why = "the asymmetric contact (punch.tilt, load.M or load.eccentricity) is solved on its own "
+            "unreduced Chebyshev basis";
     else if (k == IC_K_SOLVER_NONLINEAR && p->problem != IC_PROBLEM_FULL)
       why = "only the full problem (load.P given) is nonlinear";
     if (why) {

@@ -28,8 +28,8 @@ static size_t collect(const ic_result *r, named *out) {
   PUT("alpha0", r->alpha0, p->model != IC_MODEL_WINKLER);
   PUT("beta0", r->beta0, p->model != IC_MODEL_WINKLER);
   PUT("kappa", r->kappa, p->model == IC_MODEL_WINKLER);
-  PUT("lam", r->lam, 1);
-  PUT("P_over_PH", 1.0 / r->lam, 1);
+  PUT("lam", r->lam, !r->no_lam);
+  PUT("P_over_PH", 1.0 / r->lam, !r->no_lam);
   PUT("a0_over_aH", r->rho, 1);
   PUT("pstar_max", r->pstar_max, !cc);
   PUT("n", r->n, disc);
@@ -55,9 +55,10 @@ static size_t collect(const ic_result *r, named *out) {
   PUT("error_estimate.p_max", r->est_pmax, r->have_estimate && !cc);
   /* Listed always, present only for their punches: the batch TSV's columns are those of a
    * blank result (one header for every line), so a flat or power punch's line fills these
-   * columns and a cylinder's says NA (its plane references are a_H and p_H_max). */
-  PUT("a_plane", r->aH_load, plane);
-  PUT("p_plane_max", r->p_H_max, plane && !cc);
+   * columns and a cylinder's says NA (its plane references are a_H and p_H_max).  A plane
+   * reference that could not be solved (the asymmetric contact's, ic_asym_plane) is absent. */
+  PUT("a_plane", r->aH_load, plane && !isnan(r->aH_load));
+  PUT("p_plane_max", r->p_H_max, plane && !cc && !isnan(r->p_H_max));
   /* complete contact (a flat with sharp corners): the edge coefficient
    * C = lim sqrt(b^2 - x^2) p(x) (C/P = 1/pi on a plane boundary) and the centre pressure */
   const ic_complete *k = &r->complete;
@@ -67,6 +68,20 @@ static size_t collect(const ic_result *r, named *out) {
   PUT("pstar_centre", k->centre, cc);
   PUT("error_estimate.edge_coefficient", k->est_edge, cc && k->have_estimate);
   PUT("error_estimate.p_centre", k->est_centre, cc && k->have_estimate);
+  /* the asymmetric contact (punch.tilt, load.M or load.eccentricity, an asymmetric table): its
+   * ends, centre, the tilt (given or solved) and the moment about x = 0; listed always, like
+   * the plane references above, so batch lines of mixed scenes share one header */
+  int as = p->asym;
+  PUT("contact_left", r->centre - r->a0, as);
+  PUT("contact_right", r->centre + r->a0, as);
+  PUT("centre", r->centre, as);
+  PUT("tilt", r->tilt, as);
+  PUT("M", r->moment, as);
+  /* the plane-boundary contact for the same punch and load (the same solver, layer off) */
+  PUT("contact_left_plane", r->plane_centre - r->plane_a, as && phys && r->plane_known);
+  PUT("contact_right_plane", r->plane_centre + r->plane_a, as && phys && r->plane_known);
+  PUT("error_estimate.centre", r->est_centre, as && r->have_estimate);
+  PUT("error_estimate.tilt", r->est_tilt, as && r->have_estimate && p->moment_given);
 #undef PUT
   return n;
 }
@@ -104,7 +119,9 @@ const char *ic_value_unit(const char *name) {
            {"p_max", "Pa"},  {"p_H_max", "Pa"},  {"t", "N/m"},     {"k", "Pa/m"},
            {"ell", "m"},     {"mu", "Pa"},       {"lambda", "Pa"}, {"E", "Pa"},
            {"R", "m"},       {"a_plane", "m"},   {"p_plane_max", "Pa"},
-           {"edge_coefficient", "N/m"},          {"p_centre", "Pa"}};
+           {"edge_coefficient", "N/m"},          {"p_centre", "Pa"},
+           {"contact_left", "m"}, {"contact_right", "m"}, {"centre", "m"}, {"tilt", "rad"},
+           {"M", "N"}, {"contact_left_plane", "m"}, {"contact_right_plane", "m"}, {"error_estimate.centre", ""}};
   for (size_t i = 0; i < sizeof u / sizeof *u; i++)
     if (!strcmp(u[i].name, name)) return u[i].unit;
   return "";
@@ -127,6 +144,17 @@ static double plane_pressure(const ic_result *r, double s) {
     double ps = fabs(s) < 1.0 ? 1.0 / (M_PI * sqrt(1.0 - s * s)) : fabs(s) == 1.0 ? INFINITY : 0.0;
     return r->plan->physical ? ps * r->P / r->a0 : ps;
   }
+  /* asymmetric: the plane boundary's tilted cylinder is Hertz shifted by R tilt; another
+   * punch's tilted plane pressure is the plane-boundary solve's (ic_asym_plane), at the same x */
+  if (r->asym) {
+    if (ic_punch_is_cylinder(pu))
+      return ic_punch_plane_pressure(pu, r->P, r->aH_load, r->centre + s * r->a0 - r->plan->R * r->tilt);
+    if (!r->plane_known || !r->plan->physical) return NAN;
+    double sp = (r->centre + s * r->a0 - r->plane_centre) / r->plane_a;
+    if (!(fabs(sp) < 1.0)) return 0.0;
+    const ic_level *L = r->have_plane ? &r->plane_level : &r->level;
+    return ic_level_pressure(L, sp) * r->P / r->plane_a;
+  }
   if (r->plan->physical) return ic_punch_plane_pressure(pu, r->P, r->aH_load, s * r->a0);
   return ic_punch_plane_pstar(pu, s);
 }
@@ -143,7 +171,7 @@ static int sample_pressure(const ic_result *r, ic_pressure_samples *ps) {
     ic_result_pressure(r, s, &pstar);
     ps->s[i] = s;
     ps->pstar[i] = pstar;
-    ps->x[i] = r->plan->physical ? s * r->a0 : s;
+    ps->x[i] = r->plan->physical ? (r->asym ? r->centre + s * r->a0 : s * r->a0) : s;
     ps->p[i] = r->plan->physical ? pstar * r->P / r->a0 : pstar;
     ps->p_plane[i] = plane_pressure(r, s);
   }

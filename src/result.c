@@ -22,6 +22,7 @@ void ic_result_free(ic_result *r) {
   if (!r) return;
   if (r->have_level) ic_level_free(&r->level);
   if (r->have_complete) ic_complete_free(&r->complete);
+  if (r->have_plane) ic_level_free(&r->plane_level);
   ic_plan_unref(r->plan);
   for (size_t i = 0; i < r->nwarnings; i++) free(r->warnings[i]);
   free(r);
@@ -32,7 +33,7 @@ const char *ic_result_message(const ic_result *r) { return r ? r->msg : "out of 
 const char *ic_result_method(const ic_result *r) {
   if (r && r->plan && r->plan->complete) return "complete";
   if (!r || !r->plan || !r->scheme) return "";
-  return r->plan->model == IC_MODEL_HERTZ && ic_punch_is_cylinder(&r->plan->punch) ? "closed-form"
+  return !r->asym && r->plan->model == IC_MODEL_HERTZ && ic_punch_is_cylinder(&r->plan->punch) ? "closed-form"
                                                                                     : r->scheme->name;
 }
 

@@ -41,7 +41,12 @@ static void put_answer(FILE *f, const ic_record *rec) {
   }
   if (rec->physical && rec->full) {
     fprintf(f, "  load             P = %.6g N/m\n", V("P"));
-    fprintf(f, "  half-width       a0 = %.10g m     (%s a_H = %.10g m)\n", V("a0"), plane_label(rec), V("a_H"));
+    /* an asymmetric punch other than the cylinder: beside a0 the tilted plane contact's
+     * half-width (a_plane), not the centred one's a_H */
+    if (!isnan(V("centre")) && !isnan(V("a_plane")))
+      fprintf(f, "  half-width       a0 = %.10g m     (plane %.10g m)\n", V("a0"), V("a_plane"));
+    else
+      fprintf(f, "  half-width       a0 = %.10g m     (%s a_H = %.10g m)\n", V("a0"), plane_label(rec), V("a_H"));
     fprintf(f, "  a0/a_H           %.12f\n", V("a0_over_aH"));
     fprintf(f, "  peak pressure    p_max = %.10g Pa (%s %.10g Pa)\n", V("p_max"), plane_label(rec), V("p_H_max"));
   } else if (rec->physical) {
@@ -50,12 +55,27 @@ static void put_answer(FILE *f, const ic_record *rec) {
     fprintf(f, "  P/P_H            %.12f\n", V("P_over_PH"));
     fprintf(f, "  peak pressure    p_max = %.10g Pa (%s %.10g Pa for the same load)\n",
             V("p_max"), plane_label(rec), V("p_H_max"));
-  } else {
+  }
+  if (rec->physical && !isnan(V("centre"))) { /* the asymmetric contact */
+    fprintf(f, "  contact          %.10g m .. %.10g m, centre %.10g m\n", V("contact_left"),
+            V("contact_right"), V("centre"));
+    if (!isnan(V("contact_left_plane")))
+      fprintf(f, "  plane contact    %.10g m .. %.10g m (the same punch and load on the plane boundary)\n",
+              V("contact_left_plane"), V("contact_right_plane"));
+    fprintf(f, "  tilt, moment     tilt = %.10g rad, M = %.10g N (about x = 0)\n", V("tilt"), V("M"));
+  }
+  if (!rec->physical) {
     fprintf(f, "  lam = P_H/P      %.12f\n", V("lam"));
     fprintf(f, "  P/P_H            %.12f\n", V("P_over_PH"));
     fprintf(f, "  max p*           %.12f at s = %.6f\n", V("pstar_max"),
             fabs(rec->s_max) < 5e-7 ? 0.0 : rec->s_max); /* no "-0.000000" */
   }
+}
+
+static int rec_present(const ic_record *rec, const char *name) {
+  for (size_t i = 0; i < rec->nvalues; i++)
+    if (!strcmp(rec->values[i].name, name)) return rec->values[i].present;
+  return 0;
 }
 
 /* How the answer was found: its error estimate, the iterations, the time. */
@@ -68,7 +88,11 @@ static void put_solve(FILE *f, const ic_record *rec) {
   else if (rec->have_estimate && rec->have_level) {
     fprintf(f, "  error estimate   %.2g (lam)", V("error_estimate.lam"));
     if (rec->full) fprintf(f, ", %.2g (a0)", V("error_estimate.a0"));
-    fprintf(f, ", %.2g (p_max), relative; tolerance %g\n", V("error_estimate.p_max"), rec->tol);
+    fprintf(f, ", %.2g (p_max)", V("error_estimate.p_max"));
+    if (!isnan(V("error_estimate.centre"))) fprintf(f, ", %.2g (centre)", V("error_estimate.centre"));
+    if (!isnan(V("error_estimate.tilt")) && rec_present(rec, "error_estimate.tilt"))
+      fprintf(f, ", %.2g (tilt)", V("error_estimate.tilt"));
+    fprintf(f, ", relative; tolerance %g\n", rec->tol);
   } else if (!rec->have_level)
     fprintf(f, "  exact            closed-form Hertz solution\n");
   if (rec->kinsol)
@@ -109,6 +133,7 @@ static const struct {
     {"lam", "%-16.12f ", 16},         {"P_over_PH", "%-16.12f ", 16},
     {"a0_over_aH", "%-16.12f ", 16},  {"a0", "%-18.10e ", 18},
     {"p_max", "%-18.10e ", 18},       {"n", "%-5.0f ", 5},
+    {"centre", "%-18.10e ", 18},      {"tilt", "%-18.10e ", 18}, /* the asymmetric contact */
     {"error_estimate.lam", "%-18.1e ", 18}, {"time_s", "%-8.2e ", 8},
 };
 enum { N_SWEEP_COLUMNS = sizeof sweep_columns / sizeof *sweep_columns };

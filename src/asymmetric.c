@@ -1,0 +1,829 @@
+/* src/asymmetric.c — the asymmetric contact: a tilted punch, or a moment (eccentric load) with
+ * the tilt unknown; both contact ends unknown (doc/theory.md, general punches).
+ *
+ * Contact on (c - a, c + a), s = (x - c)/a, p*(s) = a p(c + a s)/P.  The equation is
+ *
+ *   (1/pi) PV int p*(e)/(s-e) de + L[p*](s) = (mu a/((1-nu) P)) (g'(c + a s) - tilt),
+ *   int p* = 1 (24),   p*(+-1) = 0 (25),
+ *
+ * L the layer's term: beta0 int p*(e) sgn(s-e) e^{-|s-e|/alpha0} de (two-parameter model,
+ * alpha0 = sqrt(2t/k)/a, beta0 = a mu/(4t(1-nu))) or -2 kappa p*'(s) (Winkler, kappa =
+ * mu/(2k(1-nu)a)).  With a moment M about x = 0 given, the tilt is unknown and
+ *
+ *   M = int p x dx = P (c + a int s p*(s) ds).
+ *
+ * Basis: the unreduced Chebyshev-U expansion p* = sqrt(1-s^2) sum_{j<N} c_j U_j(s), i.e.
+ * p*(cos th) = sum c_j sin((j+1) th): both ends bounded and zero, so (25) is built in at both
+ * ends.  Its Cauchy image is exact, (1/pi) PV int sqrt(1-e^2) U_j(e)/(s-e) de = T_{j+1}(s);
+ * int p* = (pi/2) c_0, so (24) fixes c_0 = 2/pi; int s p* = (pi/4) c_1.  The layer's columns
+ *
+ *   G_j(s) = int_0^pi sin(ph) sin((j+1) ph) sgn(s - cos ph) e^{-|s - cos ph|/alpha0} dph
+ *
+ * are integrated by product integration over the whole of [0, pi] (no symmetry): at each
+ * collocation angle th_i the integral is split at ph = th_i, where the kernel jumps, and each
+ * side is covered by Gauss-Legendre panels graded geometrically from th_i (first panel
+ * alpha0/4, the kernel's scale in ph is at least alpha0) up to 3 pi/(N+1), 1.5 periods of the
+ * highest mode per 12-point panel (halving it changes lam at rounding level); the side is cut off where e^{-|s - cos ph|/alpha0} < e^{-40}.  dG/dalpha0
+ * comes from the same sums.
+ *
+ * The Winkler layer makes p* vanish linearly at the edges (src/disc_winkler.c), which the
+ * square-root basis resolves only like n^-2; there the basis is p* = (1-s^2) sum c_j U_j(s)
+ * (both ends zero), its Cauchy image exact by a log term and Gauss-Legendre (sys_init), (24)
+ * an equation (all c_j free), and -2 p*' exact: lam and a0 converge like n^-4 again.
+ *
+ * The simplified problem (load.a0, a tilt): a = a0 is fixed and q = P_ref/P (P_ref the centred
+ * plane-boundary load of a0; lam's meaning there) takes rho's place among the unknowns.
+ *
+ * Unknowns (full problem, P given; a_H the plane width of the load, the plan's rho scale):
+ * u = (c_1 .. c_{N-1}, rho = a/a_H, xi = c/a_H[, tilt]); equations: collocation at the N+1
+ * zeros s_i of T_{N+1}[, the moment equation] (Winkler: c_0 too, and (24)).  One coupled system, solved by KINSOL
+ * (Newton-Krylov with line search; the preconditioner is the exact dense Jacobian, factored
+ * by UMFPACK, so SPGMR needs one iteration).  The Jacobian's columns: the matrix itself for
+ * the coefficients; for rho the layer's dependence through alpha0 = Ahat/rho and beta0 =
+ * Bhat rho (kappa = Khat/rho) with dG/dalpha0, and the right-hand side's; for xi and the tilt
+ * the right-hand side's, with g'' by a central difference of the punch's slope.
+ *
+ * Adaptivity: levels N = 8, 12, 18, 27, ... (growth 3/2), each started from the one below.
+ * The estimate of a level is its difference to the level below (relative: a and lam to
+ * themselves, the centre to a, the tilt to itself or the contact's slope scale, p_max/a to
+ * itself), checked against the level before: where the differences fall at an observed order
+ * p, the finer level's error is d/(r^p - 1), and the estimate is d max(1, 2/(r^p - 1)); where
+ * they do not fall (oscillating convergence), 2 d.  Measured: 4x to 8x the true error for the
+ * cylinder on either layer (order 4): tests/test_asymmetric.c.
+ * The plane-boundary reference (ic_asym_plane) is the same solve with the layer off, for the
+ * same punch, load and moment or tilt: cheap (no kernel), exact in a few modes for smooth
+ * punches.  A tabulated punch (symmetric or not) must keep the contact within its samples.
+ * What a plain Chebyshev basis cannot resolve within solver.n_max (stiff layers: an edge
+ * layer about beta0^(-1/2) wide in the angle, a kernel scale alpha0) is refused.
+ */
+#include "config.h"
+
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include <gsl/gsl_integration.h>
+#include <kinsol/kinsol.h>
+#include <nvector/nvector_serial.h>
+#include <sundials/sundials_context.h>
+#include <sunlinsol/sunlinsol_spgmr.h>
+
+#include "impcontact.h"
+#include "punch.h"
+#include "result.h"
+#include "util.h"
+
+#if SUNDIALS_VERSION_MAJOR >= 7
+#define IC_SUN_COMM_NULL SUN_COMM_NULL
+typedef sunbooleantype ic_sunbool;
+#else
+#define IC_SUN_COMM_NULL NULL
+typedef booleantype ic_sunbool;
+#endif
+
+enum { ASYM_N_FIRST = 8, ASYM_N_MIN = 4, ASYM_N_CAP = 400, ASYM_GL = 12 };
+
+/* ---------------------------------------------------------------- the basis as a scheme table
+ * so that the level, the checks and the record read the solution as any other scheme's:
+ * x[j] = c_j, j < N. */
+static int gen_init(ic_disc *d) {
+  d->m = d->n;
+  d->state = NULL;
+  return IC_OK;
+}
+static void gen_release(ic_disc *d) { (void)d; }
+
+static double gen_pressure(const ic_disc *d, const double *x, double s) {
+  if (!(fabs(s) < 1.0)) return 0.0;
+  double b1 = 0.0, b2 = 0.0; /* Clenshaw for sum c_j U_j(s) */
+  for (size_t k = d->n; k-- > 0;) {
+    double b0 = x[k] + 2.0 * s * b1 - b2;
+    b2 = b1, b1 = b0;
+  }
+  return sqrt((1.0 - s) * (1.0 + s)) * b1;
+}
+
+/* The Winkler basis: p* = (1-s^2) sum c_j U_j(s). */
+static double gen_pressure_w(const ic_disc *d, const double *x, double s) {
+  if (!(fabs(s) < 1.0)) return 0.0;
+  double b1 = 0.0, b2 = 0.0;
+  for (size_t k = d->n; k-- > 0;) {
+    double b0 = x[k] + 2.0 * s * b1 - b2;
+    b2 = b1, b1 = b0;
+  }
+  return (1.0 - s) * (1.0 + s) * b1;
+}
+
+static const ic_disc_type disc_asymmetric_w = {
+    .name = "asymmetric",
+    .init = gen_init,
+    .release = gen_release,
+    .pressure = gen_pressure_w,
+    .models = IC_DISC_WINKLER,
+    .n_min = ASYM_N_MIN,
+    .n_max = ASYM_N_CAP,
+};
+
+const ic_disc_type ic_disc_asymmetric = {
+    .name = "asymmetric",
+    .init = gen_init,
+    .release = gen_release,
+    .pressure = gen_pressure,
+    .models = IC_DISC_KERNEL | IC_DISC_WINKLER,
+    .n_min = ASYM_N_MIN,
+    .n_max = ASYM_N_CAP,
+};
+
+/* The punch as the checks see the asymmetric level: f(s) = scale (g'(c + a s) - tilt) with
+ * lam = 1 folded into scale (param: a, c, tilt, scale; data: the plan's punch). */
+static double view_rhs(const ic_punch *pu, double s) {
+  const ic_punch *base = pu->data;
+  return pu->param[3] * (ic_punch_slope(base, pu->param[1] + pu->param[0] * s) - pu->param[2]);
+}
+static const ic_punch_type view_type = {.name = "asymmetric", .symmetric = 0, .scale_free = 1, .rhs = view_rhs};
+
+/* ---------------------------------------------------------------- the system */
+
+typedef struct {
+  const ic_plan *p;
+  size_t N, nu; /* coefficients; unknowns (= equations) */
+  int moment, winkler, kernel;
+  /* the basis: wb = 0, sqrt(1-s^2) U_j (c_0 = 2/pi fixed by (24)); wb = 1 (Winkler),
+   * (1-s^2) U_j, with (24) as an equation.  Unknowns: the free coefficients c_{j0} ..
+   * c_{N-1} at 0 .. nc-1, then rho, xi[, tilt]; rows: collocation 0..N, [(24) at N+1,]
+   * [the moment]. */
+  int wb;
+  /* simp: the simplified problem (load.a0: a = a_H fixed); the unknown at irho is then
+   * q = P_ref/P (P_ref the centred plane-boundary load of a0), lam's meaning there */
+  int simp;
+  size_t j0, nc, irho, ixi, itilt, inorm, imom;
+  double *m0, *m1; /* int p_j, int s p_j */
+  double Q;     /* mu a_H/((1-nu) P): the right-hand side per unit slope and rho */
+  double aH, tilt_given, MP; /* M/(P a_H) */
+  double cscale;             /* continuation factor on the layer coefficient */
+  double *s, *th, *T, *K, *dK; /* (N+1) x N, column-major with leading dimension N+1 */
+  double alpha_K;
+  int have_K;
+  double *J, *Ju, *y; /* Jacobian (nu x nu) at Ju */
+  int have_J;
+  ic_lu *lu;
+  double rcond;
+  gsl_integration_glfixed_table *gl;
+  char *msg;
+  size_t msglen;
+  char kinsol_msg[512];
+} asys;
+
+static void sys_free(asys *A) {
+  free(A->m0), free(A->m1);
+  free(A->s), free(A->th), free(A->T), free(A->K), free(A->dK), free(A->J), free(A->Ju), free(A->y);
+  ic_lu_free(A->lu);
+  if (A->gl) gsl_integration_glfixed_table_free(A->gl);
+  memset(A, 0, sizeof *A);
+}
+
+static int sys_init(asys *A, const ic_plan *p, size_t N, char *msg, size_t msglen) {
+  memset(A, 0, sizeof *A);
+  A->p = p, A->N = N, A->msg = msg, A->msglen = msglen;
+  A->moment = p->moment_given;
+  A->winkler = p->model == IC_MODEL_WINKLER;
+  A->wb = A->winkler;
+  A->j0 = A->wb ? 0 : 1;
+  A->nc = N - A->j0;
+  A->irho = A->nc, A->ixi = A->nc + 1, A->itilt = A->nc + 2;
+  A->inorm = N + 1, A->imom = N + 1 + (size_t)A->wb;
+  A->nu = A->nc + 2 + (size_t)A->moment;
+  A->kernel = p->model == IC_MODEL_TWO_PARAMETER;
+  A->aH = p->a_H;
+  A->simp = p->problem != IC_PROBLEM_FULL;
+  double Pref = A->simp ? ic_punch_load_from_width(&p->punch, p->mu, p->nu, p->a_H) : p->P;
+  A->Q = p->mu * p->a_H / ((1.0 - p->nu) * Pref);
+  A->tilt_given = p->tilt;
+  A->MP = A->moment ? p->M / (p->P * p->a_H) : 0.0;
+  A->cscale = 1.0;
+  size_t R = N + 1, nu = A->nu;
+  A->s = malloc(R * sizeof(double));
+  A->th = malloc(R * sizeof(double));
+  A->T = malloc(R * N * sizeof(double));
+  A->K = calloc(R * N, sizeof(double));
+  A->dK = calloc(R * N, sizeof(double));
+  A->J = malloc(nu * nu * sizeof(double));
+  A->Ju = malloc(nu * sizeof(double));
+  A->y = malloc(nu * sizeof(double));
+  A->m0 = calloc(N, sizeof(double));
+  A->m1 = calloc(N, sizeof(double));
+  A->gl = gsl_integration_glfixed_table_alloc(ASYM_GL);
+  if (!A->s || !A->th || !A->T || !A->K || !A->dK || !A->J || !A->Ju || !A->y || !A->gl || !A->m0 || !A->m1 ||
+      ic_lu_new(&A->lu, nu) != IC_OK) {
+    sys_free(A);
+    return IC_ENOMEM;
+  }
+  for (size_t i = 0; i < R; i++) {
+    A->th[i] = M_PI * (2.0 * (double)i + 1.0) / (2.0 * (double)R);
+    A->s[i] = cos(A->th[i]);
+  }
+  if (!A->wb) {
+    A->m0[0] = M_PI / 2.0;
+    if (N > 1) A->m1[1] = M_PI / 4.0;
+    for (size_t i = 0; i < R; i++)
+      for (size_t j = 0; j < N; j++) A->T[i + j * R] = cos((double)(j + 1) * A->th[i]);
+    return IC_OK;
+  }
+  /* The Winkler basis p_j = (1-s^2) U_j(s) = sin(th) sin((j+1) th): p* vanishes linearly at
+   * the edges, as the Winkler layer makes it (src/disc_winkler.c).  Its Cauchy image
+   *   (1/pi) PV int p_j(e)/(s-e) de = (1/pi) [p_j(s) log((1+s)/(1-s)) + int (p_j(e) - p_j(s))/(s-e) de],
+   * the last integral of a polynomial of degree j+1 in e, exact by Gauss-Legendre with
+   * an even count (no node at a collocation point's s = 0); int p_j and int s p_j likewise.
+   * The layer's -2 p_j' = 2 (cos th sin((j+1) th)/sin th + (j+1) cos((j+1) th)). */
+  size_t ng = N + 4 + (N % 2);
+  gsl_integration_glfixed_table *g = gsl_integration_glfixed_table_alloc(ng);
+  double *eq = malloc(ng * sizeof(double)), *wq = malloc(ng * sizeof(double)), *pq = malloc(ng * N * sizeof(double));
+  if (!g || !eq || !wq || !pq) {
+    if (g) gsl_integration_glfixed_table_free(g);
+    free(eq), free(wq), free(pq);
+    sys_free(A);
+    return IC_ENOMEM;
+  }
+  for (size_t q = 0; q < ng; q++) {
+    gsl_integration_glfixed_point(-1.0, 1.0, q, &eq[q], &wq[q], g);
+    double ph = acos(eq[q]);
+    for (size_t j = 0; j < N; j++) {
+      pq[q + j * ng] = sin(ph) * sin((double)(j + 1) * ph);
+      A->m0[j] += wq[q] * pq[q + j * ng];
+      A->m1[j] += wq[q] * eq[q] * pq[q + j * ng];
+    }
+  }
+  for (size_t i = 0; i < R; i++) {
+    double th = A->th[i], si = A->s[i], lg = log((1.0 + si) / (1.0 - si));
+    for (size_t j = 0; j < N; j++) {
+      double kk = (double)(j + 1), pj = sin(th) * sin(kk * th), sum = 0.0;
+      for (size_t q = 0; q < ng; q++) sum += wq[q] * (pq[q + j * ng] - pj) / (si - eq[q]);
+      A->T[i + j * R] = (pj * lg + sum) / M_PI;
+      A->K[i + j * R] = 2.0 * (cos(th) * sin(kk * th) / sin(th) + kk * cos(kk * th));
+    }
+  }
+  gsl_integration_glfixed_table_free(g);
+  free(eq), free(wq), free(pq);
+  return IC_OK;
+}
+
+/* G_j(s_i) and dG_j/dalpha (two-parameter model), product integration in ph. */
+static void kernel_assemble(asys *A, double alpha) {
+  size_t N = A->N, R = N + 1;
+  memset(A->K, 0, R * N * sizeof(double));
+  memset(A->dK, 0, R * N * sizeof(double));
+  double hmax = fmin(3.0 * M_PI / (double)R, 0.25), h0 = fmin(alpha / 4.0, hmax);
+  for (size_t i = 0; i < R; i++) {
+    double th = A->th[i], s = A->s[i];
+    double *Ki = A->K + i, *dKi = A->dK + i;
+    for (int side = -1; side <= 1; side += 2) { /* side -1: ph < th, sgn = -1 */
+      double Lside = side > 0 ? M_PI - th : th, t = 0.0, h = h0;
+      while (t < Lside) {
+        double t1 = fmin(t + h, Lside);
+        if (fabs(s - cos(th + side * t)) > 40.0 * alpha) break;
+        for (size_t q = 0; q < ASYM_GL; q++) {
+          double tq, wq;
+          gsl_integration_glfixed_point(t, t1, q, &tq, &wq, A->gl);
+          double ph = th + side * tq, d = fabs(s - cos(ph)), e = exp(-d / alpha);
+          double f = side * wq * sin(ph) * e, fd = f * d / (alpha * alpha);
+          double c2 = 2.0 * cos(ph), sm1 = 0.0, s0 = sin(ph);
+          for (size_t j = 0; j < N; j++) {
+            Ki[j * R] += f * s0;
+            dKi[j * R] += fd * s0;
+            double sn = c2 * s0 - sm1;
+            sm1 = s0, s0 = sn;
+          }
+        }
+        t = t1;
+        h = fmin(2.0 * h, hmax);
+      }
+    }
+  }
+  A->alpha_K = alpha;
+  A->have_K = 1;
+}
+
+static double tilt_of(const asys *A, const double *u) { return A->moment ? u[A->itilt] : A->tilt_given; }
+/* c_j from the unknowns */
+static double coef_j(const asys *A, const double *u, size_t j) {
+  return j < A->j0 ? 2.0 / M_PI : u[j - A->j0];
+}
+
+/* F(u) and, if J != NULL, the Jacobian (column-major nu x nu).  1: recoverable (KINSOL
+ * backtracks), 0: done. */
+static int sys_eval(asys *A, const double *u, double *F, double *J) {
+  const ic_plan *p = A->p;
+  const ic_punch *pu = &p->punch;
+  size_t N = A->N, R = N + 1, nu = A->nu;
+  double w = u[A->irho], xi = u[A->ixi], tilt = tilt_of(A, u);
+  if (!(w > 0) || !isfinite(w) || !isfinite(xi) || !isfinite(tilt)) return 1;
+  /* rho = a/a_H (the layer and the geometry follow it) and the right-hand side's factor
+   * fac = Q rho (full problem), or rho = 1 and fac = Q q (simplified) */
+  double rho = A->simp ? 1.0 : w, fac = A->Q * w;
+  const ic_scaling *sc = &p->scaling;
+  double coef = A->kernel || A->winkler ? A->cscale * sc->Chat * pow(rho, sc->cpow) : 0.0;
+  double alpha = A->kernel ? sc->Ahat / rho : 0.0;
+  double dcoef = A->simp ? 0.0 : sc->cpow * coef / rho, dalpha = A->simp ? 0.0 : -alpha / rho;
+  if (coef != 0.0 && A->kernel && !(alpha > 0)) return 1;
+  if (coef != 0.0 && A->kernel && (!A->have_K || alpha != A->alpha_K)) kernel_assemble(A, alpha);
+  double Q = A->Q, aH = A->aH, h = 1e-6 * aH * rho;
+  if (J) memset(J, 0, nu * nu * sizeof(double));
+  for (size_t i = 0; i < R; i++) {
+    double x = aH * (xi + rho * A->s[i]);
+    double gp = ic_punch_slope(pu, x) - tilt;
+    double sum = 0.0, dsum = 0.0;
+    for (size_t j = 0; j < N; j++) {
+      double cj = coef_j(A, u, j);
+      double kij = coef != 0.0 ? A->K[i + j * R] : 0.0;
+      double aij = A->T[i + j * R] + coef * kij;
+      sum += cj * aij;
+      if (J) {
+        if (coef != 0.0) dsum += cj * (dcoef * kij + (A->kernel ? coef * dalpha * A->dK[i + j * R] : 0.0));
+        if (j >= A->j0) J[i + (j - A->j0) * nu] = aij;
+      }
+    }
+    F[i] = sum - fac * gp;
+    if (J) {
+      double gpp = (ic_punch_slope(pu, x + h) - ic_punch_slope(pu, x - h)) / (2.0 * h);
+      J[i + A->irho * nu] = A->simp ? -Q * gp : dsum - Q * gp - Q * rho * gpp * aH * A->s[i];
+      J[i + A->ixi * nu] = -fac * gpp * aH;
+      if (A->moment) J[i + A->itilt * nu] = fac;
+    }
+  }
+  if (A->wb) { /* (24) */
+    double m = 0.0;
+    for (size_t j = 0; j < N; j++) {
+      m += A->m0[j] * coef_j(A, u, j);
+      if (J && j >= A->j0) J[A->inorm + (j - A->j0) * nu] = A->m0[j];
+    }
+    F[A->inorm] = m - 1.0;
+  }
+  if (A->moment) { /* xi + rho int s p* = M/(P a_H) */
+    double m1 = 0.0;
+    for (size_t j = 0; j < N; j++) {
+      m1 += A->m1[j] * coef_j(A, u, j);
+      if (J && j >= A->j0) J[A->imom + (j - A->j0) * nu] = rho * A->m1[j];
+    }
+    F[A->imom] = xi + rho * m1 - A->MP;
+    if (J) {
+      J[A->imom + A->irho * nu] = m1;
+      J[A->imom + A->ixi * nu] = 1.0;
+    }
+  }
+  for (size_t i = 0; i < nu; i++)
+    if (!isfinite(F[i])) return 1;
+  return 0;
+}
+
+static int cb_residual(N_Vector uu, N_Vector ff, void *data) {
+  return sys_eval(data, N_VGetArrayPointer(uu), N_VGetArrayPointer(ff), NULL);
+}
+
+static int jacobian_at(asys *A, const double *u) {
+  if (A->have_J && !memcmp(A->Ju, u, A->nu * sizeof(double))) return 0;
+  int st = sys_eval(A, u, A->y, A->J);
+  if (st) return st;
+  memcpy(A->Ju, u, A->nu * sizeof(double));
+  A->have_J = 1;
+  return 0;
+}
+
+static int cb_jtimes(N_Vector vv, N_Vector Jv, N_Vector uu, ic_sunbool *new_u, void *data) {
+  asys *A = data;
+  (void)new_u;
+  double *v = N_VGetArrayPointer(vv), *jv = N_VGetArrayPointer(Jv);
+  int st = jacobian_at(A, N_VGetArrayPointer(uu));
+  if (st) return st;
+  size_t nu = A->nu;
+  memset(jv, 0, nu * sizeof(double));
+  for (size_t j = 0; j < nu; j++) {
+    const double *col = A->J + j * nu;
+    for (size_t i = 0; i < nu; i++) jv[i] += col[i] * v[j];
+  }
+  return 0;
+}
+
+static int cb_psetup(N_Vector uu, N_Vector us, N_Vector ff, N_Vector fs, void *data) {
+  asys *A = data;
+  (void)us, (void)ff, (void)fs;
+  int st = jacobian_at(A, N_VGetArrayPointer(uu));
+  if (st) return st;
+  st = ic_lu_factor(A->lu, A->J, &A->rcond);
+  return st == IC_OK ? 0 : (st == IC_ESING ? 1 : -1);
+}
+
+static int cb_psolve(N_Vector uu, N_Vector us, N_Vector ff, N_Vector fs, N_Vector vv, void *data) {
+  asys *A = data;
+  (void)uu, (void)us, (void)ff, (void)fs;
+  double *v = N_VGetArrayPointer(vv);
+  if (ic_lu_solve_unrefined(A->lu, v, A->y)) return 1;
+  memcpy(v, A->y, A->nu * sizeof(double));
+  return 0;
+}
+
+#if SUNDIALS_VERSION_MAJOR < 7
+static void kinsol_quiet(int code, const char *module, const char *function, char *text, void *data) {
+  asys *A = data;
+  (void)code, (void)module;
+  snprintf(A->kinsol_msg, sizeof A->kinsol_msg, "%s: %s", function, text);
+}
+#else
+static void kinsol_quiet(int line, const char *func, const char *file, const char *msg, SUNErrCode code,
+                         void *data, SUNContext ctx) {
+  asys *A = data;
+  (void)line, (void)file, (void)code, (void)ctx;
+  snprintf(A->kinsol_msg, sizeof A->kinsol_msg, "%s: %s", func ? func : "?", msg ? msg : "");
+}
+#endif
+
+/* One KINSOL run from u (in place on success). */
+static int kinsol_run(asys *A, SUNContext ctx, double *uio, ic_nonlinear_stats *stats) {
+  size_t nu = A->nu;
+  int result = IC_ENOMEM;
+  void *kmem = NULL;
+  SUNLinearSolver LS = NULL;
+  N_Vector u = N_VNew_Serial((sunindextype)nu, ctx), scale = N_VNew_Serial((sunindextype)nu, ctx);
+  N_Vector fscale = N_VNew_Serial((sunindextype)nu, ctx), cons = N_VNew_Serial((sunindextype)nu, ctx);
+  if (!u || !scale || !fscale || !cons) goto done;
+  double *ud = N_VGetArrayPointer(u);
+  memcpy(ud, uio, nu * sizeof(double));
+  N_VConst(1.0, scale);
+  N_VConst(0.0, cons);
+  N_VGetArrayPointer(cons)[A->irho] = 2.0; /* rho > 0 */
+  /* rows scaled by the size of their terms at the start (the kernel's are large at large
+   * beta0, and their rounding sets the residual's floor) */
+  {
+    double *fs = N_VGetArrayPointer(fscale);
+    result = IC_ENOCONV;
+    A->have_J = 0;
+    if (jacobian_at(A, ud)) {
+      snprintf(A->msg, A->msglen, "the asymmetric system could not be evaluated at its start");
+      goto done;
+    }
+    for (size_t i = 0; i < nu; i++) {
+      double t = fabs(A->y[i]);
+      for (size_t j = 0; j < nu; j++) t += fabs(A->J[i + j * nu] * (j < A->nc ? ud[j] : 1.0));
+      if (i <= A->N && !A->wb) t += 2.0 / M_PI * fabs(A->T[i]);
+      fs[i] = 1.0 / (t > 1e-300 ? t : 1.0);
+    }
+  }
+  kmem = KINCreate(ctx);
+  if (!kmem) goto done;
+#if SUNDIALS_VERSION_MAJOR < 7
+  KINSetErrHandlerFn(kmem, kinsol_quiet, A);
+#else
+  SUNContext_ClearErrHandlers(ctx);
+  SUNContext_PushErrHandler(ctx, kinsol_quiet, A);
+#endif
+  LS = SUNLinSol_SPGMR(u, SUN_PREC_RIGHT, 10, ctx);
+  if (!LS) goto done;
+  if (KINInit(kmem, cb_residual, u) != KIN_SUCCESS || KINSetUserData(kmem, A) != KIN_SUCCESS ||
+      KINSetLinearSolver(kmem, LS, NULL) != KIN_SUCCESS ||
+      KINSetPreconditioner(kmem, cb_psetup, cb_psolve) != KIN_SUCCESS ||
+      KINSetJacTimesVecFn(kmem, cb_jtimes) != KIN_SUCCESS || KINSetConstraints(kmem, cons) != KIN_SUCCESS ||
+      KINSetFuncNormTol(kmem, 1e-13) != KIN_SUCCESS || KINSetScaledStepTol(kmem, 1e-15) != KIN_SUCCESS ||
+      KINSetMaxSetupCalls(kmem, 1) != KIN_SUCCESS || KINSetEtaForm(kmem, KIN_ETACONSTANT) != KIN_SUCCESS ||
+      KINSetEtaConstValue(kmem, 1e-10) != KIN_SUCCESS || KINSetNumMaxIters(kmem, 100) != KIN_SUCCESS) {
+    snprintf(A->msg, A->msglen, "KINSOL could not be set up");
+    goto done;
+  }
+  int flag = KINSol(kmem, u, KIN_LINESEARCH, scale, fscale);
+  long nni = 0, nli = 0, npe = 0, nfe = 0;
+  double fnorm = NAN;
+  KINGetNumNonlinSolvIters(kmem, &nni);
+  KINGetNumLinIters(kmem, &nli);
+  KINGetNumPrecEvals(kmem, &npe);
+  KINGetNumFuncEvals(kmem, &nfe);
+  KINGetFuncNorm(kmem, &fnorm);
+  stats->nni += nni, stats->nli += nli, stats->npe += npe, stats->nfe += nfe;
+  stats->fnorm = fnorm, stats->flag = flag;
+  int ok = flag == KIN_SUCCESS || flag == KIN_INITIAL_GUESS_OK ||
+           ((flag == KIN_STEP_LT_STPTOL || flag == KIN_LINESEARCH_NONCONV) && fnorm < 1e-11);
+  if (!ok) {
+    snprintf(A->msg, A->msglen, "Newton-Krylov failed on the asymmetric contact (KINSOL flag %d%s%s)", flag,
+             A->kinsol_msg[0] ? ": " : "", A->kinsol_msg);
+    goto done;
+  }
+  memcpy(uio, ud, nu * sizeof(double));
+  result = IC_OK;
+done:
+  if (kmem) KINFree(&kmem);
+  if (LS) SUNLinSolFree(LS);
+  if (u) N_VDestroy(u);
+  if (scale) N_VDestroy(scale);
+  if (fscale) N_VDestroy(fscale);
+  if (cons) N_VDestroy(cons);
+  return result;
+}
+
+/* Solve at the system's N from u; on failure, continuation in the layer's coefficient
+ * (from the plane boundary, where the start is close). */
+static int level_solve(asys *A, SUNContext ctx, double *u, ic_nonlinear_stats *stats) {
+  double *u0 = malloc(A->nu * sizeof(double));
+  if (!u0) return IC_ENOMEM;
+  memcpy(u0, u, A->nu * sizeof(double));
+  int st = kinsol_run(A, ctx, u, stats);
+  if (st == IC_ENOCONV && (A->kernel || A->winkler)) {
+    char first[512];
+    snprintf(first, sizeof first, "%s", A->msg);
+    memcpy(u, u0, A->nu * sizeof(double));
+    double t = 0.0, step = 0.125;
+    int halvings = 0;
+    st = IC_OK;
+    while (st == IC_OK || halvings < 12) {
+      A->cscale = t;
+      memcpy(u0, u, A->nu * sizeof(double));
+      st = kinsol_run(A, ctx, u, stats);
+      stats->continuation_steps++;
+      if (st == IC_OK) {
+        if (t == 1.0) break;
+        t = fmin(1.0, t + step);
+        step *= 1.5;
+      } else if (st == IC_ENOCONV && t > 0.0 && halvings < 12) {
+        memcpy(u, u0, A->nu * sizeof(double));
+        step *= 0.5;
+        t -= step;
+        halvings++;
+      } else
+        break;
+    }
+    A->cscale = 1.0;
+    if (st) {
+      char second[512];
+      snprintf(second, sizeof second, "%s", A->msg);
+      snprintf(A->msg, A->msglen, "%.400s; continuation in the layer's stiffness also failed (%.300s)", first,
+               second);
+    }
+  }
+  free(u0);
+  return st;
+}
+
+/* ---------------------------------------------------------------- levels and estimate */
+
+typedef struct {
+  size_t N;
+  double rho, xi, tilt, lam, pmax, s_max, rcond;
+  double *c; /* c_0 .. c_{N-1} */
+  double m1; /* int s p* ds */
+} asym_level;
+
+/* Where g'(x) = tilt (the tilted punch's lowest point; bisection on the monotone slope):
+ * the centre of the contact on a plane boundary for a symmetric shape. */
+static double lowest_point(const ic_punch *pu, double tilt, double scale) {
+  double lo = -scale, hi = scale;
+  for (int k = 0; k < 60 && ic_punch_slope(pu, lo) - tilt > 0; k++) lo *= 2.0;
+  for (int k = 0; k < 60 && ic_punch_slope(pu, hi) - tilt < 0; k++) hi *= 2.0;
+  for (int k = 0; k < 200; k++) {
+    double m = 0.5 * (lo + hi);
+    if (ic_punch_slope(pu, m) - tilt < 0) lo = m;
+    else hi = m;
+  }
+  return 0.5 * (lo + hi);
+}
+
+static size_t grow(size_t n) { return (3 * n + 1) / 2; }
+
+/* Resolution the plain Chebyshev basis needs for the layer (edge layer about beta0^(-1/2)
+ * wide in the angle; the kernel's scale alpha0; Winkler: kappa^(1/2)), at the widest and
+ * narrowest contact the solve may reach. */
+static double n_needed(const ic_plan *p) {
+  const ic_disc_regime *g = &p->regime;
+  if (p->model == IC_MODEL_TWO_PARAMETER)
+    return 3.0 * fmax(M_PI * sqrt(fmax(g->beta_hi, 0.0)), g->alpha_lo > 0 ? 2.0 / g->alpha_lo : INFINITY);
+  if (p->model == IC_MODEL_WINKLER) return 3.0 * M_PI / sqrt(p->scaling.Chat / 1.3);
+  return 0.0;
+}
+
+static double rel(double a, double b, double scale) { return fabs(a - b) / fmax(fabs(scale), 1e-300); }
+
+int ic_asym_solve(ic_result *r) {
+  const ic_plan *p = r->plan;
+  r->stages |= IC_STAGE_DISCRETISATION | IC_STAGE_NEWTON;
+  r->scheme = &ic_disc_asymmetric;
+  r->asym = 1;
+  size_t cap = p->n_max < ASYM_N_CAP ? p->n_max : ASYM_N_CAP;
+  if (p->n_fixed && (p->n_fixed < ASYM_N_MIN || p->n_fixed > ASYM_N_CAP)) {
+    snprintf(r->msg, sizeof r->msg, "solver.n = %zu is out of range for the asymmetric contact (expected %d..%d)",
+             p->n_fixed, ASYM_N_MIN, ASYM_N_CAP);
+    return IC_EINVAL;
+  }
+  if (p->problem != IC_PROBLEM_FULL && !(ic_punch_load_from_width(&p->punch, p->mu, p->nu, p->a_H) > 0)) {
+    snprintf(r->msg, sizeof r->msg, "the tilted punch's prescribed half-width has no centred plane-boundary load to "
+                                    "measure the load in (a flat punch: load.a0 must exceed the flat)");
+    return IC_EINVAL;
+  }
+  double need = n_needed(p);
+  if (!p->n_fixed && need > (double)cap) {
+    if (p->model == IC_MODEL_TWO_PARAMETER)
+      snprintf(r->msg, sizeof r->msg,
+               "the asymmetric contact's plain Chebyshev basis cannot resolve this layer (alpha0 = %.3g, "
+               "beta0 = %.3g: about n = %.0f needed, solver.n_max allows %zu)",
+               p->regime.alpha0, p->regime.beta0, need, cap);
+    else
+      snprintf(r->msg, sizeof r->msg,
+               "the asymmetric contact's plain Chebyshev basis cannot resolve this Winkler layer (kappa = %.3g: "
+               "about n = %.0f needed, solver.n_max allows %zu)",
+               p->scaling.Chat, need, cap);
+    return IC_ETOL;
+  }
+  /* the levels: a fixed n with its partner 2n/3 (for the estimate), or the ladder */
+  size_t seq[32], nseq = 0;
+  if (p->n_fixed) {
+    size_t nc = 2 * p->n_fixed / 3;
+    if (nc >= ASYM_N_MIN) seq[nseq++] = nc;
+    seq[nseq++] = p->n_fixed;
+  } else {
+    size_t n0 = ASYM_N_FIRST;
+    if (need > 0) while (grow(n0) <= need / 3.0 && grow(n0) <= cap) n0 = grow(n0);
+    for (size_t n = n0; n <= cap && nseq < 32; n = grow(n)) seq[nseq++] = n;
+  }
+  SUNContext ctx = NULL;
+  if (SUNContext_Create(IC_SUN_COMM_NULL, &ctx) != 0) return IC_ENOMEM;
+  asym_level lv[32];
+  memset(lv, 0, sizeof lv);
+  size_t nl = 0;
+  int st = IC_OK, met = 0;
+  double d_prev = INFINITY;
+  /* the start: the centred width, the contact centred on the tilted punch's lowest point */
+  double rho0 = r->hint.rho > 0 ? r->hint.rho : 1.0;
+  double tilt0 = p->tilt, c0;
+  if (p->moment_given) {
+    c0 = p->M / p->P;
+    tilt0 = ic_punch_slope(&p->punch, c0);
+  } else
+    c0 = lowest_point(&p->punch, p->tilt, p->a_H);
+  r->have_nonlinear = 1;
+  for (size_t k = 0; k < nseq; k++) {
+    size_t N = seq[k];
+    asys A;
+    if ((st = sys_init(&A, p, N, r->msg, sizeof r->msg))) break;
+    double *u = calloc(A.nu, sizeof(double));
+    if (!u) {
+      sys_free(&A);
+      st = IC_ENOMEM;
+      break;
+    }
+    if (nl) {
+      const asym_level *b = &lv[nl - 1];
+      for (size_t j = A.j0; j < N && j < b->N; j++) u[j - A.j0] = b->c[j];
+      u[A.irho] = b->rho, u[A.ixi] = b->xi;
+      if (A.moment) u[A.itilt] = b->tilt;
+    } else {
+      if (A.wb) u[0] = 0.75; /* p* = (3/4)(1 - s^2) */
+      u[A.irho] = rho0, u[A.ixi] = c0 / p->a_H;
+      if (A.moment) u[A.itilt] = tilt0;
+    }
+    st = level_solve(&A, ctx, u, &r->nl);
+    if (st) {
+      free(u);
+      sys_free(&A);
+      break;
+    }
+    asym_level *L = &lv[nl++];
+    L->N = N;
+    L->c = malloc(N * sizeof(double));
+    if (!L->c) {
+      free(u);
+      sys_free(&A);
+      st = IC_ENOMEM;
+      break;
+    }
+    for (size_t j = 0; j < N; j++) L->c[j] = coef_j(&A, u, j);
+    L->rho = A.simp ? 1.0 : u[A.irho], L->xi = u[A.ixi], L->tilt = tilt_of(&A, u);
+    L->m1 = 0.0;
+    for (size_t j = 0; j < N; j++) L->m1 += A.m1[j] * L->c[j];
+    /* lam = P_plane(a)/P, the centred plane-boundary load of the half-width a over P; NAN where
+     * there is none (a tilted flat in contact over less than its flat's width) */
+    L->lam = A.simp ? u[A.irho] /* q = P_H/P */
+             : ic_punch_is_cylinder(&p->punch) ? L->rho * L->rho
+             : ic_punch_rho_ok(&p->punch, L->rho) ? ic_punch_lam(&p->punch, L->rho) : NAN;
+    L->rcond = A.rcond;
+    const ic_disc_type *dt = A.wb ? &disc_asymmetric_w : &ic_disc_asymmetric;
+    ic_level tmp = {.d = {.type = dt, .n = N, .m = N}, .x = L->c};
+    L->pmax = ic_level_pressure_max(&tmp, &L->s_max);
+    free(u);
+    sys_free(&A);
+    if (nl >= 2) {
+      const asym_level *b = &lv[nl - 2];
+      /* the tilt relative to itself, or to the slope scale of the contact, 1/Q ((1-nu) P/(mu a_H):
+       * a_H/R for the cylinder), where it is near 0 */
+      double Q = p->mu * p->a_H / ((1.0 - p->nu) * p->P);
+      double e[5] = {rel(L->rho, b->rho, L->rho), rel(L->lam, b->lam, L->lam),
+                     rel(L->pmax / L->rho, b->pmax / b->rho, L->pmax / L->rho), rel(L->xi, b->xi, L->rho),
+                     p->moment_given ? rel(L->tilt, b->tilt, fmax(fabs(L->tilt), 1.0 / Q)) : 0.0};
+      double d = fmax(fmax(e[0], e[1]), fmax(e[3], e[4]));
+      if (ic_punch_pressure_bounded(&p->punch)) d = fmax(d, e[2]);
+      /* The difference to the level below, times a factor: where the last two differences fall
+       * at an observed order p, 2/(r^p - 1) (at least 1: the finer level's error is d/(r^p - 1)
+       * if the order holds, so the margin is 2); where they do not fall (the first pair, or
+       * oscillating convergence: the flat punch's log terms), 2. */
+      double r_n = (double)L->N / (double)b->N, factor = 2.0;
+      if (isfinite(d_prev) && d < d_prev && d > 0) {
+        double pobs = log(d_prev / d) / log(r_n);
+        factor = fmax(1.0, 2.0 / (pow(r_n, pobs) - 1.0));
+      }
+      r->est_a0 = factor * e[0];
+      r->est_lam = factor * e[1];
+      r->est_pmax = factor * e[2];
+      r->est_centre = factor * e[3];
+      r->est_tilt = factor * e[4];
+      r->have_estimate = 1;
+      r->n_prev = b->N;
+      if (!p->n_fixed && nl >= 3 && factor * d <= p->tol) {
+        met = 1;
+        break;
+      }
+      d_prev = d;
+    }
+  }
+  SUNContext_Free(&ctx);
+  if (!st && nl) {
+    asym_level *L = &lv[nl - 1];
+    r->n = L->N;
+    r->rho = L->rho;
+    r->no_lam = !isfinite(L->lam);
+    r->lam = r->no_lam ? 1.0 : L->lam; /* the checks' lam f is the right-hand side either way */
+    r->pstar_max = L->pmax;
+    r->s_max = L->s_max;
+    r->rcond = L->rcond;
+    r->centre = L->xi * p->a_H;
+    r->tilt = L->tilt;
+    /* the load: given, or (simplified) the centred plane load of a0 over lam = q */
+    double P = p->problem == IC_PROBLEM_FULL ? p->P : ic_punch_load_from_width(&p->punch, p->mu, p->nu, p->a_H) / L->lam;
+    r->moment = P * (r->centre + L->rho * p->a_H * L->m1);
+    /* the level the pressure, the checks and the record read */
+    ic_level *R = &r->level;
+    memset(R, 0, sizeof *R);
+    R->d = (ic_disc){.type = p->model == IC_MODEL_WINKLER ? &disc_asymmetric_w : &ic_disc_asymmetric, .n = L->N, .m = L->N};
+    R->m = L->N;
+    R->x = L->c;
+    R->rcond = L->rcond;
+    L->c = NULL;
+    ic_punch view = {.type = &view_type, .data = &p->punch};
+    view.param[0] = L->rho * p->a_H, view.param[1] = r->centre, view.param[2] = r->tilt;
+    view.param[3] = p->mu * L->rho * p->a_H / ((1.0 - p->nu) * P) / r->lam;
+    R->d.punch = view;
+    r->have_level = 1;
+    if (!p->n_fixed && !met) {
+      snprintf(r->msg, sizeof r->msg,
+               "the asymmetric contact did not meet solver.tol = %.3g within n = %zu (estimate %.3g)", p->tol, r->n,
+               fmax(fmax(r->est_a0, r->est_lam), fmax(r->est_centre, r->est_tilt)));
+      st = IC_ETOL;
+    }
+  } else if (!st)
+    st = IC_ENOCONV;
+  for (size_t k = 0; k < nl; k++) free(lv[k].c);
+  /* a tabulated punch: the contact must stay within the samples (beyond them the profile is
+   * the interpolant's linear extension, not the punch) */
+  double x0, x1;
+  if ((!st || st == IC_ETOL) && r->have_level && ic_punch_table_span(&p->punch, &x0, &x1)) {
+    double left = r->centre - r->rho * p->a_H, right = r->centre + r->rho * p->a_H;
+    if (left < x0 || right > x1) {
+      snprintf(r->msg, sizeof r->msg,
+               "punch.table: the contact %.6g m .. %.6g m leaves the table's range %.6g m .. %.6g m: extend "
+               "punch.table",
+               left, right, x0, x1);
+      st = IC_EINVAL;
+    }
+  }
+  return st;
+}
+
+/* The plane-boundary reference: the plan with the layer off (the model Hertz: no kernel, no
+ * Winkler term) and the full problem for the load r->P found, the same moment or tilt.  Cheap
+ * (no kernel).  A failure leaves have_plane = 0 (the reference is then not reported). */
+int ic_asym_plane(ic_result *r) {
+  const ic_plan *p = r->plan;
+  if (p->model == IC_MODEL_HERTZ) { /* the solve is its own reference */
+    r->plane_known = 1;
+    r->plane_a = r->a0, r->plane_centre = r->centre, r->plane_pmax = r->p_max;
+    return IC_OK;
+  }
+  ic_plan q = *p;
+  q.model = IC_MODEL_HERTZ;
+  q.problem = IC_PROBLEM_FULL;
+  q.P = r->P;
+  double aH = ic_punch_width_from_load(&p->punch, p->mu, p->nu, r->P);
+  q.a_H = aH > 0 && isfinite(aH) ? aH : r->a0;
+  memset(&q.scaling, 0, sizeof q.scaling);
+  ic_result *t = calloc(1, sizeof *t);
+  if (!t) return IC_ENOMEM;
+  t->plan = &q;
+  int st = ic_asym_solve(t);
+  if (st == IC_OK) {
+    r->have_plane = r->plane_known = 1;
+    r->plane_a = t->rho * q.a_H;
+    r->plane_centre = t->centre;
+    r->plane_pmax = t->pstar_max * r->P / r->plane_a;
+    r->plane_level = t->level;
+    r->plane_level.d.punch.data = &p->punch; /* the view's punch: p's, not the copy's */
+  } else {
+    if (t->have_level) ic_level_free(&t->level);
+    ic_result_warn(r, "the plane-boundary reference of the asymmetric contact was not found: %s", t->msg);
+    st = st == IC_ENOMEM ? st : IC_OK;
+  }
+  free(t);
+  return st;
+}
