@@ -24,7 +24,8 @@ static size_t collect(const ic_result *r, named *out) {
    * general punch (the a_H names stay, in the same meaning: the plane width of the load) */
   int plane = phys && p->punch.type && !ic_punch_is_cylinder(&p->punch);
   size_t n = 0;
-#define PUT(nm, v, pr) (out[n++] = (named){nm, (double)(v), (pr)})
+  /* out holds IC_RESULT_NVALUES: a name beyond it is dropped, never written past the end */
+#define PUT(nm, v, pr) ((void)(n < IC_RESULT_NVALUES ? (out[n++] = (named){nm, (double)(v), (pr)}, 0) : 0))
   PUT("alpha0", r->alpha0, p->model != IC_MODEL_WINKLER);
   PUT("beta0", r->beta0, p->model != IC_MODEL_WINKLER);
   PUT("kappa", r->kappa, p->model == IC_MODEL_WINKLER);
@@ -87,7 +88,7 @@ static size_t collect(const ic_result *r, named *out) {
 }
 
 size_t ic_result_collect(const ic_result *r, ic_named *out, size_t cap) {
-  named v[40];
+  named v[IC_RESULT_NVALUES];
   size_t n = collect(r, v);
   if (n > cap) n = cap;
   for (size_t i = 0; i < n; i++) out[i] = v[i];
@@ -95,7 +96,7 @@ size_t ic_result_collect(const ic_result *r, ic_named *out, size_t cap) {
 }
 
 int ic_result_get(const ic_result *r, const char *name, double *value) {
-  named v[40];
+  named v[IC_RESULT_NVALUES];
   if (r->status) return r->status;
   size_t n = collect(r, v);
   for (size_t i = 0; i < n; i++)
@@ -225,7 +226,7 @@ void ic_record_free(ic_record *rec) {
 
 double ic_record_value(const ic_record *rec, const char *name) {
   for (size_t i = 0; i < rec->nvalues; i++)
-    if (!strcmp(rec->values[i].name, name)) return rec->values[i].value;
+    if (!strcmp(rec->values[i].name, name)) return rec->values[i].present ? rec->values[i].value : NAN;
   return NAN;
 }
 

@@ -16,7 +16,7 @@
 
 #include "result.h"
 
-enum { IC_RECORD_MAX_VALUES = 40 };
+enum { IC_RECORD_MAX_VALUES = IC_RESULT_NVALUES };
 
 typedef struct {
   const char *name; /* ic_result_get's name */
@@ -62,7 +62,7 @@ typedef struct {
  * IC_ENOMEM leaves it empty. */
 int ic_record_make(const ic_result *r, int samples, ic_record *rec);
 void ic_record_free(ic_record *rec);
-/* A named value, whether or not the scene produced it (NAN: no such name). */
+/* A named value the scene produced (NAN: no such name, or not produced by this scene). */
 double ic_record_value(const ic_record *rec, const char *name);
 /* The SI unit of a named value ("" if it has none). */
 const char *ic_value_unit(const char *name);

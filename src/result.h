@@ -143,7 +143,9 @@ struct ic_result {
 /* Solve a scene: prepare its plan (tables through cache, or a private one if NULL), then
  * execute it from the warm start hint (may be NULL). */
 int ic_solve_hinted(const ic_scene *sc, const ic_hint *hint, ic_plan_cache *cache, ic_result **out);
-/* Named scalar results, in report order; returns the count. */
+/* Named scalar results, in report order; returns the count.  IC_RESULT_NVALUES bounds how
+ * many names a result lists (tests/test_record.c checks that the list stays below it). */
+enum { IC_RESULT_NVALUES = 64 };
 typedef struct {
   const char *name;
   double value;

@@ -95,6 +95,16 @@ int main(void) {
   ic_result *rn = solve(nd), *rp = solve(ph);
   tap_ok(rn && rp, "the nondimensional and the physical scene solve");
   if (!rn || !rp) return tap_done();
+  {
+    /* a blank result lists every name (the batch header): fewer than the bound, or the last
+     * names would be dropped */
+    ic_named v[IC_RESULT_NVALUES];
+    ic_result *blank = calloc(1, sizeof *blank);
+    size_t nb = blank ? ic_result_collect(blank, v, IC_RESULT_NVALUES) : 0;
+    free(blank);
+    tap_ok(nb > 0 && nb < IC_RESULT_NVALUES, "a result lists %zu names, below IC_RESULT_NVALUES = %d", nb,
+           (int)IC_RESULT_NVALUES);
+  }
   ic_result_warn(rn, "tab\there \"quoted\" \\ and \x01");
   ic_record a, b;
   tap_ok(!ic_record_make(rn, 0, &a) && !ic_record_make(rp, 0, &b), "records made");
