@@ -752,7 +752,9 @@ int ic_asym_solve(ic_result *r) {
     r->tilt = L->tilt;
     /* the load: given, or (simplified) the centred plane load of a0 over lam = q */
     double P = p->problem == IC_PROBLEM_FULL ? p->P : ic_punch_load_from_width(&p->punch, p->mu, p->nu, p->a_H) / L->lam;
-    r->moment = P * (r->centre + L->rho * p->a_H * L->m1);
+    /* a given moment is reported as given (the solve meets it to its tolerance); a given
+     * tilt's moment is the solution's */
+    r->moment = p->moment_given ? p->M : P * (r->centre + L->rho * p->a_H * L->m1);
     /* the level the pressure, the checks and the record read */
     ic_level *R = &r->level;
     memset(R, 0, sizeof *R);

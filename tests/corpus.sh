@@ -89,7 +89,9 @@ same() { # EXPECTED GOT STRICT
     # (estimates, errors, rcond: fig) within 25 %, values within 1e-11.
     function agree(p, q, fig,   u, v, au, av, d, m) {
       if (p == q) return 1
-      if (p !~ /[.eE]/ || q !~ /[.eE]/) return 0
+      # two integers (counts) must be equal; a float that rounds to a whole number prints
+      # as one ("2"), so an integer against a float is compared as floats
+      if (p !~ /[.eE]/ && q !~ /[.eE]/) return 0
       u = p + 0; v = q + 0; au = u < 0 ? -u : u; av = v < 0 ? -v : v
       d = au > av ? au - av : av - au; m = au > av ? au : av
       if (u * v > 0 && d <= 1e-14 * m) return 1
