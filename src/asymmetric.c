@@ -760,7 +760,7 @@ int ic_asym_solve(ic_result *r) {
     memset(R, 0, sizeof *R);
     R->d = (ic_disc){.type = p->model == IC_MODEL_WINKLER ? &disc_asymmetric_w : &ic_disc_asymmetric, .n = L->N, .m = L->N};
     R->m = L->N;
-    R->x = L->c;
+    R->block = R->x = L->c; /* the level owns x through its block (ic_level_free) */
     R->rcond = L->rcond;
     L->c = NULL;
     ic_punch view = {.type = &view_type, .data = &p->punch};
