@@ -72,15 +72,9 @@
 #include "impcontact.h"
 #include "punch.h"
 #include "result.h"
+#include "solver.h"
 #include "util.h"
 
-#if SUNDIALS_VERSION_MAJOR >= 7
-#define IC_SUN_COMM_NULL SUN_COMM_NULL
-typedef sunbooleantype ic_sunbool;
-#else
-#define IC_SUN_COMM_NULL NULL
-typedef booleantype ic_sunbool;
-#endif
 
 enum { ASYM_N_FIRST = 8, ASYM_N_MIN = 4, ASYM_N_CAP = 400, ASYM_GL = 12 };
 
@@ -172,7 +166,7 @@ typedef struct {
   gsl_integration_glfixed_table *gl;
   char *msg;
   size_t msglen;
-  char kinsol_msg[512];
+  char kinsol_msg[IC_KINSOL_MSG_LEN];
 } asys;
 
 static void sys_free(asys *A) {
@@ -422,21 +416,6 @@ static int cb_psolve(N_Vector uu, N_Vector us, N_Vector ff, N_Vector fs, N_Vecto
   return 0;
 }
 
-#if SUNDIALS_VERSION_MAJOR < 7
-static void kinsol_quiet(int code, const char *module, const char *function, char *text, void *data) {
-  asys *A = data;
-  (void)code, (void)module;
-  snprintf(A->kinsol_msg, sizeof A->kinsol_msg, "%s: %s", function, text);
-}
-#else
-static void kinsol_quiet(int line, const char *func, const char *file, const char *msg, SUNErrCode code,
-                         void *data, SUNContext ctx) {
-  asys *A = data;
-  (void)line, (void)file, (void)code, (void)ctx;
-  snprintf(A->kinsol_msg, sizeof A->kinsol_msg, "%s: %s", func ? func : "?", msg ? msg : "");
-}
-#endif
-
 /* One KINSOL run from u (in place on success). */
 static int kinsol_run(asys *A, SUNContext ctx, double *uio, ic_nonlinear_stats *stats) {
   size_t nu = A->nu;
@@ -470,12 +449,7 @@ static int kinsol_run(asys *A, SUNContext ctx, double *uio, ic_nonlinear_stats *
   }
   kmem = KINCreate(ctx);
   if (!kmem) goto done;
-#if SUNDIALS_VERSION_MAJOR < 7
-  KINSetErrHandlerFn(kmem, kinsol_quiet, A);
-#else
-  SUNContext_ClearErrHandlers(ctx);
-  SUNContext_PushErrHandler(ctx, kinsol_quiet, A);
-#endif
+  ic_kinsol_quiet(kmem, ctx, A->kinsol_msg);
   LS = SUNLinSol_SPGMR(u, SUN_PREC_RIGHT, 10, ctx);
   if (!LS) goto done;
   if (KINInit(kmem, cb_residual, u) != KIN_SUCCESS || KINSetUserData(kmem, A) != KIN_SUCCESS ||
@@ -489,17 +463,7 @@ static int kinsol_run(asys *A, SUNContext ctx, double *uio, ic_nonlinear_stats *
     goto done;
   }
   int flag = KINSol(kmem, u, KIN_LINESEARCH, scale, fscale);
-  long nni = 0, nli = 0, npe = 0, nfe = 0;
-  double fnorm = NAN;
-  KINGetNumNonlinSolvIters(kmem, &nni);
-  KINGetNumLinIters(kmem, &nli);
-  KINGetNumPrecEvals(kmem, &npe);
-  KINGetNumFuncEvals(kmem, &nfe);
-  KINGetFuncNorm(kmem, &fnorm);
-  stats->nni += nni, stats->nli += nli, stats->npe += npe, stats->nfe += nfe;
-  stats->fnorm = fnorm, stats->flag = flag;
-  int ok = flag == KIN_SUCCESS || flag == KIN_INITIAL_GUESS_OK ||
-           ((flag == KIN_STEP_LT_STPTOL || flag == KIN_LINESEARCH_NONCONV) && fnorm < 1e-11);
+  int ok = ic_kinsol_finish(kmem, flag, stats);
   if (!ok) {
     snprintf(A->msg, A->msglen, "Newton-Krylov failed on the asymmetric contact (KINSOL flag %d%s%s)", flag,
              A->kinsol_msg[0] ? ": " : "", A->kinsol_msg);

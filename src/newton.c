@@ -44,20 +44,13 @@
 #include "impcontact.h"
 #include "solver.h"
 
-#if SUNDIALS_VERSION_MAJOR >= 7
-#define IC_SUN_COMM_NULL SUN_COMM_NULL
-typedef sunbooleantype ic_sunbool;
-#else
-#define IC_SUN_COMM_NULL NULL
-typedef booleantype ic_sunbool;
-#endif
 
 typedef struct {
   ic_level *L;
   ic_scaling sc;
   char *msg;
   size_t msglen;
-  char kinsol_msg[512];
+  char kinsol_msg[IC_KINSOL_MSG_LEN];
 } full_data;
 
 static double coef_of(const ic_scaling *sc, double rho) { return sc->Chat * pow(rho, sc->cpow); }
@@ -161,23 +154,51 @@ static int full_psolve(N_Vector uu, N_Vector us, N_Vector ff, N_Vector fs, N_Vec
   return 0;
 }
 
+/* KINSOL's messages into the caller's buffer (IC_KINSOL_MSG_LEN chars) instead of stderr. */
 #if SUNDIALS_VERSION_MAJOR < 7
-static void kinsol_quiet(int code, const char *module, const char *function, char *text,
-                         void *data) {
-  full_data *fd = data;
+static void kinsol_quiet(int code, const char *module, const char *function, char *text, void *data) {
   (void)code, (void)module;
-  snprintf(fd->kinsol_msg, sizeof fd->kinsol_msg, "%s: %s", function, text);
+  snprintf(data, IC_KINSOL_MSG_LEN, "%s: %s", function, text);
 }
 #else
 /* SUNDIALS 7: KINSetErrHandlerFn is gone; errors go through the context's
  * handler stack, whose default handler logs them to stderr. */
 static void kinsol_quiet(int line, const char *func, const char *file, const char *msg,
                          SUNErrCode code, void *data, SUNContext ctx) {
-  full_data *fd = data;
   (void)line, (void)file, (void)code, (void)ctx;
-  snprintf(fd->kinsol_msg, sizeof fd->kinsol_msg, "%s: %s", func ? func : "?", msg ? msg : "");
+  snprintf(data, IC_KINSOL_MSG_LEN, "%s: %s", func ? func : "?", msg ? msg : "");
 }
 #endif
+
+void ic_kinsol_quiet(void *kmem, void *ctx, char *msg) {
+  msg[0] = '\0';
+#if SUNDIALS_VERSION_MAJOR < 7
+  (void)ctx;
+  KINSetErrHandlerFn(kmem, kinsol_quiet, msg);
+#else
+  (void)kmem;
+  SUNContext_ClearErrHandlers((SUNContext)ctx); /* drop the default stderr logger; once per run */
+  SUNContext_PushErrHandler((SUNContext)ctx, kinsol_quiet, msg);
+#endif
+}
+
+int ic_kinsol_finish(void *kmem, int flag, ic_nonlinear_stats *stats) {
+  long nni = 0, nli = 0, npe = 0, nfe = 0;
+  double fnorm = NAN;
+  KINGetNumNonlinSolvIters(kmem, &nni);
+  KINGetNumLinIters(kmem, &nli);
+  KINGetNumPrecEvals(kmem, &npe);
+  KINGetNumFuncEvals(kmem, &nfe);
+  KINGetFuncNorm(kmem, &fnorm);
+  stats->nni += nni, stats->nli += nli, stats->npe += npe, stats->nfe += nfe;
+  stats->fnorm = fnorm;
+  stats->flag = flag;
+  /* The residuals are scaled by the size of their terms, so 1e-11 is a few hundred
+   * roundings: a step below tolerance, or a line search that cannot decrease the residual
+   * further, at that level is convergence. */
+  return flag == KIN_SUCCESS || flag == KIN_INITIAL_GUESS_OK ||
+         ((flag == KIN_STEP_LT_STPTOL || flag == KIN_LINESEARCH_NONCONV) && fnorm < 1e-11);
+}
 
 /* KINSOL's return flags in words. */
 static const char *kinsol_sentence(int flag) {
@@ -239,12 +260,7 @@ static int kinsol_run(full_data *fd, SUNContext ctx, double *rho_io, ic_nonlinea
   N_VGetArrayPointer(constraints)[m - 1] = 2.0; /* rho > 0 */
   kmem = KINCreate(ctx);
   if (!kmem) goto done;
-#if SUNDIALS_VERSION_MAJOR < 7
-  KINSetErrHandlerFn(kmem, kinsol_quiet, fd);
-#else
-  SUNContext_ClearErrHandlers(ctx); /* drop the default stderr logger; once per run */
-  SUNContext_PushErrHandler(ctx, kinsol_quiet, fd);
-#endif
+  ic_kinsol_quiet(kmem, ctx, fd->kinsol_msg);
   LS = SUNLinSol_SPGMR(u, SUN_PREC_RIGHT, 20, ctx);
   if (!LS) goto done;
   result = IC_ENOCONV;
@@ -264,21 +280,7 @@ static int kinsol_run(full_data *fd, SUNContext ctx, double *rho_io, ic_nonlinea
     goto done;
   }
   int flag = KINSol(kmem, u, KIN_LINESEARCH, scale, fscale);
-  long nni = 0, nli = 0, npe = 0, nfe = 0;
-  double fnorm = NAN;
-  KINGetNumNonlinSolvIters(kmem, &nni);
-  KINGetNumLinIters(kmem, &nli);
-  KINGetNumPrecEvals(kmem, &npe);
-  KINGetNumFuncEvals(kmem, &nfe);
-  KINGetFuncNorm(kmem, &fnorm);
-  stats->nni += nni, stats->nli += nli, stats->npe += npe, stats->nfe += nfe;
-  stats->fnorm = fnorm;
-  stats->flag = flag;
-  /* The residual is scaled by the size of its terms, so 1e-11 is a few
-   * hundred roundings: a step below tolerance, or a line search that cannot
-   * decrease the residual further, at that level is convergence. */
-  int ok = flag == KIN_SUCCESS || flag == KIN_INITIAL_GUESS_OK ||
-           ((flag == KIN_STEP_LT_STPTOL || flag == KIN_LINESEARCH_NONCONV) && fnorm < 1e-11);
+  int ok = ic_kinsol_finish(kmem, flag, stats);
   if (!ok) {
     snprintf(fd->msg, fd->msglen, "Newton–Krylov failed (KINSOL flag %d): %s%s%s%s", flag,
              kinsol_sentence(flag), fd->kinsol_msg[0] ? " [KINSOL: " : "", fd->kinsol_msg,
