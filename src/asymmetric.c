@@ -735,7 +735,9 @@ int ic_asym_solve(ic_result *r) {
     if (!p->n_fixed && !met) {
       snprintf(r->msg, sizeof r->msg,
                "the asymmetric contact did not meet solver.tol = %.3g within n = %zu (estimate %.3g)", p->tol, r->n,
-               fmax(fmax(r->est_a0, r->est_lam), fmax(r->est_centre, r->est_tilt)));
+               /* the largest of those the ladder judged: p_max counts where it is bounded */
+               fmax(fmax(fmax(r->est_a0, r->est_lam), fmax(r->est_centre, r->est_tilt)),
+                    ic_punch_pressure_bounded(&p->punch) ? r->est_pmax : 0.0));
       st = IC_ETOL;
     }
   } else if (!st)
