@@ -184,7 +184,7 @@ int main(int argc, char **argv) {
   const double tols[] = {1e-6, 1e-8, 1e-10};
   char text[512];
   printf("# time to tolerance (median of %d in-process runs; paper: 1 run, tol 1e-6 only)\n", reps);
-  printf("# default method (auto): e = enriched, s = spectral (auto's fallback)\n");
+  printf("# default method (auto, by predicted cost at each tol): e = enriched, m = mapped, s = spectral\n");
   printf("%-6s %-5s | %-22s %-22s %-22s | %-22s %s\n", "alpha0", "beta0", "default 1e-6 (n, ms)",
          "default 1e-8", "default 1e-10", "paper 1e-6 (n, ms)", "ratio@1e-6");
   double ratios[24], t10[24];
