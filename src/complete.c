@@ -22,7 +22,7 @@
  *
  * smooth in phi but for the kink at phi = acos(s): composite Gauss-Legendre on each side,
  * graded toward the kink on the scale alpha0 of the exponential.  The odd equation is collocated at the m - 1 zeros of T_{2m-2} in (0, 1) for the
- * m - 1 unknowns c_2, ..., c_{2m-2}: a dense system, GSL's LU.
+ * m - 1 unknowns c_2, ..., c_{2m-2}: a dense system, factored by UMFPACK (linsolve.h).
  *
  * Outputs: the edge coefficient C = lim_{|x| -> b} sqrt(b^2 - x^2) p(x) = P sum_j c_j
  * (C/P = 1/pi on a plane boundary; the stress intensity of the corner in the convention
@@ -40,10 +40,10 @@
 
 #include <gsl/gsl_errno.h>
 #include <gsl/gsl_integration.h>
-#include <gsl/gsl_linalg.h>
 
 #include "impcontact.h"
 #include "complete.h"
+#include "linsolve.h"
 #include "util.h"
 
 /* int_lo^hi cos(j phi) e^{-|s - cos phi|/alpha0} dphi for j = 0, 2, ..., 2(m-1), added into
@@ -91,12 +91,12 @@ int ic_complete_coefficients(double alpha0, double beta0, size_t m, double *c) {
   c[0] = 1.0 / M_PI;
   if (m == 1 || beta0 == 0.0) return IC_OK;
   size_t nu = m - 1; /* unknowns c_2 .. c_{2m-2} */
-  gsl_matrix *A = gsl_matrix_alloc(nu, nu);
-  gsl_vector *rhs = gsl_vector_alloc(nu), *x = gsl_vector_alloc(nu);
-  gsl_permutation *perm = gsl_permutation_alloc(nu);
+  /* dense column-major nu*nu, factored by UMFPACK like every other system (linsolve.h) */
+  double *A = malloc((nu * nu + 2 * nu + m) * sizeof(double));
+  double *rhs = A ? A + nu * nu : NULL, *x = A ? rhs + nu : NULL, *K = A ? x + nu : NULL;
   gsl_integration_glfixed_table *gl = gsl_integration_glfixed_table_alloc(20);
-  double *K = malloc(m * sizeof *K);
-  int st = (A && rhs && x && perm && gl && K) ? IC_OK : IC_ENOMEM;
+  ic_lu *lu = NULL;
+  int st = (A && gl) ? ic_lu_new(&lu, nu) : IC_ENOMEM;
   for (size_t i = 0; st == IC_OK && i < nu; i++) {
     /* the zeros of T_{2m-2} in (0, 1) */
     double th = (double)(2 * i + 1) * M_PI / (double)(4 * nu);
@@ -105,24 +105,19 @@ int ic_complete_coefficients(double alpha0, double beta0, size_t m, double *c) {
     for (size_t q = 1; q < m; q++) {
       /* U_{2q-1}(cos th) = sin(2q th)/sin th */
       double U = sin((double)(2 * q) * th) / sin(th);
-      gsl_matrix_set(A, i, q - 1, -U + beta0 * K[q]);
+      A[i + (q - 1) * nu] = -U + beta0 * K[q];
     }
-    gsl_vector_set(rhs, i, -c[0] * beta0 * K[0]);
+    rhs[i] = -c[0] * beta0 * K[0];
   }
-  if (st == IC_OK) {
-    int sgn;
-    if (gsl_linalg_LU_decomp(A, perm, &sgn) || gsl_linalg_LU_solve(A, perm, rhs, x)) st = IC_ESING;
-    for (size_t q = 1; st == IC_OK && q < m; q++) {
-      c[q] = gsl_vector_get(x, q - 1);
-      if (!isfinite(c[q])) st = IC_ESING;
-    }
+  double rcond;
+  if (st == IC_OK && (ic_lu_factor(lu, A, &rcond) || ic_lu_solve(lu, rhs, x))) st = IC_ESING;
+  for (size_t q = 1; st == IC_OK && q < m; q++) {
+    c[q] = x[q - 1];
+    if (!isfinite(c[q])) st = IC_ESING;
   }
-  free(K);
+  ic_lu_free(lu);
   if (gl) gsl_integration_glfixed_table_free(gl);
-  if (perm) gsl_permutation_free(perm);
-  if (x) gsl_vector_free(x);
-  if (rhs) gsl_vector_free(rhs);
-  if (A) gsl_matrix_free(A);
+  free(A);
   return st;
 }
 
