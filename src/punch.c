@@ -129,18 +129,23 @@ double ic_punch_load_from_width(const ic_punch *pu, double mu, double nu, double
   return pu->type->load_from_width(pu, mu, nu, a);
 }
 
+/* The centred plane-boundary laws: NAN where a type has none (a NULL entry). */
 double ic_punch_peak_pressure(const ic_punch *pu, double P, double a) {
-  return pu->type->peak_pressure(pu, P, a);
+  return pu->type->peak_pressure ? pu->type->peak_pressure(pu, P, a) : NAN;
 }
 
 double ic_punch_plane_pressure(const ic_punch *pu, double P, double a, double x) {
-  return pu->type->plane_pressure(pu, P, a, x);
+  return pu->type->plane_pressure ? pu->type->plane_pressure(pu, P, a, x) : NAN;
 }
 
-double ic_punch_plane_pstar(const ic_punch *pu, double s) { return pu->type->plane_pstar(pu, s); }
+double ic_punch_plane_pstar(const ic_punch *pu, double s) {
+  return pu->type->plane_pstar ? pu->type->plane_pstar(pu, s) : NAN;
+}
 
 double ic_punch_plane_pstar_max(const ic_punch *pu, double *s_at) {
-  return pu->type->plane_pstar_max(pu, s_at);
+  if (pu->type->plane_pstar_max) return pu->type->plane_pstar_max(pu, s_at);
+  if (s_at) *s_at = NAN;
+  return NAN;
 }
 
 int ic_punch_scale_free(const ic_punch *pu) { return pu->type->scale_free; }
@@ -653,24 +658,6 @@ const ic_punch_type ic_punch_type_table = {
 /* The asymmetric table: the same interpolant, solved only by the asymmetric contact (both
  * ends unknown); its centred plane-boundary laws (the symmetric quadratures) do not apply,
  * the plane reference is solved (ic_asym_plane). */
-static double tab_nan4(const ic_punch *pu, double P, double a, double x) {
-  (void)pu, (void)P, (void)a, (void)x;
-  return NAN;
-}
-static double tab_nan3(const ic_punch *pu, double P, double a) {
-  (void)pu, (void)P, (void)a;
-  return NAN;
-}
-static double tab_nan_s(const ic_punch *pu, double s) {
-  (void)pu, (void)s;
-  return NAN;
-}
-static double tab_nan_max(const ic_punch *pu, double *s_at) {
-  (void)pu;
-  if (s_at) *s_at = NAN;
-  return NAN;
-}
-
 const ic_punch_type ic_punch_type_table_asym = {
     .name = "table",
     .param_names = {"Q_ref"},
@@ -685,10 +672,7 @@ const ic_punch_type ic_punch_type_table_asym = {
     .dlam = tab_dlam,
     .width_from_load = tab_width_from_load,
     .load_from_width = tab_load_from_width,
-    .peak_pressure = tab_nan3,
-    .plane_pressure = tab_nan4,
-    .plane_pstar = tab_nan_s,
-    .plane_pstar_max = tab_nan_max,
+    /* no centred plane-boundary laws (NULL: NAN) */
     .at = tab_at,
 };
 

@@ -64,7 +64,8 @@ typedef struct {
   /* The plane-boundary law in plane strain (shear modulus mu, Poisson ratio nu):
    * the half-width a_ref of a load P (per unit length), the load of a half-width a,
    * the peak pressure for load P on half-width a, the pressure p(x) itself, and
-   * in nondimensional form p*(s) and its maximum (where: *s_at). */
+   * in nondimensional form p*(s) and its maximum (where: *s_at).  The last four may be NULL
+   * (no centred law, as for an asymmetric table): the ic_punch_ wrappers then answer NAN. */
   double (*width_from_load)(const ic_punch *pu, double mu, double nu, double P);
   double (*load_from_width)(const ic_punch *pu, double mu, double nu, double a);
   double (*peak_pressure)(const ic_punch *pu, double P, double a);
