@@ -547,6 +547,35 @@ static double map_pressure(const ic_disc *d, const double *x, double s) {
   return mode_sum(x, st->K, map_inverse(st, angle_of(s)));
 }
 
+typedef struct {
+  const double *x;
+  size_t K;
+} modes;
+static double modes_at(double t, void *p) {
+  const modes *md = p;
+  return mode_sum(md->x, md->K, t);
+}
+
+/* max p* in the mapped angle, where p* is a sine series (no inverse map): 8 samples per
+ * mode on [0, pi/2] (16 per period of the highest), the best polished by Brent (GSL) in
+ * t to 1e-10.  Where p* peaks off the centre it does so at +-s; the one reported is on
+ * the side s < 0, which the sampling of s from -1 up (solver.c) finds first. */
+static double map_pressure_max(const ic_disc *d, const double *x, double *s_at) {
+  const map_state *st = d->state;
+  size_t K = st->K, J = 8 * K, jb = J;
+  double h = 0.5 * M_PI / (double)J, best = -INFINITY, tb = 0.5 * M_PI;
+  for (size_t j = 1; j <= J; j++) {
+    double t = j == J ? 0.5 * M_PI : h * (double)j, v = mode_sum(x, K, t);
+    if (v > best) best = v, tb = t, jb = j;
+  }
+  if (jb < J) {
+    modes md = {x, K};
+    best = ic_disc_polish_max(modes_at, &md, &tb, best, tb - h, tb + h, 1e-10);
+  }
+  if (s_at) *s_at = jb == J ? 0.0 : -cos(map_g(st->a, tb));
+  return best;
+}
+
 /* K = 12, 16, 20, ..., 32 (+4), then +8 to 64, then +16: the error falls by a factor of
  * 10-100 per step of 4 from K = 16 on (MATH §6), so steps of 3/2 would jump past the K
  * that meets the tolerance; the partner is the sequence's previous member. */
@@ -600,31 +629,54 @@ static void map_pressure_many(const ic_disc *d, const double *x, const double *s
  *    1e-13 apart; at (1e-3, 1e5) p_max is 5.2e-9 and 3.9e-9 off at K = 24 and 28): an
  *    agreement closer than that order predicts is an accident of the plateau, and no
  *    difference of the pair reveals it.
- * Times est_factor.  This replaces the enriched scheme's pair rule (ic_estimate_pair),
- * whose crossing guard at order 4 (the predicted d2 at an algebraic rate, 0.27 d1 for K =
- * 24, 32, 40) and a p_max rule of d1 + d2 made the estimate 1e3-1e5 times the true error
- * on the stiff cells at tol 1e-8 (the estimate is of the partner's error, and the
- * partner is one step of 4 or 8 behind, where the error is 10-100 times larger).
- * Simulated on the level sequences (K = 4..128, the truth K = 128 or 160) of 364 cells
- * (the stress matrix, the 24-scene grid, 300 log-uniform cells of alpha0 in 1e-4..1e3,
- * beta0 in 1e-3..1e5) with the ladder from the floor up at tol 1e-6..1e-12: est_factor
- * 2.5 never fell below the true error of lam or p_max (above rounding, 3e-13 and 3e-12),
- * 2 did once (the p_max plateau above); the median estimate/error fell from 330, 250, 17
- * (the old rule at tol 1e-6, 1e-8, 1e-10) to 83, 104, 17. */
+ * Times est_factor, and divided by `tail`: 1 where the estimate is of the partner's error
+ * (a difference of the pair bounds the coarser level's error, not the finer's), or
+ * (nc/nb)^P_FAST - 1 where it is of the finer level's (clean_regime).
+ * This replaces the enriched scheme's pair rule (ic_estimate_pair), whose crossing guard
+ * at order 4 (the predicted d2 at an algebraic rate, 0.27 d1 for K = 24, 32, 40) and a
+ * p_max rule of d1 + d2 made the estimate 1e3-1e5 times the true error on the stiff
+ * cells at tol 1e-8 (the partner is one step of 4 or 8 behind, where the error is 10-100
+ * times larger).  Simulated on the level sequences (K = 4..128, the truth K = 192) of 488
+ * cells (the stress matrix, the 24-scene grid, the seeded grid of tests/test_mapped.c,
+ * 400 log-uniform cells of alpha0 in 1e-4..1e3, beta0 in 1e-3..1e5) with the ladder from
+ * the floor up at tol 1e-6..1e-12: est_factor 2.5 never fell below the true error of lam
+ * or p_max (above their rounding levels, 1e-13 and 1e-11), 2 did once. */
 #define P_FAST 12.0
 static double rel_diff(double a, double b, size_t m) {
   double d = fabs(a - b) / fabs(a), floor_ = 1e-15 * (double)m;
   return d > floor_ ? d : floor_;
 }
 static double geometric_diff(double qc, double qb, double qa, size_t na, size_t nb, size_t nc, double f,
-                             size_t m) {
+                             double tail, size_t m) {
   double d2 = rel_diff(qc, qb, m);
   if (na >= nb) return f * d2; /* no level below the pair */
-  double d1 = rel_diff(qb, qa, m);
-  if (d2 >= d1) return d1 > 1e-15 * (double)m ? f * (d1 + d2) : f * d2; /* both at rounding: d2 */
+  double d1 = rel_diff(qb, qa, m), floor_ = 1e-15 * (double)m;
+  if (d2 >= d1) return d1 > floor_ ? f * (d1 + d2) : f * d2; /* both at rounding: d2 */
   double a = (double)na, b = (double)nb, c = (double)nc;
   double fastest = (pow(b, -P_FAST) - pow(c, -P_FAST)) / (pow(a, -P_FAST) - pow(b, -P_FAST));
-  return f * fmax(d2, fastest * d1);
+  return fmax(f * fmax(d2, fastest * d1) / tail, f * floor_);
+}
+
+/* Where the levels converge cleanly enough for the pair to speak of the finer level: the
+ * cylinder on the two-parameter layer with alpha0 >= 0.01 and beta0 <= 100 (at a0 for the
+ * full problem).  There, in the simulation above, the error of K fell from K = 12 on at
+ * least as fast as order P_FAST from one level to the next (geometrically, by 10-100 per
+ * step of 4, until rounding), crossings aside, which the rules above catch; so the error
+ * of q_c is at most about max(d2, fastest d1) / ((nc/nb)^P_FAST - 1), which the estimate
+ * takes times est_factor.  Over the 24-scene grid at tol 1e-10 that stops 12 of the 24
+ * ladders at K = 16 instead of 20, and on those 488 cells (tol 1e-6..1e-10) it never fell
+ * below the true error.  Outside it (beta0 > 100: the edge layer; alpha0 < 0.01: the
+ * kernel's shelf) the simulation found plateaus where two levels agree to 1e-8 with both
+ * 2.5e-7 off ((0.95, 1518) at K = 16, 20), and divided estimates fell below the truth on
+ * 35 of 488 cells; there the estimate stays the partner's. */
+#define CLEAN_ALPHA_MIN 0.01
+#define CLEAN_BETA_MAX 100.0
+static int clean_regime(const ic_ladder *ld, double rho) {
+  const ic_plan *p = ld->r->plan;
+  if (p->model != IC_MODEL_TWO_PARAMETER || !ic_punch_is_cylinder(&p->punch)) return 0;
+  double alpha, beta;
+  ic_ladder_layer(ld, rho, &alpha, &beta);
+  return alpha >= CLEAN_ALPHA_MIN && beta <= CLEAN_BETA_MAX;
 }
 
 static int mapped_estimate(ic_ladder *ld, size_t n, size_t nc, size_t ncc, ic_level_values *reported) {
@@ -638,10 +690,12 @@ static int mapped_estimate(ic_ladder *ld, size_t n, size_t nc, size_t ncc, ic_le
   if (ncc >= nc) a = b;
   ic_result *r = ld->r;
   double f = ld->t->est_factor, floor_n = mapped_rounding(n, 0.0);
+  double tail = clean_regime(ld, c.rho) ? pow((double)n / (double)nc, P_FAST) - 1.0 : 1.0;
   size_t m = r->level.m;
-  r->est_lam = fmax(geometric_diff(c.lam, b.lam, a.lam, ncc, nc, n, f, m), floor_n);
-  r->est_a0 = fmax(geometric_diff(c.rho, b.rho, a.rho, ncc, nc, n, f, m), floor_n);
-  r->est_pmax = fmax(geometric_diff(c.pmax / c.rho, b.pmax / b.rho, a.pmax / a.rho, ncc, nc, n, f, m), floor_n);
+  r->est_lam = fmax(geometric_diff(c.lam, b.lam, a.lam, ncc, nc, n, f, tail, m), floor_n);
+  r->est_a0 = fmax(geometric_diff(c.rho, b.rho, a.rho, ncc, nc, n, f, tail, m), floor_n);
+  r->est_pmax =
+      fmax(geometric_diff(c.pmax / c.rho, b.pmax / b.rho, a.pmax / a.rho, ncc, nc, n, f, tail, m), floor_n);
   *reported = c;
   return IC_OK;
 }
@@ -689,6 +743,7 @@ const ic_disc_type ic_disc_mapped = {
     .kernel_part = map_kernel,
     .pressure = map_pressure,
     .pressure_many = map_pressure_many,
+    .pressure_max = map_pressure_max,
     .models = IC_DISC_KERNEL,
     .winkler_form = &ic_disc_winkler,
     .automatic = 1, /* after the enriched scheme, before the spectral one (ic_schemes) */

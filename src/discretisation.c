@@ -6,6 +6,9 @@
 #include <stdio.h>
 #include <string.h>
 
+#include <gsl/gsl_errno.h>
+#include <gsl/gsl_min.h>
+
 #include "discretisation.h"
 #include "impcontact.h"
 
@@ -81,4 +84,33 @@ double ic_disc_cost_from(const double (*rows)[2], double tol) {
     return (1 - w) * rows[i - 1][1] + w * rows[i][1];
   }
   return INFINITY;
+}
+
+typedef struct {
+  double (*f)(double, void *);
+  void *data;
+} negated;
+static double negate(double x, void *p) {
+  const negated *n = p;
+  return -n->f(x, n->data);
+}
+
+double ic_disc_polish_max(double (*f)(double x, void *data), void *data, double *x, double fx, double lo,
+                          double hi, double tol) {
+  negated ng = {f, data};
+  gsl_function F = {negate, &ng};
+  gsl_min_fminimizer *mz = gsl_min_fminimizer_alloc(gsl_min_fminimizer_brent);
+  double best = fx;
+  if (mz && gsl_min_fminimizer_set_with_values(mz, &F, *x, -fx, lo, -f(lo, data), hi, -f(hi, data)) ==
+                GSL_SUCCESS) {
+    for (int it = 0; it < 100; it++) {
+      if (gsl_min_fminimizer_iterate(mz) != GSL_SUCCESS) break;
+      double a = gsl_min_fminimizer_x_lower(mz), b = gsl_min_fminimizer_x_upper(mz);
+      if (gsl_min_test_interval(a, b, tol, 0.0) == GSL_SUCCESS) break;
+    }
+    double v = -gsl_min_fminimizer_f_minimum(mz);
+    if (v > best) best = v, *x = gsl_min_fminimizer_x_minimum(mz);
+  }
+  if (mz) gsl_min_fminimizer_free(mz);
+  return best;
 }

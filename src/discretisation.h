@@ -57,6 +57,9 @@ typedef struct ic_disc_type {
   double (*pressure)(const ic_disc *d, const double *x, double s);
   /* Optional: p*(s[i]) for i < count at once (NULL: pressure() point by point). */
   void (*pressure_many)(const ic_disc *d, const double *x, const double *s, double *p, size_t count);
+  /* Optional: max of p* over [-1, 1] and where (*s_at), where the scheme finds it more cheaply
+   * than sampling p*(s) does (NULL: solver.c samples and polishes). */
+  double (*pressure_max)(const ic_disc *d, const double *x, double *s_at);
 
   /* ---- policy: how the adaptive solve (ladder.c) uses the scheme */
   unsigned models;    /* IC_DISC_KERNEL and/or IC_DISC_WINKLER: the layer models it solves */
@@ -130,6 +133,11 @@ int ic_disc_smooth_only(const ic_disc_regime *g, const char *scheme, char *why, 
  * table sorted by decreasing tol and ended by {0, 0}; the first row's time above it,
  * INFINITY below the last (a tolerance the scheme was not seen to reach). */
 double ic_disc_cost_from(const double (*rows)[2], double tol);
+/* The maximum of f near the sample *x (value fx, above f(lo) and f(hi)): Brent's
+ * minimiser (GSL) on -f in [lo, hi] to an interval of tol; *x moves to where it is found.
+ * Returns fx where the bracket does not hold. */
+double ic_disc_polish_max(double (*f)(double x, void *data), void *data, double *x, double fx, double lo,
+                          double hi, double tol);
 
 /* Every scheme, NULL-terminated, in the order solver.method = auto tries its candidates
  * and the convergence study lists them.  Adding a scheme: its file, and a line here. */

@@ -378,6 +378,10 @@ static void layer_at(const ic_plan *p, double rho, double *alpha, double *beta) 
   if (p->problem == IC_PROBLEM_FULL) *alpha = p->scaling.Ahat / rho, *beta = p->scaling.Chat * rho;
 }
 
+void ic_ladder_layer(const ic_ladder *ld, double rho, double *alpha, double *beta) {
+  layer_at(ld->r->plan, rho, alpha, beta);
+}
+
 static double edge_width(double alpha0, double beta0) {
   double w = 1.0;
   if (alpha0 > 0 && alpha0 < 0.5) w = sqrt(2.0 * alpha0);

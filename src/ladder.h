@@ -33,6 +33,9 @@ struct ic_ladder {
  * keep: n must end up in r->level (re-solved if only cached). */
 int ic_ladder_level(ic_ladder *ld, size_t n, ic_level_values *out, int keep);
 
+/* The layer's alpha0 and beta0 at rho = a0/a_H (the full problem's follow a0; the
+ * simplified problem's are the scene's): what a scheme's estimator may judge its regime by. */
+void ic_ladder_layer(const ic_ladder *ld, double rho, double *alpha, double *beta);
 /* The estimators of the scheme tables are declared in discretisation.h. */
 
 /* Solve the plan's problem with scheme t: a fixed solver.n, or the automatic ladder.

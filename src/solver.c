@@ -6,7 +6,6 @@
 #include <string.h>
 
 #include <gsl/gsl_errno.h>
-#include <gsl/gsl_min.h>
 
 #include "impcontact.h"
 #include "solver.h"
@@ -138,9 +137,10 @@ void ic_level_pressure_many(const ic_level *L, const double *s, double *p, size_
     for (size_t i = 0; i < count; i++) p[i] = L->d.type->pressure(&L->d, L->x, s[i]);
 }
 
-static double neg_pressure(double s, void *p) { return -ic_level_pressure(p, s); }
+static double pressure_at(double s, void *p) { return ic_level_pressure(p, s); }
 
 double ic_level_pressure_max(const ic_level *L, double *s_at) {
+  if (L->d.type->pressure_max) return L->d.type->pressure_max(&L->d, L->x, s_at);
   /* Sample, then polish the best sample with Brent's minimiser (GSL). */
   enum { SAMPLES = 200 };
   double best = -INFINITY, sb = 0.0, ss[SAMPLES + 1], ps[SAMPLES + 1];
@@ -149,22 +149,8 @@ double ic_level_pressure_max(const ic_level *L, double *s_at) {
   ic_level_pressure_many(L, ss, ps, SAMPLES + 1);
   for (size_t i = 0; i <= SAMPLES; i++)
     if (ps[i] > best) best = ps[i], sb = ss[i], ib = i;
-  if (ib > 0 && ib < SAMPLES) {
-    gsl_function F = {neg_pressure, (void *)L};
-    gsl_min_fminimizer *mz = gsl_min_fminimizer_alloc(gsl_min_fminimizer_brent);
-    double lo = sb - 2.0 / SAMPLES, hi = sb + 2.0 / SAMPLES;
-    if (mz && gsl_min_fminimizer_set_with_values(mz, &F, sb, -best, lo, neg_pressure(lo, (void *)L),
-                                                 hi, neg_pressure(hi, (void *)L)) == GSL_SUCCESS) {
-      for (int it = 0; it < 100; it++) {
-        if (gsl_min_fminimizer_iterate(mz) != GSL_SUCCESS) break;
-        double a = gsl_min_fminimizer_x_lower(mz), b = gsl_min_fminimizer_x_upper(mz);
-        if (gsl_min_test_interval(a, b, 1e-10, 0.0) == GSL_SUCCESS) break;
-      }
-      double p = -gsl_min_fminimizer_f_minimum(mz);
-      if (p > best) best = p, sb = gsl_min_fminimizer_x_minimum(mz);
-    }
-    if (mz) gsl_min_fminimizer_free(mz);
-  }
+  if (ib > 0 && ib < SAMPLES)
+    best = ic_disc_polish_max(pressure_at, (void *)L, &sb, best, sb - 2.0 / SAMPLES, sb + 2.0 / SAMPLES, 1e-10);
   if (s_at) *s_at = sb;
   return best;
 }
