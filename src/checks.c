@@ -69,14 +69,18 @@ static int gap_side(const gap_ctx *g, double side, gsl_integration_workspace *ws
   double gap = 0.0, gmax = 0.0, gmin = 0.0, umin = 0.0;
   for (int k = 0; k < GAP_PANELS; k++) {
     double a = 1.0 + (double)k / GAP_PANELS, b = a + 1.0 / GAP_PANELS;
+    double u[GAP_GL], wt[GAP_GL], t[GAP_GL], cauchy[GAP_GL] = {0}; /* (1/pi) int p*(e)/(t-e) de, |t| > 1 */
     for (size_t q = 0; q < GAP_GL; q++) {
-      double u, wt;
-      gsl_integration_glfixed_point(a, b, q, &u, &wt, g4);
-      double t = side * u, cauchy = 0.0; /* (1/pi) int p*(e)/(t-e) de, |t| > 1 */
-      for (size_t i = 0; i < GAP_THETA; i++) cauchy += g->w[i] / (t - g->e[i]);
-      double D = side * (g->lam * ic_punch_rhs(pu, t) - cauchy) -
-                 g->coef * C * exp(-(u - 1.0) / g->alpha);
-      gap += wt * D;
+      gsl_integration_glfixed_point(a, b, q, &u[q], &wt[q], g4);
+      t[q] = side * u[q];
+    }
+    /* the panel's nodes side by side: independent sums, which the compiler can vectorise */
+    for (size_t i = 0; i < GAP_THETA; i++)
+      for (size_t q = 0; q < GAP_GL; q++) cauchy[q] += g->w[i] / (t[q] - g->e[i]);
+    for (size_t q = 0; q < GAP_GL; q++) {
+      double D = side * (g->lam * ic_punch_rhs(pu, t[q]) - cauchy[q]) -
+                 g->coef * C * exp(-(u[q] - 1.0) / g->alpha);
+      gap += wt[q] * D;
     }
     if (fabs(gap) > gmax) gmax = fabs(gap);
     if (gap < gmin) gmin = gap, umin = b;
