@@ -115,11 +115,13 @@ static double gap_min(const ic_result *r, double *s_at) {
   for (size_t q = 0; q < GAP_THETA; q++) w[q] *= pq[q];
   int two = p->model == IC_MODEL_TWO_PARAMETER;
   gap_ctx g = {L, e, w, two ? r->beta0 : 0.0, r->alpha0, r->lam};
-  double right, left, s_right, s_left;
-  if (gap_side(&g, +1.0, ws, g4, &right, &s_right) || gap_side(&g, -1.0, ws, g4, &left, &s_left))
+  double right, left = INFINITY, s_right, s_left = 0.0;
+  /* A scheme whose p* is even by construction has the side s < -1 as the mirror image of
+   * s > 1 (up to rounding), which it reports, as it did before the left side was checked
+   * too: only a basis that can lean needs the left side computed. */
+  int mirrored = !p->asym && L->d.type->even;
+  if (gap_side(&g, +1.0, ws, g4, &right, &s_right) || (!mirrored && gap_side(&g, -1.0, ws, g4, &left, &s_left)))
     goto done;
-  /* A symmetric scene gives both sides alike up to rounding: it reports the
-   * side s > 1, as it did before the left side was checked too. */
   int use_left = left < right - 1e-9;
   result = use_left ? left : right;
   *s_at = use_left ? s_left : s_right;

@@ -743,6 +743,7 @@ const ic_disc_type ic_disc_mapped = {
     .kernel_part = map_kernel,
     .pressure = map_pressure,
     .pressure_many = map_pressure_many,
+    .even = 1, /* odd modes in the mapped angle, evaluated at |s| */
     .pressure_max = map_pressure_max,
     .models = IC_DISC_KERNEL,
     .winkler_form = &ic_disc_winkler,

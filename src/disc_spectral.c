@@ -498,6 +498,7 @@ const ic_disc_type ic_disc_spectral = {
     .kernel_part = spec_kernel,
     .pressure = spec_pressure,
     .pressure_many = spec_pressure_many,
+    .even = 1, /* sin((2k+1) th) and the enrichment: even in s = cos th */
     .models = IC_DISC_KERNEL,
     .winkler_form = &ic_disc_winkler,
     .automatic = 1,
@@ -566,6 +567,7 @@ const ic_disc_type ic_disc_enriched = {
     .kernel_part = spec_kernel,
     .pressure = spec_pressure,
     .pressure_many = spec_pressure_many,
+    .even = 1, /* sin((2k+1) th) and the enrichment: even in s = cos th */
     .models = IC_DISC_KERNEL,
     .winkler_form = &ic_disc_winkler,
     .automatic = 1, /* first: it reaches 1e-10 at n ~ 20-45 */

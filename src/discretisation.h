@@ -57,6 +57,10 @@ typedef struct ic_disc_type {
   double (*pressure)(const ic_disc *d, const double *x, double s);
   /* Optional: p*(s[i]) for i < count at once (NULL: pressure() point by point). */
   void (*pressure_many)(const ic_disc *d, const double *x, const double *s, double *p, size_t count);
+  /* p* even in s by construction (every basis function is): the checks take the gap on
+   * the side s < -1 as the mirror of s > 1's.  0 for a basis that can lean (the paper's
+   * nodal values, the Winkler scheme's Chebyshev series). */
+  int even;
   /* Optional: max of p* over [-1, 1] and where (*s_at), where the scheme finds it more cheaply
    * than sampling p*(s) does (NULL: solver.c samples and polishes). */
   double (*pressure_max)(const ic_disc *d, const double *x, double *s_at);
