@@ -99,7 +99,8 @@ typedef struct {
   const map_geom *g;   /* shared, or owned (K beyond the cache) */
   map_geom *own;
   double *row, *drow;  /* sweep accumulators (K) */
-  double tau[MAX_NODES], w[MAX_NODES]; /* scratch for a panel graded on alpha0 */
+  double *tau, *w;      /* scratch for a panel graded on alpha0 (MAX_NODES each): made when
+                         * a kernel first needs grading, which moderate alpha0 never does */
   /* every panel's nodes for the alpha0 of the last kernel assembly: both sweeps use them */
   node *graded;
   size_t graded_cap, *goff, *gcnt;
@@ -147,7 +148,7 @@ static void geom_free(map_geom *g) {
 
 static void map_free(map_state *st) {
   geom_free(st->own);
-  free(st->row), free(st->drow), free(st->graded), free(st->goff), free(st->gcnt), free(st);
+  free(st->row), free(st->drow), free(st->graded), free(st->goff), free(st->gcnt), free(st->tau), free(st);
 }
 
 /* Two sincos per node: the double angle from tau's, then th = g(tau). */
@@ -321,8 +322,7 @@ static int map_init(ic_disc *d) {
   if (!tables_ok) return IC_ENOMEM;
   map_state *st = malloc(sizeof *st);
   if (!st) return IC_ENOMEM;
-  memset(st, 0, offsetof(map_state, tau)); /* the scratch arrays need no zeros */
-  st->graded = NULL, st->graded_cap = 0;
+  memset(st, 0, sizeof *st);
   st->K = K;
   st->a = MAP_A;
   st->row = malloc(K * sizeof(double));
@@ -355,56 +355,52 @@ static int cauchy_compute(const map_geom *g, double *C) {
   if (L % 2 == 0) L++;
   size_t M = 4 * K * L, J = M / 4; /* folded nodes j = 1..J */
   double a = MAP_A, h = 2.0 * M_PI / (double)M;
-  double *E = malloc(J * K * sizeof(double)), *S = malloc(M * sizeof(double));
-  double *cg = malloc(5 * (J + 1) * sizeof(double));
-  if (!E || !S || !cg) {
-    free(E), free(S), free(cg);
-    return IC_ENOMEM;
+  /* node by node: E(t_i, tau_j) for every i and sin((2k+1) tau_j) for every k, then the
+   * rank-one update of C; no table of E (J K) or of the sines (M), which made the first
+   * solve touch 28 KB of fresh pages per K */
+  double *buf = malloc(6 * K * sizeof(double));
+  if (!buf) return IC_ENOMEM;
+  double *cth = buf, *sth = cth + K, *c1 = sth + K, *s1 = c1 + K, *Ej = s1 + K, *Sj = Ej + K;
+  for (size_t i = 0; i < K; i++) {
+    double th = map_g(a, g->t[i]);
+    cth[i] = cos(th), sth[i] = sin(th), c1[i] = cos(g->t[i]), s1[i] = sin(g->t[i]);
   }
-  double *sg = cg + (J + 1), *ct = sg + (J + 1), *stt = ct + (J + 1), *dgj = stt + (J + 1);
-  for (size_t j = 0; j < M; j++) S[j] = sin(h * (double)j);
+  memset(C, 0, K * K * sizeof(double));
   for (size_t j = 1; j <= J; j++) {
     double tau = h * (double)j, th = map_g(a, tau);
-    cg[j] = cos(th), sg[j] = sin(th), ct[j] = cos(tau), stt[j] = sin(tau), dgj[j] = map_dg(a, tau);
-  }
-  for (size_t i = 0; i < K; i++) {
-    double t = g->t[i], th = map_g(a, t), cth = cos(th), sth = sin(th), c1 = cos(t), s1 = sin(t);
-    for (size_t j = 1; j <= J; j++) {
+    double dg = map_dg(a, tau), cgj = cos(th), sgj = sin(th), ctj = cos(tau), stj = sin(tau);
+    double w = j == J ? 0.5 : 1.0; /* tau = pi/2 is its own reflection */
+    for (size_t i = 0; i < K; i++) {
       /* D at tau, -tau, pi - tau, tau - pi (the last is -(pi - tau)):
        * g(-tau) = -g(tau), g(pi - tau) = pi - g(tau), g' even and pi-symmetric */
-      double dg = dgj[j], cgj = cg[j], sgj = sg[j];
-      double ctj = ct[j], stj = stt[j];
       /* cos/sin of g(t) -+ g(tau) and t -+ tau, then of the pi-reflected ones */
-      double cm = cth * cgj + sth * sgj, sm = sth * cgj - cth * sgj;   /* g(t) - g(tau) */
-      double cp = cth * cgj - sth * sgj, sp = sth * cgj + cth * sgj;   /* g(t) + g(tau) */
-      double um = c1 * ctj + s1 * stj, vm = s1 * ctj - c1 * stj;       /* t - tau */
-      double up = c1 * ctj - s1 * stj, vp = s1 * ctj + c1 * stj;       /* t + tau */
+      double cm = cth[i] * cgj + sth[i] * sgj, sm = sth[i] * cgj - cth[i] * sgj; /* g(t) - g(tau) */
+      double cp = cth[i] * cgj - sth[i] * sgj, sp = sth[i] * cgj + cth[i] * sgj; /* g(t) + g(tau) */
+      double um = c1[i] * ctj + s1[i] * stj, vm = s1[i] * ctj - c1[i] * stj;     /* t - tau */
+      double up = c1[i] * ctj - s1[i] * stj, vp = s1[i] * ctj + c1[i] * stj;     /* t + tau */
       double d_pos = dg * cot_half(cm, sm) - cot_half(um, vm);
       double d_neg = dg * cot_half(cp, sp) - cot_half(up, vp);
       /* g(t) - g(pi - tau) = (g(t) + g(tau)) - pi: cos, sin change sign; likewise t */
       double r_pos = dg * cot_half(-cp, -sp) - cot_half(-up, -vp);
       /* g(t) - g(tau - pi) = (g(t) - g(tau)) + pi */
       double r_neg = dg * cot_half(-cm, -sm) - cot_half(-um, -vm);
-      double w = j == J ? 0.5 : 1.0; /* tau = pi/2 is its own reflection */
-      E[(j - 1) + i * J] = w * ((d_pos - d_neg) + (r_pos - r_neg));
+      Ej[i] = w * ((d_pos - d_neg) + (r_pos - r_neg));
+    }
+    /* sin((2k+1) tau) by the mode recurrence */
+    double sc = stj, sprev = -stj, c2 = 2.0 * (ctj - stj) * (ctj + stj);
+    for (size_t k = 0; k < K; k++) {
+      Sj[k] = sc;
+      double nx = c2 * sc - sprev;
+      sprev = sc, sc = nx;
+    }
+    for (size_t k = 0; k < K; k++) {
+      double sk = Sj[k];
+      double *Ck = C + k * K;
+      for (size_t i = 0; i < K; i++) Ck[i] += Ej[i] * sk;
     }
   }
-  double *Sk = cg; /* reused: J <= 5 (J + 1) */
-  for (size_t k = 0; k < K; k++) {
-    /* sin((2k+1) tau_j) = S[(2k+1) j mod M], gathered once per mode */
-    for (size_t j = 1, idx = 0; j <= J; j++) {
-      idx += 2 * k + 1;
-      if (idx >= M) idx -= M;
-      Sk[j - 1] = S[idx];
-    }
-    for (size_t i = 0; i < K; i++) {
-      double sum = 0.0;
-      const double *Ei = E + i * J;
-      for (size_t j = 0; j < J; j++) sum += Ei[j] * Sk[j];
-      C[i + k * K] = -sum * h / (2.0 * M_PI);
-    }
-  }
-  free(E), free(S), free(cg);
+  for (size_t q = 0; q < K * K; q++) C[q] *= -h / (2.0 * M_PI);
+  free(buf);
   return IC_OK;
 }
 
@@ -429,6 +425,10 @@ static int panels_for_alpha(map_state *st, double alpha) {
     if (st->g->ebp[j] - st->g->ebp[j + 1] <= 4.0 * alpha) {
       st->gcnt[j] = 0; /* the cached nodes */
       continue;
+    }
+    if (!st->tau) {
+      if (!(st->tau = malloc(2 * MAX_NODES * sizeof(double)))) return IC_ENOMEM;
+      st->w = st->tau + MAX_NODES;
     }
     size_t nq = panel_nodes(st, st->g->bp[j], st->g->bp[j + 1], alpha, st->tau, st->w);
     if (total + nq > st->graded_cap) {
