@@ -22,6 +22,7 @@ libimpcontact_la_SOURCES = \
 	src/punch.c src/punch.h src/complete.c src/complete.h \
 	src/discretisation.c src/discretisation.h \
 	src/disc_paper.c src/disc_spectral.c src/disc_winkler.c src/disc_mapped.c \
+	src/kernel_sweeps.c src/kernel_sweeps.h \
 	src/linsolve.c src/linsolve.h \
 	src/solver.c src/solver.h src/newton.c src/asymmetric.c \
 	src/pipeline.c src/ladder.c src/ladder.h src/result.c \

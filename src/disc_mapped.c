@@ -52,6 +52,7 @@
 #include <gsl/gsl_integration.h>
 
 #include "discretisation.h"
+#include "kernel_sweeps.h"
 #include "impcontact.h"
 #include "ladder.h"
 
@@ -454,45 +455,37 @@ static const node *panel_get(const map_state *st, size_t j, size_t *nq) {
 }
 
 /* acc[k] (dacc[k]) += sum_q w_q exp(-z_q/alpha) sin((2k+1) tau_q) (times z_q), z_q =
- * sign (e_q - s) >= 0, over panel j: as in the spectral scheme, four nodes at a time. */
+ * sign (e_q - s) >= 0, over panel j, four nodes at a time (ic_sweep_modes4). */
 static void panel_add(const map_state *st, size_t j, double s, double sign, double alpha, double *acc,
                       double *dacc) {
   size_t K = st->K, nq;
   const node *nd = panel_get(st, j, &nq);
   for (size_t q = 0; q < nq; q += 4) {
-    const node *n0 = nd + q, *n1 = n0 + 1, *n2 = n0 + 2, *n3 = n0 + 3;
-    double z0 = fmax(sign * (n0->e - s), 0.0), z1 = fmax(sign * (n1->e - s), 0.0);
-    double z2 = fmax(sign * (n2->e - s), 0.0), z3 = fmax(sign * (n3->e - s), 0.0);
+    const node *n4 = nd + q;
+    double z[4], w[4], dz[4], c2[4], sn[4];
+    for (size_t u = 0; u < 4; u++) z[u] = fmax(sign * (n4[u].e - s), 0.0);
     /* the panel's far end for this sweep: its kernel is below e^-50 (the graded nodes
      * out to FAR alpha from the other end) */
-    if (fmin(fmin(z0, z1), fmin(z2, z3)) > 50.0 * alpha) continue;
-    double w0 = n0->w * exp(-z0 / alpha), w1 = n1->w * exp(-z1 / alpha);
-    double w2 = n2->w * exp(-z2 / alpha), w3 = n3->w * exp(-z3 / alpha);
-    double a0 = n0->c2, a1 = n1->c2, a2 = n2->c2, a3 = n3->c2;
-    double s0 = n0->sn, s1 = n1->sn, s2 = n2->sn, s3 = n3->sn;
-    double p0 = -s0, p1 = -s1, p2 = -s2, p3 = -s3;
-    double d0 = w0 * z0, d1 = w1 * z1, d2 = w2 * z2, d3 = w3 * z3;
-    for (size_t k = 0; k < K; k++) {
-      acc[k] += (w0 * s0 + w1 * s1) + (w2 * s2 + w3 * s3);
-      if (dacc) dacc[k] += (d0 * s0 + d1 * s1) + (d2 * s2 + d3 * s3);
-      double x0 = a0 * s0 - p0, x1 = a1 * s1 - p1, x2 = a2 * s2 - p2, x3 = a3 * s3 - p3;
-      p0 = s0, p1 = s1, p2 = s2, p3 = s3;
-      s0 = x0, s1 = x1, s2 = x2, s3 = x3;
+    if (fmin(fmin(z[0], z[1]), fmin(z[2], z[3])) > 50.0 * alpha) continue;
+    for (size_t u = 0; u < 4; u++) {
+      w[u] = n4[u].w * exp(-z[u] / alpha);
+      dz[u] = w[u] * z[u];
+      c2[u] = n4[u].c2, sn[u] = n4[u].sn;
     }
+    ic_sweep_modes4(K, w, dz, c2, sn, acc, dacc);
   }
 }
 
-/* Move the sweep's reference point by delta >= 0 (the spectral scheme's sweep_shift). */
-static void sweep_shift(double *U, double *U1, size_t K, double delta, double alpha) {
-  double rho = exp(-delta / alpha);
-  for (size_t k = 0; k < K; k++) {
-    if (U1) U1[k] = rho * (U1[k] + delta * U[k]);
-    U[k] *= rho;
-  }
+typedef struct {
+  map_state *st;
+  double alpha;
+} map_sweep;
+static void map_panel(void *ctx, size_t j, double s, double sign, double *acc, double *dacc) {
+  map_sweep *sw = ctx;
+  panel_add(sw->st, j, s, sign, sw->alpha, acc, dacc);
 }
 
-/* The two sweeps of the spectral scheme (disc_spectral.c: from e = 1 down to e = 0, then
- * back up from the sum over e < 0), over the mapped panels. */
+/* The two sweeps of kernel_sweeps.c (the spectral scheme's) over the mapped panels. */
 static int map_kernel(const ic_disc *d, double alpha0, double *K, double *dK) {
   map_state *st = d->state;
   size_t N = st->K, m = d->m;
@@ -500,27 +493,8 @@ static int map_kernel(const ic_disc *d, double alpha0, double *K, double *dK) {
   if (dK) memset(dK, 0, m * m * sizeof(double));
   if (!(alpha0 > 0)) return IC_OK; /* alpha0 = 0: the kernel term vanishes */
   if (panels_for_alpha(st, alpha0)) return IC_ENOMEM;
-  double *U = st->row, *U1 = dK ? st->drow : NULL, a2 = alpha0 * alpha0;
-  memset(U, 0, N * sizeof(double));
-  if (U1) memset(U1, 0, N * sizeof(double));
-  for (size_t i = 0; i < N; i++) {
-    if (i > 0) sweep_shift(U, U1, N, st->g->s[i - 1] - st->g->s[i], alpha0);
-    panel_add(st, i, st->g->s[i], +1.0, alpha0, U, U1);
-    for (size_t k = 0; k < N; k++) {
-      K[i + k * m] = -U[k];
-      if (dK) dK[i + k * m] = -U1[k] / a2;
-    }
-  }
-  sweep_shift(U, U1, N, st->g->s[N - 1], alpha0);
-  panel_add(st, N, 0.0, +1.0, alpha0, U, U1);
-  for (size_t j = N; j-- > 0;) {
-    sweep_shift(U, U1, N, st->g->s[j] - st->g->ebp[j + 2], alpha0);
-    panel_add(st, j + 1, st->g->s[j], -1.0, alpha0, U, U1);
-    for (size_t k = 0; k < N; k++) {
-      K[j + k * m] += U[k];
-      if (dK) dK[j + k * m] += U1[k] / a2;
-    }
-  }
+  map_sweep sw = {st, alpha0};
+  ic_kernel_sweeps(N, m, st->g->s, st->g->ebp, alpha0, map_panel, &sw, st->row, dK ? st->drow : NULL, K, dK);
   return IC_OK;
 }
 

@@ -66,6 +66,7 @@
 #include <gsl/gsl_integration.h>
 
 #include "discretisation.h"
+#include "kernel_sweeps.h"
 #include "impcontact.h"
 
 #define GL_POINTS 12 /* a multiple of 4: panel_add takes nodes four at a time */
@@ -339,66 +340,39 @@ static const node *panel_get(spec_state *st, size_t j, double alpha, size_t *nq)
 
 /* Add to acc (and dacc) panel j's contribution sum_q w_q exp(-z_q/alpha) f_k(ph_q),
  * z_q = sign (cos ph_q - s) >= 0, for the K0 modes f_k = sin((2k+1) ph) and the
- * E edge-singular functions. */
+ * E edge-singular functions (nq is a multiple of GL_POINTS, of 4). */
 static void panel_add(spec_state *st, size_t j, double s, double sign, double alpha, double *acc,
                       double *dacc) {
   size_t K0 = st->K0, E = st->E, nq;
   const node *nd = panel_get(st, j, alpha, &nq);
-  /* Four nodes at a time: the mode recurrences of different nodes are
-   * independent, which hides the latency of each one's chain (nq is a
-   * multiple of GL_POINTS).
-   * sin((2k+3) ph) = 2 cos(2 ph) sin((2k+1) ph) - sin((2k-1) ph). */
   for (size_t q = 0; q < nq; q += 4) {
-    const node *n0 = nd + q, *n1 = n0 + 1, *n2 = n0 + 2, *n3 = n0 + 3;
-    /* z >= 0 up to rounding at the panel's own end */
-    double z0 = fmax(sign * (n0->e - s), 0.0), z1 = fmax(sign * (n1->e - s), 0.0);
-    double z2 = fmax(sign * (n2->e - s), 0.0), z3 = fmax(sign * (n3->e - s), 0.0);
-    double w0 = n0->w * exp(-z0 / alpha), w1 = n1->w * exp(-z1 / alpha);
-    double w2 = n2->w * exp(-z2 / alpha), w3 = n3->w * exp(-z3 / alpha);
-    double a0 = n0->c2, a1 = n1->c2, a2 = n2->c2, a3 = n3->c2;
-    double s0 = n0->sn, s1 = n1->sn, s2 = n2->sn, s3 = n3->sn;
-    double p0 = -s0, p1 = -s1, p2 = -s2, p3 = -s3;
-    if (dacc) {
-      double d0 = w0 * z0, d1 = w1 * z1, d2 = w2 * z2, d3 = w3 * z3;
-      for (size_t k = 0; k < K0; k++) {
-        acc[k] += (w0 * s0 + w1 * s1) + (w2 * s2 + w3 * s3);
-        dacc[k] += (d0 * s0 + d1 * s1) + (d2 * s2 + d3 * s3);
-        double x0 = a0 * s0 - p0, x1 = a1 * s1 - p1, x2 = a2 * s2 - p2, x3 = a3 * s3 - p3;
-        p0 = s0, p1 = s1, p2 = s2, p3 = s3;
-        s0 = x0, s1 = x1, s2 = x2, s3 = x3;
-      }
-      for (size_t i = 0; i < E; i++) {
-        acc[K0 + i] += (w0 * n0->E[i] + w1 * n1->E[i]) + (w2 * n2->E[i] + w3 * n3->E[i]);
-        dacc[K0 + i] += (d0 * n0->E[i] + d1 * n1->E[i]) + (d2 * n2->E[i] + d3 * n3->E[i]);
-      }
-    } else {
-      for (size_t k = 0; k < K0; k++) {
-        acc[k] += (w0 * s0 + w1 * s1) + (w2 * s2 + w3 * s3);
-        double x0 = a0 * s0 - p0, x1 = a1 * s1 - p1, x2 = a2 * s2 - p2, x3 = a3 * s3 - p3;
-        p0 = s0, p1 = s1, p2 = s2, p3 = s3;
-        s0 = x0, s1 = x1, s2 = x2, s3 = x3;
-      }
-      for (size_t i = 0; i < E; i++)
-        acc[K0 + i] += (w0 * n0->E[i] + w1 * n1->E[i]) + (w2 * n2->E[i] + w3 * n3->E[i]);
+    const node *n4 = nd + q;
+    double w[4], dz[4], c2[4], sn[4];
+    for (size_t u = 0; u < 4; u++) {
+      double z = fmax(sign * (n4[u].e - s), 0.0); /* z >= 0 up to rounding at the panel's own end */
+      w[u] = n4[u].w * exp(-z / alpha);
+      dz[u] = w[u] * z;
+      c2[u] = n4[u].c2, sn[u] = n4[u].sn;
+    }
+    ic_sweep_modes4(K0, w, dz, c2, sn, acc, dacc);
+    for (size_t i = 0; i < E; i++) {
+      acc[K0 + i] += (w[0] * n4[0].E[i] + w[1] * n4[1].E[i]) + (w[2] * n4[2].E[i] + w[3] * n4[3].E[i]);
+      if (dacc)
+        dacc[K0 + i] += (dz[0] * n4[0].E[i] + dz[1] * n4[1].E[i]) + (dz[2] * n4[2].E[i] + dz[3] * n4[3].E[i]);
     }
   }
 }
 
-/* Move the sweep's reference point by delta >= 0: every term decays by
- * exp(-delta/alpha); the alpha-derivative sums gain delta times the value. */
-static void sweep_shift(double *U, double *U1, size_t N, double delta, double alpha) {
-  double rho = exp(-delta / alpha);
-  for (size_t k = 0; k < N; k++) {
-    if (U1) U1[k] = rho * (U1[k] + delta * U[k]);
-    U[k] *= rho;
-  }
+typedef struct {
+  spec_state *st;
+  double alpha;
+} spec_sweep;
+static void spec_panel(void *ctx, size_t j, double s, double sign, double *acc, double *dacc) {
+  spec_sweep *sw = ctx;
+  panel_add(sw->st, j, s, sign, sw->alpha, acc, dacc);
 }
 
-/* The sweeps.  From above (e > s, sgn(s - e) = -1), down in e from e = 1: the
- * row of s_i is the sum so far, referred to s_i.  Continued to e = 0, the sum
- * is int_0^1 f e^(-e/alpha) de, which for the even f is also the integral over
- * e < 0 referred to e = 0: so the sweep from below (e < s, sgn = +1) starts
- * there and runs back up through the same panels, without the half e < 0. */
+/* The two sweeps of kernel_sweeps.c over this level's panels. */
 static int spec_kernel(const ic_disc *d, double alpha0, double *K, double *dK) {
   spec_state *st = d->state;
   size_t N = d->n, m = d->m;
@@ -410,29 +384,8 @@ static int spec_kernel(const ic_disc *d, double alpha0, double *K, double *dK) {
   for (size_t j = 0; j <= N && !st->scratch; j++)
     if (st->ebp[j] - st->ebp[j + 1] > 4.0 * alpha0 && !(st->scratch = malloc(MAX_NODES * sizeof(node))))
       return IC_ENOMEM;
-  double *U = st->row, *U1 = dK ? st->drow : NULL;
-  double a2 = alpha0 * alpha0;
-  memset(U, 0, N * sizeof(double));
-  if (U1) memset(U1, 0, N * sizeof(double));
-  for (size_t i = 0; i < N; i++) {
-    if (i > 0) sweep_shift(U, U1, N, st->s[i - 1] - st->s[i], alpha0);
-    panel_add(st, i, st->s[i], +1.0, alpha0, U, U1);
-    for (size_t k = 0; k < N; k++) {
-      K[i + k * m] = -U[k];
-      if (dK) dK[i + k * m] = -U1[k] / a2;
-    }
-  }
-  sweep_shift(U, U1, N, st->s[N - 1], alpha0);
-  panel_add(st, N, 0.0, +1.0, alpha0, U, U1); /* [s_{n-1}, 0]: now the sum over e < 0 */
-  for (size_t j = N; j-- > 0;) {
-    /* panel j + 1 (the half panel for j = n - 1) runs from s_{j+1} (0) up to s_j */
-    sweep_shift(U, U1, N, st->s[j] - st->ebp[j + 2], alpha0);
-    panel_add(st, j + 1, st->s[j], -1.0, alpha0, U, U1);
-    for (size_t k = 0; k < N; k++) {
-      K[j + k * m] += U[k];
-      if (dK) dK[j + k * m] += U1[k] / a2;
-    }
-  }
+  spec_sweep sw = {st, alpha0};
+  ic_kernel_sweeps(N, m, st->s, st->ebp, alpha0, spec_panel, &sw, st->row, dK ? st->drow : NULL, K, dK);
   return IC_OK;
 }
 
