@@ -25,8 +25,9 @@ ok $? "impcontact < scene: a note that stdin is ignored and '-' reads it: $(cat 
 
 # ---- progress of a single solve: only on a terminal, erased when done.
 # IMPCONTACT_PROGRESS_DELAY=0 shows the line at once instead of after a second;
-# the load 2e10 (a premise warning, silenced by -q) solves in about 0.3 s.
-long="-q -s load.P=2e10"
+# the paper's scheme at n = 511 solves in about 0.3 s, a fixed amount of work (the load 2e10
+# used here before now solves in milliseconds, too fast for the line to show).
+long="-q -s solver.method=paper -s solver.n=511"
 IMPCONTACT_PROGRESS_DELAY=0 "$IMPCONTACT" $long -o "$tmp/r" 2> "$tmp/e"; rc=$?
 [ $rc = 0 ] && [ ! -s "$tmp/e" ]; ok $? "standard error not a terminal: no progress line (rc $rc)"
 IMPCONTACT_PROGRESS_DELAY=0 "$IMPCONTACT" --progress $long -o "$tmp/r" 2> "$tmp/e"; rc=$?
