@@ -22,7 +22,7 @@ libimpcontact_la_SOURCES = \
 	src/punch.c src/punch.h src/complete.c src/complete.h \
 	src/discretisation.c src/discretisation.h \
 	src/disc_paper.c src/disc_spectral.c src/disc_winkler.c src/disc_mapped.c \
-	src/kernel_sweeps.c src/kernel_sweeps.h \
+	src/kernel_sweeps.c src/kernel_sweeps.h src/mapped_tables.c src/mapped_tables.h \
 	src/linsolve.c src/linsolve.h \
 	src/solver.c src/solver.h src/newton.c src/asymmetric.c \
 	src/pipeline.c src/ladder.c src/ladder.h src/result.c \
@@ -74,11 +74,14 @@ check_PROGRAMS = tests/test_microgeometry tests/test_winkler tests/test_schemes 
 	tests/test_checks tests/test_stress \
 	tests/test_threads tests/test_honesty tests/test_messages tests/test_batch tests/test_record \
 	tests/test_punch tests/test_plan tests/test_roundtrip tests/test_punch_profiles tests/test_mapped \
-	tests/test_complete tests/test_punch_orders tests/test_asymmetric
+	tests/test_complete tests/test_punch_orders tests/test_asymmetric tests/test_mapped_tables
 tests_test_mapped_SOURCES = tests/test_mapped.c tests/tap.h
 tests_test_mapped_CFLAGS = $(AM_CFLAGS) -pthread
 tests_test_mapped_LDFLAGS = -static -pthread
 tests_test_mapped_LDADD = $(TEST_LIBS)
+tests_test_mapped_tables_SOURCES = tests/test_mapped_tables.c tests/tap.h
+tests_test_mapped_tables_LDFLAGS = -static
+tests_test_mapped_tables_LDADD = $(TEST_LIBS)
 tests_test_plan_SOURCES = tests/test_plan.c tests/tap.h
 tests_test_plan_LDFLAGS = -static
 tests_test_plan_LDADD = $(TEST_LIBS)
@@ -190,6 +193,13 @@ bench_bench_SOURCES = bench/bench.c
 bench_bench_LDADD = libimpcontact.la
 bench_batch_SOURCES = bench/batch.c
 CLEANFILES = $(EXTRA_PROGRAMS) tests/impcontact-uninstalled
+
+# src/mapped_tables.c afresh from the code that computes its tables (after a change to the
+# mapped scheme's map parameter or to its Cauchy correction; make check compares them).
+mapped-tables: tests/test_mapped_tables$(EXEEXT)
+	tests/test_mapped_tables$(EXEEXT) --write > $(srcdir)/src/mapped_tables.c.tmp
+	mv $(srcdir)/src/mapped_tables.c.tmp $(srcdir)/src/mapped_tables.c
+.PHONY: mapped-tables
 
 bench: bench/bench$(EXEEXT) bench/batch$(EXEEXT) src/impcontact$(EXEEXT)
 	./bench/bench$(EXEEXT)
