@@ -737,10 +737,13 @@ static int mapped_applicable(const ic_disc_regime *g, char *why, size_t len) {
   return 0;
 }
 
-/* Warm medians over the 24-scene grid as for the enriched scheme (disc_spectral.c): from
- * tol 1e-9 down the mapped scheme is the faster one there (its n grows more slowly). */
-static const double mapped_cost_rows[][2] = {{1e-6, 0.21}, {1e-8, 0.22}, {1e-9, 0.265}, {1e-10, 0.27},
-                                             {1e-12, 0.44}, {1e-14, 1.0}, {0, 0}};
+/* Warm medians over the 24-scene grid as for the enriched scheme (disc_spectral.c), ms,
+ * two runs side by side with it: from tol 1e-7 down the mapped scheme is the faster one
+ * there (its ladder stops at K = 16-20 from 1e-6 to 1e-10, where the enriched scheme's n
+ * climbs from 15 to 31), and at tol 1e-8 its estimate is 1e-13 where the enriched one's
+ * is 1e-9. */
+static const double mapped_cost_rows[][2] = {{1e-6, 0.128}, {1e-7, 0.128}, {1e-8, 0.127}, {1e-9, 0.127},
+                                             {1e-10, 0.129}, {1e-12, 0.195}, {1e-14, 1.0}, {0, 0}};
 static double mapped_cost(const ic_disc_regime *g) { return ic_disc_cost_from(mapped_cost_rows, g->tol); }
 
 /* the convergence study's rows: its ladder up to where the stiff cells converge */

@@ -507,7 +507,8 @@ static int enriched_applicable(const ic_disc_regime *g, char *why, size_t len) {
 
 /* Warm medians over the 24-scene grid (alpha0 0.05..2, beta0 0.5..5) in make bench's build:
  * tol 1e-11 and below it fails on every scene (its error stalls), so auto does not try it. */
-static const double enriched_cost_rows[][2] = {{1e-6, 0.14}, {1e-8, 0.17}, {1e-9, 0.31}, {1e-10, 0.31}, {0, 0}};
+static const double enriched_cost_rows[][2] = {{1e-6, 0.116}, {1e-7, 0.130}, {1e-8, 0.143}, {1e-9, 0.248},
+                                               {1e-10, 0.305}, {0, 0}};
 static double enriched_cost(const ic_disc_regime *g) { return ic_disc_cost_from(enriched_cost_rows, g->tol); }
 
 static const size_t enriched_study[] = {11, 15, 19, 23, 27, 31, 35, 39, 43, 47, 0}; /* its whole range */

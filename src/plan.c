@@ -572,7 +572,9 @@ static int candidates(const ctx *c, ic_plan *p, char *msg, size_t len) {
       .rough = ic_punch_smooth(&p->punch) ? NULL : p->punch.type->name,
       .tol = p->tol,
   };
-  if (p->automatic) by_cost(p);
+  /* a fixed solver.n is not solved to a tolerance: the table's order (enriched in its range
+   * of n, then mapped, then spectral), as documented, whatever solver.tol says */
+  if (p->automatic && !p->n_fixed) by_cost(p);
   return IC_OK;
 }
 
