@@ -6,6 +6,7 @@
  * repeated in-process runs.
  *
  *   bench/bench [repeats]        (make bench)
+ *   bench/bench --full [repeats] (only the full problem against the simplified solve)
  */
 #define _POSIX_C_SOURCE 200809L
 #include <math.h>
@@ -153,9 +154,43 @@ static double stress_matrix(double tol, int reps, double beta_max, int *failed, 
   return worst;
 }
 
+/* Full problem against one simplified solve at the same n (default scene): issue 16's
+ * target is a ratio of at most 2. */
+static void full_table(int reps) {
+  char text[512];
+  const char *full = "[material]\nE=210e9\nnu=0.3\n[punch]\nR=0.01\n[load]\nP=1e5\n[surface]\nprofile=sine\n"
+                     "amplitude=1e-6\nperiod=1e-5\nH=1e-4\n[solver]\nn=%d\n";
+  const char *simp = "[material]\nE=210e9\nnu=0.3\n[punch]\nR=0.01\n[load]\na0=%.17g\n[surface]\nprofile=sine\n"
+                     "amplitude=1e-6\nperiod=1e-5\nH=1e-4\n[solver]\nn=%d\n";
+  printf("# full problem (default scene) against one simplified solve at the same n, medians of %d;\n"
+         "# page faults per solve (getrusage) of each\n", reps);
+  printf("# (n <= 47: the enriched scheme, beyond: spectral)\n");
+  static const int fulln[] = {23, 31, 47, 64, 128, 256};
+  for (size_t q = 0; q < sizeof fulln / sizeof *fulln; q++) {
+    int n = fulln[q];
+    double lam, nn, a0 = 9.0303e-05;
+    int st;
+    snprintf(text, sizeof text, full, n);
+    long f0 = minor_faults();
+    double tf = median_time(text, reps, &lam, &nn, &st);
+    long f1 = minor_faults();
+    snprintf(text, sizeof text, simp, a0, n);
+    double tsimp = median_time(text, reps, &lam, &nn, &st);
+    long f2 = minor_faults();
+    printf("n = %4d  full %8.2f ms  simplified %8.2f ms  ratio %.2f  page faults per solve %.1f, %.1f\n", n,
+           1e3 * tf, 1e3 * tsimp, tf / tsimp, (double)(f1 - f0) / reps, (double)(f2 - f1) / reps);
+  }
+}
+
 int main(int argc, char **argv) {
+  int only_full = argc > 1 && !strcmp(argv[1], "--full");
+  if (only_full) argc--, argv++;
   int reps = argc > 1 ? atoi(argv[1]) : 5;
   if (reps < 1 || reps > 64) reps = 5;
+  if (only_full) {
+    full_table(reps);
+    return 0;
+  }
   {
     /* before anything else: the first solve of the process (fresh pages, empty caches) */
     double lam, est, n, t, t2;
@@ -214,29 +249,7 @@ int main(int argc, char **argv) {
   printf("# tol 1e-10: median %.3f ms, max %.3f ms; %d of %d scenes within 1 ms\n", 1e3 * t10[nr / 2],
          1e3 * t10[nr - 1], under1ms, nr);
 
-  /* Full problem against one simplified solve at the same n (default scene). */
-  const char *full = "[material]\nE=210e9\nnu=0.3\n[punch]\nR=0.01\n[load]\nP=1e5\n[surface]\nprofile=sine\n"
-                     "amplitude=1e-6\nperiod=1e-5\nH=1e-4\n[solver]\nn=%d\n";
-  const char *simp = "[material]\nE=210e9\nnu=0.3\n[punch]\nR=0.01\n[load]\na0=%.17g\n[surface]\nprofile=sine\n"
-                     "amplitude=1e-6\nperiod=1e-5\nH=1e-4\n[solver]\nn=%d\n";
-  printf("# full problem (default scene) against one simplified solve at the same n, medians of %d;\n"
-         "# page faults per solve (getrusage) of each\n", reps);
-  printf("# (n <= 47: the enriched scheme, beyond: spectral)\n");
-  static const int fulln[] = {23, 31, 47, 64, 128, 256};
-  for (size_t q = 0; q < sizeof fulln / sizeof *fulln; q++) {
-    int n = fulln[q];
-    double lam, nn, a0 = 9.0303e-05;
-    int st;
-    snprintf(text, sizeof text, full, n);
-    long f0 = minor_faults();
-    double tf = median_time(text, reps, &lam, &nn, &st);
-    long f1 = minor_faults();
-    snprintf(text, sizeof text, simp, a0, n);
-    double tsimp = median_time(text, reps, &lam, &nn, &st);
-    long f2 = minor_faults();
-    printf("n = %4d  full %8.2f ms  simplified %8.2f ms  ratio %.2f  page faults per solve %.1f, %.1f\n", n,
-           1e3 * tf, 1e3 * tsimp, tf / tsimp, (double)(f1 - f0) / reps, (double)(f2 - f1) / reps);
-  }
+  full_table(reps);
   /* The asymmetric contact (src/asymmetric.c): the tilted default cylinder to tolerance,
    * against the centred one (the same answer shifted by R tilt), and the moment-loaded flat. */
   const char *tilted = "[material]\nE=210e9\nnu=0.3\n[punch]\nR=0.01\ntilt=%g\n[load]\nP=1e5\n[surface]\n"
