@@ -19,10 +19,13 @@
  *
  * applied exactly by jtimes (the matrices are assembled anyway).  The
  * preconditioner is J without the alpha0/beta0 coupling of the last column,
- * i.e. the dense block A(rho) with its lam column scaled by lam'(rho), factored by
- * UMFPACK (symbolic analysis once per level, numeric refactorisation in
- * psetup, solves in psolve).  It differs from J by a rank-one term, so SPGMR
- * converges in about two iterations.
+ * i.e. the dense block A(rho) with its lam column scaled by lam'(rho), applied through
+ * UMFPACK's factors of A(rho) itself (symbolic analysis once per level): those of the
+ * linear solve that gives Newton its start, so a level that starts from the level
+ * before factors once (full_psetup).  It differs from J by a rank-one term, so SPGMR
+ * converges in about two iterations where it is current; KINSOL renews it every 10
+ * Newton iterations, and a few more Krylov iterations cost far less than a
+ * factorisation.
  *
  * The independent second path (solver.nonlinear = bracket) solves the scalar
  * equation lam(rho) = Lambda(Ahat/rho, Chat rho^cpow) by Brent's method (GSL)
@@ -32,6 +35,7 @@
 
 #include <math.h>
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 
 #include <gsl/gsl_errno.h>
@@ -48,6 +52,7 @@
 typedef struct {
   ic_level *L;
   ic_scaling sc;
+  double *pcol; /* m: the last column of the preconditioner's E (full_psetup) */
   char *msg;
   size_t msglen;
   char kinsol_msg[IC_KINSOL_MSG_LEN];
@@ -125,32 +130,44 @@ static int full_jtimes(N_Vector vv, N_Vector Jv, N_Vector uu, ic_sunbool *new_u,
   return 0;
 }
 
+/* The preconditioner P = J without the coupling through alpha0 and coef: A(rho) with its
+ * lam column times lam'(rho), plus lam(rho) dcol there for a punch that is not scale-free.
+ * It is factored as P = A E, with E the identity but for its last column
+ * c = lam' e_{m-1} + A^{-1} (lam dcol): the factors of A are those of the linear solve, so
+ * the first setup of a level, at the start width, factors nothing (ic_level_factor). */
 static int full_psetup(N_Vector uu, N_Vector us, N_Vector ff, N_Vector fs, void *data) {
   full_data *fd = data;
   ic_level *L = fd->L;
   size_t m = L->m;
   (void)us, (void)ff, (void)fs;
-  double rho = N_VGetArrayPointer(uu)[m - 1];
+  double rho = N_VGetArrayPointer(uu)[m - 1], *c = fd->pcol;
   int st = assemble_at(fd, rho, 0);
   if (st) return st;
-  double coef = coef_of(&fd->sc, rho);
-  for (size_t k = 0; k < m * m; k++) L->A[k] = L->M0[k] + coef * L->K[k];
-  double dlam = dlam_of(L, rho);
-  for (size_t i = 0; i < m; i++) L->A[i + (m - 1) * m] *= dlam;
-  if (L->dcol)
-    for (size_t i = 0; i < m; i++) L->A[i + (m - 1) * m] += lam_of(L, rho) * L->dcol[i];
-  st = ic_lu_factor(L->lu, L->A, &L->rcond);
-  return st == IC_OK ? 0 : (st == IC_ESING ? 1 : -1);
+  st = ic_level_factor(L, coef_of(&fd->sc, rho), alpha_of(&fd->sc, rho));
+  if (st) return st == IC_ESING ? 1 : -1;
+  memset(c, 0, m * sizeof(double));
+  if (L->dcol) {
+    double lam = lam_of(L, rho), *w = L->work;
+    for (size_t i = 0; i < m; i++) w[i] = lam * L->dcol[i];
+    if (ic_lu_solve_unrefined(L->lu, w, c)) return 1;
+  }
+  c[m - 1] += dlam_of(L, rho);
+  return c[m - 1] != 0.0 && isfinite(c[m - 1]) ? 0 : 1; /* P singular: E is */
 }
 
+/* P^{-1} v = E^{-1} A^{-1} v: y = A^{-1} v, then t_{m-1} = y_{m-1} / c_{m-1} and
+ * t_j = y_j - c_j t_{m-1}. */
 static int full_psolve(N_Vector uu, N_Vector us, N_Vector ff, N_Vector fs, N_Vector vv,
                        void *data) {
   full_data *fd = data;
   ic_level *L = fd->L;
+  size_t m = L->m;
   (void)uu, (void)us, (void)ff, (void)fs;
-  double *v = N_VGetArrayPointer(vv), *y = L->work + L->m;
+  double *v = N_VGetArrayPointer(vv), *y = L->work + m, *c = fd->pcol;
   if (ic_lu_solve_unrefined(L->lu, v, y)) return 1;
-  memcpy(v, y, L->m * sizeof(double));
+  double t = y[m - 1] / c[m - 1];
+  for (size_t j = 0; j + 1 < m; j++) v[j] = y[j] - c[j] * t;
+  v[m - 1] = t;
   return 0;
 }
 
@@ -261,19 +278,26 @@ static int kinsol_run(full_data *fd, SUNContext ctx, double *rho_io, ic_nonlinea
   kmem = KINCreate(ctx);
   if (!kmem) goto done;
   ic_kinsol_quiet(kmem, ctx, fd->kinsol_msg);
-  LS = SUNLinSol_SPGMR(u, SUN_PREC_RIGHT, 20, ctx);
+  /* Krylov space of 5, restarted up to 3 times: the preconditioner (full_psetup) is renewed
+   * every 10 Newton iterations, and SPGMR needs 1 to 5 iterations per step (2 where the
+   * preconditioner is current: J P^{-1} is then the identity plus rank one); a smaller space
+   * is less to allocate for every level. */
+  LS = SUNLinSol_SPGMR(u, SUN_PREC_RIGHT, 5, ctx);
   if (!LS) goto done;
   result = IC_ENOCONV;
-  if (KINInit(kmem, full_residual, u) != KIN_SUCCESS || KINSetUserData(kmem, fd) != KIN_SUCCESS ||
+  if (SUNLinSol_SPGMRSetMaxRestarts(LS, 3) != 0 || KINInit(kmem, full_residual, u) != KIN_SUCCESS || KINSetUserData(kmem, fd) != KIN_SUCCESS ||
       KINSetLinearSolver(kmem, LS, NULL) != KIN_SUCCESS ||
       KINSetPreconditioner(kmem, full_psetup, full_psolve) != KIN_SUCCESS ||
       KINSetJacTimesVecFn(kmem, full_jtimes) != KIN_SUCCESS ||
       KINSetConstraints(kmem, constraints) != KIN_SUCCESS ||
       KINSetFuncNormTol(kmem, 1e-13) != KIN_SUCCESS ||
       KINSetScaledStepTol(kmem, 1e-15) != KIN_SUCCESS ||
-      KINSetMaxSetupCalls(kmem, 1) != KIN_SUCCESS ||
-      /* The preconditioned operator is the identity plus rank one, so tight
-       * Krylov solves are cheap and keep Newton's quadratic convergence. */
+      /* The preconditioner from up to 10 iterations back (KINSOL's default): Newton's steps
+       * are exact all the same (jtimes is), and a level that starts from the level before
+       * converges in one or two steps, so it factors once, at its start (full_psetup). */
+      KINSetMaxSetupCalls(kmem, 10) != KIN_SUCCESS ||
+      /* Tight Krylov solves are cheap (a few iterations) and keep Newton's quadratic
+       * convergence. */
       KINSetEtaForm(kmem, KIN_ETACONSTANT) != KIN_SUCCESS ||
       KINSetEtaConstValue(kmem, 1e-8) != KIN_SUCCESS || KINSetNumMaxIters(kmem, 100) != KIN_SUCCESS) {
     snprintf(fd->msg, fd->msglen, "KINSOL could not be set up");
@@ -320,7 +344,11 @@ static int solve_kinsol(ic_level *L, const ic_scaling *sc, double *rho_io,
                         ic_nonlinear_stats *stats, char *msg, size_t msglen) {
   full_data fd = {.L = L, .sc = *sc, .msg = msg, .msglen = msglen};
   SUNContext ctx = NULL;
-  if (SUNContext_Create(IC_SUN_COMM_NULL, &ctx) != 0) return IC_ENOMEM;
+  if (!(fd.pcol = malloc(L->m * sizeof(double)))) return IC_ENOMEM;
+  if (SUNContext_Create(IC_SUN_COMM_NULL, &ctx) != 0) {
+    free(fd.pcol);
+    return IC_ENOMEM;
+  }
   /* Initial pressure: the linear solve at the start width. */
   double rho = *rho_io;
   int st = start_linear(L, sc, rho);
@@ -374,6 +402,7 @@ static int solve_kinsol(ic_level *L, const ic_scaling *sc, double *rho_io,
   }
   if (st == IC_OK) *rho_io = rho;
   SUNContext_Free(&ctx);
+  free(fd.pcol);
   return st;
 }
 

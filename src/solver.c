@@ -69,10 +69,12 @@ int ic_level_follow_rho(ic_level *L, double rho) {
   if (!st) st = lam_column(L, &drho, L->dcol);
   if (st) {
     L->rho_col = NAN;
+    L->have_lu = 0;
     return st;
   }
   L->d.punch = at;
   L->rho_col = rho;
+  L->have_lu = 0; /* M0 changed */
   return IC_OK;
 }
 
@@ -93,7 +95,7 @@ void ic_level_keep_solution(ic_level *L) {
   double *x = realloc(L->block, L->m * sizeof(double));
   if (x) L->block = L->x = x;
   L->work = L->b = L->M0 = L->K = L->A = NULL;
-  L->have_K = L->have_dK = 0;
+  L->have_K = L->have_dK = L->have_lu = 0;
 }
 
 int ic_level_kernel(ic_level *L, double alpha, int want_dK) {
@@ -102,6 +104,7 @@ int ic_level_kernel(ic_level *L, double alpha, int want_dK) {
     L->have_K = 0;
     return IC_ENOMEM;
   }
+  L->kernels++;
   int st = L->d.type->kernel_part(&L->d, alpha, L->K, want_dK ? L->dK : NULL);
   if (st) {
     L->have_K = 0;
@@ -113,12 +116,25 @@ int ic_level_kernel(ic_level *L, double alpha, int want_dK) {
   return IC_OK;
 }
 
-int ic_level_solve_linear(ic_level *L, double coef, double alpha) {
+int ic_level_factor(ic_level *L, double coef, double alpha) {
+  if (L->have_lu && L->lu_coef == coef && L->lu_alpha == alpha) return IC_OK;
   size_t m = L->m;
   int st = ic_level_kernel(L, alpha, 0);
   if (st) return st;
+  L->have_lu = 0;
   for (size_t k = 0; k < m * m; k++) L->A[k] = L->M0[k] + coef * L->K[k];
+  L->factors++;
   st = ic_lu_factor(L->lu, L->A, &L->rcond);
+  if (st) return st;
+  L->have_lu = 1;
+  L->lu_coef = coef;
+  L->lu_alpha = alpha;
+  return IC_OK;
+}
+
+int ic_level_solve_linear(ic_level *L, double coef, double alpha) {
+  size_t m = L->m;
+  int st = ic_level_factor(L, coef, alpha);
   if (st) return st;
   st = ic_lu_solve(L->lu, L->b, L->x);
   if (st) return st;

@@ -21,7 +21,11 @@ typedef struct {
   ic_lu *lu;
   double alpha_K; /* alpha0 at which K (and dK if have_dK) were assembled */
   int have_K, have_dK;
+  /* lu holds the factors of A = M0 + lu_coef K(lu_alpha) (M0's lam column as it is now) */
+  int have_lu;
+  double lu_coef, lu_alpha;
   double rcond;   /* of the last factorisation */
+  unsigned long kernels, factors; /* assemblies of K (with or without dK) and LU factorisations */
   /* A punch that is not scale-free (punch.h): M0's lam column holds f at rho_col, and dcol
    * its derivative in rho there (NULL for scale-free punches: the column is fixed). */
   double *dcol, *scratch, rho_col;
@@ -42,7 +46,10 @@ void ic_level_keep_solution(ic_level *L);
 int ic_level_follow_rho(ic_level *L, double rho);
 /* Assemble K(alpha) (and dK) unless cached. */
 int ic_level_kernel(ic_level *L, double alpha, int want_dK);
-/* A = M0 + coef K(alpha); factor; solve A x = b.  x[m-1] = lam. */
+/* A = M0 + coef K(alpha) into L->A and factor it, unless lu holds that A already (the full
+ * problem's linear start and its first preconditioner setup are at the same point). */
+int ic_level_factor(ic_level *L, double coef, double alpha);
+/* ic_level_factor, then solve A x = b.  x[m-1] = lam. */
 int ic_level_solve_linear(ic_level *L, double coef, double alpha);
 double ic_level_pressure(const ic_level *L, double s);
 /* p*(s[i]), i < count: the sampling loops of the checks and the maximum search. */

@@ -1,5 +1,5 @@
 /* tests/test_full.c — the full problem: KINSOL against Brent, convergence in n,
- * the shape of a0/a_H over the load range. */
+ * the shape of a0/a_H over the load range, and what one level's Newton solve costs. */
 #include "config.h"
 
 #include <math.h>
@@ -7,6 +7,8 @@
 #include <stdlib.h>
 
 #include "impcontact.h"
+#include "discretisation.h"
+#include "solver.h"
 #include "tap.h"
 
 static int run(const char **sets, size_t nsets, ic_result **r) {
@@ -26,7 +28,47 @@ static double get(const ic_result *r, const char *name) {
   return v;
 }
 
+/* One level of the full problem (the default scene's layer: alpha0 = Ahat/rho, beta0 = Bhat rho)
+ * from the start rho; its answer, Newton iterations, kernel assemblies and factorisations. */
+static int level_full(size_t n, int bracket, double *rho, long *nni, unsigned long *kernels,
+                      unsigned long *factors) {
+  const ic_scaling sc = {0.41125, 1.64093, 1.0};
+  ic_level L;
+  ic_nonlinear_stats stats = {0};
+  char msg[256] = "";
+  if (ic_level_init(&L, &ic_disc_enriched, n, ic_punch_cylinder())) return -1;
+  int st = ic_level_solve_full(&L, &sc, bracket, rho, &stats, msg, sizeof msg);
+  *nni = stats.nni, *kernels = L.kernels, *factors = L.factors;
+  ic_level_free(&L);
+  return st;
+}
+
+/* The cost of a level: a level that starts from the answer of the level before (as the ladder's
+ * levels do) assembles the kernel twice (at the start, where the linear solve and the first J v
+ * need it, and where Newton's one step lands) and factors once (the linear solve's factors of
+ * A are the preconditioner's); the first level, from the Hertz width, factors once in its first
+ * ten Newton iterations (the preconditioner is renewed every 10).  And the answers are Brent's. */
+static void level_cost(void) {
+  double r1 = 1.0, r2, rb = 1.0;
+  long nni1, nni2, nb;
+  unsigned long k1, f1, k2, f2, kb, fb;
+  int s1 = level_full(19, 0, &r1, &nni1, &k1, &f1);
+  r2 = r1;
+  int s2 = level_full(23, 0, &r2, &nni2, &k2, &f2);
+  int sb = level_full(23, 1, &rb, &nb, &kb, &fb);
+  printf("# n = 19 from rho = 1: rho %.15f, %ld Newton, %lu assemblies, %lu factorisations\n", r1, nni1, k1, f1);
+  printf("# n = 23 from n = 19's: rho %.15f, %ld Newton, %lu assemblies, %lu factorisations\n", r2, nni2, k2, f2);
+  tap_ok(s1 == IC_OK && s2 == IC_OK && sb == IC_OK, "one level of the full problem solves (%d, %d, %d)", s1, s2, sb);
+  tap_ok(f1 == 1 && nni1 <= 10 && k1 == (unsigned long)nni1 + 1,
+         "the first level factors once in %ld Newton iterations and assembles once per residual (%lu, %lu)",
+         nni1, f1, k1);
+  tap_ok(f2 == 1 && k2 <= 2, "a level started from the level before factors once and assembles twice (%lu, %lu)",
+         f2, k2);
+  tap_rel(r2, rb, 1e-12, "that level's a0/a_H equals Brent's to 1e-12");
+}
+
 int main(void) {
+  level_cost();
   ic_result *rk, *rb;
   const char *k[] = {"solver.tol", "1e-10"};
   const char *b[] = {"solver.tol", "1e-10", "solver.nonlinear", "bracket"};
