@@ -157,28 +157,42 @@ static double stress_matrix(double tol, int reps, double beta_max, int *failed, 
 /* Full problem against one simplified solve at the same n (default scene): issue 16's
  * target is a ratio of at most 2. */
 static void full_table(int reps) {
-  char text[512];
+  char text[512], stext[512];
   const char *full = "[material]\nE=210e9\nnu=0.3\n[punch]\nR=0.01\n[load]\nP=1e5\n[surface]\nprofile=sine\n"
                      "amplitude=1e-6\nperiod=1e-5\nH=1e-4\n[solver]\nn=%d\n";
   const char *simp = "[material]\nE=210e9\nnu=0.3\n[punch]\nR=0.01\n[load]\na0=%.17g\n[surface]\nprofile=sine\n"
                      "amplitude=1e-6\nperiod=1e-5\nH=1e-4\n[solver]\nn=%d\n";
-  printf("# full problem (default scene) against one simplified solve at the same n, medians of %d;\n"
-         "# page faults per solve (getrusage) of each\n", reps);
+  printf("# full problem (default scene) against one simplified solve at the same n, medians of %d\n"
+         "# (the two alternate, after one warm-up solve of each); page faults per solve (getrusage) of each\n",
+         reps);
   printf("# (n <= 47: the enriched scheme, beyond: spectral)\n");
   static const int fulln[] = {23, 31, 47, 64, 128, 256};
   for (size_t q = 0; q < sizeof fulln / sizeof *fulln; q++) {
     int n = fulln[q];
-    double lam, nn, a0 = 9.0303e-05;
+    double lam, nn, a0 = 9.0303e-05, tf[64], ts[64];
+    long ff = 0, fs = 0;
     int st;
     snprintf(text, sizeof text, full, n);
-    long f0 = minor_faults();
-    double tf = median_time(text, reps, &lam, &nn, &st);
-    long f1 = minor_faults();
-    snprintf(text, sizeof text, simp, a0, n);
-    double tsimp = median_time(text, reps, &lam, &nn, &st);
-    long f2 = minor_faults();
+    snprintf(stext, sizeof stext, simp, a0, n);
+    /* Warm-up first: the table's first row would otherwise time the process's first full
+     * solves (fresh pages) against warm simplified ones.  Then the two alternate, so that
+     * both meet the same state of the heap (glibc moves its mmap threshold as large blocks
+     * are freed, which changed the simplified solve's page faults and time at n = 128 by a
+     * third, depending on what ran before). */
+    median_time(text, 1, &lam, &nn, &st);
+    median_time(stext, 1, &lam, &nn, &st);
+    for (int i = 0; i < reps; i++) {
+      long f0 = minor_faults();
+      tf[i] = median_time(text, 1, &lam, &nn, &st);
+      long f1 = minor_faults();
+      ts[i] = median_time(stext, 1, &lam, &nn, &st);
+      ff += f1 - f0, fs += minor_faults() - f1;
+    }
+    qsort(tf, (size_t)reps, sizeof *tf, cmp);
+    qsort(ts, (size_t)reps, sizeof *ts, cmp);
     printf("n = %4d  full %8.2f ms  simplified %8.2f ms  ratio %.2f  page faults per solve %.1f, %.1f\n", n,
-           1e3 * tf, 1e3 * tsimp, tf / tsimp, (double)(f1 - f0) / reps, (double)(f2 - f1) / reps);
+           1e3 * tf[reps / 2], 1e3 * ts[reps / 2], tf[reps / 2] / ts[reps / 2], (double)ff / reps,
+           (double)fs / reps);
   }
 }
 
