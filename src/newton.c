@@ -84,9 +84,14 @@ static int full_residual(N_Vector uu, N_Vector ff, void *data) {
   size_t m = L->m;
   double *u = N_VGetArrayPointer(uu), *f = N_VGetArrayPointer(ff), *x = L->work;
   double rho = u[m - 1];
-  /* with dK: KINSOL asks for J v at (almost) every point whose residual it
-   * accepts, and assembling K and dK together costs far less than twice */
-  int st = assemble_at(fd, rho, 1);
+  /* With dK: KINSOL asks for J v at every point whose residual it accepts, unless that
+   * point is its last, and assembling K and dK together costs far less than twice.  A point
+   * within 1e-7 of the last assembly (Newton's last step, where the residual meets the
+   * tolerance: the step after it would be some 1e-14) gets K alone; should KINSOL go on
+   * from it, J v assembles K and dK there (ic_level_kernel). */
+  double alpha = alpha_of(&fd->sc, rho);
+  int last = L->have_K && fabs(alpha - L->alpha_K) <= 1e-7 * alpha;
+  int st = assemble_at(fd, rho, !last);
   if (st) return st;
   double coef = coef_of(&fd->sc, rho);
   expand(L, u, x);
