@@ -165,7 +165,7 @@ static void full_table(int reps) {
   printf("# full problem (default scene) against one simplified solve at the same n, medians of %d\n"
          "# (the two alternate, after one warm-up solve of each); page faults per solve (getrusage) of each\n",
          reps);
-  printf("# (n <= 47: the enriched scheme, beyond: spectral)\n");
+  printf("# (a fixed n under auto: the enriched scheme for n <= 47, the mapped one beyond)\n");
   static const int fulln[] = {23, 31, 47, 64, 128, 256};
   for (size_t q = 0; q < sizeof fulln / sizeof *fulln; q++) {
     int n = fulln[q];
@@ -193,6 +193,32 @@ static void full_table(int reps) {
     printf("n = %4d  full %8.2f ms  simplified %8.2f ms  ratio %.2f  page faults per solve %.1f, %.1f\n", n,
            1e3 * tf[reps / 2], 1e3 * ts[reps / 2], tf[reps / 2] / ts[reps / 2], (double)ff / reps,
            (double)fs / reps);
+  }
+  /* The default scene as a user runs it (auto, tol 1e-8), against the simplified problem at
+   * the a0 it finds, also to tolerance, alternating as above. */
+  {
+    const char *fd = "[material]\nE=210e9\nnu=0.3\n[punch]\nR=0.01\n[load]\nP=1e5\n[surface]\nprofile=sine\n"
+                     "amplitude=1e-6\nperiod=1e-5\nH=1e-4\n";
+    const char *sd = "[material]\nE=210e9\nnu=0.3\n[punch]\nR=0.01\n[load]\na0=%.17g\n[surface]\nprofile=sine\n"
+                     "amplitude=1e-6\nperiod=1e-5\nH=1e-4\n";
+    ic_scene *sc;
+    ic_result *r = NULL;
+    double a0 = NAN, lam, nf = NAN, ns = NAN, tf[64], ts[64];
+    int st;
+    ic_scene_new(&sc);
+    if (ic_scene_read_string(sc, fd, "<bench>") == IC_OK && ic_solve(sc, &r) == IC_OK) ic_result_get(r, "a0", &a0);
+    ic_result_free(r);
+    ic_scene_free(sc);
+    snprintf(stext, sizeof stext, sd, a0);
+    median_time(stext, 1, &lam, &ns, &st);
+    for (int i = 0; i < reps; i++) {
+      tf[i] = median_time(fd, 1, &lam, &nf, &st);
+      ts[i] = median_time(stext, 1, &lam, &ns, &st);
+    }
+    qsort(tf, (size_t)reps, sizeof *tf, cmp);
+    qsort(ts, (size_t)reps, sizeof *ts, cmp);
+    printf("default tol (auto, %s): full %.3f ms (n = %.0f)  simplified %.3f ms (n = %.0f)  ratio %.2f\n",
+           last_method, 1e3 * tf[reps / 2], nf, 1e3 * ts[reps / 2], ns, tf[reps / 2] / ts[reps / 2]);
   }
 }
 

@@ -14,7 +14,7 @@ set xrange [1e-5:1e1]
 set grid
 plot in using (strcol(1) eq "enriched" ? column("time_s") : NaN):"error" with linespoints pt 9 lw 2 lc 3 title "enriched (default): error", \
      in using (strcol(1) eq "enriched" ? column("time_s") : NaN):"estimate" with lines dt 2 lw 1 lc 3 title "enriched: estimate", \
-     in using (strcol(1) eq "mapped" ? column("time_s") : NaN):"error" with linespoints pt 13 lw 2 lc 4 title "mapped (stiff scenes): error", \
+     in using (strcol(1) eq "mapped" ? column("time_s") : NaN):"error" with linespoints pt 13 lw 2 lc 4 title "mapped (tol 1e-9 and below, stiff scenes): error", \
      in using (strcol(1) eq "mapped" ? column("time_s") : NaN):"estimate" with lines dt 2 lw 1 lc 4 title "mapped: estimate", \
      in using (strcol(1) eq "spectral" ? column("time_s") : NaN):"error" with linespoints pt 7 lw 2 lc 1 title "spectral (last fallback): error", \
      in using (strcol(1) eq "spectral" ? column("time_s") : NaN):"estimate" with lines dt 2 lw 1 lc 1 title "spectral: estimate", \

@@ -738,13 +738,19 @@ static int mapped_applicable(const ic_disc_regime *g, char *why, size_t len) {
 }
 
 /* Warm medians over the 24-scene grid as for the enriched scheme (disc_spectral.c), ms,
- * two runs side by side with it: from tol 1e-7 down the mapped scheme is the faster one
- * there (its ladder stops at K = 16-20 from 1e-6 to 1e-10, where the enriched scheme's n
- * climbs from 15 to 31), and at tol 1e-8 its estimate is 1e-13 where the enriched one's
- * is 1e-9. */
-static const double mapped_cost_rows[][2] = {{1e-6, 0.128}, {1e-7, 0.128}, {1e-8, 0.127}, {1e-9, 0.127},
-                                             {1e-10, 0.129}, {1e-12, 0.195}, {1e-14, 1.0}, {0, 0}};
-static double mapped_cost(const ic_disc_regime *g) { return ic_disc_cost_from(mapped_cost_rows, g->tol); }
+ * two runs side by side with it: 0.128, 0.128, 0.127 at tol 1e-6, 1e-7, 1e-8 against the
+ * enriched scheme's 0.116, 0.130, 0.143, and 0.127, 0.129 at 1e-9, 1e-10 against 0.248,
+ * 0.305 (its ladder stops at K = 16-20 throughout, where the enriched n climbs from 15
+ * to 31).  Above tol 1e-9 it is not offered before the enriched scheme all the same: its
+ * first pair (K = 12, 16) is then already at rounding on moderate scenes, and its estimate
+ * up to 1e5 times the true error ((0.05, 5) at tol 1e-8: 8.4e-10 against 9e-15), beyond
+ * the 100 times the test suite holds the schemes to (tests/test_schemes.c), where the
+ * enriched scheme's is 3.6-35 times; there its cost is not measured (INFINITY: after the
+ * enriched scheme, before the spectral one, the table's order). */
+static const double mapped_cost_rows[][2] = {{1e-9, 0.127}, {1e-10, 0.129}, {1e-12, 0.195}, {1e-14, 1.0}, {0, 0}};
+static double mapped_cost(const ic_disc_regime *g) {
+  return g->tol > mapped_cost_rows[0][0] ? INFINITY : ic_disc_cost_from(mapped_cost_rows, g->tol);
+}
 
 /* the convergence study's rows: its ladder up to where the stiff cells converge */
 static const size_t mapped_study[] = {8, 12, 16, 20, 24, 28, 32, 40, 48, 64, 80, 0};

@@ -31,8 +31,8 @@ convergence)
       END {
         print "| scheme | relative error of `lam` (at n) |"
         print "|---|---|"
-        print "| `enriched` | " err["enriched"] " |"
-        print "| `mapped` (default) | " err["mapped"] " |"
+        print "| `enriched` (default) | " err["enriched"] " |"
+        print "| `mapped` | " err["mapped"] " |"
         print "| `spectral` | " err["spectral"] " |"
         print "| `paper` | " err["paper"] " |"
       }' ;;
