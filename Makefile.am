@@ -202,6 +202,9 @@ mapped-tables: tests/test_mapped_tables$(EXEEXT)
 .PHONY: mapped-tables
 
 bench: bench/bench$(EXEEXT) bench/batch$(EXEEXT) src/impcontact$(EXEEXT)
+	@for i in 1 2 3 4 5 6 7 8 9 10 11; do ./bench/bench$(EXEEXT) --first; done | \
+	  sed -n 's/^# first solve in this process ([^)]*): \([0-9.]*\) ms, \([0-9]*\) page faults.*/\1 \2/p' | sort -n | \
+	  $(AWK) '{ t[NR] = $$1; f[NR] = $$2 } END { m = int((NR + 1) / 2); printf "# first solve in a fresh process, %d processes: median %s ms (min %s, max %s), %s page faults\n", NR, t[m], t[1], t[NR], f[m] }'
 	./bench/bench$(EXEEXT)
 	IMPCONTACT=./src/impcontact$(EXEEXT) $(SHELL) $(srcdir)/bench/fig2-sweep.sh $(srcdir)/examples/fig2.scene
 	./bench/batch$(EXEEXT) ./src/impcontact$(EXEEXT) $(srcdir)/examples/batch-study.sh $(BATCH_LINES)

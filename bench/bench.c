@@ -6,6 +6,7 @@
  * repeated in-process runs.
  *
  *   bench/bench [repeats]        (make bench)
+ *   bench/bench --first          the first solve only (make bench runs it in 11 fresh processes)
  *   bench/bench --full [repeats] (only the full problem against the simplified solve)
  */
 #define _POSIX_C_SOURCE 200809L
@@ -224,7 +225,8 @@ static void full_table(int reps) {
 
 int main(int argc, char **argv) {
   int only_full = argc > 1 && !strcmp(argv[1], "--full");
-  if (only_full) argc--, argv++;
+  int only_first = argc > 1 && !strcmp(argv[1], "--first"); /* make bench: in fresh processes */
+  if (only_full || only_first) argc--, argv++;
   int reps = argc > 1 ? atoi(argv[1]) : 5;
   if (reps < 1 || reps > 64) reps = 5;
   if (only_full) {
@@ -245,6 +247,7 @@ int main(int argc, char **argv) {
     printf("# first solve in this process (alpha0 = 0.5, beta0 = 2, tol 1e-10, %s, n = %g): %.3f ms, "
            "%ld page faults; the second: %.3f ms, %ld page faults\n", last_method, n, 1e3 * t, f1 - f0,
            1e3 * t2, f2 - f1);
+    if (only_first) return 0;
   }
   {
     int failed = 0, dishonest = 0;
