@@ -674,7 +674,7 @@ static double geometric_diff(double qc, double qb, double qa, size_t na, size_t 
  * least as fast as order P_FAST from one level to the next (geometrically, by 10-100 per
  * step of 4, until rounding), crossings aside, which the rules above catch; so the error
  * of q_c is at most about max(d2, fastest d1) / ((nc/nb)^P_FAST - 1), which the estimate
- * takes times est_factor.  Over the 24-scene grid at tol 1e-10 that stops 12 of the 24
+ * takes times est_factor.  Over the 24-scene grid at tol 1e-10 that stops 15 of the 24
  * ladders at K = 16 instead of 20, and on those 488 cells (tol 1e-6..1e-10) it never fell
  * below the true error.  Outside it (beta0 > 100: the edge layer; alpha0 < 0.01: the
  * kernel's shelf) the simulation found plateaus where two levels agree to 1e-8 with both

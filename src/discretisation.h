@@ -83,6 +83,10 @@ typedef struct ic_disc_type {
   int (*estimate)(ic_ladder *ld, size_t n, size_t nc, size_t ncc, struct ic_level_values *reported);
   double order;       /* order of convergence in n that the error estimate may rely on */
   double est_factor;  /* safety factor of a difference estimate (ic_estimate_pair) */
+  /* ic_estimate_pair, where the pair (from n_trust on) converges at least at `order`: the
+   * estimate is of the finer level, the difference divided by the tail (n/n_c)^tail_order - 1
+   * that convergence of that order leaves after it (not below 1); 0: of the partner's error */
+  double tail_order;
   /* NULL or: the relative rounding level of lam at n and beta0, below which no pair
    * estimate falls (ic_estimate_pair; NULL: the enriched scheme's 1e-14 n^2 (1 + beta0/2)) */
   double (*rounding)(size_t n, double beta0);

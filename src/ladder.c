@@ -82,7 +82,7 @@ static double rel_diff(double a, double b, size_t m) {
  * steps (tests/test_stress.c, tests/test_schemes.c). */
 #define P_FAST 12.0 /* well above the enriched scheme's fastest observed rate, about n^-9 */
 static double diff_estimate(double qc, double qb, double qa, size_t na, size_t nb, size_t nc,
-                            double p, double f, size_t m) {
+                            double p, double f, double tail_p, size_t m) {
   double d2 = rel_diff(qc, qb, m);
   if (!na) return f * d2;
   double d1 = rel_diff(qb, qa, m), a = (double)na, b = (double)nb, c = (double)nc;
@@ -93,8 +93,11 @@ static double diff_estimate(double qc, double qb, double qa, size_t na, size_t n
    * plateau of the error (alpha0 = 0.3, beta0 = 10: errors 9.6e-9 at n = 15 and 1.3e-8
    * at n = 19, a pair difference of 3.1e-9).  Not less than that order's d2, then. */
   double fastest = (pow(b, -P_FAST) - pow(c, -P_FAST)) / (pow(a, -P_FAST) - pow(b, -P_FAST));
-  if (ratio < fastest) return f * fastest * d1;
-  if (ratio <= predicted) return f * d2;
+  /* converging at order p or faster: the finer level's error is the tail that order
+   * tail_p <= p leaves after it, where the scheme's table asks for it */
+  double tail = tail_p > 0 ? fmax(1.0, pow(c / b, tail_p) - 1.0) : 1.0;
+  if (ratio < fastest) return f * fastest * d1 / tail;
+  if (ratio <= predicted) return f * d2 / tail;
   if (ratio >= log(c / b) / log(b / a)) return f * (d1 + d2); /* the p -> 0 limit */
   double lo = 0.0, hi = p; /* the ratio falls as the order rises: bisect */
   for (int it = 0; it < 60; it++) {
@@ -203,9 +206,9 @@ static int rough_estimate(ic_ladder *ld, size_t n, size_t nc, size_t ncc, const 
    * 93: -3.4e-5, +2.0e-6, +1.0e-5 against n = 4096) */
   double q = fmin(ld->t->order, 2.0), f = 3.0;
   size_t m = r->level.m;
-  r->est_lam = diff_estimate(c->lam, b->lam, a->lam, ncc, nc, n, q, f, m);
-  r->est_a0 = diff_estimate(c->rho, b->rho, a->rho, ncc, nc, n, q, f, m);
-  r->est_pmax = diff_estimate(c->pmax / c->rho, b->pmax / b->rho, a->pmax / a->rho, ncc, nc, n, q, f, m);
+  r->est_lam = diff_estimate(c->lam, b->lam, a->lam, ncc, nc, n, q, f, 0.0, m);
+  r->est_a0 = diff_estimate(c->rho, b->rho, a->rho, ncc, nc, n, q, f, 0.0, m);
+  r->est_pmax = diff_estimate(c->pmax / c->rho, b->pmax / b->rho, a->pmax / a->rho, ncc, nc, n, q, f, 0.0, m);
   /* The ladder's level before the triple as a guard: the flat punch's error changes sign
    * with where |s| = b/a0 falls between the nodes, so a triple of close n can agree by
    * accident (plane boundary, b/R = 0.02, n = 2048: a0 off by 1.9e-8 against the closed
@@ -301,9 +304,10 @@ static int pair_estimate(ic_ladder *ld, size_t n, size_t nc, const ic_level_valu
   double f = t->est_factor, q = t->order;
   size_t na = prev ? prev->n : 0;
   ic_level_values pv = prev ? prev->v : *b;
-  r->est_lam = diff_estimate(c->lam, b->lam, pv.lam, na, nc, n, q, f, m);
-  r->est_a0 = diff_estimate(c->rho, b->rho, pv.rho, na, nc, n, q, f, m);
-  r->est_pmax = diff_estimate(c->pmax / c->rho, b->pmax / b->rho, pv.pmax / pv.rho, na, nc, n, q, f, m);
+  double tp = na && n >= t->n_trust ? t->tail_order : 0.0;
+  r->est_lam = diff_estimate(c->lam, b->lam, pv.lam, na, nc, n, q, f, tp, m);
+  r->est_a0 = diff_estimate(c->rho, b->rho, pv.rho, na, nc, n, q, f, tp, m);
+  r->est_pmax = diff_estimate(c->pmax / c->rho, b->pmax / b->rho, pv.pmax / pv.rho, na, nc, n, q, f, tp, m);
   /* The edge functions are nearly dependent on the polynomial modes, more
    * so as n grows: rounding moves lam by up to ~1e-14 n^2 (measured over the
    * accuracy grid at n <= 47: 1.6e-11 at n = 43), which no difference of
