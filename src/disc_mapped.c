@@ -745,7 +745,7 @@ static int mapped_applicable(const ic_disc_regime *g, char *why, size_t len) {
  * first pair (K = 12, 16) is then already at rounding on moderate scenes, and its estimate
  * up to 1e5 times the true error ((0.05, 5) at tol 1e-8: 8.4e-10 against 9e-15), beyond
  * the 100 times the test suite holds the schemes to (tests/test_schemes.c), where the
- * enriched scheme's is 3.6-35 times; there its cost is not measured (INFINITY: after the
+ * enriched scheme's is 4.6-12 times; there its cost is not measured (INFINITY: after the
  * enriched scheme, before the spectral one, the table's order). */
 static const double mapped_cost_rows[][2] = {{1e-9, 0.127}, {1e-10, 0.129}, {1e-12, 0.195}, {1e-14, 1.0}, {0, 0}};
 static double mapped_cost(const ic_disc_regime *g) {
