@@ -70,6 +70,7 @@
 #include <sunlinsol/sunlinsol_spgmr.h>
 
 #include "impcontact.h"
+#include "mapped_tables.h"
 #include "punch.h"
 #include "result.h"
 #include "solver.h"
@@ -88,14 +89,57 @@ static int gen_init(ic_disc *d) {
 }
 static void gen_release(ic_disc *d) { (void)d; }
 
+/* The mapped angle (disc_mapped.c's map, its parameter): th = g(t) = t - (a/2) sin 2t maps
+ * [0, pi] onto itself, odd, with g(pi - t) = pi - g(t) and g'(0) = g'(pi) = 1 - a. */
+#define ASYM_MAP_A 0.995
+static double map_g(double t) { return t - 0.5 * ASYM_MAP_A * sin(2.0 * t); }
+static double map_dg(double t) { return 1.0 - ASYM_MAP_A * cos(2.0 * t); }
+
+/* t in [0, pi] with g(t) = th.  On [0, pi/2] the cubic Hermite interpolant of the inverse
+ * from the mapped scheme's table of g and g' (mapped_tables.c, made for the same a), then
+ * Newton; g is convex there (g'' = 2a sin 2t >= 0), so Newton from anywhere above the root
+ * falls monotonically onto it: the fallback start pi/2 where the table is not this map's.
+ * [pi/2, pi] by the symmetry g(pi - t) = pi - g(t). */
+static double map_inverse(double th) {
+  if (th > 0.5 * M_PI) return M_PI - map_inverse(M_PI - th);
+  if (!(th > 0)) return 0.0;
+  double t = 0.5 * M_PI;
+  int steps = 2;
+  if (ic_mapped_table_a == ASYM_MAP_A) {
+    const double *tt = ic_mapped_inv_th, *dg = ic_mapped_inv_dg;
+    size_t lo = 0, hi = IC_MAPPED_INV_CELLS;
+    while (hi - lo > 1) {
+      size_t mid = (lo + hi) / 2;
+      if (tt[mid] <= th) lo = mid;
+      else hi = mid;
+    }
+    double h = tt[hi] - tt[lo], u = (th - tt[lo]) / h, cell = 0.5 * M_PI / IC_MAPPED_INV_CELLS;
+    double m0 = h / dg[lo], m1 = h / dg[hi], u2 = u * u, u3 = u2 * u;
+    t = cell * (double)lo * (2 * u3 - 3 * u2 + 1) + m0 * (u3 - 2 * u2 + u) + cell * (double)hi * (-2 * u3 + 3 * u2) +
+        m1 * (u3 - u2);
+  } else
+    steps = 60;
+  for (int k = 0; k < steps; k++) t -= (map_g(t) - th) / map_dg(t);
+  return fmin(fmax(t, 0.0), 0.5 * M_PI);
+}
+
+/* acos(s), well conditioned near +-1 */
+static double angle_of(double s) {
+  if (s > 0.5) return 2.0 * asin(sqrt(0.5 * (1.0 - s)));
+  if (s < -0.5) return M_PI - 2.0 * asin(sqrt(0.5 * (1.0 + s)));
+  return acos(s);
+}
+
+/* p*(cos g(t)) = sum c_j sin((j+1) t) = sin t sum c_j U_j(cos t) (Clenshaw). */
 static double gen_pressure(const ic_disc *d, const double *x, double s) {
   if (!(fabs(s) < 1.0)) return 0.0;
-  double b1 = 0.0, b2 = 0.0; /* Clenshaw for sum c_j U_j(s) */
+  double t = map_inverse(angle_of(s)), ct = cos(t);
+  double b1 = 0.0, b2 = 0.0;
   for (size_t k = d->n; k-- > 0;) {
-    double b0 = x[k] + 2.0 * s * b1 - b2;
+    double b0 = x[k] + 2.0 * ct * b1 - b2;
     b2 = b1, b1 = b0;
   }
-  return sqrt((1.0 - s) * (1.0 + s)) * b1;
+  return sin(t) * b1;
 }
 
 /* The Winkler basis: p* = (1-s^2) sum c_j U_j(s). */
@@ -143,15 +187,15 @@ typedef struct {
   const ic_plan *p;
   size_t N, nu; /* coefficients; unknowns (= equations) */
   int moment, winkler, kernel;
-  /* the basis: wb = 0, sqrt(1-s^2) U_j (c_0 = 2/pi fixed by (24)); wb = 1 (Winkler),
-   * (1-s^2) U_j, with (24) as an equation.  Unknowns: the free coefficients c_{j0} ..
-   * c_{N-1} at 0 .. nc-1, then rho, xi[, tilt]; rows: collocation 0..N, [(24) at N+1,]
-   * [the moment]. */
+  /* the basis: wb = 0, the mapped angle's sin((j+1) t) (p* = sum c_j sin((j+1) t) at
+   * s = cos g(t)); wb = 1 (Winkler), (1-s^2) U_j.  (24) an equation in both.  Unknowns: the
+   * coefficients c_0 .. c_{N-1} at 0 .. nc-1 (nc = N), then rho, xi[, tilt]; rows:
+   * collocation 0..N, (24) at N+1, [the moment at N+2]. */
   int wb;
   /* simp: the simplified problem (load.a0: a = a_H fixed); the unknown at irho is then
    * q = P_ref/P (P_ref the centred plane-boundary load of a0), lam's meaning there */
   int simp;
-  size_t j0, nc, irho, ixi, itilt, inorm, imom;
+  size_t nc, irho, ixi, itilt, inorm, imom;
   double *m0, *m1; /* int p_j, int s p_j */
   double Q;     /* mu a_H/((1-nu) P): the right-hand side per unit slope and rho */
   double aH, tilt_given, MP; /* M/(P a_H) */
@@ -177,16 +221,112 @@ static void sys_free(asys *A) {
   memset(A, 0, sizeof *A);
 }
 
+/* cot(x/2) from cos x and sin x, by whichever half-angle form is well conditioned. */
+static double cot_half(double c, double s) { return c >= 0 ? (1.0 + c) / s : s / (1.0 - c); }
+
+/* The mapped basis' constant blocks at the collocation angles t_i (i = 0..N, in t):
+ *
+ *   T[i + j (N+1)] = cos((j+1) t_i) + C_j(t_i),   the Cauchy image of sin((j+1) t),
+ *   m0[j] = int p_j de = int_0^pi sin((j+1) tau) sin g g' dtau,   m1[j] = int e p_j de.
+ *
+ * With e = cos g(tau), s = cos g(t) and Q(tau) = p*(cos g(tau)) continued as an odd
+ * 2 pi-periodic function (g is odd, g(tau + 2 pi) = g(tau) + 2 pi), sin ph/(cos th - cos ph) =
+ * (cot((ph - th)/2) + cot((ph + th)/2))/2 gives
+ *
+ *   (1/pi) PV int p*(e)/(s - e) de = -(1/2pi) PV int_{-pi}^{pi} Q(tau) cot((g(t) - g(tau))/2) g'(tau) dtau;
+ *
+ * without the map (g(t) = t) that is the conjugate function, cos((j+1) t) for sin((j+1) tau).
+ * The difference is the correction
+ *
+ *   C_j(t) = -(1/2pi) int_{-pi}^{pi} D(t, tau) sin((j+1) tau) dtau,
+ *   D(t, tau) = cot((g(t) - g(tau))/2) g'(tau) - cot((t - tau)/2),   D(t, t) = -g''/g',
+ *
+ * whose integrand is analytic and periodic, so the trapezoidal rule on tau_m = 2 pi m/M
+ * converges geometrically (the strip of analyticity is set by the complex zeros of g',
+ * Im tau = acosh(1/a)/2): M >= 40/acosh(1/a) + 4 (N+1), as in disc_mapped.c, and M = 2 (N+1) L
+ * with L odd keeps the grid half a step off every t_i.  sin((j+1) tau) is odd, so the sum runs
+ * over 0 < tau < pi with E(tau) = D(t, tau) - D(t, -tau); and sin((j+1)(pi - tau)) =
+ * (-1)^j sin((j+1) tau) folds it onto (0, pi/2]: E(tau) + E(pi - tau) for even j, the
+ * difference for odd j (no mode is assumed even: the contact is not symmetric).  The
+ * moments' integrands are even, periodic and entire: the same nodes integrate them (only
+ * even j have m0 != 0, only odd j m1 != 0). */
+static int mapped_cauchy(size_t N, const double *t, double *T, double *m0, double *m1) {
+  size_t R = N + 1, L = (size_t)ceil((40.0 / acosh(1.0 / ASYM_MAP_A) + 4.0 * (double)R) / (2.0 * (double)R));
+  if (L % 2 == 0) L++;
+  size_t M = 2 * R * L, half = M / 2;
+  double h = 2.0 * M_PI / (double)M;
+  double *buf = malloc((6 * R + N) * sizeof(double));
+  if (!buf) return IC_ENOMEM;
+  double *cth = buf, *sth = cth + R, *c1 = sth + R, *s1 = c1 + R, *Ep = s1 + R, *Em = Ep + R, *Sj = Em + R;
+  for (size_t i = 0; i < R; i++) {
+    double th = map_g(t[i]);
+    cth[i] = cos(th), sth[i] = sin(th), c1[i] = cos(t[i]), s1[i] = sin(t[i]);
+  }
+  memset(T, 0, R * N * sizeof(double));
+  memset(m0, 0, N * sizeof(double));
+  memset(m1, 0, N * sizeof(double));
+  for (size_t m = 1; 2 * m <= half; m++) {
+    double tau = h * (double)m, th = map_g(tau), dg = map_dg(tau);
+    double cgj = cos(th), sgj = sin(th), ctj = cos(tau), stj = sin(tau);
+    double w = 2 * m == half ? 0.5 : 1.0; /* tau = pi/2 is its own reflection */
+    for (size_t i = 0; i < R; i++) {
+      double cm = cth[i] * cgj + sth[i] * sgj, sm = sth[i] * cgj - cth[i] * sgj; /* g(t) - g(tau) */
+      double cp = cth[i] * cgj - sth[i] * sgj, sp = sth[i] * cgj + cth[i] * sgj; /* g(t) + g(tau) */
+      double um = c1[i] * ctj + s1[i] * stj, vm = s1[i] * ctj - c1[i] * stj;     /* t - tau */
+      double up = c1[i] * ctj - s1[i] * stj, vp = s1[i] * ctj + c1[i] * stj;     /* t + tau */
+      /* E(tau) = D(t, tau) - D(t, -tau) (g' even) */
+      double e_dir = (dg * cot_half(cm, sm) - cot_half(um, vm)) - (dg * cot_half(cp, sp) - cot_half(up, vp));
+      /* E(pi - tau): g(t) - g(pi - tau) = (g(t) + g(tau)) - pi, g(t) + g(pi - tau) = (g(t) - g(tau)) + pi
+       * (cos and sin change sign); likewise for t -+ (pi - tau) */
+      double e_ref = (dg * cot_half(-cp, -sp) - cot_half(-up, -vp)) - (dg * cot_half(-cm, -sm) - cot_half(-um, -vm));
+      Ep[i] = w * (e_dir + e_ref), Em[i] = w * (e_dir - e_ref);
+    }
+    double sc = stj, sprev = 0.0, c2 = 2.0 * ctj; /* sin((j+1) tau) by the recurrence */
+    for (size_t j = 0; j < N; j++) {
+      Sj[j] = sc;
+      double nx = c2 * sc - sprev;
+      sprev = sc, sc = nx;
+    }
+    double jac = w * sgj * dg;
+    for (size_t j = 0; j < N; j++) {
+      const double *E = j % 2 ? Em : Ep;
+      double *Tj = T + j * R, sk = Sj[j];
+      for (size_t i = 0; i < R; i++) Tj[i] += E[i] * sk;
+      if (j % 2) m1[j] += 2.0 * h * jac * cgj * sk;
+      else m0[j] += 2.0 * h * jac * sk;
+    }
+  }
+  for (size_t j = 0; j < N; j++)
+    for (size_t i = 0; i < R; i++) T[i + j * R] = cos((double)(j + 1) * t[i]) - h / (2.0 * M_PI) * T[i + j * R];
+  free(buf);
+  return IC_OK;
+}
+
+/* For tests/test_asymmetric.c: the mapped basis' Cauchy block of N modes at its N+1
+ * collocation angles t_i = (2i+1) pi/(2(N+1)) (T: (N+1) x N, column-major), m0 and m1 (N);
+ * s_i = cos g(t_i) in s (N+1). */
+int ic_asym_mapped_block(size_t N, double *T, double *m0, double *m1, double *s);
+int ic_asym_mapped_block(size_t N, double *T, double *m0, double *m1, double *s) {
+  double *t = malloc((N + 1) * sizeof(double));
+  if (!t) return IC_ENOMEM;
+  for (size_t i = 0; i <= N; i++) {
+    t[i] = M_PI * (2.0 * (double)i + 1.0) / (2.0 * (double)(N + 1));
+    s[i] = cos(map_g(t[i]));
+  }
+  int st = mapped_cauchy(N, t, T, m0, m1);
+  free(t);
+  return st;
+}
+
 static int sys_init(asys *A, const ic_plan *p, size_t N, char *msg, size_t msglen) {
   memset(A, 0, sizeof *A);
   A->p = p, A->N = N, A->msg = msg, A->msglen = msglen;
   A->moment = p->moment_given;
   A->winkler = p->model == IC_MODEL_WINKLER;
   A->wb = A->winkler;
-  A->j0 = A->wb ? 0 : 1;
-  A->nc = N - A->j0;
+  A->nc = N;
   A->irho = A->nc, A->ixi = A->nc + 1, A->itilt = A->nc + 2;
-  A->inorm = N + 1, A->imom = N + 1 + (size_t)A->wb;
+  A->inorm = N + 1, A->imom = N + 2;
   A->nu = A->nc + 2 + (size_t)A->moment;
   A->kernel = p->model == IC_MODEL_TWO_PARAMETER;
   A->aH = p->a_H;
@@ -218,11 +358,10 @@ static int sys_init(asys *A, const ic_plan *p, size_t N, char *msg, size_t msgle
     A->s[i] = cos(A->th[i]);
   }
   if (!A->wb) {
-    A->m0[0] = M_PI / 2.0;
-    if (N > 1) A->m1[1] = M_PI / 4.0;
-    for (size_t i = 0; i < R; i++)
-      for (size_t j = 0; j < N; j++) A->T[i + j * R] = cos((double)(j + 1) * A->th[i]);
-    return IC_OK;
+    for (size_t i = 0; i < R; i++) A->s[i] = cos(map_g(A->th[i])); /* th[i]: the mapped angle t_i */
+    int st = mapped_cauchy(N, A->th, A->T, A->m0, A->m1);
+    if (st) sys_free(A);
+    return st;
   }
   /* The Winkler basis p_j = (1-s^2) U_j(s) = sin(th) sin((j+1) th): p* vanishes linearly at
    * the edges, as the Winkler layer makes it (src/disc_winkler.c).  Its Cauchy image
@@ -262,26 +401,29 @@ static int sys_init(asys *A, const ic_plan *p, size_t N, char *msg, size_t msgle
   return IC_OK;
 }
 
-/* G_j(s_i) and dG_j/dalpha (two-parameter model), product integration in ph. */
+/* G_j(s_i) and dG_j/dalpha (two-parameter model), product integration in the mapped angle:
+ * G_j(s) = int_0^pi sin((j+1) tau) sin g(tau) g'(tau) sgn(s - e) e^{-|s - e|/alpha} dtau,
+ * e = cos g(tau), split at tau = t_i where the kernel jumps. */
 static void kernel_assemble(asys *A, double alpha) {
   size_t N = A->N, R = N + 1;
   memset(A->K, 0, R * N * sizeof(double));
   memset(A->dK, 0, R * N * sizeof(double));
-  double hmax = fmin(3.0 * M_PI / (double)R, 0.25), h0 = fmin(alpha / 4.0, hmax);
+  /* |de/dtau| = sin g g' <= 1 + a: the kernel's scale in tau is at least alpha/(1 + a) */
+  double hmax = fmin(3.0 * M_PI / (double)R, 0.25), h0 = fmin(alpha / (4.0 * (1.0 + ASYM_MAP_A)), hmax);
   for (size_t i = 0; i < R; i++) {
-    double th = A->th[i], s = A->s[i];
+    double ti = A->th[i], s = A->s[i];
     double *Ki = A->K + i, *dKi = A->dK + i;
-    for (int side = -1; side <= 1; side += 2) { /* side -1: ph < th, sgn = -1 */
-      double Lside = side > 0 ? M_PI - th : th, t = 0.0, h = h0;
+    for (int side = -1; side <= 1; side += 2) { /* side -1: tau < t_i, e > s, sgn = -1 */
+      double Lside = side > 0 ? M_PI - ti : ti, t = 0.0, h = h0;
       while (t < Lside) {
         double t1 = fmin(t + h, Lside);
-        if (fabs(s - cos(th + side * t)) > 40.0 * alpha) break;
+        if (fabs(s - cos(map_g(ti + side * t))) > 40.0 * alpha) break;
         for (size_t q = 0; q < ASYM_GL; q++) {
           double tq, wq;
           gsl_integration_glfixed_point(t, t1, q, &tq, &wq, A->gl);
-          double ph = th + side * tq, d = fabs(s - cos(ph)), e = exp(-d / alpha);
-          double f = side * wq * sin(ph) * e, fd = f * d / (alpha * alpha);
-          double c2 = 2.0 * cos(ph), sm1 = 0.0, s0 = sin(ph);
+          double tau = ti + side * tq, th = map_g(tau), d = fabs(s - cos(th)), e = exp(-d / alpha);
+          double f = side * wq * sin(th) * map_dg(tau) * e, fd = f * d / (alpha * alpha);
+          double c2 = 2.0 * cos(tau), sm1 = 0.0, s0 = sin(tau);
           for (size_t j = 0; j < N; j++) {
             Ki[j * R] += f * s0;
             dKi[j * R] += fd * s0;
@@ -299,9 +441,10 @@ static void kernel_assemble(asys *A, double alpha) {
 }
 
 static double tilt_of(const asys *A, const double *u) { return A->moment ? u[A->itilt] : A->tilt_given; }
-/* c_j from the unknowns */
+/* c_j from the unknowns (all free: (24) is an equation in either basis) */
 static double coef_j(const asys *A, const double *u, size_t j) {
-  return j < A->j0 ? 2.0 / M_PI : u[j - A->j0];
+  (void)A;
+  return u[j];
 }
 
 /* F(u) and, if J != NULL, the Jacobian (column-major nu x nu).  1: recoverable (KINSOL
@@ -334,7 +477,7 @@ static int sys_eval(asys *A, const double *u, double *F, double *J) {
       sum += cj * aij;
       if (J) {
         if (coef != 0.0) dsum += cj * (dcoef * kij + (A->kernel ? coef * dalpha * A->dK[i + j * R] : 0.0));
-        if (j >= A->j0) J[i + (j - A->j0) * nu] = aij;
+        J[i + j * nu] = aij;
       }
     }
     F[i] = sum - fac * gp;
@@ -345,11 +488,11 @@ static int sys_eval(asys *A, const double *u, double *F, double *J) {
       if (A->moment) J[i + A->itilt * nu] = fac;
     }
   }
-  if (A->wb) { /* (24) */
+  { /* (24) */
     double m = 0.0;
     for (size_t j = 0; j < N; j++) {
       m += A->m0[j] * coef_j(A, u, j);
-      if (J && j >= A->j0) J[A->inorm + (j - A->j0) * nu] = A->m0[j];
+      if (J) J[A->inorm + j * nu] = A->m0[j];
     }
     F[A->inorm] = m - 1.0;
   }
@@ -357,7 +500,7 @@ static int sys_eval(asys *A, const double *u, double *F, double *J) {
     double m1 = 0.0;
     for (size_t j = 0; j < N; j++) {
       m1 += A->m1[j] * coef_j(A, u, j);
-      if (J && j >= A->j0) J[A->imom + (j - A->j0) * nu] = rho * A->m1[j];
+      if (J) J[A->imom + j * nu] = rho * A->m1[j];
     }
     F[A->imom] = xi + rho * m1 - A->MP;
     if (J) {
@@ -443,7 +586,6 @@ static int kinsol_run(asys *A, SUNContext ctx, double *uio, ic_nonlinear_stats *
     for (size_t i = 0; i < nu; i++) {
       double t = fabs(A->y[i]);
       for (size_t j = 0; j < nu; j++) t += fabs(A->J[i + j * nu] * (j < A->nc ? ud[j] : 1.0));
-      if (i <= A->N && !A->wb) t += 2.0 / M_PI * fabs(A->T[i]);
       fs[i] = 1.0 / (t > 1e-300 ? t : 1.0);
     }
   }
@@ -631,11 +773,12 @@ int ic_asym_solve(ic_result *r) {
     }
     if (nl) {
       const asym_level *b = &lv[nl - 1];
-      for (size_t j = A.j0; j < N && j < b->N; j++) u[j - A.j0] = b->c[j];
+      for (size_t j = 0; j < N && j < b->N; j++) u[j] = b->c[j];
       u[A.irho] = b->rho, u[A.ixi] = b->xi;
       if (A.moment) u[A.itilt] = b->tilt;
     } else {
-      if (A.wb) u[0] = 0.75; /* p* = (3/4)(1 - s^2) */
+      /* p* = (3/4)(1 - s^2), or (mapped) sin g(t) / int sin g(t) de, about Hertz's (2/pi) sqrt(1 - s^2) */
+      u[0] = A.wb ? 0.75 : 1.0 / A.m0[0];
       u[A.irho] = rho0, u[A.ixi] = c0 / p->a_H;
       if (A.moment) u[A.itilt] = tilt0;
     }
