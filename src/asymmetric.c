@@ -92,8 +92,8 @@ static void gen_release(ic_disc *d) { (void)d; }
 /* The mapped angle (disc_mapped.c's map, its parameter): th = g(t) = t - (a/2) sin 2t maps
  * [0, pi] onto itself, odd, with g(pi - t) = pi - g(t) and g'(0) = g'(pi) = 1 - a. */
 #define ASYM_MAP_A 0.995
-static double map_g(double t) { return t - 0.5 * ASYM_MAP_A * sin(2.0 * t); }
-static double map_dg(double t) { return 1.0 - ASYM_MAP_A * cos(2.0 * t); }
+static double map_g(double a, double t) { return t - 0.5 * a * sin(2.0 * t); }
+static double map_dg(double a, double t) { return 1.0 - a * cos(2.0 * t); }
 
 /* t in [0, pi] with g(t) = th.  On [0, pi/2] the cubic Hermite interpolant of the inverse
  * from the mapped scheme's table of g and g' (mapped_tables.c, made for the same a), then
@@ -119,7 +119,7 @@ static double map_inverse(double th) {
         m1 * (u3 - u2);
   } else
     steps = 60;
-  for (int k = 0; k < steps; k++) t -= (map_g(t) - th) / map_dg(t);
+  for (int k = 0; k < steps; k++) t -= (map_g(ASYM_MAP_A, t) - th) / map_dg(ASYM_MAP_A, t);
   return fmin(fmax(t, 0.0), 0.5 * M_PI);
 }
 
@@ -130,8 +130,18 @@ static double angle_of(double s) {
   return acos(s);
 }
 
-/* p*(cos g(t)) = sum c_j sin((j+1) t) = sin t sum c_j U_j(cos t) (Clenshaw). */
 static double gen_pressure(const ic_disc *d, const double *x, double s) {
+  if (!(fabs(s) < 1.0)) return 0.0;
+  double b1 = 0.0, b2 = 0.0; /* Clenshaw for sum c_j U_j(s) */
+  for (size_t k = d->n; k-- > 0;) {
+    double b0 = x[k] + 2.0 * s * b1 - b2;
+    b2 = b1, b1 = b0;
+  }
+  return sqrt((1.0 - s) * (1.0 + s)) * b1;
+}
+
+/* The mapped basis: p*(cos g(t)) = sum c_j sin((j+1) t) = sin t sum c_j U_j(cos t). */
+static double gen_pressure_m(const ic_disc *d, const double *x, double s) {
   if (!(fabs(s) < 1.0)) return 0.0;
   double t = map_inverse(angle_of(s)), ct = cos(t);
   double b1 = 0.0, b2 = 0.0;
@@ -163,6 +173,16 @@ static const ic_disc_type disc_asymmetric_w = {
     .n_max = ASYM_N_CAP,
 };
 
+static const ic_disc_type disc_asymmetric_m = {
+    .name = "asymmetric",
+    .init = gen_init,
+    .release = gen_release,
+    .pressure = gen_pressure_m,
+    .models = IC_DISC_KERNEL,
+    .n_min = ASYM_N_MIN,
+    .n_max = ASYM_N_CAP,
+};
+
 const ic_disc_type ic_disc_asymmetric = {
     .name = "asymmetric",
     .init = gen_init,
@@ -172,6 +192,22 @@ const ic_disc_type ic_disc_asymmetric = {
     .n_min = ASYM_N_MIN,
     .n_max = ASYM_N_CAP,
 };
+
+/* Which basis: the mapped angle where the two-parameter layer's edge layer needs it and the
+ * punch is smooth (a kink of the punch inside the contact, the flat's, converges only
+ * algebraically in either angle, and the map, whose nodes are twice as far apart mid-contact
+ * (g' = 1 + a there), loses a factor there: tests/test_asymmetric.c); the Winkler basis for
+ * the Winkler layer; else (the plane boundary: its reference, a flat punch on the layer) the
+ * plain angle. */
+enum { ASYM_PLAIN, ASYM_MAPPED, ASYM_WINKLER };
+static int basis_of(const ic_plan *p) {
+  if (p->model == IC_MODEL_WINKLER) return ASYM_WINKLER;
+  if (p->model == IC_MODEL_TWO_PARAMETER && ic_punch_smooth(&p->punch)) return ASYM_MAPPED;
+  return ASYM_PLAIN;
+}
+static const ic_disc_type *disc_of(int basis) {
+  return basis == ASYM_WINKLER ? &disc_asymmetric_w : basis == ASYM_MAPPED ? &disc_asymmetric_m : &ic_disc_asymmetric;
+}
 
 /* The punch as the checks see the asymmetric level: f(s) = scale (g'(c + a s) - tilt) with
  * lam = 1 folded into scale (param: a, c, tilt, scale; data: the plan's punch). */
@@ -183,19 +219,26 @@ static const ic_punch_type view_type = {.name = "asymmetric", .symmetric = 0, .s
 
 /* ---------------------------------------------------------------- the system */
 
+/* a node of the kernel's product integration (kernel_nodes) */
+typedef struct {
+  double w, e, c2, sn;
+} kn_node;
+
 typedef struct {
   const ic_plan *p;
   size_t N, nu; /* coefficients; unknowns (= equations) */
   int moment, winkler, kernel;
-  /* the basis: wb = 0, the mapped angle's sin((j+1) t) (p* = sum c_j sin((j+1) t) at
-   * s = cos g(t)); wb = 1 (Winkler), (1-s^2) U_j.  (24) an equation in both.  Unknowns: the
-   * coefficients c_0 .. c_{N-1} at 0 .. nc-1 (nc = N), then rho, xi[, tilt]; rows:
-   * collocation 0..N, (24) at N+1, [the moment at N+2]. */
-  int wb;
+  /* the basis (basis_of): ASYM_PLAIN, sqrt(1-s^2) U_j (c_0 = 2/pi fixed by (24));
+   * ASYM_MAPPED, sin((j+1) t) at s = cos g(t); ASYM_WINKLER, (1-s^2) U_j; the last two with
+   * (24) an equation.  Unknowns: the free coefficients c_{j0} .. c_{N-1} at 0 .. nc-1, then
+   * rho, xi[, tilt]; rows: collocation 0..N, [(24) at N+1,] [the moment].  ma: the map's
+   * parameter (0: th = t). */
+  int basis, wb;
+  double ma;
   /* simp: the simplified problem (load.a0: a = a_H fixed); the unknown at irho is then
    * q = P_ref/P (P_ref the centred plane-boundary load of a0), lam's meaning there */
   int simp;
-  size_t nc, irho, ixi, itilt, inorm, imom;
+  size_t j0, nc, irho, ixi, itilt, inorm, imom;
   double *m0, *m1; /* int p_j, int s p_j */
   double Q;     /* mu a_H/((1-nu) P): the right-hand side per unit slope and rho */
   double aH, tilt_given, MP; /* M/(P a_H) */
@@ -203,6 +246,9 @@ typedef struct {
   double *s, *th, *T, *K, *dK; /* (N+1) x N, column-major with leading dimension N+1 */
   double alpha_K;
   int have_K;
+  kn_node *kn; /* the kernel's nodes, row i at koff[i] .. koff[i+1]-1, made for alpha_g */
+  size_t *koff, kcap;
+  double alpha_g;
   double *J, *Ju, *y; /* Jacobian (nu x nu) at Ju */
   int have_J;
   ic_lu *lu;
@@ -215,6 +261,7 @@ typedef struct {
 
 static void sys_free(asys *A) {
   free(A->m0), free(A->m1);
+  free(A->kn), free(A->koff);
   free(A->s), free(A->th), free(A->T), free(A->K), free(A->dK), free(A->J), free(A->Ju), free(A->y);
   ic_lu_free(A->lu);
   if (A->gl) gsl_integration_glfixed_table_free(A->gl);
@@ -259,14 +306,14 @@ static int mapped_cauchy(size_t N, const double *t, double *T, double *m0, doubl
   if (!buf) return IC_ENOMEM;
   double *cth = buf, *sth = cth + R, *c1 = sth + R, *s1 = c1 + R, *Ep = s1 + R, *Em = Ep + R, *Sj = Em + R;
   for (size_t i = 0; i < R; i++) {
-    double th = map_g(t[i]);
+    double th = map_g(ASYM_MAP_A, t[i]);
     cth[i] = cos(th), sth[i] = sin(th), c1[i] = cos(t[i]), s1[i] = sin(t[i]);
   }
   memset(T, 0, R * N * sizeof(double));
   memset(m0, 0, N * sizeof(double));
   memset(m1, 0, N * sizeof(double));
   for (size_t m = 1; 2 * m <= half; m++) {
-    double tau = h * (double)m, th = map_g(tau), dg = map_dg(tau);
+    double tau = h * (double)m, th = map_g(ASYM_MAP_A, tau), dg = map_dg(ASYM_MAP_A, tau);
     double cgj = cos(th), sgj = sin(th), ctj = cos(tau), stj = sin(tau);
     double w = 2 * m == half ? 0.5 : 1.0; /* tau = pi/2 is its own reflection */
     for (size_t i = 0; i < R; i++) {
@@ -311,7 +358,7 @@ int ic_asym_mapped_block(size_t N, double *T, double *m0, double *m1, double *s)
   if (!t) return IC_ENOMEM;
   for (size_t i = 0; i <= N; i++) {
     t[i] = M_PI * (2.0 * (double)i + 1.0) / (2.0 * (double)(N + 1));
-    s[i] = cos(map_g(t[i]));
+    s[i] = cos(map_g(ASYM_MAP_A, t[i]));
   }
   int st = mapped_cauchy(N, t, T, m0, m1);
   free(t);
@@ -323,10 +370,13 @@ static int sys_init(asys *A, const ic_plan *p, size_t N, char *msg, size_t msgle
   A->p = p, A->N = N, A->msg = msg, A->msglen = msglen;
   A->moment = p->moment_given;
   A->winkler = p->model == IC_MODEL_WINKLER;
-  A->wb = A->winkler;
-  A->nc = N;
+  A->basis = basis_of(p);
+  A->wb = A->basis == ASYM_WINKLER;
+  A->ma = A->basis == ASYM_MAPPED ? ASYM_MAP_A : 0.0;
+  A->j0 = A->basis == ASYM_PLAIN ? 1 : 0;
+  A->nc = N - A->j0;
   A->irho = A->nc, A->ixi = A->nc + 1, A->itilt = A->nc + 2;
-  A->inorm = N + 1, A->imom = N + 2;
+  A->inorm = N + 1, A->imom = N + 2 - A->j0;
   A->nu = A->nc + 2 + (size_t)A->moment;
   A->kernel = p->model == IC_MODEL_TWO_PARAMETER;
   A->aH = p->a_H;
@@ -348,7 +398,8 @@ static int sys_init(asys *A, const ic_plan *p, size_t N, char *msg, size_t msgle
   A->m0 = calloc(N, sizeof(double));
   A->m1 = calloc(N, sizeof(double));
   A->gl = gsl_integration_glfixed_table_alloc(ASYM_GL);
-  if (!A->s || !A->th || !A->T || !A->K || !A->dK || !A->J || !A->Ju || !A->y || !A->gl || !A->m0 || !A->m1 ||
+  A->koff = malloc((R + 1) * sizeof(size_t));
+  if (!A->koff || !A->s || !A->th || !A->T || !A->K || !A->dK || !A->J || !A->Ju || !A->y || !A->gl || !A->m0 || !A->m1 ||
       ic_lu_new(&A->lu, nu) != IC_OK) {
     sys_free(A);
     return IC_ENOMEM;
@@ -357,8 +408,15 @@ static int sys_init(asys *A, const ic_plan *p, size_t N, char *msg, size_t msgle
     A->th[i] = M_PI * (2.0 * (double)i + 1.0) / (2.0 * (double)R);
     A->s[i] = cos(A->th[i]);
   }
-  if (!A->wb) {
-    for (size_t i = 0; i < R; i++) A->s[i] = cos(map_g(A->th[i])); /* th[i]: the mapped angle t_i */
+  if (A->basis == ASYM_PLAIN) {
+    A->m0[0] = M_PI / 2.0;
+    if (N > 1) A->m1[1] = M_PI / 4.0;
+    for (size_t i = 0; i < R; i++)
+      for (size_t j = 0; j < N; j++) A->T[i + j * R] = cos((double)(j + 1) * A->th[i]);
+    return IC_OK;
+  }
+  if (A->basis == ASYM_MAPPED) {
+    for (size_t i = 0; i < R; i++) A->s[i] = cos(map_g(A->ma, A->th[i])); /* th[i]: the mapped angle t_i */
     int st = mapped_cauchy(N, A->th, A->T, A->m0, A->m1);
     if (st) sys_free(A);
     return st;
@@ -401,54 +459,93 @@ static int sys_init(asys *A, const ic_plan *p, size_t N, char *msg, size_t msgle
   return IC_OK;
 }
 
-/* G_j(s_i) and dG_j/dalpha (two-parameter model), product integration in the mapped angle:
- * G_j(s) = int_0^pi sin((j+1) tau) sin g(tau) g'(tau) sgn(s - e) e^{-|s - e|/alpha} dtau,
- * e = cos g(tau), split at tau = t_i where the kernel jumps. */
-static void kernel_assemble(asys *A, double alpha) {
+/* The kernel's quadrature nodes (two-parameter model), product integration in the mapped
+ * angle: G_j(s_i) = int_0^pi sin((j+1) tau) sin g(tau) g'(tau) sgn(s_i - e) e^{-|s_i - e|/alpha} dtau,
+ * e = cos g(tau), split at tau = t_i where the kernel jumps.  Each side is covered by
+ * 12-point Gauss-Legendre panels graded geometrically from t_i: the first alpha_g/(4 (1 + a))
+ * wide (|de/dtau| = sin g g' <= 1 + a, so the kernel's scale in tau is at least alpha/(1 + a)),
+ * doubling up to 3 pi/(N+1) (1.5 periods of the highest mode per panel; halving it changes
+ * lam at rounding level), cut off where e^{-|s_i - e|/(2 alpha_g)} < e^{-40}.  What does not
+ * depend on alpha (the weight with its Jacobian and sign, e, the mode recurrence's sin tau and
+ * 2 cos tau) is kept, and serves every alpha in [alpha_g, 2 alpha_g]: finer than that alpha
+ * needs, and complete to e^{-40}.  Newton moves alpha = Ahat/rho by a few per cent on a level,
+ * so the nodes are made once or twice per level, and an assembly is one exp per node and the
+ * mode sums. */
+static int kernel_nodes(asys *A, double alpha) {
+  size_t N = A->N, R = N + 1, total = 0;
+  double ag = alpha, hmax = fmin(3.0 * M_PI / (double)R, 0.25), h0 = fmin(ag / (4.0 * (1.0 + A->ma)), hmax);
+  for (int pass = 0; pass < 2; pass++) { /* count, then fill */
+    total = 0;
+    for (size_t i = 0; i < R; i++) {
+      double ti = A->th[i], s = A->s[i];
+      if (pass) A->koff[i] = total;
+      for (int side = -1; side <= 1; side += 2) { /* side -1: tau < t_i, e > s, sgn = -1 */
+        double Lside = side > 0 ? M_PI - ti : ti, t = 0.0, h = h0;
+        while (t < Lside) {
+          double t1 = fmin(t + h, Lside);
+          if (fabs(s - cos(map_g(A->ma, ti + side * t))) > 80.0 * ag) break;
+          for (size_t q = 0; pass && q < ASYM_GL; q++) {
+            double tq, wq;
+            gsl_integration_glfixed_point(t, t1, q, &tq, &wq, A->gl);
+            double tau = ti + side * tq, th = map_g(A->ma, tau);
+            kn_node *nd = A->kn + total + q;
+            nd->w = side * wq * sin(th) * map_dg(A->ma, tau);
+            nd->e = cos(th), nd->c2 = 2.0 * cos(tau), nd->sn = sin(tau);
+          }
+          total += ASYM_GL;
+          t = t1;
+          h = fmin(2.0 * h, hmax);
+        }
+      }
+    }
+    if (!pass && total > A->kcap) {
+      kn_node *kn = realloc(A->kn, total * sizeof *kn);
+      if (!kn) return IC_ENOMEM;
+      A->kn = kn, A->kcap = total;
+    }
+  }
+  A->koff[R] = total;
+  A->alpha_g = ag;
+  return IC_OK;
+}
+
+/* G_j(s_i) and dG_j/dalpha at alpha from the nodes (made again where alpha leaves
+ * [alpha_g, 2 alpha_g]). */
+static int kernel_assemble(asys *A, double alpha) {
   size_t N = A->N, R = N + 1;
+  if (!A->kn || !(alpha >= A->alpha_g && alpha <= 2.0 * A->alpha_g)) {
+    int st = kernel_nodes(A, alpha);
+    if (st) return st;
+  }
   memset(A->K, 0, R * N * sizeof(double));
   memset(A->dK, 0, R * N * sizeof(double));
-  /* |de/dtau| = sin g g' <= 1 + a: the kernel's scale in tau is at least alpha/(1 + a) */
-  double hmax = fmin(3.0 * M_PI / (double)R, 0.25), h0 = fmin(alpha / (4.0 * (1.0 + ASYM_MAP_A)), hmax);
   for (size_t i = 0; i < R; i++) {
-    double ti = A->th[i], s = A->s[i];
-    double *Ki = A->K + i, *dKi = A->dK + i;
-    for (int side = -1; side <= 1; side += 2) { /* side -1: tau < t_i, e > s, sgn = -1 */
-      double Lside = side > 0 ? M_PI - ti : ti, t = 0.0, h = h0;
-      while (t < Lside) {
-        double t1 = fmin(t + h, Lside);
-        if (fabs(s - cos(map_g(ti + side * t))) > 40.0 * alpha) break;
-        for (size_t q = 0; q < ASYM_GL; q++) {
-          double tq, wq;
-          gsl_integration_glfixed_point(t, t1, q, &tq, &wq, A->gl);
-          double tau = ti + side * tq, th = map_g(tau), d = fabs(s - cos(th)), e = exp(-d / alpha);
-          double f = side * wq * sin(th) * map_dg(tau) * e, fd = f * d / (alpha * alpha);
-          double c2 = 2.0 * cos(tau), sm1 = 0.0, s0 = sin(tau);
-          for (size_t j = 0; j < N; j++) {
-            Ki[j * R] += f * s0;
-            dKi[j * R] += fd * s0;
-            double sn = c2 * s0 - sm1;
-            sm1 = s0, s0 = sn;
-          }
-        }
-        t = t1;
-        h = fmin(2.0 * h, hmax);
+    double s = A->s[i], *Ki = A->K + i, *dKi = A->dK + i;
+    for (size_t q = A->koff[i]; q < A->koff[i + 1]; q++) {
+      const kn_node *nd = A->kn + q;
+      double d = fabs(s - nd->e), f = nd->w * exp(-d / alpha), fd = f * d / (alpha * alpha);
+      double c2 = nd->c2, sm1 = 0.0, s0 = nd->sn;
+      for (size_t j = 0; j < N; j++) {
+        Ki[j * R] += f * s0;
+        dKi[j * R] += fd * s0;
+        double sn = c2 * s0 - sm1;
+        sm1 = s0, s0 = sn;
       }
     }
   }
   A->alpha_K = alpha;
   A->have_K = 1;
+  return IC_OK;
 }
 
 static double tilt_of(const asys *A, const double *u) { return A->moment ? u[A->itilt] : A->tilt_given; }
-/* c_j from the unknowns (all free: (24) is an equation in either basis) */
+/* c_j from the unknowns */
 static double coef_j(const asys *A, const double *u, size_t j) {
-  (void)A;
-  return u[j];
+  return j < A->j0 ? 2.0 / M_PI : u[j - A->j0];
 }
 
 /* F(u) and, if J != NULL, the Jacobian (column-major nu x nu).  1: recoverable (KINSOL
- * backtracks), 0: done. */
+ * backtracks), 0: done, -1: out of memory (the kernel's nodes; KINSOL stops). */
 static int sys_eval(asys *A, const double *u, double *F, double *J) {
   const ic_plan *p = A->p;
   const ic_punch *pu = &p->punch;
@@ -463,7 +560,7 @@ static int sys_eval(asys *A, const double *u, double *F, double *J) {
   double alpha = A->kernel ? sc->Ahat / rho : 0.0;
   double dcoef = A->simp ? 0.0 : sc->cpow * coef / rho, dalpha = A->simp ? 0.0 : -alpha / rho;
   if (coef != 0.0 && A->kernel && !(alpha > 0)) return 1;
-  if (coef != 0.0 && A->kernel && (!A->have_K || alpha != A->alpha_K)) kernel_assemble(A, alpha);
+  if (coef != 0.0 && A->kernel && (!A->have_K || alpha != A->alpha_K) && kernel_assemble(A, alpha)) return -1;
   double Q = A->Q, aH = A->aH, h = 1e-6 * aH * rho;
   if (J) memset(J, 0, nu * nu * sizeof(double));
   for (size_t i = 0; i < R; i++) {
@@ -477,7 +574,7 @@ static int sys_eval(asys *A, const double *u, double *F, double *J) {
       sum += cj * aij;
       if (J) {
         if (coef != 0.0) dsum += cj * (dcoef * kij + (A->kernel ? coef * dalpha * A->dK[i + j * R] : 0.0));
-        J[i + j * nu] = aij;
+        if (j >= A->j0) J[i + (j - A->j0) * nu] = aij;
       }
     }
     F[i] = sum - fac * gp;
@@ -488,11 +585,11 @@ static int sys_eval(asys *A, const double *u, double *F, double *J) {
       if (A->moment) J[i + A->itilt * nu] = fac;
     }
   }
-  { /* (24) */
+  if (!A->j0) { /* (24) */
     double m = 0.0;
     for (size_t j = 0; j < N; j++) {
       m += A->m0[j] * coef_j(A, u, j);
-      if (J) J[A->inorm + j * nu] = A->m0[j];
+      if (J && j >= A->j0) J[A->inorm + (j - A->j0) * nu] = A->m0[j];
     }
     F[A->inorm] = m - 1.0;
   }
@@ -500,7 +597,7 @@ static int sys_eval(asys *A, const double *u, double *F, double *J) {
     double m1 = 0.0;
     for (size_t j = 0; j < N; j++) {
       m1 += A->m1[j] * coef_j(A, u, j);
-      if (J) J[A->imom + j * nu] = rho * A->m1[j];
+      if (J && j >= A->j0) J[A->imom + (j - A->j0) * nu] = rho * A->m1[j];
     }
     F[A->imom] = xi + rho * m1 - A->MP;
     if (J) {
@@ -586,6 +683,7 @@ static int kinsol_run(asys *A, SUNContext ctx, double *uio, ic_nonlinear_stats *
     for (size_t i = 0; i < nu; i++) {
       double t = fabs(A->y[i]);
       for (size_t j = 0; j < nu; j++) t += fabs(A->J[i + j * nu] * (j < A->nc ? ud[j] : 1.0));
+      if (i <= A->N && A->j0) t += 2.0 / M_PI * fabs(A->T[i]);
       fs[i] = 1.0 / (t > 1e-300 ? t : 1.0);
     }
   }
@@ -691,6 +789,9 @@ static double lowest_point(const ic_punch *pu, double tilt, double scale) {
 
 static size_t grow(size_t n) { return (3 * n + 1) / 2; }
 
+/* the estimates' floor, relative: about ten units in the last place */
+#define ASYM_ROUNDING 2e-15
+
 /* Resolution the plain Chebyshev basis needs for the layer (edge layer about beta0^(-1/2)
  * wide in the angle; the kernel's scale alpha0; Winkler: kappa^(1/2)), at the widest and
  * narrowest contact the solve may reach. */
@@ -773,12 +874,12 @@ int ic_asym_solve(ic_result *r) {
     }
     if (nl) {
       const asym_level *b = &lv[nl - 1];
-      for (size_t j = 0; j < N && j < b->N; j++) u[j] = b->c[j];
+      for (size_t j = A.j0; j < N && j < b->N; j++) u[j - A.j0] = b->c[j];
       u[A.irho] = b->rho, u[A.ixi] = b->xi;
       if (A.moment) u[A.itilt] = b->tilt;
     } else {
       /* p* = (3/4)(1 - s^2), or (mapped) sin g(t) / int sin g(t) de, about Hertz's (2/pi) sqrt(1 - s^2) */
-      u[0] = A.wb ? 0.75 : 1.0 / A.m0[0];
+      if (A.basis != ASYM_PLAIN) u[0] = A.wb ? 0.75 : 1.0 / A.m0[0];
       u[A.irho] = rho0, u[A.ixi] = c0 / p->a_H;
       if (A.moment) u[A.itilt] = tilt0;
     }
@@ -807,7 +908,7 @@ int ic_asym_solve(ic_result *r) {
              : ic_punch_is_cylinder(&p->punch) ? L->rho * L->rho
              : ic_punch_rho_ok(&p->punch, L->rho) ? ic_punch_lam(&p->punch, L->rho) : NAN;
     L->rcond = A.rcond;
-    const ic_disc_type *dt = A.wb ? &disc_asymmetric_w : &ic_disc_asymmetric;
+    const ic_disc_type *dt = disc_of(A.basis);
     ic_level tmp = {.d = {.type = dt, .n = N, .m = N}, .x = L->c};
     L->pmax = ic_level_pressure_max(&tmp, &L->s_max);
     free(u);
@@ -831,11 +932,13 @@ int ic_asym_solve(ic_result *r) {
         double pobs = log(d_prev / d) / log(r_n);
         factor = fmax(1.0, 2.0 / (pow(r_n, pobs) - 1.0));
       }
-      r->est_a0 = factor * e[0];
-      r->est_lam = factor * e[1];
-      r->est_pmax = factor * e[2];
-      r->est_centre = factor * e[3];
-      r->est_tilt = factor * e[4];
+      /* not below rounding: where two levels agree to the last bits (the mapped basis from
+       * n = 62 on the default cylinder) the error is still a few ulp (tests/test_asymmetric.c) */
+      r->est_a0 = fmax(factor * e[0], ASYM_ROUNDING);
+      r->est_lam = fmax(factor * e[1], ASYM_ROUNDING);
+      r->est_pmax = fmax(factor * e[2], ASYM_ROUNDING);
+      r->est_centre = fmax(factor * e[3], ASYM_ROUNDING);
+      r->est_tilt = p->moment_given ? fmax(factor * e[4], ASYM_ROUNDING) : 0.0;
       r->have_estimate = 1;
       r->n_prev = b->N;
       if (!p->n_fixed && nl >= 3 && factor * d <= p->tol) {
@@ -865,7 +968,7 @@ int ic_asym_solve(ic_result *r) {
     /* the level the pressure, the checks and the record read */
     ic_level *R = &r->level;
     memset(R, 0, sizeof *R);
-    R->d = (ic_disc){.type = p->model == IC_MODEL_WINKLER ? &disc_asymmetric_w : &ic_disc_asymmetric, .n = L->N, .m = L->N};
+    R->d = (ic_disc){.type = disc_of(basis_of(p)), .n = L->N, .m = L->N};
     R->m = L->N;
     R->block = R->x = L->c; /* the level owns x through its block (ic_level_free) */
     R->rcond = L->rcond;

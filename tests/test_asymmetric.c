@@ -377,6 +377,91 @@ static void moment_tilt_case(const char *what, const char *k1, const char *v1, c
   ic_result_free(rt), ic_result_free(rm);
 }
 
+/* The mapped angle's Cauchy image (src/asymmetric.c: cos((j+1) t) + the correction C_j by the
+ * trapezoidal rule) against a brute-force principal value: with e = cos g(tau), g(tau) = tau -
+ * (a/2) sin 2tau, s_i = cos g(t_i),
+ *   (1/pi) PV int_{-1}^{1} p_j(e)/(s_i - e) de = (1/pi) PV int_0^pi h(tau)/(tau - t_i) dtau,
+ *   h(tau) = sin((j+1) tau) sin g(tau) g'(tau) (tau - t_i)/(s_i - cos g(tau)),
+ * by GSL's adaptive Cauchy-weighted rule (QAWC); and int p_j de, int e p_j de by QAG.  Every
+ * mode (even and odd: the contact is not symmetric) at every collocation point. */
+int ic_asym_mapped_block(size_t N, double *T, double *m0, double *m1, double *s);
+
+typedef struct {
+  double a, ti, hi; /* hi: h(t_i) */
+  size_t j;
+  int which; /* 0: the PV integrand h, 1: p_j de, 2: e p_j de */
+} cb_ctx;
+
+static double map_g(double a, double t) { return t - 0.5 * a * sin(2 * t); }
+
+static double cb_f(double tau, void *data) {
+  const cb_ctx *c = data;
+  double g = map_g(c->a, tau), dg = 1 - c->a * cos(2 * tau);
+  if (c->which == 1) return sin((double)(c->j + 1) * tau) * sin(g) * dg;
+  if (c->which == 2) return sin((double)(c->j + 1) * tau) * sin(g) * dg * cos(g);
+  /* (tau - t_i)/(s_i - cos g(tau)) without cancellation: s_i - cos g = 2 sin((g + g_i)/2)
+   * sin((g - g_i)/2), g - g_i = (tau - t_i) r, r = 1 - a cos(tau + t_i) sin(tau - t_i)/(tau - t_i);
+   * the half-sum near pi from the angles to pi (g(pi - x) = pi - g(x)) */
+  double x = tau - c->ti, sx = fabs(x) < 1e-300 ? 1.0 : sin(x) / x;
+  double r = 1 - c->a * cos(tau + c->ti) * sx, y = 0.5 * x * r, sy = fabs(y) < 1e-300 ? 1.0 : sin(y) / y;
+  double half = tau > 0.5 * M_PI && c->ti > 0.5 * M_PI
+                    ? sin(0.5 * (map_g(c->a, M_PI - tau) + map_g(c->a, M_PI - c->ti)))
+                    : sin(0.5 * (g + map_g(c->a, c->ti)));
+  double sg = tau > 0.5 * M_PI ? sin(map_g(c->a, M_PI - tau)) : sin(g);
+  return sin((double)(c->j + 1) * tau) * sg * dg / (half * r * sy);
+}
+
+static double cb_regular(double tau, void *data) {
+  const cb_ctx *c = data;
+  return (cb_f(tau, data) - c->hi) / (tau - c->ti);
+}
+
+/* GSL's answer is usable: converged, or stopped by rounding with an error estimate below the
+ * check's tolerance */
+static int quad_ok(int status, double err) { return status == 0 || (status == GSL_EROUND && err < 1e-11); }
+
+static void mapped_block_case(void) {
+  const double a = 0.995;
+  size_t Ns[] = {8, 27, 41};
+  gsl_integration_workspace *ws = gsl_integration_workspace_alloc(2000);
+  for (size_t k = 0; k < 3; k++) {
+    size_t N = Ns[k], Rr = N + 1;
+    double *T = malloc(Rr * N * sizeof(double)), *m0 = malloc(N * sizeof(double)), *m1 = malloc(N * sizeof(double));
+    double *s = malloc(Rr * sizeof(double));
+    int st = ic_asym_mapped_block(N, T, m0, m1, s);
+    double worst = 0.0, wm = 0.0;
+    int ok = st == 0;
+    for (size_t j = 0; j < N; j++) {
+      cb_ctx c = {a, 0, 0, j, 1};
+      gsl_function F = {cb_f, &c};
+      double v, err;
+      ok &= quad_ok(gsl_integration_qag(&F, 0, M_PI, 1e-14, 1e-12, 2000, GSL_INTEG_GAUSS61, ws, &v, &err), err);
+      wm = fmax(wm, fabs(v - m0[j]));
+      c.which = 2;
+      ok &= quad_ok(gsl_integration_qag(&F, 0, M_PI, 1e-14, 1e-12, 2000, GSL_INTEG_GAUSS61, ws, &v, &err), err);
+      wm = fmax(wm, fabs(v - m1[j]));
+      for (size_t i = 0; i < Rr; i++) {
+        c.which = 0, c.ti = M_PI * (2.0 * (double)i + 1.0) / (2.0 * (double)Rr);
+        /* the singularity subtracted: PV int h/(tau - t_i) = int (h - h(t_i))/(tau - t_i) +
+         * h(t_i) log((pi - t_i)/t_i), the smooth integral by QAG on either side of t_i */
+        double v1, v2, e1, e2;
+        c.hi = cb_f(c.ti, &c);
+        gsl_function Fr = {cb_regular, &c};
+        ok &= quad_ok(gsl_integration_qag(&Fr, 0, c.ti, 1e-14, 1e-12, 2000, GSL_INTEG_GAUSS61, ws, &v1, &e1), e1);
+        ok &= quad_ok(gsl_integration_qag(&Fr, c.ti, M_PI, 1e-14, 1e-12, 2000, GSL_INTEG_GAUSS61, ws, &v2, &e2), e2);
+        v = c.hi * log((M_PI - c.ti) / c.ti), err = 0;
+        worst = fmax(worst, fabs((v + v1 + v2) / M_PI - T[i + j * Rr]));
+      }
+    }
+    tap_ok(ok && worst < 1e-11 && wm < 1e-13,
+           "mapped angle, N = %zu: the Cauchy image of every mode at every collocation point against a brute-force "
+           "principal value: max %.2g; int p_j de, int e p_j de: max %.2g",
+           N, worst, wm);
+    free(T), free(m0), free(m1), free(s);
+  }
+  gsl_integration_workspace_free(ws);
+}
+
 /* The ladder's estimate against the true error (reference: the centred solution, shifted). */
 static void honesty_case(void) {
   ic_result *rc;
@@ -387,11 +472,14 @@ static void honesty_case(void) {
     ic_result_free(rc);
     return;
   }
-  size_t ns[] = {18, 27, 41, 62, 93, 140};
-  double err[6], a = get(rc, "a0");
+  /* from n = 8, where the mapped angle's levels are far from rounding, to 140, where they are
+   * at it (the estimate's floor) */
+  size_t ns[] = {8, 12, 18, 27, 41, 62, 93, 140};
+  enum { NS = sizeof ns / sizeof *ns };
+  double err[NS], a = get(rc, "a0");
   int honest = 1;
-  char line[512] = "";
-  for (size_t i = 0; i < 6; i++) {
+  char line[768] = "";
+  for (size_t i = 0; i < NS; i++) {
     char n[16];
     snprintf(n, sizeof n, "%zu", ns[i]);
     const char *sets[] = {"punch.tilt", "0.001", "solver.n", n, NULL};
@@ -408,13 +496,18 @@ static void honesty_case(void) {
     ic_result_free(r);
   }
   tap_ok(honest, "tilted cylinder on the layer: estimate >= true error of a0 at every n:%s", line);
-  double order = log(err[2] / err[5]) / log(140.0 / 41.0);
-  tap_ok(order > 3.0, "observed order of a0 over n = 41..140: %.2f (expected about 4: the (1-s) log(1-s) edge terms)", order);
+  /* the plain angle converged like n^-4 here (the (1-s) log(1-s) edge terms: n = 41..140); in
+   * the mapped angle, whose nodes crowd the edges, the error falls faster than any power
+   * until rounding: over n = 8..18 (a0's error 5e-5 .. 2e-11) at least order 12 */
+  double order = log(err[0] / err[2]) / log(18.0 / 8.0);
+  tap_ok(order > 12.0, "observed order of a0 over n = 8..18: %.2f (the mapped angle: faster than any power; the plain one's was 4)",
+         order);
   ic_result_free(rc);
 }
 
 int main(void) {
   gsl_set_error_handler_off();
+  mapped_block_case();
   /* the shift, two-parameter model (the default scene: steel on sine undulations) */
   {
     const char *base[] = {"solver.tol", "1e-11", NULL};
