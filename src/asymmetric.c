@@ -62,6 +62,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <threads.h>
 
 #include <gsl/gsl_integration.h>
 #include <kinsol/kinsol.h>
@@ -202,7 +203,7 @@ const ic_disc_type ic_disc_asymmetric = {
 enum { ASYM_PLAIN, ASYM_MAPPED, ASYM_WINKLER };
 static int basis_of(const ic_plan *p) {
   if (p->model == IC_MODEL_WINKLER) return ASYM_WINKLER;
-  if (p->model == IC_MODEL_TWO_PARAMETER && ic_punch_smooth(&p->punch)) return ASYM_MAPPED;
+  if (p->model != IC_MODEL_WINKLER && ic_punch_smooth(&p->punch)) return ASYM_MAPPED;
   return ASYM_PLAIN;
 }
 static const ic_disc_type *disc_of(int basis) {
@@ -248,6 +249,7 @@ typedef struct {
   int have_K;
   kn_node *kn; /* the kernel's nodes, row i at koff[i] .. koff[i+1]-1, made for alpha_g */
   size_t *koff, kcap;
+  double *acc; /* a row's sums (2 N) */
   double alpha_g;
   double *J, *Ju, *y; /* Jacobian (nu x nu) at Ju */
   int have_J;
@@ -261,7 +263,7 @@ typedef struct {
 
 static void sys_free(asys *A) {
   free(A->m0), free(A->m1);
-  free(A->kn), free(A->koff);
+  free(A->kn), free(A->koff), free(A->acc);
   free(A->s), free(A->th), free(A->T), free(A->K), free(A->dK), free(A->J), free(A->Ju), free(A->y);
   ic_lu_free(A->lu);
   if (A->gl) gsl_integration_glfixed_table_free(A->gl);
@@ -349,6 +351,47 @@ static int mapped_cauchy(size_t N, const double *t, double *T, double *m0, doubl
   return IC_OK;
 }
 
+/* The blocks depend on N alone (the map is fixed): for N <= ASYM_CACHE_N made once per N and
+ * process under a mutex, as the mapped scheme's geometry (disc_mapped.c), and copied into the
+ * level (the ladder's N, their partners and the plane-boundary reference's recur in every
+ * solve; a block costs about as much as the level's Newton iterations on moderate scenes).
+ * An entry, once made, never changes and lives until the process ends. */
+#define ASYM_CACHE_N 128
+typedef struct {
+  double *T, *m0, *m1; /* one allocation */
+} mapped_entry;
+static mapped_entry *block_cache[ASYM_CACHE_N + 1];
+static mtx_t block_lock;
+static once_flag block_once = ONCE_FLAG_INIT;
+static int block_lock_ok;
+static void block_init(void) { block_lock_ok = mtx_init(&block_lock, mtx_plain) == thrd_success; }
+
+static mapped_entry *block_make(size_t N, const double *t) {
+  size_t R = N + 1;
+  mapped_entry *e = malloc(sizeof *e);
+  double *buf = malloc((R * N + 2 * N) * sizeof(double));
+  if (!e || !buf || (e->T = buf, e->m0 = buf + R * N, e->m1 = e->m0 + N, mapped_cauchy(N, t, e->T, e->m0, e->m1))) {
+    free(e), free(buf);
+    return NULL;
+  }
+  return e;
+}
+
+static int mapped_blocks(size_t N, const double *t, double *T, double *m0, double *m1) {
+  size_t R = N + 1;
+  call_once(&block_once, block_init);
+  if (N > ASYM_CACHE_N || !block_lock_ok) return mapped_cauchy(N, t, T, m0, m1);
+  mtx_lock(&block_lock);
+  if (!block_cache[N]) block_cache[N] = block_make(N, t);
+  const mapped_entry *e = block_cache[N];
+  mtx_unlock(&block_lock);
+  if (!e) return IC_ENOMEM;
+  memcpy(T, e->T, R * N * sizeof(double));
+  memcpy(m0, e->m0, N * sizeof(double));
+  memcpy(m1, e->m1, N * sizeof(double));
+  return IC_OK;
+}
+
 /* For tests/test_asymmetric.c: the mapped basis' Cauchy block of N modes at its N+1
  * collocation angles t_i = (2i+1) pi/(2(N+1)) (T: (N+1) x N, column-major), m0 and m1 (N);
  * s_i = cos g(t_i) in s (N+1). */
@@ -399,7 +442,8 @@ static int sys_init(asys *A, const ic_plan *p, size_t N, char *msg, size_t msgle
   A->m1 = calloc(N, sizeof(double));
   A->gl = gsl_integration_glfixed_table_alloc(ASYM_GL);
   A->koff = malloc((R + 1) * sizeof(size_t));
-  if (!A->koff || !A->s || !A->th || !A->T || !A->K || !A->dK || !A->J || !A->Ju || !A->y || !A->gl || !A->m0 || !A->m1 ||
+  A->acc = malloc(2 * N * sizeof(double));
+  if (!A->koff || !A->acc || !A->s || !A->th || !A->T || !A->K || !A->dK || !A->J || !A->Ju || !A->y || !A->gl || !A->m0 || !A->m1 ||
       ic_lu_new(&A->lu, nu) != IC_OK) {
     sys_free(A);
     return IC_ENOMEM;
@@ -417,7 +461,7 @@ static int sys_init(asys *A, const ic_plan *p, size_t N, char *msg, size_t msgle
   }
   if (A->basis == ASYM_MAPPED) {
     for (size_t i = 0; i < R; i++) A->s[i] = cos(map_g(A->ma, A->th[i])); /* th[i]: the mapped angle t_i */
-    int st = mapped_cauchy(N, A->th, A->T, A->m0, A->m1);
+    int st = mapped_blocks(N, A->th, A->T, A->m0, A->m1);
     if (st) sys_free(A);
     return st;
   }
@@ -487,10 +531,12 @@ static int kernel_nodes(asys *A, double alpha) {
           for (size_t q = 0; pass && q < ASYM_GL; q++) {
             double tq, wq;
             gsl_integration_glfixed_point(t, t1, q, &tq, &wq, A->gl);
-            double tau = ti + side * tq, th = map_g(A->ma, tau);
+            /* two sincos per node: tau's, then th = g(tau) from the double angle */
+            double tau = ti + side * tq, sn = sin(tau), cs = cos(tau);
+            double s2 = 2.0 * sn * cs, c2 = (cs - sn) * (cs + sn), th = tau - 0.5 * A->ma * s2;
             kn_node *nd = A->kn + total + q;
-            nd->w = side * wq * sin(th) * map_dg(A->ma, tau);
-            nd->e = cos(th), nd->c2 = 2.0 * cos(tau), nd->sn = sin(tau);
+            nd->w = side * wq * sin(th) * (1.0 - A->ma * c2);
+            nd->e = cos(th), nd->c2 = 2.0 * cs, nd->sn = sn;
           }
           total += ASYM_GL;
           t = t1;
@@ -517,21 +563,31 @@ static int kernel_assemble(asys *A, double alpha) {
     int st = kernel_nodes(A, alpha);
     if (st) return st;
   }
-  memset(A->K, 0, R * N * sizeof(double));
-  memset(A->dK, 0, R * N * sizeof(double));
+  double *acc = A->acc, *dacc = A->acc + N, a2 = 1.0 / (alpha * alpha);
   for (size_t i = 0; i < R; i++) {
-    double s = A->s[i], *Ki = A->K + i, *dKi = A->dK + i;
-    for (size_t q = A->koff[i]; q < A->koff[i + 1]; q++) {
+    double s = A->s[i];
+    memset(acc, 0, 2 * N * sizeof(double));
+    size_t q = A->koff[i], end = A->koff[i + 1];
+    /* four nodes at a time: their mode recurrences are independent, which hides the latency
+     * of each one's chain (the row's count is a multiple of ASYM_GL, so of 4) */
+    for (; q + 4 <= end; q += 4) {
       const kn_node *nd = A->kn + q;
-      double d = fabs(s - nd->e), f = nd->w * exp(-d / alpha), fd = f * d / (alpha * alpha);
-      double c2 = nd->c2, sm1 = 0.0, s0 = nd->sn;
+      double f[4], fd[4], c2[4], s0[4], sm[4];
+      for (int u = 0; u < 4; u++) {
+        double d = fabs(s - nd[u].e);
+        f[u] = nd[u].w * exp(-d / alpha), fd[u] = f[u] * d * a2;
+        c2[u] = nd[u].c2, s0[u] = nd[u].sn, sm[u] = 0.0;
+      }
       for (size_t j = 0; j < N; j++) {
-        Ki[j * R] += f * s0;
-        dKi[j * R] += fd * s0;
-        double sn = c2 * s0 - sm1;
-        sm1 = s0, s0 = sn;
+        acc[j] += f[0] * s0[0] + f[1] * s0[1] + f[2] * s0[2] + f[3] * s0[3];
+        dacc[j] += fd[0] * s0[0] + fd[1] * s0[1] + fd[2] * s0[2] + fd[3] * s0[3];
+        for (int u = 0; u < 4; u++) {
+          double sn = c2[u] * s0[u] - sm[u];
+          sm[u] = s0[u], s0[u] = sn;
+        }
       }
     }
+    for (size_t j = 0; j < N; j++) A->K[i + j * R] = acc[j], A->dK[i + j * R] = dacc[j];
   }
   A->alpha_K = alpha;
   A->have_K = 1;
