@@ -848,11 +848,20 @@ static size_t grow(size_t n) { return (3 * n + 1) / 2; }
 /* the estimates' floor, relative: about ten units in the last place */
 #define ASYM_ROUNDING 2e-15
 
-/* Resolution the plain Chebyshev basis needs for the layer (edge layer about beta0^(-1/2)
- * wide in the angle; the kernel's scale alpha0; Winkler: kappa^(1/2)), at the widest and
- * narrowest contact the solve may reach. */
+/* Resolution the basis needs for the layer, at the widest and narrowest contact the solve may
+ * reach.  The plain angle: the edge layer about beta0^(-1/2) wide in th, the kernel's scale
+ * alpha0 (Winkler: kappa^(1/2)).  The mapped angle: the same edge layer about (3/(2a))^(1/3)
+ * beta0^(-1/6) wide in t, and the kernel's shelf of width alpha0 in s at the edges about
+ * alpha0^(1/6) in t: measured on the tilted default cylinder at tol 1e-8 (a0 and p_max)
+ * with (alpha0, beta0) = (0.34, 2), (0.026, 300), (0.036, 2.1e3), (6e-3, 214),
+ * (6e-4, 2.2e4), (6e-5, 2.2e6), the ladder needs N = 27, 41, 62, 41, 93, 140-210, and this
+ * is 20, 43, 64, 40, 87, 187: the ladder starts at about a third of it. */
 static double n_needed(const ic_plan *p) {
   const ic_disc_regime *g = &p->regime;
+  int basis = basis_of(p);
+  if (basis == ASYM_MAPPED && p->model == IC_MODEL_TWO_PARAMETER)
+    return 6.0 * M_PI * cbrt(2.0 * ASYM_MAP_A / 3.0) *
+           fmax(pow(fmax(g->beta_hi, 0.0), 1.0 / 6.0), g->alpha_lo > 0 ? pow(g->alpha_lo, -1.0 / 6.0) : INFINITY);
   if (p->model == IC_MODEL_TWO_PARAMETER)
     return 3.0 * fmax(M_PI * sqrt(fmax(g->beta_hi, 0.0)), g->alpha_lo > 0 ? 2.0 / g->alpha_lo : INFINITY);
   if (p->model == IC_MODEL_WINKLER) return 3.0 * M_PI / sqrt(p->scaling.Chat / 1.3);
@@ -881,9 +890,9 @@ int ic_asym_solve(ic_result *r) {
   if (!p->n_fixed && need > (double)cap) {
     if (p->model == IC_MODEL_TWO_PARAMETER)
       snprintf(r->msg, sizeof r->msg,
-               "the asymmetric contact's plain Chebyshev basis cannot resolve this layer (alpha0 = %.3g, "
+               "the asymmetric contact's %s Chebyshev basis cannot resolve this layer (alpha0 = %.3g, "
                "beta0 = %.3g: about n = %.0f needed, solver.n_max allows %zu)",
-               p->regime.alpha0, p->regime.beta0, need, cap);
+               basis_of(p) == ASYM_MAPPED ? "mapped" : "plain", p->regime.alpha0, p->regime.beta0, need, cap);
     else
       snprintf(r->msg, sizeof r->msg,
                "the asymmetric contact's plain Chebyshev basis cannot resolve this Winkler layer (kappa = %.3g: "
