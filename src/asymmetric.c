@@ -12,19 +12,30 @@
  *
  *   M = int p x dx = P (c + a int s p*(s) ds).
  *
- * Basis: the unreduced Chebyshev-U expansion p* = sqrt(1-s^2) sum_{j<N} c_j U_j(s), i.e.
- * p*(cos th) = sum c_j sin((j+1) th): both ends bounded and zero, so (25) is built in at both
- * ends.  Its Cauchy image is exact, (1/pi) PV int sqrt(1-e^2) U_j(e)/(s-e) de = T_{j+1}(s);
- * int p* = (pi/2) c_0, so (24) fixes c_0 = 2/pi; int s p* = (pi/4) c_1.  The layer's columns
+ * Bases (basis_of).  The plain angle: the unreduced Chebyshev-U expansion p* = sqrt(1-s^2)
+ * sum_{j<N} c_j U_j(s), i.e. p*(cos th) = sum c_j sin((j+1) th): both ends bounded and zero,
+ * so (25) is built in at both ends.  Its Cauchy image is exact, (1/pi) PV int sqrt(1-e^2)
+ * U_j(e)/(s-e) de = T_{j+1}(s); int p* = (pi/2) c_0, so (24) fixes c_0 = 2/pi; int s p* =
+ * (pi/4) c_1.  It converges like n^-4 for the cylinder on the layer (the edge terms
+ * (1-s) log(1-s)): n = 210 for tol 1e-8 on the tilted default cylinder.
  *
- *   G_j(s) = int_0^pi sin(ph) sin((j+1) ph) sgn(s - cos ph) e^{-|s - cos ph|/alpha0} dph
+ * The mapped angle (smooth punches on the two-parameter layer and the plane boundary): the
+ * same sine series in t, th = g(t) = t - (a/2) sin 2t (disc_mapped.c's map and a, without
+ * its symmetry: every mode j, on the whole of [0, pi]), p*(cos g(t)) = sum c_j sin((j+1) t),
+ * collocated at t_i = (2i+1) pi/(2(N+1)); the nodes crowd the edges (g'(0) = g'(pi) = 1 - a)
+ * and the edge layer is resolved: N = 41 for the same 1e-8.  Its Cauchy image is cos((j+1) t)
+ * plus a smooth correction by the trapezoidal rule (mapped_cauchy), int p* and int s p*
+ * quadratures in t, (24) an equation (all c_j free); the pressure at s needs t = g^-1(acos s)
+ * (map_inverse).
+ *
+ * The layer's columns, in either angle (th = g(t), g(t) = t for the plain one),
+ *
+ *   G_j(s) = int_0^pi sin((j+1) t) sin g(t) g'(t) sgn(s - cos g(t)) e^{-|s - cos g(t)|/alpha0} dt,
  *
  * are integrated by product integration over the whole of [0, pi] (no symmetry): at each
- * collocation angle th_i the integral is split at ph = th_i, where the kernel jumps, and each
- * side is covered by Gauss-Legendre panels graded geometrically from th_i (first panel
- * alpha0/4, the kernel's scale in ph is at least alpha0) up to 3 pi/(N+1), 1.5 periods of the
- * highest mode per 12-point panel (halving it changes lam at rounding level); the side is cut off where e^{-|s - cos ph|/alpha0} < e^{-40}.  dG/dalpha0
- * comes from the same sums.
+ * collocation angle t_i the integral is split at t = t_i, where the kernel jumps, and each
+ * side is covered by Gauss-Legendre panels graded geometrically from t_i (kernel_nodes).
+ * dG/dalpha0 comes from the same sums.
  *
  * The Winkler layer makes p* vanish linearly at the edges (src/disc_winkler.c), which the
  * square-root basis resolves only like n^-2; there the basis is p* = (1-s^2) sum c_j U_j(s)
@@ -36,7 +47,8 @@
  *
  * Unknowns (full problem, P given; a_H the plane width of the load, the plan's rho scale):
  * u = (c_1 .. c_{N-1}, rho = a/a_H, xi = c/a_H[, tilt]); equations: collocation at the N+1
- * zeros s_i of T_{N+1}[, the moment equation] (Winkler: c_0 too, and (24)).  One coupled system, solved by KINSOL
+ * points s_i = cos th_i (th_i = g(t_i))[, the moment equation] (mapped and Winkler: c_0 too,
+ * and (24)).  One coupled system, solved by KINSOL
  * (Newton-Krylov with line search; the preconditioner is the exact dense Jacobian, factored
  * by UMFPACK, so SPGMR needs one iteration).  The Jacobian's columns: the matrix itself for
  * the coefficients; for rho the layer's dependence through alpha0 = Ahat/rho and beta0 =
@@ -48,13 +60,15 @@
  * themselves, the centre to a, the tilt to itself or the contact's slope scale, p_max/a to
  * itself), checked against the level before: where the differences fall at an observed order
  * p, the finer level's error is d/(r^p - 1), and the estimate is d max(1, 2/(r^p - 1)); where
- * they do not fall (oscillating convergence), 2 d.  Measured: 4x to 8x the true error for the
- * cylinder on either layer (order 4): tests/test_asymmetric.c.
+ * they do not fall (oscillating convergence), 2 d; not below 2e-15 (rounding).  Measured:
+ * 4x to 8x the true error for the cylinder on the Winkler layer (order 4); in the mapped angle,
+ * where the error falls faster than any power, 60x to 3300x (the difference to the level below
+ * is that level's error): tests/test_asymmetric.c.
  * The plane-boundary reference (ic_asym_plane) is the same solve with the layer off, for the
- * same punch, load and moment or tilt: cheap (no kernel), exact in a few modes for smooth
- * punches.  A tabulated punch (symmetric or not) must keep the contact within its samples.
- * What a plain Chebyshev basis cannot resolve within solver.n_max (stiff layers: an edge
- * layer about beta0^(-1/2) wide in the angle, a kernel scale alpha0) is refused.
+ * same punch, load and moment or tilt: cheap (no kernel), converged in a few levels for
+ * smooth punches.  A tabulated punch (symmetric or not) must keep the contact within its
+ * samples.  What the basis cannot resolve within solver.n_max (stiff layers; n_needed) is
+ * refused.
  */
 #include "config.h"
 

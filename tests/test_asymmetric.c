@@ -237,6 +237,41 @@ static void power_case(void) {
   ic_result_free(r);
 }
 
+/* The tilted power punch x^4 on the layer (smooth: the mapped angle; not a shift of a
+ * symmetric contact, so the odd modes carry the asymmetry): mirrored by the tilt's sign
+ * (the same a0 and p_max, the centre and the pressure mirrored: the odd modes' images and
+ * kernel columns change sign with s, the even ones do not), met to tol 1e-10. */
+static void power_layer_case(void) {
+  const char *sp[] = {"punch.profile", "power", "punch.exponent", "4", "punch.coefficient", "2.5e9",
+                      "punch.tilt", "0.002", "solver.tol", "1e-10", NULL};
+  const char *sm[] = {"punch.profile", "power", "punch.exponent", "4", "punch.coefficient", "2.5e9",
+                      "punch.tilt", "-0.002", "solver.tol", "1e-10", NULL};
+  ic_result *rp, *rm;
+  int a = run(sp, &rp), b = run(sm, &rm);
+  tap_ok(a == IC_OK && b == IC_OK && !strcmp(ic_result_method(rp), "asymmetric"),
+         "tilted power x^4 on the layer, tilt +-0.002: solves to tol 1e-10 (%s; %s)", ic_result_message(rp),
+         ic_result_message(rm));
+  if (!a && !b) {
+    double a0 = get(rp, "a0"), e = get(rp, "error_estimate.a0") + get(rm, "error_estimate.a0");
+    double ec = get(rp, "error_estimate.centre") + get(rm, "error_estimate.centre");
+    double da = fabs(get(rm, "a0") - a0) / a0, dc = fabs(get(rm, "centre") + get(rp, "centre")) / a0;
+    double dp = fabs(get(rm, "p_max") - get(rp, "p_max")) / get(rp, "p_max");
+    double worst = 0.0;
+    for (double s = -0.995; s < 1.0; s += 0.01) {
+      double p1, p2;
+      ic_result_pressure(rp, s, &p1);
+      ic_result_pressure(rm, -s, &p2);
+      worst = fmax(worst, fabs(p1 - p2) / get(rp, "pstar_max"));
+    }
+    tap_ok(da <= e && dc <= e + ec && dp <= get(rp, "error_estimate.p_max") + get(rm, "error_estimate.p_max") &&
+               worst < 1e-9 && get(rp, "centre") > 0.1 * a0,
+           "tilted power x^4 on the layer: mirrored by the tilt's sign: a0 %.2g, centre %.2g of a0 (centre %.4g m), "
+           "p_max %.2g, p*(s) against p*(-s) %.2g",
+           da, dc, get(rp, "centre"), dp, worst);
+  }
+  ic_result_free(rp), ic_result_free(rm);
+}
+
 /* The plane-boundary reference of an asymmetric solve on the layer (contact_left_plane,
  * contact_right_plane, a_plane, p_plane_max: the same solver with the layer off): for the
  * tilted or eccentric cylinder Hertz shifted (closed form); for the moment-loaded flat punch the
@@ -568,6 +603,7 @@ int main(void) {
   }
   muskhelishvili_case();
   power_case();
+  power_layer_case();
   plane_reference_case();
   table_case();
   moment_tilt_case("two-parameter", NULL, NULL, NULL, NULL);
