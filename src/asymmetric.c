@@ -208,17 +208,18 @@ const ic_disc_type ic_disc_asymmetric = {
     .n_max = ASYM_N_CAP,
 };
 
-/* Which basis: the mapped angle where the two-parameter layer's edge layer needs it and the
- * punch is smooth (a kink of the punch inside the contact, the flat's, converges only
- * algebraically in either angle, and the map, whose nodes are twice as far apart mid-contact
- * (g' = 1 + a there), loses a factor there: tests/test_asymmetric.c); the Winkler basis for
- * the Winkler layer; else (the plane boundary: its reference, a flat punch on the layer) the
- * plain angle. */
+/* Which basis: the Winkler basis for the Winkler layer; the mapped angle for a smooth punch
+ * (on the two-parameter layer its edge layer needs it; on the plane boundary, the layer's
+ * reference, it converges as fast as the plain angle, and the odd modes of a smooth
+ * asymmetric contact are checked there against Muskhelishvili's closed forms:
+ * tests/test_asymmetric.c); else the plain angle: a kink of the punch inside the contact (the
+ * flat's) converges only algebraically in either angle, and the mapped nodes, twice as far
+ * apart mid-contact (g' = 1 + a there), lose a factor there (measured: the tilted flat on the
+ * plane boundary, the pressure at n = 210 4x further from Muskhelishvili's). */
 enum { ASYM_PLAIN, ASYM_MAPPED, ASYM_WINKLER };
 static int basis_of(const ic_plan *p) {
   if (p->model == IC_MODEL_WINKLER) return ASYM_WINKLER;
-  if (p->model != IC_MODEL_WINKLER && ic_punch_smooth(&p->punch)) return ASYM_MAPPED;
-  return ASYM_PLAIN;
+  return ic_punch_smooth(&p->punch) ? ASYM_MAPPED : ASYM_PLAIN;
 }
 static const ic_disc_type *disc_of(int basis) {
   return basis == ASYM_WINKLER ? &disc_asymmetric_w : basis == ASYM_MAPPED ? &disc_asymmetric_m : &ic_disc_asymmetric;
