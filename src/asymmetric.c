@@ -60,7 +60,7 @@
  * themselves, the centre to a, the tilt to itself or the contact's slope scale, p_max/a to
  * itself), checked against the level before: where the differences fall at an observed order
  * p, the finer level's error is d/(r^p - 1), and the estimate is d max(1, 2/(r^p - 1)); where
- * they do not fall (oscillating convergence), 2 d; not below 2e-15 (rounding).  Measured:
+ * they do not fall (oscillating convergence), 2 d; not below 1e-15 N (rounding).  Measured:
  * 4x to 8x the true error for the cylinder on the Winkler layer (order 4); in the mapped angle,
  * where the error falls faster than any power, 60x to 3300x (the difference to the level below
  * is that level's error): tests/test_asymmetric.c.
@@ -92,7 +92,7 @@
 #include "util.h"
 
 
-enum { ASYM_N_FIRST = 8, ASYM_N_MIN = 4, ASYM_N_CAP = 400, ASYM_GL = 12 };
+enum { ASYM_N_FIRST = 8, ASYM_N_MIN = 4, ASYM_N_CAP = 400, ASYM_GL = 12, ASYM_N_STIFF = 41 };
 
 /* ---------------------------------------------------------------- the basis as a scheme table
  * so that the level, the checks and the record read the solution as any other scheme's:
@@ -860,8 +860,11 @@ static double lowest_point(const ic_punch *pu, double tilt, double scale) {
 
 static size_t grow(size_t n) { return (3 * n + 1) / 2; }
 
-/* the estimates' floor, relative: about ten units in the last place */
-#define ASYM_ROUNDING 2e-15
+/* the estimates' floor, relative: the rounding of a level of N coefficients, 1e-15 N (the
+ * mapped scheme's, disc_mapped.c); measured: at (alpha0, beta0) = (6e-4, 2.2e4) a0 of the
+ * levels N = 93, 140, 210, 315 scatters by 1.5e-13 about its mean, while consecutive levels
+ * may agree to 1e-15 */
+#define ASYM_ROUNDING(N) (1e-15 * (double)(N))
 
 /* Resolution the basis needs for the layer, at the widest and narrowest contact the solve may
  * reach.  The plain angle: the edge layer about beta0^(-1/2) wide in th, the kernel's scale
@@ -924,6 +927,12 @@ int ic_asym_solve(ic_result *r) {
   } else {
     size_t n0 = ASYM_N_FIRST;
     if (need > 0) while (grow(n0) <= need / 3.0 && grow(n0) <= cap) n0 = grow(n0);
+    /* the mapped angle at beta0 >= 1e4: levels below N = 41 can agree on a plateau of p_max's
+     * error (as the mapped scheme's below K = 24: disc_mapped.c's mapped_floor); measured at
+     * (alpha0, beta0) = (6e-4, 2.2e4), (3.4e-3, 3.8e4): from N = 27 the pair (41, 62) put
+     * p_max's estimate at 0.8 and 0.7 times its error */
+    if (basis_of(p) == ASYM_MAPPED && p->model == IC_MODEL_TWO_PARAMETER && p->regime.beta_hi >= 1e4)
+      while (n0 < ASYM_N_STIFF && grow(n0) <= cap) n0 = grow(n0);
     for (size_t n = n0; n <= cap && nseq < 32; n = grow(n)) seq[nseq++] = n;
   }
   SUNContext ctx = NULL;
@@ -1013,12 +1022,12 @@ int ic_asym_solve(ic_result *r) {
         factor = fmax(1.0, 2.0 / (pow(r_n, pobs) - 1.0));
       }
       /* not below rounding: where two levels agree to the last bits (the mapped basis from
-       * n = 62 on the default cylinder) the error is still a few ulp (tests/test_asymmetric.c) */
-      r->est_a0 = fmax(factor * e[0], ASYM_ROUNDING);
-      r->est_lam = fmax(factor * e[1], ASYM_ROUNDING);
-      r->est_pmax = fmax(factor * e[2], ASYM_ROUNDING);
-      r->est_centre = fmax(factor * e[3], ASYM_ROUNDING);
-      r->est_tilt = p->moment_given ? fmax(factor * e[4], ASYM_ROUNDING) : 0.0;
+       * n = 62 on the default cylinder) the error is still at rounding (tests/test_asymmetric.c) */
+      r->est_a0 = fmax(factor * e[0], ASYM_ROUNDING(L->N));
+      r->est_lam = fmax(factor * e[1], ASYM_ROUNDING(L->N));
+      r->est_pmax = fmax(factor * e[2], ASYM_ROUNDING(L->N));
+      r->est_centre = fmax(factor * e[3], ASYM_ROUNDING(L->N));
+      r->est_tilt = p->moment_given ? fmax(factor * e[4], ASYM_ROUNDING(L->N)) : 0.0;
       r->have_estimate = 1;
       r->n_prev = b->N;
       if (!p->n_fixed && nl >= 3 && factor * d <= p->tol) {
