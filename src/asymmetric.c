@@ -12,19 +12,30 @@
  *
  *   M = int p x dx = P (c + a int s p*(s) ds).
  *
- * Basis: the unreduced Chebyshev-U expansion p* = sqrt(1-s^2) sum_{j<N} c_j U_j(s), i.e.
- * p*(cos th) = sum c_j sin((j+1) th): both ends bounded and zero, so (25) is built in at both
- * ends.  Its Cauchy image is exact, (1/pi) PV int sqrt(1-e^2) U_j(e)/(s-e) de = T_{j+1}(s);
- * int p* = (pi/2) c_0, so (24) fixes c_0 = 2/pi; int s p* = (pi/4) c_1.  The layer's columns
+ * Bases (basis_of).  The plain angle: the unreduced Chebyshev-U expansion p* = sqrt(1-s^2)
+ * sum_{j<N} c_j U_j(s), i.e. p*(cos th) = sum c_j sin((j+1) th): both ends bounded and zero,
+ * so (25) is built in at both ends.  Its Cauchy image is exact, (1/pi) PV int sqrt(1-e^2)
+ * U_j(e)/(s-e) de = T_{j+1}(s); int p* = (pi/2) c_0, so (24) fixes c_0 = 2/pi; int s p* =
+ * (pi/4) c_1.  It converges like n^-4 for the cylinder on the layer (the edge terms
+ * (1-s) log(1-s)): n = 210 for tol 1e-8 on the tilted default cylinder.
  *
- *   G_j(s) = int_0^pi sin(ph) sin((j+1) ph) sgn(s - cos ph) e^{-|s - cos ph|/alpha0} dph
+ * The mapped angle (smooth punches on the two-parameter layer and the plane boundary): the
+ * same sine series in t, th = g(t) = t - (a/2) sin 2t (disc_mapped.c's map and a, without
+ * its symmetry: every mode j, on the whole of [0, pi]), p*(cos g(t)) = sum c_j sin((j+1) t),
+ * collocated at t_i = (2i+1) pi/(2(N+1)); the nodes crowd the edges (g'(0) = g'(pi) = 1 - a)
+ * and the edge layer is resolved: N = 41 for the same 1e-8.  Its Cauchy image is cos((j+1) t)
+ * plus a smooth correction by the trapezoidal rule (mapped_cauchy), int p* and int s p*
+ * quadratures in t, (24) an equation (all c_j free); the pressure at s needs t = g^-1(acos s)
+ * (map_inverse).
+ *
+ * The layer's columns, in either angle (th = g(t), g(t) = t for the plain one),
+ *
+ *   G_j(s) = int_0^pi sin((j+1) t) sin g(t) g'(t) sgn(s - cos g(t)) e^{-|s - cos g(t)|/alpha0} dt,
  *
  * are integrated by product integration over the whole of [0, pi] (no symmetry): at each
- * collocation angle th_i the integral is split at ph = th_i, where the kernel jumps, and each
- * side is covered by Gauss-Legendre panels graded geometrically from th_i (first panel
- * alpha0/4, the kernel's scale in ph is at least alpha0) up to 3 pi/(N+1), 1.5 periods of the
- * highest mode per 12-point panel (halving it changes lam at rounding level); the side is cut off where e^{-|s - cos ph|/alpha0} < e^{-40}.  dG/dalpha0
- * comes from the same sums.
+ * collocation angle t_i the integral is split at t = t_i, where the kernel jumps, and each
+ * side is covered by Gauss-Legendre panels graded geometrically from t_i (kernel_nodes).
+ * dG/dalpha0 comes from the same sums.
  *
  * The Winkler layer makes p* vanish linearly at the edges (src/disc_winkler.c), which the
  * square-root basis resolves only like n^-2; there the basis is p* = (1-s^2) sum c_j U_j(s)
@@ -36,7 +47,8 @@
  *
  * Unknowns (full problem, P given; a_H the plane width of the load, the plan's rho scale):
  * u = (c_1 .. c_{N-1}, rho = a/a_H, xi = c/a_H[, tilt]); equations: collocation at the N+1
- * zeros s_i of T_{N+1}[, the moment equation] (Winkler: c_0 too, and (24)).  One coupled system, solved by KINSOL
+ * points s_i = cos th_i (th_i = g(t_i))[, the moment equation] (mapped and Winkler: c_0 too,
+ * and (24)).  One coupled system, solved by KINSOL
  * (Newton-Krylov with line search; the preconditioner is the exact dense Jacobian, factored
  * by UMFPACK, so SPGMR needs one iteration).  The Jacobian's columns: the matrix itself for
  * the coefficients; for rho the layer's dependence through alpha0 = Ahat/rho and beta0 =
@@ -48,13 +60,15 @@
  * themselves, the centre to a, the tilt to itself or the contact's slope scale, p_max/a to
  * itself), checked against the level before: where the differences fall at an observed order
  * p, the finer level's error is d/(r^p - 1), and the estimate is d max(1, 2/(r^p - 1)); where
- * they do not fall (oscillating convergence), 2 d.  Measured: 4x to 8x the true error for the
- * cylinder on either layer (order 4): tests/test_asymmetric.c.
+ * they do not fall (oscillating convergence), 2 d; not below 1e-15 N (rounding).  Measured:
+ * 4x to 8x the true error for the cylinder on the Winkler layer (order 4); in the mapped angle,
+ * where the error falls faster than any power, 60x to 3300x (the difference to the level below
+ * is that level's error): tests/test_asymmetric.c.
  * The plane-boundary reference (ic_asym_plane) is the same solve with the layer off, for the
- * same punch, load and moment or tilt: cheap (no kernel), exact in a few modes for smooth
- * punches.  A tabulated punch (symmetric or not) must keep the contact within its samples.
- * What a plain Chebyshev basis cannot resolve within solver.n_max (stiff layers: an edge
- * layer about beta0^(-1/2) wide in the angle, a kernel scale alpha0) is refused.
+ * same punch, load and moment or tilt: cheap (no kernel), converged in a few levels for
+ * smooth punches.  A tabulated punch (symmetric or not) must keep the contact within its
+ * samples.  What the basis cannot resolve within solver.n_max (stiff layers; n_needed) is
+ * refused.
  */
 #include "config.h"
 
@@ -62,6 +76,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <threads.h>
 
 #include <gsl/gsl_integration.h>
 #include <kinsol/kinsol.h>
@@ -70,13 +85,14 @@
 #include <sunlinsol/sunlinsol_spgmr.h>
 
 #include "impcontact.h"
+#include "mapped_tables.h"
 #include "punch.h"
 #include "result.h"
 #include "solver.h"
 #include "util.h"
 
 
-enum { ASYM_N_FIRST = 8, ASYM_N_MIN = 4, ASYM_N_CAP = 400, ASYM_GL = 12 };
+enum { ASYM_N_FIRST = 8, ASYM_N_MIN = 4, ASYM_N_CAP = 400, ASYM_GL = 12, ASYM_N_STIFF = 41 };
 
 /* ---------------------------------------------------------------- the basis as a scheme table
  * so that the level, the checks and the record read the solution as any other scheme's:
@@ -88,6 +104,47 @@ static int gen_init(ic_disc *d) {
 }
 static void gen_release(ic_disc *d) { (void)d; }
 
+/* The mapped angle (disc_mapped.c's map, its parameter): th = g(t) = t - (a/2) sin 2t maps
+ * [0, pi] onto itself, odd, with g(pi - t) = pi - g(t) and g'(0) = g'(pi) = 1 - a. */
+#define ASYM_MAP_A 0.995
+static double map_g(double a, double t) { return t - 0.5 * a * sin(2.0 * t); }
+static double map_dg(double a, double t) { return 1.0 - a * cos(2.0 * t); }
+
+/* t in [0, pi] with g(t) = th.  On [0, pi/2] the cubic Hermite interpolant of the inverse
+ * from the mapped scheme's table of g and g' (mapped_tables.c, made for the same a), then
+ * Newton; g is convex there (g'' = 2a sin 2t >= 0), so Newton from anywhere above the root
+ * falls monotonically onto it: the fallback start pi/2 where the table is not this map's.
+ * [pi/2, pi] by the symmetry g(pi - t) = pi - g(t). */
+static double map_inverse(double th) {
+  if (th > 0.5 * M_PI) return M_PI - map_inverse(M_PI - th);
+  if (!(th > 0)) return 0.0;
+  double t = 0.5 * M_PI;
+  int steps = 2;
+  if (ic_mapped_table_a == ASYM_MAP_A) {
+    const double *tt = ic_mapped_inv_th, *dg = ic_mapped_inv_dg;
+    size_t lo = 0, hi = IC_MAPPED_INV_CELLS;
+    while (hi - lo > 1) {
+      size_t mid = (lo + hi) / 2;
+      if (tt[mid] <= th) lo = mid;
+      else hi = mid;
+    }
+    double h = tt[hi] - tt[lo], u = (th - tt[lo]) / h, cell = 0.5 * M_PI / IC_MAPPED_INV_CELLS;
+    double m0 = h / dg[lo], m1 = h / dg[hi], u2 = u * u, u3 = u2 * u;
+    t = cell * (double)lo * (2 * u3 - 3 * u2 + 1) + m0 * (u3 - 2 * u2 + u) + cell * (double)hi * (-2 * u3 + 3 * u2) +
+        m1 * (u3 - u2);
+  } else
+    steps = 60;
+  for (int k = 0; k < steps; k++) t -= (map_g(ASYM_MAP_A, t) - th) / map_dg(ASYM_MAP_A, t);
+  return fmin(fmax(t, 0.0), 0.5 * M_PI);
+}
+
+/* acos(s), well conditioned near +-1 */
+static double angle_of(double s) {
+  if (s > 0.5) return 2.0 * asin(sqrt(0.5 * (1.0 - s)));
+  if (s < -0.5) return M_PI - 2.0 * asin(sqrt(0.5 * (1.0 + s)));
+  return acos(s);
+}
+
 static double gen_pressure(const ic_disc *d, const double *x, double s) {
   if (!(fabs(s) < 1.0)) return 0.0;
   double b1 = 0.0, b2 = 0.0; /* Clenshaw for sum c_j U_j(s) */
@@ -96,6 +153,18 @@ static double gen_pressure(const ic_disc *d, const double *x, double s) {
     b2 = b1, b1 = b0;
   }
   return sqrt((1.0 - s) * (1.0 + s)) * b1;
+}
+
+/* The mapped basis: p*(cos g(t)) = sum c_j sin((j+1) t) = sin t sum c_j U_j(cos t). */
+static double gen_pressure_m(const ic_disc *d, const double *x, double s) {
+  if (!(fabs(s) < 1.0)) return 0.0;
+  double t = map_inverse(angle_of(s)), ct = cos(t);
+  double b1 = 0.0, b2 = 0.0;
+  for (size_t k = d->n; k-- > 0;) {
+    double b0 = x[k] + 2.0 * ct * b1 - b2;
+    b2 = b1, b1 = b0;
+  }
+  return sin(t) * b1;
 }
 
 /* The Winkler basis: p* = (1-s^2) sum c_j U_j(s). */
@@ -119,6 +188,16 @@ static const ic_disc_type disc_asymmetric_w = {
     .n_max = ASYM_N_CAP,
 };
 
+static const ic_disc_type disc_asymmetric_m = {
+    .name = "asymmetric",
+    .init = gen_init,
+    .release = gen_release,
+    .pressure = gen_pressure_m,
+    .models = IC_DISC_KERNEL,
+    .n_min = ASYM_N_MIN,
+    .n_max = ASYM_N_CAP,
+};
+
 const ic_disc_type ic_disc_asymmetric = {
     .name = "asymmetric",
     .init = gen_init,
@@ -128,6 +207,23 @@ const ic_disc_type ic_disc_asymmetric = {
     .n_min = ASYM_N_MIN,
     .n_max = ASYM_N_CAP,
 };
+
+/* Which basis: the Winkler basis for the Winkler layer; the mapped angle for a smooth punch
+ * (on the two-parameter layer its edge layer needs it; on the plane boundary, the layer's
+ * reference, it converges as fast as the plain angle, and the odd modes of a smooth
+ * asymmetric contact are checked there against Muskhelishvili's closed forms:
+ * tests/test_asymmetric.c); else the plain angle: a kink of the punch inside the contact (the
+ * flat's) converges only algebraically in either angle, and the mapped nodes, twice as far
+ * apart mid-contact (g' = 1 + a there), lose a factor there (measured: the tilted flat on the
+ * plane boundary, the pressure at n = 210 4x further from Muskhelishvili's). */
+enum { ASYM_PLAIN, ASYM_MAPPED, ASYM_WINKLER };
+static int basis_of(const ic_plan *p) {
+  if (p->model == IC_MODEL_WINKLER) return ASYM_WINKLER;
+  return ic_punch_smooth(&p->punch) ? ASYM_MAPPED : ASYM_PLAIN;
+}
+static const ic_disc_type *disc_of(int basis) {
+  return basis == ASYM_WINKLER ? &disc_asymmetric_w : basis == ASYM_MAPPED ? &disc_asymmetric_m : &ic_disc_asymmetric;
+}
 
 /* The punch as the checks see the asymmetric level: f(s) = scale (g'(c + a s) - tilt) with
  * lam = 1 folded into scale (param: a, c, tilt, scale; data: the plan's punch). */
@@ -139,15 +235,22 @@ static const ic_punch_type view_type = {.name = "asymmetric", .symmetric = 0, .s
 
 /* ---------------------------------------------------------------- the system */
 
+/* a node of the kernel's product integration (kernel_nodes) */
+typedef struct {
+  double w, e, c2, sn;
+} kn_node;
+
 typedef struct {
   const ic_plan *p;
   size_t N, nu; /* coefficients; unknowns (= equations) */
   int moment, winkler, kernel;
-  /* the basis: wb = 0, sqrt(1-s^2) U_j (c_0 = 2/pi fixed by (24)); wb = 1 (Winkler),
-   * (1-s^2) U_j, with (24) as an equation.  Unknowns: the free coefficients c_{j0} ..
-   * c_{N-1} at 0 .. nc-1, then rho, xi[, tilt]; rows: collocation 0..N, [(24) at N+1,]
-   * [the moment]. */
-  int wb;
+  /* the basis (basis_of): ASYM_PLAIN, sqrt(1-s^2) U_j (c_0 = 2/pi fixed by (24));
+   * ASYM_MAPPED, sin((j+1) t) at s = cos g(t); ASYM_WINKLER, (1-s^2) U_j; the last two with
+   * (24) an equation.  Unknowns: the free coefficients c_{j0} .. c_{N-1} at 0 .. nc-1, then
+   * rho, xi[, tilt]; rows: collocation 0..N, [(24) at N+1,] [the moment].  ma: the map's
+   * parameter (0: th = t). */
+  int basis, wb;
+  double ma;
   /* simp: the simplified problem (load.a0: a = a_H fixed); the unknown at irho is then
    * q = P_ref/P (P_ref the centred plane-boundary load of a0), lam's meaning there */
   int simp;
@@ -159,6 +262,10 @@ typedef struct {
   double *s, *th, *T, *K, *dK; /* (N+1) x N, column-major with leading dimension N+1 */
   double alpha_K;
   int have_K;
+  kn_node *kn; /* the kernel's nodes, row i at koff[i] .. koff[i+1]-1, made for alpha_g */
+  size_t *koff, kcap;
+  double *acc; /* a row's sums (2 N) */
+  double alpha_g;
   double *J, *Ju, *y; /* Jacobian (nu x nu) at Ju */
   int have_J;
   ic_lu *lu;
@@ -171,10 +278,149 @@ typedef struct {
 
 static void sys_free(asys *A) {
   free(A->m0), free(A->m1);
+  free(A->kn), free(A->koff), free(A->acc);
   free(A->s), free(A->th), free(A->T), free(A->K), free(A->dK), free(A->J), free(A->Ju), free(A->y);
   ic_lu_free(A->lu);
   if (A->gl) gsl_integration_glfixed_table_free(A->gl);
   memset(A, 0, sizeof *A);
+}
+
+/* cot(x/2) from cos x and sin x, by whichever half-angle form is well conditioned. */
+static double cot_half(double c, double s) { return c >= 0 ? (1.0 + c) / s : s / (1.0 - c); }
+
+/* The mapped basis' constant blocks at the collocation angles t_i (i = 0..N, in t):
+ *
+ *   T[i + j (N+1)] = cos((j+1) t_i) + C_j(t_i),   the Cauchy image of sin((j+1) t),
+ *   m0[j] = int p_j de = int_0^pi sin((j+1) tau) sin g g' dtau,   m1[j] = int e p_j de.
+ *
+ * With e = cos g(tau), s = cos g(t) and Q(tau) = p*(cos g(tau)) continued as an odd
+ * 2 pi-periodic function (g is odd, g(tau + 2 pi) = g(tau) + 2 pi), sin ph/(cos th - cos ph) =
+ * (cot((ph - th)/2) + cot((ph + th)/2))/2 gives
+ *
+ *   (1/pi) PV int p*(e)/(s - e) de = -(1/2pi) PV int_{-pi}^{pi} Q(tau) cot((g(t) - g(tau))/2) g'(tau) dtau;
+ *
+ * without the map (g(t) = t) that is the conjugate function, cos((j+1) t) for sin((j+1) tau).
+ * The difference is the correction
+ *
+ *   C_j(t) = -(1/2pi) int_{-pi}^{pi} D(t, tau) sin((j+1) tau) dtau,
+ *   D(t, tau) = cot((g(t) - g(tau))/2) g'(tau) - cot((t - tau)/2),   D(t, t) = -g''/g',
+ *
+ * whose integrand is analytic and periodic, so the trapezoidal rule on tau_m = 2 pi m/M
+ * converges geometrically (the strip of analyticity is set by the complex zeros of g',
+ * Im tau = acosh(1/a)/2): M >= 40/acosh(1/a) + 4 (N+1), as in disc_mapped.c, and M = 2 (N+1) L
+ * with L odd keeps the grid half a step off every t_i.  sin((j+1) tau) is odd, so the sum runs
+ * over 0 < tau < pi with E(tau) = D(t, tau) - D(t, -tau); and sin((j+1)(pi - tau)) =
+ * (-1)^j sin((j+1) tau) folds it onto (0, pi/2]: E(tau) + E(pi - tau) for even j, the
+ * difference for odd j (no mode is assumed even: the contact is not symmetric).  The
+ * moments' integrands are even, periodic and entire: the same nodes integrate them (only
+ * even j have m0 != 0, only odd j m1 != 0). */
+static int mapped_cauchy(size_t N, const double *t, double *T, double *m0, double *m1) {
+  size_t R = N + 1, L = (size_t)ceil((40.0 / acosh(1.0 / ASYM_MAP_A) + 4.0 * (double)R) / (2.0 * (double)R));
+  if (L % 2 == 0) L++;
+  size_t M = 2 * R * L, half = M / 2;
+  double h = 2.0 * M_PI / (double)M;
+  double *buf = malloc((6 * R + N) * sizeof(double));
+  if (!buf) return IC_ENOMEM;
+  double *cth = buf, *sth = cth + R, *c1 = sth + R, *s1 = c1 + R, *Ep = s1 + R, *Em = Ep + R, *Sj = Em + R;
+  for (size_t i = 0; i < R; i++) {
+    double th = map_g(ASYM_MAP_A, t[i]);
+    cth[i] = cos(th), sth[i] = sin(th), c1[i] = cos(t[i]), s1[i] = sin(t[i]);
+  }
+  memset(T, 0, R * N * sizeof(double));
+  memset(m0, 0, N * sizeof(double));
+  memset(m1, 0, N * sizeof(double));
+  for (size_t m = 1; 2 * m <= half; m++) {
+    double tau = h * (double)m, th = map_g(ASYM_MAP_A, tau), dg = map_dg(ASYM_MAP_A, tau);
+    double cgj = cos(th), sgj = sin(th), ctj = cos(tau), stj = sin(tau);
+    double w = 2 * m == half ? 0.5 : 1.0; /* tau = pi/2 is its own reflection */
+    for (size_t i = 0; i < R; i++) {
+      double cm = cth[i] * cgj + sth[i] * sgj, sm = sth[i] * cgj - cth[i] * sgj; /* g(t) - g(tau) */
+      double cp = cth[i] * cgj - sth[i] * sgj, sp = sth[i] * cgj + cth[i] * sgj; /* g(t) + g(tau) */
+      double um = c1[i] * ctj + s1[i] * stj, vm = s1[i] * ctj - c1[i] * stj;     /* t - tau */
+      double up = c1[i] * ctj - s1[i] * stj, vp = s1[i] * ctj + c1[i] * stj;     /* t + tau */
+      /* E(tau) = D(t, tau) - D(t, -tau) (g' even) */
+      double e_dir = (dg * cot_half(cm, sm) - cot_half(um, vm)) - (dg * cot_half(cp, sp) - cot_half(up, vp));
+      /* E(pi - tau): g(t) - g(pi - tau) = (g(t) + g(tau)) - pi, g(t) + g(pi - tau) = (g(t) - g(tau)) + pi
+       * (cos and sin change sign); likewise for t -+ (pi - tau) */
+      double e_ref = (dg * cot_half(-cp, -sp) - cot_half(-up, -vp)) - (dg * cot_half(-cm, -sm) - cot_half(-um, -vm));
+      Ep[i] = w * (e_dir + e_ref), Em[i] = w * (e_dir - e_ref);
+    }
+    double sc = stj, sprev = 0.0, c2 = 2.0 * ctj; /* sin((j+1) tau) by the recurrence */
+    for (size_t j = 0; j < N; j++) {
+      Sj[j] = sc;
+      double nx = c2 * sc - sprev;
+      sprev = sc, sc = nx;
+    }
+    double jac = w * sgj * dg;
+    for (size_t j = 0; j < N; j++) {
+      const double *E = j % 2 ? Em : Ep;
+      double *Tj = T + j * R, sk = Sj[j];
+      for (size_t i = 0; i < R; i++) Tj[i] += E[i] * sk;
+      if (j % 2) m1[j] += 2.0 * h * jac * cgj * sk;
+      else m0[j] += 2.0 * h * jac * sk;
+    }
+  }
+  for (size_t j = 0; j < N; j++)
+    for (size_t i = 0; i < R; i++) T[i + j * R] = cos((double)(j + 1) * t[i]) - h / (2.0 * M_PI) * T[i + j * R];
+  free(buf);
+  return IC_OK;
+}
+
+/* The blocks depend on N alone (the map is fixed): for N <= ASYM_CACHE_N made once per N and
+ * process under a mutex, as the mapped scheme's geometry (disc_mapped.c), and copied into the
+ * level (the ladder's N, their partners and the plane-boundary reference's recur in every
+ * solve; a block costs about as much as the level's Newton iterations on moderate scenes).
+ * An entry, once made, never changes and lives until the process ends. */
+#define ASYM_CACHE_N 128
+typedef struct {
+  double *T, *m0, *m1; /* one allocation */
+} mapped_entry;
+static mapped_entry *block_cache[ASYM_CACHE_N + 1];
+static mtx_t block_lock;
+static once_flag block_once = ONCE_FLAG_INIT;
+static int block_lock_ok;
+static void block_init(void) { block_lock_ok = mtx_init(&block_lock, mtx_plain) == thrd_success; }
+
+static mapped_entry *block_make(size_t N, const double *t) {
+  size_t R = N + 1;
+  mapped_entry *e = malloc(sizeof *e);
+  double *buf = malloc((R * N + 2 * N) * sizeof(double));
+  if (!e || !buf || (e->T = buf, e->m0 = buf + R * N, e->m1 = e->m0 + N, mapped_cauchy(N, t, e->T, e->m0, e->m1))) {
+    free(e), free(buf);
+    return NULL;
+  }
+  return e;
+}
+
+static int mapped_blocks(size_t N, const double *t, double *T, double *m0, double *m1) {
+  size_t R = N + 1;
+  call_once(&block_once, block_init);
+  if (N > ASYM_CACHE_N || !block_lock_ok) return mapped_cauchy(N, t, T, m0, m1);
+  mtx_lock(&block_lock);
+  if (!block_cache[N]) block_cache[N] = block_make(N, t);
+  const mapped_entry *e = block_cache[N];
+  mtx_unlock(&block_lock);
+  if (!e) return IC_ENOMEM;
+  memcpy(T, e->T, R * N * sizeof(double));
+  memcpy(m0, e->m0, N * sizeof(double));
+  memcpy(m1, e->m1, N * sizeof(double));
+  return IC_OK;
+}
+
+/* For tests/test_asymmetric.c: the mapped basis' Cauchy block of N modes at its N+1
+ * collocation angles t_i = (2i+1) pi/(2(N+1)) (T: (N+1) x N, column-major), m0 and m1 (N);
+ * s_i = cos g(t_i) in s (N+1). */
+int ic_asym_mapped_block(size_t N, double *T, double *m0, double *m1, double *s);
+int ic_asym_mapped_block(size_t N, double *T, double *m0, double *m1, double *s) {
+  double *t = malloc((N + 1) * sizeof(double));
+  if (!t) return IC_ENOMEM;
+  for (size_t i = 0; i <= N; i++) {
+    t[i] = M_PI * (2.0 * (double)i + 1.0) / (2.0 * (double)(N + 1));
+    s[i] = cos(map_g(ASYM_MAP_A, t[i]));
+  }
+  int st = mapped_cauchy(N, t, T, m0, m1);
+  free(t);
+  return st;
 }
 
 static int sys_init(asys *A, const ic_plan *p, size_t N, char *msg, size_t msglen) {
@@ -182,11 +428,13 @@ static int sys_init(asys *A, const ic_plan *p, size_t N, char *msg, size_t msgle
   A->p = p, A->N = N, A->msg = msg, A->msglen = msglen;
   A->moment = p->moment_given;
   A->winkler = p->model == IC_MODEL_WINKLER;
-  A->wb = A->winkler;
-  A->j0 = A->wb ? 0 : 1;
+  A->basis = basis_of(p);
+  A->wb = A->basis == ASYM_WINKLER;
+  A->ma = A->basis == ASYM_MAPPED ? ASYM_MAP_A : 0.0;
+  A->j0 = A->basis == ASYM_PLAIN ? 1 : 0;
   A->nc = N - A->j0;
   A->irho = A->nc, A->ixi = A->nc + 1, A->itilt = A->nc + 2;
-  A->inorm = N + 1, A->imom = N + 1 + (size_t)A->wb;
+  A->inorm = N + 1, A->imom = N + 2 - A->j0;
   A->nu = A->nc + 2 + (size_t)A->moment;
   A->kernel = p->model == IC_MODEL_TWO_PARAMETER;
   A->aH = p->a_H;
@@ -208,7 +456,9 @@ static int sys_init(asys *A, const ic_plan *p, size_t N, char *msg, size_t msgle
   A->m0 = calloc(N, sizeof(double));
   A->m1 = calloc(N, sizeof(double));
   A->gl = gsl_integration_glfixed_table_alloc(ASYM_GL);
-  if (!A->s || !A->th || !A->T || !A->K || !A->dK || !A->J || !A->Ju || !A->y || !A->gl || !A->m0 || !A->m1 ||
+  A->koff = malloc((R + 1) * sizeof(size_t));
+  A->acc = malloc(2 * N * sizeof(double));
+  if (!A->koff || !A->acc || !A->s || !A->th || !A->T || !A->K || !A->dK || !A->J || !A->Ju || !A->y || !A->gl || !A->m0 || !A->m1 ||
       ic_lu_new(&A->lu, nu) != IC_OK) {
     sys_free(A);
     return IC_ENOMEM;
@@ -217,12 +467,18 @@ static int sys_init(asys *A, const ic_plan *p, size_t N, char *msg, size_t msgle
     A->th[i] = M_PI * (2.0 * (double)i + 1.0) / (2.0 * (double)R);
     A->s[i] = cos(A->th[i]);
   }
-  if (!A->wb) {
+  if (A->basis == ASYM_PLAIN) {
     A->m0[0] = M_PI / 2.0;
     if (N > 1) A->m1[1] = M_PI / 4.0;
     for (size_t i = 0; i < R; i++)
       for (size_t j = 0; j < N; j++) A->T[i + j * R] = cos((double)(j + 1) * A->th[i]);
     return IC_OK;
+  }
+  if (A->basis == ASYM_MAPPED) {
+    for (size_t i = 0; i < R; i++) A->s[i] = cos(map_g(A->ma, A->th[i])); /* th[i]: the mapped angle t_i */
+    int st = mapped_blocks(N, A->th, A->T, A->m0, A->m1);
+    if (st) sys_free(A);
+    return st;
   }
   /* The Winkler basis p_j = (1-s^2) U_j(s) = sin(th) sin((j+1) th): p* vanishes linearly at
    * the edges, as the Winkler layer makes it (src/disc_winkler.c).  Its Cauchy image
@@ -262,40 +518,95 @@ static int sys_init(asys *A, const ic_plan *p, size_t N, char *msg, size_t msgle
   return IC_OK;
 }
 
-/* G_j(s_i) and dG_j/dalpha (two-parameter model), product integration in ph. */
-static void kernel_assemble(asys *A, double alpha) {
-  size_t N = A->N, R = N + 1;
-  memset(A->K, 0, R * N * sizeof(double));
-  memset(A->dK, 0, R * N * sizeof(double));
-  double hmax = fmin(3.0 * M_PI / (double)R, 0.25), h0 = fmin(alpha / 4.0, hmax);
-  for (size_t i = 0; i < R; i++) {
-    double th = A->th[i], s = A->s[i];
-    double *Ki = A->K + i, *dKi = A->dK + i;
-    for (int side = -1; side <= 1; side += 2) { /* side -1: ph < th, sgn = -1 */
-      double Lside = side > 0 ? M_PI - th : th, t = 0.0, h = h0;
-      while (t < Lside) {
-        double t1 = fmin(t + h, Lside);
-        if (fabs(s - cos(th + side * t)) > 40.0 * alpha) break;
-        for (size_t q = 0; q < ASYM_GL; q++) {
-          double tq, wq;
-          gsl_integration_glfixed_point(t, t1, q, &tq, &wq, A->gl);
-          double ph = th + side * tq, d = fabs(s - cos(ph)), e = exp(-d / alpha);
-          double f = side * wq * sin(ph) * e, fd = f * d / (alpha * alpha);
-          double c2 = 2.0 * cos(ph), sm1 = 0.0, s0 = sin(ph);
-          for (size_t j = 0; j < N; j++) {
-            Ki[j * R] += f * s0;
-            dKi[j * R] += fd * s0;
-            double sn = c2 * s0 - sm1;
-            sm1 = s0, s0 = sn;
+/* The kernel's quadrature nodes (two-parameter model), product integration in the mapped
+ * angle: G_j(s_i) = int_0^pi sin((j+1) tau) sin g(tau) g'(tau) sgn(s_i - e) e^{-|s_i - e|/alpha} dtau,
+ * e = cos g(tau), split at tau = t_i where the kernel jumps.  Each side is covered by
+ * 12-point Gauss-Legendre panels graded geometrically from t_i: the first alpha_g/(4 (1 + a))
+ * wide (|de/dtau| = sin g g' <= 1 + a, so the kernel's scale in tau is at least alpha/(1 + a)),
+ * doubling up to 3 pi/(N+1) (1.5 periods of the highest mode per panel; halving it changes
+ * lam at rounding level), cut off where e^{-|s_i - e|/(2 alpha_g)} < e^{-40}.  What does not
+ * depend on alpha (the weight with its Jacobian and sign, e, the mode recurrence's sin tau and
+ * 2 cos tau) is kept, and serves every alpha in [alpha_g, 2 alpha_g]: finer than that alpha
+ * needs, and complete to e^{-40}.  Newton moves alpha = Ahat/rho by a few per cent on a level,
+ * so the nodes are made once or twice per level, and an assembly is one exp per node and the
+ * mode sums. */
+static int kernel_nodes(asys *A, double alpha) {
+  size_t N = A->N, R = N + 1, total = 0;
+  double ag = alpha, hmax = fmin(3.0 * M_PI / (double)R, 0.25), h0 = fmin(ag / (4.0 * (1.0 + A->ma)), hmax);
+  for (int pass = 0; pass < 2; pass++) { /* count, then fill */
+    total = 0;
+    for (size_t i = 0; i < R; i++) {
+      double ti = A->th[i], s = A->s[i];
+      if (pass) A->koff[i] = total;
+      for (int side = -1; side <= 1; side += 2) { /* side -1: tau < t_i, e > s, sgn = -1 */
+        double Lside = side > 0 ? M_PI - ti : ti, t = 0.0, h = h0;
+        while (t < Lside) {
+          double t1 = fmin(t + h, Lside);
+          if (fabs(s - cos(map_g(A->ma, ti + side * t))) > 80.0 * ag) break;
+          for (size_t q = 0; pass && q < ASYM_GL; q++) {
+            double tq, wq;
+            gsl_integration_glfixed_point(t, t1, q, &tq, &wq, A->gl);
+            /* two sincos per node: tau's, then th = g(tau) from the double angle */
+            double tau = ti + side * tq, sn = sin(tau), cs = cos(tau);
+            double s2 = 2.0 * sn * cs, c2 = (cs - sn) * (cs + sn), th = tau - 0.5 * A->ma * s2;
+            kn_node *nd = A->kn + total + q;
+            nd->w = side * wq * sin(th) * (1.0 - A->ma * c2);
+            nd->e = cos(th), nd->c2 = 2.0 * cs, nd->sn = sn;
           }
+          total += ASYM_GL;
+          t = t1;
+          h = fmin(2.0 * h, hmax);
         }
-        t = t1;
-        h = fmin(2.0 * h, hmax);
       }
     }
+    if (!pass && total > A->kcap) {
+      kn_node *kn = realloc(A->kn, total * sizeof *kn);
+      if (!kn) return IC_ENOMEM;
+      A->kn = kn, A->kcap = total;
+    }
+  }
+  A->koff[R] = total;
+  A->alpha_g = ag;
+  return IC_OK;
+}
+
+/* G_j(s_i) and dG_j/dalpha at alpha from the nodes (made again where alpha leaves
+ * [alpha_g, 2 alpha_g]). */
+static int kernel_assemble(asys *A, double alpha) {
+  size_t N = A->N, R = N + 1;
+  if (!A->kn || !(alpha >= A->alpha_g && alpha <= 2.0 * A->alpha_g)) {
+    int st = kernel_nodes(A, alpha);
+    if (st) return st;
+  }
+  double *acc = A->acc, *dacc = A->acc + N, a2 = 1.0 / (alpha * alpha);
+  for (size_t i = 0; i < R; i++) {
+    double s = A->s[i];
+    memset(acc, 0, 2 * N * sizeof(double));
+    size_t q = A->koff[i], end = A->koff[i + 1];
+    /* four nodes at a time: their mode recurrences are independent, which hides the latency
+     * of each one's chain (the row's count is a multiple of ASYM_GL, so of 4) */
+    for (; q + 4 <= end; q += 4) {
+      const kn_node *nd = A->kn + q;
+      double f[4], fd[4], c2[4], s0[4], sm[4];
+      for (int u = 0; u < 4; u++) {
+        double d = fabs(s - nd[u].e);
+        f[u] = nd[u].w * exp(-d / alpha), fd[u] = f[u] * d * a2;
+        c2[u] = nd[u].c2, s0[u] = nd[u].sn, sm[u] = 0.0;
+      }
+      for (size_t j = 0; j < N; j++) {
+        acc[j] += f[0] * s0[0] + f[1] * s0[1] + f[2] * s0[2] + f[3] * s0[3];
+        dacc[j] += fd[0] * s0[0] + fd[1] * s0[1] + fd[2] * s0[2] + fd[3] * s0[3];
+        for (int u = 0; u < 4; u++) {
+          double sn = c2[u] * s0[u] - sm[u];
+          sm[u] = s0[u], s0[u] = sn;
+        }
+      }
+    }
+    for (size_t j = 0; j < N; j++) A->K[i + j * R] = acc[j], A->dK[i + j * R] = dacc[j];
   }
   A->alpha_K = alpha;
   A->have_K = 1;
+  return IC_OK;
 }
 
 static double tilt_of(const asys *A, const double *u) { return A->moment ? u[A->itilt] : A->tilt_given; }
@@ -305,7 +616,7 @@ static double coef_j(const asys *A, const double *u, size_t j) {
 }
 
 /* F(u) and, if J != NULL, the Jacobian (column-major nu x nu).  1: recoverable (KINSOL
- * backtracks), 0: done. */
+ * backtracks), 0: done, -1: out of memory (the kernel's nodes; KINSOL stops). */
 static int sys_eval(asys *A, const double *u, double *F, double *J) {
   const ic_plan *p = A->p;
   const ic_punch *pu = &p->punch;
@@ -320,7 +631,7 @@ static int sys_eval(asys *A, const double *u, double *F, double *J) {
   double alpha = A->kernel ? sc->Ahat / rho : 0.0;
   double dcoef = A->simp ? 0.0 : sc->cpow * coef / rho, dalpha = A->simp ? 0.0 : -alpha / rho;
   if (coef != 0.0 && A->kernel && !(alpha > 0)) return 1;
-  if (coef != 0.0 && A->kernel && (!A->have_K || alpha != A->alpha_K)) kernel_assemble(A, alpha);
+  if (coef != 0.0 && A->kernel && (!A->have_K || alpha != A->alpha_K) && kernel_assemble(A, alpha)) return -1;
   double Q = A->Q, aH = A->aH, h = 1e-6 * aH * rho;
   if (J) memset(J, 0, nu * nu * sizeof(double));
   for (size_t i = 0; i < R; i++) {
@@ -345,7 +656,7 @@ static int sys_eval(asys *A, const double *u, double *F, double *J) {
       if (A->moment) J[i + A->itilt * nu] = fac;
     }
   }
-  if (A->wb) { /* (24) */
+  if (!A->j0) { /* (24) */
     double m = 0.0;
     for (size_t j = 0; j < N; j++) {
       m += A->m0[j] * coef_j(A, u, j);
@@ -443,7 +754,7 @@ static int kinsol_run(asys *A, SUNContext ctx, double *uio, ic_nonlinear_stats *
     for (size_t i = 0; i < nu; i++) {
       double t = fabs(A->y[i]);
       for (size_t j = 0; j < nu; j++) t += fabs(A->J[i + j * nu] * (j < A->nc ? ud[j] : 1.0));
-      if (i <= A->N && !A->wb) t += 2.0 / M_PI * fabs(A->T[i]);
+      if (i <= A->N && A->j0) t += 2.0 / M_PI * fabs(A->T[i]);
       fs[i] = 1.0 / (t > 1e-300 ? t : 1.0);
     }
   }
@@ -549,11 +860,26 @@ static double lowest_point(const ic_punch *pu, double tilt, double scale) {
 
 static size_t grow(size_t n) { return (3 * n + 1) / 2; }
 
-/* Resolution the plain Chebyshev basis needs for the layer (edge layer about beta0^(-1/2)
- * wide in the angle; the kernel's scale alpha0; Winkler: kappa^(1/2)), at the widest and
- * narrowest contact the solve may reach. */
+/* the estimates' floor, relative: the rounding of a level of N coefficients, 1e-15 N (the
+ * mapped scheme's, disc_mapped.c); measured: at (alpha0, beta0) = (6e-4, 2.2e4) a0 of the
+ * levels N = 93, 140, 210, 315 scatters by 1.5e-13 about its mean, while consecutive levels
+ * may agree to 1e-15 */
+#define ASYM_ROUNDING(N) (1e-15 * (double)(N))
+
+/* Resolution the basis needs for the layer, at the widest and narrowest contact the solve may
+ * reach.  The plain angle: the edge layer about beta0^(-1/2) wide in th, the kernel's scale
+ * alpha0 (Winkler: kappa^(1/2)).  The mapped angle: the same edge layer about (3/(2a))^(1/3)
+ * beta0^(-1/6) wide in t, and the kernel's shelf of width alpha0 in s at the edges about
+ * alpha0^(1/6) in t: measured on the tilted default cylinder at tol 1e-8 (a0 and p_max)
+ * with (alpha0, beta0) = (0.34, 2), (0.026, 300), (0.036, 2.1e3), (6e-3, 214),
+ * (6e-4, 2.2e4), (6e-5, 2.2e6), the ladder needs N = 27, 41, 62, 41, 93, 140-210, and this
+ * is 20, 43, 64, 40, 87, 187: the ladder starts at about a third of it. */
 static double n_needed(const ic_plan *p) {
   const ic_disc_regime *g = &p->regime;
+  int basis = basis_of(p);
+  if (basis == ASYM_MAPPED && p->model == IC_MODEL_TWO_PARAMETER)
+    return 6.0 * M_PI * cbrt(2.0 * ASYM_MAP_A / 3.0) *
+           fmax(pow(fmax(g->beta_hi, 0.0), 1.0 / 6.0), g->alpha_lo > 0 ? pow(g->alpha_lo, -1.0 / 6.0) : INFINITY);
   if (p->model == IC_MODEL_TWO_PARAMETER)
     return 3.0 * fmax(M_PI * sqrt(fmax(g->beta_hi, 0.0)), g->alpha_lo > 0 ? 2.0 / g->alpha_lo : INFINITY);
   if (p->model == IC_MODEL_WINKLER) return 3.0 * M_PI / sqrt(p->scaling.Chat / 1.3);
@@ -582,9 +908,9 @@ int ic_asym_solve(ic_result *r) {
   if (!p->n_fixed && need > (double)cap) {
     if (p->model == IC_MODEL_TWO_PARAMETER)
       snprintf(r->msg, sizeof r->msg,
-               "the asymmetric contact's plain Chebyshev basis cannot resolve this layer (alpha0 = %.3g, "
+               "the asymmetric contact's %s Chebyshev basis cannot resolve this layer (alpha0 = %.3g, "
                "beta0 = %.3g: about n = %.0f needed, solver.n_max allows %zu)",
-               p->regime.alpha0, p->regime.beta0, need, cap);
+               basis_of(p) == ASYM_MAPPED ? "mapped" : "plain", p->regime.alpha0, p->regime.beta0, need, cap);
     else
       snprintf(r->msg, sizeof r->msg,
                "the asymmetric contact's plain Chebyshev basis cannot resolve this Winkler layer (kappa = %.3g: "
@@ -601,6 +927,12 @@ int ic_asym_solve(ic_result *r) {
   } else {
     size_t n0 = ASYM_N_FIRST;
     if (need > 0) while (grow(n0) <= need / 3.0 && grow(n0) <= cap) n0 = grow(n0);
+    /* the mapped angle at beta0 >= 1e4: levels below N = 41 can agree on a plateau of p_max's
+     * error (as the mapped scheme's below K = 24: disc_mapped.c's mapped_floor); measured at
+     * (alpha0, beta0) = (6e-4, 2.2e4), (3.4e-3, 3.8e4): from N = 27 the pair (41, 62) put
+     * p_max's estimate at 0.8 and 0.7 times its error */
+    if (basis_of(p) == ASYM_MAPPED && p->model == IC_MODEL_TWO_PARAMETER && p->regime.beta_hi >= 1e4)
+      while (n0 < ASYM_N_STIFF && grow(n0) <= cap) n0 = grow(n0);
     for (size_t n = n0; n <= cap && nseq < 32; n = grow(n)) seq[nseq++] = n;
   }
   SUNContext ctx = NULL;
@@ -635,7 +967,8 @@ int ic_asym_solve(ic_result *r) {
       u[A.irho] = b->rho, u[A.ixi] = b->xi;
       if (A.moment) u[A.itilt] = b->tilt;
     } else {
-      if (A.wb) u[0] = 0.75; /* p* = (3/4)(1 - s^2) */
+      /* p* = (3/4)(1 - s^2), or (mapped) sin g(t) / int sin g(t) de, about Hertz's (2/pi) sqrt(1 - s^2) */
+      if (A.basis != ASYM_PLAIN) u[0] = A.wb ? 0.75 : 1.0 / A.m0[0];
       u[A.irho] = rho0, u[A.ixi] = c0 / p->a_H;
       if (A.moment) u[A.itilt] = tilt0;
     }
@@ -664,7 +997,7 @@ int ic_asym_solve(ic_result *r) {
              : ic_punch_is_cylinder(&p->punch) ? L->rho * L->rho
              : ic_punch_rho_ok(&p->punch, L->rho) ? ic_punch_lam(&p->punch, L->rho) : NAN;
     L->rcond = A.rcond;
-    const ic_disc_type *dt = A.wb ? &disc_asymmetric_w : &ic_disc_asymmetric;
+    const ic_disc_type *dt = disc_of(A.basis);
     ic_level tmp = {.d = {.type = dt, .n = N, .m = N}, .x = L->c};
     L->pmax = ic_level_pressure_max(&tmp, &L->s_max);
     free(u);
@@ -688,11 +1021,13 @@ int ic_asym_solve(ic_result *r) {
         double pobs = log(d_prev / d) / log(r_n);
         factor = fmax(1.0, 2.0 / (pow(r_n, pobs) - 1.0));
       }
-      r->est_a0 = factor * e[0];
-      r->est_lam = factor * e[1];
-      r->est_pmax = factor * e[2];
-      r->est_centre = factor * e[3];
-      r->est_tilt = factor * e[4];
+      /* not below rounding: where two levels agree to the last bits (the mapped basis from
+       * n = 62 on the default cylinder) the error is still at rounding (tests/test_asymmetric.c) */
+      r->est_a0 = fmax(factor * e[0], ASYM_ROUNDING(L->N));
+      r->est_lam = fmax(factor * e[1], ASYM_ROUNDING(L->N));
+      r->est_pmax = fmax(factor * e[2], ASYM_ROUNDING(L->N));
+      r->est_centre = fmax(factor * e[3], ASYM_ROUNDING(L->N));
+      r->est_tilt = p->moment_given ? fmax(factor * e[4], ASYM_ROUNDING(L->N)) : 0.0;
       r->have_estimate = 1;
       r->n_prev = b->N;
       if (!p->n_fixed && nl >= 3 && factor * d <= p->tol) {
@@ -722,7 +1057,7 @@ int ic_asym_solve(ic_result *r) {
     /* the level the pressure, the checks and the record read */
     ic_level *R = &r->level;
     memset(R, 0, sizeof *R);
-    R->d = (ic_disc){.type = p->model == IC_MODEL_WINKLER ? &disc_asymmetric_w : &ic_disc_asymmetric, .n = L->N, .m = L->N};
+    R->d = (ic_disc){.type = disc_of(basis_of(p)), .n = L->N, .m = L->N};
     R->m = L->N;
     R->block = R->x = L->c; /* the level owns x through its block (ic_level_free) */
     R->rcond = L->rcond;
