@@ -407,10 +407,7 @@ static int mapped_blocks(size_t N, const double *t, double *T, double *m0, doubl
   return IC_OK;
 }
 
-/* For tests/test_asymmetric.c: the mapped basis' Cauchy block of N modes at its N+1
- * collocation angles t_i = (2i+1) pi/(2(N+1)) (T: (N+1) x N, column-major), m0 and m1 (N);
- * s_i = cos g(t_i) in s (N+1). */
-int ic_asym_mapped_block(size_t N, double *T, double *m0, double *m1, double *s);
+/* result.h: for tests/test_asymmetric.c */
 int ic_asym_mapped_block(size_t N, double *T, double *m0, double *m1, double *s) {
   double *t = malloc((N + 1) * sizeof(double));
   if (!t) return IC_ENOMEM;

@@ -174,6 +174,10 @@ int ic_asym_solve(ic_result *r);
 /* Its plane-boundary reference (after the solve, r->P known): the same solver on the plane
  * boundary for the same punch, load and moment (or tilt); have_plane = 0 where it fails. */
 int ic_asym_plane(ic_result *r);
+/* For tests/test_asymmetric.c: the mapped basis' Cauchy block of N modes at its N+1
+ * collocation angles t_i = (2i+1) pi/(2(N+1)) (T: (N+1) x N, column-major), m0 and m1 (N);
+ * s_i = cos g(t_i) in s (N+1). */
+int ic_asym_mapped_block(size_t N, double *T, double *m0, double *m1, double *s);
 extern const ic_disc_type ic_disc_asymmetric;
 
 /* Findings of the checks after a solve (checks.c): warnings, in order. */

@@ -418,8 +418,8 @@ static void moment_tilt_case(const char *what, const char *k1, const char *v1, c
  *   (1/pi) PV int_{-1}^{1} p_j(e)/(s_i - e) de = (1/pi) PV int_0^pi h(tau)/(tau - t_i) dtau,
  *   h(tau) = sin((j+1) tau) sin g(tau) g'(tau) (tau - t_i)/(s_i - cos g(tau)),
  * by GSL's adaptive Cauchy-weighted rule (QAWC); and int p_j de, int e p_j de by QAG.  Every
- * mode (even and odd: the contact is not symmetric) at every collocation point. */
-int ic_asym_mapped_block(size_t N, double *T, double *m0, double *m1, double *s);
+ * mode (even and odd: the contact is not symmetric) at every collocation point
+ * (ic_asym_mapped_block, result.h). */
 
 typedef struct {
   double a, ti, hi; /* hi: h(t_i) */
