@@ -30,6 +30,7 @@
 #include <gsl/gsl_integration.h>
 
 #include "impcontact.h"
+#include "result.h" /* ic_asym_mapped_block */
 #include "tap.h"
 
 static const double E = 210e9, NU = 0.3, R = 0.01;
