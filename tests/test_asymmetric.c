@@ -31,30 +31,14 @@
 
 #include "impcontact.h"
 #include "result.h" /* ic_asym_mapped_block */
+#include "solve.h"
 #include "tap.h"
 
 static const double E = 210e9, NU = 0.3, R = 0.01;
 
-static int run(const char **sets, ic_result **r) {
-  ic_scene *sc;
-  ic_scene_new(&sc);
-  int st = ic_scene_load_default(sc);
-  for (size_t i = 0; st == IC_OK && sets[i]; i += 2) st = ic_scene_set(sc, sets[i], sets[i + 1]);
-  if (st == IC_OK) st = ic_solve(sc, r);
-  else *r = NULL;
-  ic_scene_free(sc);
-  return st;
-}
-
-static double get(const ic_result *r, const char *name) {
-  double v = NAN;
-  if (r) ic_result_get(r, name, &v);
-  return v;
-}
-
 /* max over s in (-1, 1) of |p*_a(s) - p*_b(s)| / max p*_b */
 static double pressure_diff(const ic_result *a, const ic_result *b) {
-  double worst = 0.0, pm = get(b, "pstar_max");
+  double worst = 0.0, pm = test_get(b, "pstar_max");
   for (double s = -0.995; s < 1.0; s += 0.01) {
     double pa, pb;
     ic_result_pressure(a, s, &pa);
@@ -72,23 +56,23 @@ static void shift_case(const char *what, const char **base, const char *key, con
   for (; base[k]; k++) sets[k] = base[k];
   sets[k] = NULL;
   ic_result *rc, *rt;
-  int sc = run(sets, &rc);
+  int sc = test_solve_default(sets, &rc);
   sets[k] = key, sets[k + 1] = value, sets[k + 2] = "solver.tol", sets[k + 3] = tol, sets[k + 4] = NULL;
-  int st = run(sets, &rt);
+  int st = test_solve_default(sets, &rt);
   tap_ok(sc == IC_OK && st == IC_OK, "%s: centred and %s = %s solve (%s; %s)", what, key, value,
          ic_result_message(rc), ic_result_message(rt));
   if (sc || st) {
     ic_result_free(rc), ic_result_free(rt);
     return;
   }
-  double a = get(rc, "a0"), at = get(rt, "a0"), ct = get(rt, "centre");
-  double ea = get(rt, "error_estimate.a0") + get(rc, "error_estimate.a0");
-  double ec = get(rt, "error_estimate.centre");
-  double ep = get(rt, "error_estimate.p_max") + get(rc, "error_estimate.p_max");
+  double a = test_get(rc, "a0"), at = test_get(rt, "a0"), ct = test_get(rt, "centre");
+  double ea = test_get(rt, "error_estimate.a0") + test_get(rc, "error_estimate.a0");
+  double ec = test_get(rt, "error_estimate.centre");
+  double ep = test_get(rt, "error_estimate.p_max") + test_get(rc, "error_estimate.p_max");
   double da = fabs(at - a) / a, dc = fabs(ct - c_want) / a;
-  double dl = fabs(get(rt, "contact_left") - (c_want - a)) / a, dr = fabs(get(rt, "contact_right") - (c_want + a)) / a;
-  double dp = fabs(get(rt, "p_max") - get(rc, "p_max")) / get(rc, "p_max");
-  double dP = fabs(get(rt, "M") - get(rt, "P") * c_want) / (get(rt, "P") * a);
+  double dl = fabs(test_get(rt, "contact_left") - (c_want - a)) / a, dr = fabs(test_get(rt, "contact_right") - (c_want + a)) / a;
+  double dp = fabs(test_get(rt, "p_max") - test_get(rc, "p_max")) / test_get(rc, "p_max");
+  double dP = fabs(test_get(rt, "M") - test_get(rt, "P") * c_want) / (test_get(rt, "P") * a);
   tap_ok(da <= ea && dl <= ea + ec && dr <= ea + ec, "%s: ends and width shifted by c: |da|/a = %.2g, left %.2g, right %.2g (estimate %.2g)", what,
          da, dl, dr, ea + ec);
   tap_ok(dc <= fmax(ec, 1e-14), "%s: centre = %.10g m against %.10g m: %.2g of a0 (estimate %.2g)", what, ct, c_want, dc, ec);
@@ -99,7 +83,7 @@ static void shift_case(const char *what, const char **base, const char *key, con
          ic_result_warning_count(rt));
   double pd = pressure_diff(rt, rc);
   tap_ok(pd <= p_tol, "%s: p*(s) the centred one's (same s): max %.2g of p*_max (n = %zu vs the centred %s)", what,
-         pd, (size_t)get(rt, "n"), ic_result_method(rc));
+         pd, (size_t)test_get(rt, "n"), ic_result_method(rc));
   ic_result_free(rc), ic_result_free(rt);
 }
 
@@ -134,7 +118,7 @@ static double mk_f(double ph, void *data) {
 }
 
 static double pressure_vs_mk(const ic_result *r, mk_ctx *m, gsl_integration_workspace *ws, double P) {
-  double Es = E / (1 - NU * NU), worst = 0.0, pmax = get(r, "p_max");
+  double Es = E / (1 - NU * NU), worst = 0.0, pmax = test_get(r, "p_max");
   gsl_function F = {mk_f, m};
   m->which = 2;
   for (double s = -0.9; s <= 0.91; s += 0.1) {
@@ -153,14 +137,14 @@ static void muskhelishvili_case(void) {
   const char *sets[] = {"surface.profile", "none", "punch.profile", "flat", "punch.flat_halfwidth", "2e-4",
                         "punch.R", "0.01", "punch.tilt", "0.002", "solver.n", "210", NULL};
   ic_result *r;
-  int st = run(sets, &r);
+  int st = test_solve_default(sets, &r);
   tap_ok(st == IC_OK, "tilted flat punch, plane boundary: solves (%s)", ic_result_message(r));
   if (st) {
     ic_result_free(r);
     return;
   }
   double Es = E / (1 - NU * NU);
-  mk_ctx m = {b, Rc, get(r, "centre"), get(r, "a0"), tilt, 0, 0, 0, 0};
+  mk_ctx m = {b, Rc, test_get(r, "centre"), test_get(r, "a0"), tilt, 0, 0, 0, 0};
   gsl_integration_workspace *ws = gsl_integration_workspace_alloc(1000);
   gsl_function F = {mk_f, &m};
   double v0, v1, err, scale;
@@ -170,7 +154,7 @@ static void muskhelishvili_case(void) {
   m.which = 1;
   gsl_integration_qag(&F, 0, M_PI, 1e-14, 1e-12, 1000, GSL_INTEG_GAUSS61, ws, &v1, &err);
   double Pm = 0.5 * Es * v1;
-  double ea = get(r, "error_estimate.a0"), ec = get(r, "error_estimate.centre");
+  double ea = test_get(r, "error_estimate.a0"), ec = test_get(r, "error_estimate.centre");
   tap_ok(fabs(v0) / scale <= ea + ec, "tilted flat: Muskhelishvili's end condition int (g' - tilt) = 0: %.2g of a0/R (estimate %.2g)",
          fabs(v0) / scale, ea + ec);
   tap_ok(fabs(Pm - P) / P <= 2 * (ea + ec), "tilted flat: load from Muskhelishvili's condition %.10g N/m against P: %.2g (estimate %.2g)",
@@ -182,8 +166,8 @@ static void muskhelishvili_case(void) {
   const char *s62[] = {"surface.profile", "none", "punch.profile", "flat", "punch.flat_halfwidth", "2e-4",
                        "punch.R", "0.01", "punch.tilt", "0.002", "solver.n", "62", NULL};
   double w62 = INFINITY;
-  if (run(s62, &r62) == IC_OK) {
-    mk_ctx m62 = {b, Rc, get(r62, "centre"), get(r62, "a0"), tilt, 0, 2, 0, 0};
+  if (test_solve_default(s62, &r62) == IC_OK) {
+    mk_ctx m62 = {b, Rc, test_get(r62, "centre"), test_get(r62, "a0"), tilt, 0, 2, 0, 0};
     w62 = pressure_vs_mk(r62, &m62, ws, P);
   }
   ic_result_free(r62);
@@ -192,9 +176,9 @@ static void muskhelishvili_case(void) {
          "n = 210 (order %.2f)",
          w62, worst, log(w62 / worst) / log(210.0 / 62.0));
   /* asymmetric indeed: the contact leans to the side of the tilt */
-  tap_ok(get(r, "centre") > 0 && get(r, "contact_right") > b && get(r, "contact_left") > -b,
-         "tilted flat: contact %.4g .. %.4g m leans towards +x (flat |x| <= %g)", get(r, "contact_left"),
-         get(r, "contact_right"), b);
+  tap_ok(test_get(r, "centre") > 0 && test_get(r, "contact_right") > b && test_get(r, "contact_left") > -b,
+         "tilted flat: contact %.4g .. %.4g m leans towards +x (flat |x| <= %g)", test_get(r, "contact_left"),
+         test_get(r, "contact_right"), b);
   gsl_integration_workspace_free(ws);
   ic_result_free(r);
 }
@@ -208,13 +192,13 @@ static void power_case(void) {
   const char *sets[] = {"surface.profile", "none", "punch.profile", "power", "punch.exponent", "4",
                         "punch.coefficient", "2.5e9", "punch.tilt", "0.002", "solver.tol", "1e-10", NULL};
   ic_result *r;
-  int st = run(sets, &r);
+  int st = test_solve_default(sets, &r);
   tap_ok(st == IC_OK, "tilted power punch x^4, plane boundary: solves (%s)", ic_result_message(r));
   if (st) {
     ic_result_free(r);
     return;
   }
-  double c = get(r, "centre"), a = get(r, "a0"), nni = get(r, "kinsol.nonlinear_iterations");
+  double c = test_get(r, "centre"), a = test_get(r, "a0"), nni = test_get(r, "kinsol.nonlinear_iterations");
   mk_ctx m = {0, 0, c, a, tilt, 0, 0, 4, C};
   gsl_integration_workspace *ws = gsl_integration_workspace_alloc(1000);
   gsl_function F = {mk_f, &m};
@@ -248,27 +232,27 @@ static void power_layer_case(void) {
   const char *sm[] = {"punch.profile", "power", "punch.exponent", "4", "punch.coefficient", "2.5e9",
                       "punch.tilt", "-0.002", "solver.tol", "1e-10", NULL};
   ic_result *rp, *rm;
-  int a = run(sp, &rp), b = run(sm, &rm);
+  int a = test_solve_default(sp, &rp), b = test_solve_default(sm, &rm);
   tap_ok(a == IC_OK && b == IC_OK && !strcmp(ic_result_method(rp), "asymmetric"),
          "tilted power x^4 on the layer, tilt +-0.002: solves to tol 1e-10 (%s; %s)", ic_result_message(rp),
          ic_result_message(rm));
   if (!a && !b) {
-    double a0 = get(rp, "a0"), e = get(rp, "error_estimate.a0") + get(rm, "error_estimate.a0");
-    double ec = get(rp, "error_estimate.centre") + get(rm, "error_estimate.centre");
-    double da = fabs(get(rm, "a0") - a0) / a0, dc = fabs(get(rm, "centre") + get(rp, "centre")) / a0;
-    double dp = fabs(get(rm, "p_max") - get(rp, "p_max")) / get(rp, "p_max");
+    double a0 = test_get(rp, "a0"), e = test_get(rp, "error_estimate.a0") + test_get(rm, "error_estimate.a0");
+    double ec = test_get(rp, "error_estimate.centre") + test_get(rm, "error_estimate.centre");
+    double da = fabs(test_get(rm, "a0") - a0) / a0, dc = fabs(test_get(rm, "centre") + test_get(rp, "centre")) / a0;
+    double dp = fabs(test_get(rm, "p_max") - test_get(rp, "p_max")) / test_get(rp, "p_max");
     double worst = 0.0;
     for (double s = -0.995; s < 1.0; s += 0.01) {
       double p1, p2;
       ic_result_pressure(rp, s, &p1);
       ic_result_pressure(rm, -s, &p2);
-      worst = fmax(worst, fabs(p1 - p2) / get(rp, "pstar_max"));
+      worst = fmax(worst, fabs(p1 - p2) / test_get(rp, "pstar_max"));
     }
-    tap_ok(da <= e && dc <= e + ec && dp <= get(rp, "error_estimate.p_max") + get(rm, "error_estimate.p_max") &&
-               worst < 1e-9 && get(rp, "centre") > 0.1 * a0,
+    tap_ok(da <= e && dc <= e + ec && dp <= test_get(rp, "error_estimate.p_max") + test_get(rm, "error_estimate.p_max") &&
+               worst < 1e-9 && test_get(rp, "centre") > 0.1 * a0,
            "tilted power x^4 on the layer: mirrored by the tilt's sign: a0 %.2g, centre %.2g of a0 (centre %.4g m), "
            "p_max %.2g, p*(s) against p*(-s) %.2g",
-           da, dc, get(rp, "centre"), dp, worst);
+           da, dc, test_get(rp, "centre"), dp, worst);
   }
   ic_result_free(rp), ic_result_free(rm);
 }
@@ -286,9 +270,9 @@ static void plane_reference_case(void) {
   for (size_t i = 0; i < 3; i++) {
     const char *sets[] = {cyl[i].key, cyl[i].value, "solver.tol", "1e-6", NULL};
     ic_result *r;
-    int st = run(sets, &r);
-    double dl = fabs(get(r, "contact_left_plane") - (cyl[i].c - aH)) / aH;
-    double dr = fabs(get(r, "contact_right_plane") - (cyl[i].c + aH)) / aH;
+    int st = test_solve_default(sets, &r);
+    double dl = fabs(test_get(r, "contact_left_plane") - (cyl[i].c - aH)) / aH;
+    double dr = fabs(test_get(r, "contact_right_plane") - (cyl[i].c + aH)) / aH;
     tap_ok(st == IC_OK && dl < 1e-12 && dr < 1e-12,
            "plane reference, cylinder with %s = %s on the layer: ends c -+ a_H (Hertz shifted): %.2g, %.2g of a_H", cyl[i].key,
            cyl[i].value, dl, dr);
@@ -298,22 +282,22 @@ static void plane_reference_case(void) {
   const char *pl[] = {"punch.profile", "flat", "punch.flat_halfwidth", "5e-5", "load.M", "5", "solver.tol", "1e-4",
                       "surface.profile", "none", NULL};
   ic_result *rl, *rp;
-  int a = run(lay, &rl), b = run(pl, &rp);
+  int a = test_solve_default(lay, &rl), b = test_solve_default(pl, &rp);
   tap_ok(a == IC_OK && b == IC_OK, "plane reference, moment-loaded flat: solves on the layer and on the plane (%s; %s)",
          ic_result_message(rl), ic_result_message(rp));
   if (!a && !b) {
-    double a0 = get(rp, "a0");
-    double dl = fabs(get(rl, "contact_left_plane") - get(rp, "contact_left")) / a0;
-    double dr = fabs(get(rl, "contact_right_plane") - get(rp, "contact_right")) / a0;
-    double da = fabs(get(rl, "a_plane") - a0) / a0, dp = fabs(get(rl, "p_plane_max") - get(rp, "p_max")) / get(rp, "p_max");
+    double a0 = test_get(rp, "a0");
+    double dl = fabs(test_get(rl, "contact_left_plane") - test_get(rp, "contact_left")) / a0;
+    double dr = fabs(test_get(rl, "contact_right_plane") - test_get(rp, "contact_right")) / a0;
+    double da = fabs(test_get(rl, "a_plane") - a0) / a0, dp = fabs(test_get(rl, "p_plane_max") - test_get(rp, "p_max")) / test_get(rp, "p_max");
     tap_ok(dl < 1e-14 && dr < 1e-14 && da < 1e-14 && dp < 1e-14,
            "plane reference, moment-loaded flat: ends, a_plane and p_plane_max the plane solve's (%.2g %.2g %.2g %.2g)", dl, dr,
            da, dp);
-    tap_ok(fabs(get(rp, "contact_left_plane") - get(rp, "contact_left")) < 1e-20 && get(rp, "a_plane") == a0,
+    tap_ok(fabs(test_get(rp, "contact_left_plane") - test_get(rp, "contact_left")) < 1e-20 && test_get(rp, "a_plane") == a0,
            "plane reference on the plane boundary: the solve itself");
-    tap_ok(fabs(get(rl, "a_plane") - get(rl, "a_H")) > 1e-3 * a0,
+    tap_ok(fabs(test_get(rl, "a_plane") - test_get(rl, "a_H")) > 1e-3 * a0,
            "plane reference, moment-loaded flat: a_plane %.6g m is the tilted contact's, not the centred a_H %.6g m",
-           get(rl, "a_plane"), get(rl, "a_H"));
+           test_get(rl, "a_plane"), test_get(rl, "a_H"));
   }
   ic_result_free(rl), ic_result_free(rp);
 }
@@ -344,33 +328,33 @@ static void table_case(void) {
   const char *st_[] = {"punch.profile", "table", "punch.table", path, "solver.tol", "1e-8", NULL};
   const char *sc_[] = {"punch.tilt", "0.004", "solver.tol", "1e-8", NULL};
   ic_result *rt, *rc;
-  int a = run(st_, &rt), b = run(sc_, &rc);
+  int a = test_solve_default(st_, &rt), b = test_solve_default(sc_, &rc);
   tap_ok(a == IC_OK && b == IC_OK, "asymmetric table and the tilted cylinder: solve (%s; %s)", ic_result_message(rt),
          ic_result_message(rc));
   if (!a && !b) {
-    double a0 = get(rc, "a0");
-    double e = get(rt, "error_estimate.a0") + get(rc, "error_estimate.a0") + get(rt, "error_estimate.centre") +
-               get(rc, "error_estimate.centre");
-    double dl = fabs(get(rt, "contact_left") - get(rc, "contact_left")) / a0;
-    double dr = fabs(get(rt, "contact_right") - get(rc, "contact_right")) / a0;
-    double dp = fabs(get(rt, "p_max") - get(rc, "p_max")) / get(rc, "p_max");
-    tap_ok(!strcmp(ic_result_method(rt), "asymmetric") && get(rt, "tilt") == 0,
-           "asymmetric table: solved by the %s contact, untilted (tilt %g)", ic_result_method(rt), get(rt, "tilt"));
+    double a0 = test_get(rc, "a0");
+    double e = test_get(rt, "error_estimate.a0") + test_get(rc, "error_estimate.a0") + test_get(rt, "error_estimate.centre") +
+               test_get(rc, "error_estimate.centre");
+    double dl = fabs(test_get(rt, "contact_left") - test_get(rc, "contact_left")) / a0;
+    double dr = fabs(test_get(rt, "contact_right") - test_get(rc, "contact_right")) / a0;
+    double dp = fabs(test_get(rt, "p_max") - test_get(rc, "p_max")) / test_get(rc, "p_max");
+    tap_ok(!strcmp(ic_result_method(rt), "asymmetric") && test_get(rt, "tilt") == 0,
+           "asymmetric table: solved by the %s contact, untilted (tilt %g)", ic_result_method(rt), test_get(rt, "tilt"));
     tap_ok(dl <= e && dr <= e && e < 1e-7, "asymmetric table: ends the tilted cylinder's: %.2g, %.2g of a0 (estimate %.2g)",
            dl, dr, e);
-    tap_ok(dp <= get(rt, "error_estimate.p_max") + get(rc, "error_estimate.p_max"),
+    tap_ok(dp <= test_get(rt, "error_estimate.p_max") + test_get(rc, "error_estimate.p_max"),
            "asymmetric table: p_max the tilted cylinder's: %.2g", dp);
     double pd = pressure_diff(rt, rc);
     tap_ok(pd <= 1e-6, "asymmetric table: p*(s) the tilted cylinder's: %.2g of p*_max", pd);
     double Pp = 1e5, Es = E / (1 - NU * NU), aH = sqrt(4 * Pp * R / (M_PI * Es)), c = R * 0.004;
-    double el = fabs(get(rt, "contact_left_plane") - (c - aH)) / aH, er = fabs(get(rt, "contact_right_plane") - (c + aH)) / aH;
-    double ea = fabs(get(rt, "a_plane") - aH) / aH, ep = fabs(get(rt, "p_plane_max") - 2 * Pp / (M_PI * aH)) / (2 * Pp / (M_PI * aH));
+    double el = fabs(test_get(rt, "contact_left_plane") - (c - aH)) / aH, er = fabs(test_get(rt, "contact_right_plane") - (c + aH)) / aH;
+    double ea = fabs(test_get(rt, "a_plane") - aH) / aH, ep = fabs(test_get(rt, "p_plane_max") - 2 * Pp / (M_PI * aH)) / (2 * Pp / (M_PI * aH));
     tap_ok(el < 1e-10 && er < 1e-10 && ea < 1e-10 && ep < 1e-10,
            "asymmetric table: its plane reference is Hertz shifted by R tilt (%.2g %.2g %.2g %.2g)", el, er, ea, ep);
   }
   ic_result_free(rt), ic_result_free(rc);
   const char *sn[] = {"punch.profile", "table", "punch.table", narrow, NULL};
-  int st = run(sn, &rt);
+  int st = test_solve_default(sn, &rt);
   const char *m = ic_result_message(rt);
   tap_ok(st == IC_EINVAL && strstr(m, "punch.table") && strstr(m, "range"),
          "asymmetric table: a contact leaving the table's range is refused: %s", m);
@@ -383,32 +367,32 @@ static void moment_tilt_case(const char *what, const char *k1, const char *v1, c
   const char *sets[] = {"punch.profile", "flat", "punch.flat_halfwidth", "5e-5", "punch.R", "0.01",
                         "punch.tilt", "0.003", "solver.tol", "1e-4", k1, v1, k2, v2, NULL};
   ic_result *rt, *rm;
-  int st = run(sets, &rt);
+  int st = test_solve_default(sets, &rt);
   tap_ok(st == IC_OK, "%s: tilted flat punch solves (%s)", what, ic_result_message(rt));
   if (st) {
     ic_result_free(rt);
     return;
   }
   char Mtext[64];
-  snprintf(Mtext, sizeof Mtext, "%.17g", get(rt, "M"));
+  snprintf(Mtext, sizeof Mtext, "%.17g", test_get(rt, "M"));
   const char *sets2[] = {"punch.profile", "flat", "punch.flat_halfwidth", "5e-5", "punch.R", "0.01",
                          "load.M", Mtext, "solver.tol", "1e-4", k1, v1, k2, v2, NULL};
-  st = run(sets2, &rm);
+  st = test_solve_default(sets2, &rm);
   tap_ok(st == IC_OK, "%s: the same flat punch with load.M = %s: solves (%s)", what, Mtext, ic_result_message(rm));
   if (!st) {
-    double e = get(rt, "error_estimate.a0") + get(rm, "error_estimate.a0") + get(rt, "error_estimate.centre") +
-               get(rm, "error_estimate.centre");
-    double dtilt = fabs(get(rm, "tilt") - 0.003) / 0.003;
-    double et = get(rm, "error_estimate.tilt");
-    double a = get(rt, "a0");
-    double dl = fabs(get(rm, "contact_left") - get(rt, "contact_left")) / a;
-    double dr = fabs(get(rm, "contact_right") - get(rt, "contact_right")) / a;
-    tap_ok(dtilt <= fmax(et, 1e-12) + e, "%s: load.M gives the tilt back: %.12g rad, %.2g relative (estimate %.2g)", what, get(rm, "tilt"), dtilt,
+    double e = test_get(rt, "error_estimate.a0") + test_get(rm, "error_estimate.a0") + test_get(rt, "error_estimate.centre") +
+               test_get(rm, "error_estimate.centre");
+    double dtilt = fabs(test_get(rm, "tilt") - 0.003) / 0.003;
+    double et = test_get(rm, "error_estimate.tilt");
+    double a = test_get(rt, "a0");
+    double dl = fabs(test_get(rm, "contact_left") - test_get(rt, "contact_left")) / a;
+    double dr = fabs(test_get(rm, "contact_right") - test_get(rt, "contact_right")) / a;
+    tap_ok(dtilt <= fmax(et, 1e-12) + e, "%s: load.M gives the tilt back: %.12g rad, %.2g relative (estimate %.2g)", what, test_get(rm, "tilt"), dtilt,
            et + e);
     tap_ok(dl <= e && dr <= e, "%s: load.M gives the ends back: %.2g, %.2g of a0 (estimate %.2g)", what, dl, dr, e);
     double pd = pressure_diff(rm, rt);
     tap_ok(pd <= 1e-6, "%s: load.M gives the pressure back: %.2g of p*_max", what, pd);
-    tap_ok(fabs(get(rt, "centre")) > 1e-2 * a, "%s: not a shift of the centred flat: centre %.4g m, a0 %.4g m", what, get(rt, "centre"), a);
+    tap_ok(fabs(test_get(rt, "centre")) > 1e-2 * a, "%s: not a shift of the centred flat: centre %.4g m, a0 %.4g m", what, test_get(rt, "centre"), a);
   }
   ic_result_free(rt), ic_result_free(rm);
 }
@@ -502,7 +486,7 @@ static void mapped_block_case(void) {
 static void honesty_case(void) {
   ic_result *rc;
   const char *ref[] = {"solver.tol", "1e-11", NULL};
-  int st = run(ref, &rc);
+  int st = test_solve_default(ref, &rc);
   tap_ok(st == IC_OK, "reference: the centred cylinder at tol 1e-11 (%s)", ic_result_message(rc));
   if (st) {
     ic_result_free(rc);
@@ -512,7 +496,7 @@ static void honesty_case(void) {
    * at it (the estimate's floor) */
   size_t ns[] = {8, 12, 18, 27, 41, 62, 93, 140};
   enum { NS = sizeof ns / sizeof *ns };
-  double err[NS], a = get(rc, "a0");
+  double err[NS], a = test_get(rc, "a0");
   int honest = 1;
   char line[768] = "";
   for (size_t i = 0; i < NS; i++) {
@@ -521,9 +505,9 @@ static void honesty_case(void) {
     const char *sets[] = {"punch.tilt", "0.001", "solver.n", n, NULL};
     ic_result *r;
     err[i] = NAN;
-    if (run(sets, &r) == IC_OK) {
-      err[i] = fabs(get(r, "a0") - a) / a;
-      double est = get(r, "error_estimate.a0");
+    if (test_solve_default(sets, &r) == IC_OK) {
+      err[i] = fabs(test_get(r, "a0") - a) / a;
+      double est = test_get(r, "error_estimate.a0");
       if (!(est >= err[i])) honest = 0;
       size_t l = strlen(line);
       snprintf(line + l, sizeof line - l, " n=%zu err %.2g est %.2g;", ns[i], err[i], est);
@@ -561,13 +545,13 @@ int main(void) {
   {
     const char *sets[] = {"surface.profile", "none", "punch.tilt", "0.003", NULL};
     ic_result *r;
-    int st = run(sets, &r);
+    int st = test_solve_default(sets, &r);
     double P = 1e5, Es = E / (1 - NU * NU), aH = sqrt(4 * P * R / (M_PI * Es)), c = R * 0.003;
     tap_ok(st == IC_OK, "plane boundary, tilt 0.003: solves (%s)", ic_result_message(r));
-    tap_ok(fabs(get(r, "a0") - aH) / aH < 1e-8 && fabs(get(r, "centre") - c) / aH < 1e-8 &&
-               fabs(get(r, "M") - P * c) / (P * aH) < 1e-8,
-           "plane boundary: a0 = a_H (%.2g), centre = R tilt (%.2g), M = P c (%.2g)", fabs(get(r, "a0") - aH) / aH,
-           fabs(get(r, "centre") - c) / aH, fabs(get(r, "M") - P * c) / (P * aH));
+    tap_ok(fabs(test_get(r, "a0") - aH) / aH < 1e-8 && fabs(test_get(r, "centre") - c) / aH < 1e-8 &&
+               fabs(test_get(r, "M") - P * c) / (P * aH) < 1e-8,
+           "plane boundary: a0 = a_H (%.2g), centre = R tilt (%.2g), M = P c (%.2g)", fabs(test_get(r, "a0") - aH) / aH,
+           fabs(test_get(r, "centre") - c) / aH, fabs(test_get(r, "M") - P * c) / (P * aH));
     double worst = 0;
     for (double s = -0.99; s < 1; s += 0.03) {
       double ps;
@@ -577,9 +561,9 @@ int main(void) {
     tap_ok(worst < 1e-8, "plane boundary: p* is Hertz's (2/pi) sqrt(1-s^2) about the centre: %.2g", worst);
     ic_result_free(r);
     const char *sets2[] = {"surface.profile", "none", "load.M", "3", NULL};
-    st = run(sets2, &r);
-    tap_ok(st == IC_OK && fabs(get(r, "tilt") - 3.0 / (P * R)) < 1e-10 && fabs(get(r, "centre") - 3.0 / P) < 1e-8 * aH,
-           "plane boundary, load.M = 3 N: tilt = M/(P R) = %.12g rad, centre M/P", get(r, "tilt"));
+    st = test_solve_default(sets2, &r);
+    tap_ok(st == IC_OK && fabs(test_get(r, "tilt") - 3.0 / (P * R)) < 1e-10 && fabs(test_get(r, "centre") - 3.0 / P) < 1e-8 * aH,
+           "plane boundary, load.M = 3 N: tilt = M/(P R) = %.12g rad, centre M/P", test_get(r, "tilt"));
     ic_result_free(r);
   }
   /* the simplified problem (load.a0): the tilted cylinder's load and pressure are the centred
@@ -588,15 +572,15 @@ int main(void) {
     const char *sc_[] = {"load.a0", "9e-5", "solver.tol", "1e-11", NULL};
     const char *st_[] = {"load.a0", "9e-5", "punch.tilt", "0.002", "solver.tol", "1e-8", NULL};
     ic_result *rc, *rt;
-    int a = run(sc_, &rc), b = run(st_, &rt);
+    int a = test_solve_default(sc_, &rc), b = test_solve_default(st_, &rt);
     tap_ok(a == IC_OK && b == IC_OK, "simplified problem, tilt 0.002: solves (%s; %s)", ic_result_message(rc),
            ic_result_message(rt));
     if (!a && !b) {
-      double dP = fabs(get(rt, "P") - get(rc, "P")) / get(rc, "P");
-      double e = get(rt, "error_estimate.lam") + get(rc, "error_estimate.lam");
+      double dP = fabs(test_get(rt, "P") - test_get(rc, "P")) / test_get(rc, "P");
+      double e = test_get(rt, "error_estimate.lam") + test_get(rc, "error_estimate.lam");
       tap_ok(dP <= e, "simplified: P the centred one's: %.2g (estimate %.2g)", dP, e);
-      tap_ok(fabs(get(rt, "centre") - R * 0.002) <= 1e-12 * 9e-5 && fabs(get(rt, "contact_left") - (R * 0.002 - 9e-5)) < 1e-18,
-             "simplified: centre %.12g m = R tilt, ends c -+ a0", get(rt, "centre"));
+      tap_ok(fabs(test_get(rt, "centre") - R * 0.002) <= 1e-12 * 9e-5 && fabs(test_get(rt, "contact_left") - (R * 0.002 - 9e-5)) < 1e-18,
+             "simplified: centre %.12g m = R tilt, ends c -+ a0", test_get(rt, "centre"));
       double pd = pressure_diff(rt, rc);
       tap_ok(pd <= 1e-6, "simplified: p*(s) the centred one's: %.2g of p*_max", pd);
     }
@@ -626,7 +610,7 @@ int main(void) {
     for (size_t i = 0; i < sizeof bad / sizeof *bad; i++) {
       const char *sets[] = {bad[i].k1, bad[i].v1, bad[i].k2, bad[i].v2, !strcmp(bad[i].k2, "layer.t") ? "layer.k" : NULL, "1e15", NULL};
       ic_result *r;
-      int st = run(sets, &r);
+      int st = test_solve_default(sets, &r);
       const char *m = r ? ic_result_message(r) : "";
       tap_ok(st == bad[i].status && strstr(m, bad[i].w1) && strstr(m, bad[i].w2), "refused (%s, %s), naming %s and %s: %s",
              bad[i].k1, bad[i].k2, bad[i].w1, bad[i].w2, m);

@@ -15,6 +15,7 @@
 
 #include "impcontact.h"
 #include "complete.h"
+#include "solve.h"
 #include "tap.h"
 
 static const char *FLAT[] = {"punch.profile", "flat", "punch.flat_halfwidth", "2e-4", "material.E", "210e9",
@@ -23,22 +24,8 @@ static const char *SURF[] = {"surface.profile", "sine", "surface.amplitude", "1e
                              "surface.H", "1e-4", NULL};
 
 static int run(const char **a, const char **b, const char **c, ic_result **r) {
-  ic_scene *sc;
-  ic_scene_new(&sc);
-  int st = IC_OK;
-  const char **lists[] = {a, b, c};
-  for (int l = 0; l < 3; l++)
-    for (size_t i = 0; st == IC_OK && lists[l] && lists[l][i]; i += 2) st = ic_scene_set(sc, lists[l][i], lists[l][i + 1]);
-  if (st == IC_OK) st = ic_solve(sc, r);
-  else *r = NULL;
-  ic_scene_free(sc);
-  return st;
-}
-
-static double get(const ic_result *r, const char *name) {
-  double v = NAN;
-  if (r) ic_result_get(r, name, &v);
-  return v;
+  const char *const *lists[] = {a, b, c};
+  return test_solve(0, lists, 3, r);
 }
 
 static double edge_at(double alpha0, double beta0, size_t m, double *centre) {
@@ -58,9 +45,9 @@ int main(void) {
   const char *sharp[] = {"punch.R", "0", NULL};
   int st = run(FLAT, sharp, NULL, &r);
   tap_ok(st == IC_OK, "plane boundary, R = 0: solved (%s)", st ? ic_result_message(r) : "ok");
-  tap_rel(get(r, "edge_coefficient"), P / M_PI, 1e-12, "plane: edge coefficient C = P/pi");
-  tap_rel(get(r, "p_centre"), P / (M_PI * b), 1e-12, "plane: p(0) = P/(pi b)");
-  tap_rel(get(r, "a0"), b, 1e-15, "plane: a0 = b");
+  tap_rel(test_get(r, "edge_coefficient"), P / M_PI, 1e-12, "plane: edge coefficient C = P/pi");
+  tap_rel(test_get(r, "p_centre"), P / (M_PI * b), 1e-12, "plane: p(0) = P/(pi b)");
+  tap_rel(test_get(r, "a0"), b, 1e-15, "plane: a0 = b");
   double worst = 0.0;
   for (double s = -0.95; s < 0.96; s += 0.05) {
     double ps;
@@ -102,9 +89,9 @@ int main(void) {
   /* the micro-undulated boundary: the rounded flat tends to the sharp one as R -> 0 */
   const char *loose[] = {"solver.tol", "1e-3", NULL};
   st = run(FLAT, SURF, (const char *[]){"punch.R", "0", "solver.tol", "1e-4", NULL}, &r);
-  double pc = get(r, "p_centre");
-  tap_ok(st == IC_OK && get(r, "error_estimate.edge_coefficient") <= 1e-4,
-         "layer, R = 0: solved, n = %g, estimate %.2g", get(r, "n"), get(r, "error_estimate.edge_coefficient"));
+  double pc = test_get(r, "p_centre");
+  tap_ok(st == IC_OK && test_get(r, "error_estimate.edge_coefficient") <= 1e-4,
+         "layer, R = 0: solved, n = %g, estimate %.2g", test_get(r, "n"), test_get(r, "error_estimate.edge_coefficient"));
   ic_result_free(r);
   double dev[2];
   const char *Rs[2] = {"1e-3", "1e-4"};
@@ -114,7 +101,7 @@ int main(void) {
     run(FLAT, SURF, set, &q);
     double ps;
     ic_result_pressure(q, 0.0, &ps);
-    dev[i] = fabs(ps * get(q, "P") / get(q, "a0") - pc) / pc;
+    dev[i] = fabs(ps * test_get(q, "P") / test_get(q, "a0") - pc) / pc;
     ic_result_free(q);
   }
   (void)loose;
@@ -136,7 +123,7 @@ int main(void) {
     ic_result_free(r);
     ic_scene_set(sc, "solver.n", "40");
     st = ic_solve(sc, &r);
-    tap_ok(st == IC_OK && get(r, "n") == 40, "solver.n = 40 solves at n = 40");
+    tap_ok(st == IC_OK && test_get(r, "n") == 40, "solver.n = 40 solves at n = 40");
     ic_result_free(r);
     fclose(devnull);
     ic_scene_free(sc);

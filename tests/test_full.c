@@ -9,24 +9,8 @@
 #include "impcontact.h"
 #include "discretisation.h"
 #include "solver.h"
+#include "solve.h"
 #include "tap.h"
-
-static int run(const char **sets, size_t nsets, ic_result **r) {
-  ic_scene *sc;
-  ic_scene_new(&sc);
-  int st = ic_scene_load_default(sc);
-  for (size_t i = 0; st == IC_OK && i < nsets; i += 2) st = ic_scene_set(sc, sets[i], sets[i + 1]);
-  if (st == IC_OK) st = ic_solve(sc, r);
-  else *r = NULL;
-  ic_scene_free(sc);
-  return st;
-}
-
-static double get(const ic_result *r, const char *name) {
-  double v = NAN;
-  if (r) ic_result_get(r, name, &v);
-  return v;
-}
 
 /* One level of the full problem (the default scene's layer: alpha0 = Ahat/rho, beta0 = Bhat rho)
  * from the start rho; its answer, Newton iterations, kernel assemblies and factorisations. */
@@ -70,14 +54,14 @@ static void level_cost(void) {
 int main(void) {
   level_cost();
   ic_result *rk, *rb;
-  const char *k[] = {"solver.tol", "1e-10"};
-  const char *b[] = {"solver.tol", "1e-10", "solver.nonlinear", "bracket"};
-  int sk = run(k, 2, &rk), sb = run(b, 4, &rb);
+  const char *k[] = {"solver.tol", "1e-10", NULL};
+  const char *b[] = {"solver.tol", "1e-10", "solver.nonlinear", "bracket", NULL};
+  int sk = test_solve_default(k, &rk), sb = test_solve_default(b, &rb);
   tap_ok(sk == IC_OK && sb == IC_OK, "default scene solves by kinsol and bracket (%d, %d)", sk, sb);
-  double ak = get(rk, "a0_over_aH"), ab = get(rb, "a0_over_aH");
+  double ak = test_get(rk, "a0_over_aH"), ab = test_get(rb, "a0_over_aH");
   tap_rel(ak, ab, 1e-10, "default scene: a0/a_H by KINSOL equals Brent's to 1e-10");
-  printf("# a0/a_H = %.15f (kinsol), %.15f (bracket), n = %g, estimate %.2e\n", ak, ab, get(rk, "n"),
-         get(rk, "error_estimate.a0"));
+  printf("# a0/a_H = %.15f (kinsol), %.15f (bracket), n = %g, estimate %.2e\n", ak, ab, test_get(rk, "n"),
+         test_get(rk, "error_estimate.a0"));
   tap_ok(ak > 1.0, "default scene: a0 exceeds the Hertz width (%.6f)", ak);
   ic_result_free(rk);
   ic_result_free(rb);
@@ -88,13 +72,13 @@ int main(void) {
   for (int e = -2; e <= 8; e++) {
     char P[32];
     snprintf(P, sizeof P, "1e%d", e);
-    const char *s[] = {"load.P", P};
+    const char *s[] = {"load.P", P, NULL};
     ic_result *r;
-    int st = run(s, 2, &r);
+    int st = test_solve_default(s, &r);
     loads[nl] = pow(10, e);
-    rho[nl] = get(r, "a0_over_aH");
-    printf("# P = %-6s a0/a_H = %.12f  n = %g  newton = %g\n", P, rho[nl], get(r, "n"),
-           get(r, "kinsol.nonlinear_iterations"));
+    rho[nl] = test_get(r, "a0_over_aH");
+    printf("# P = %-6s a0/a_H = %.12f  n = %g  newton = %g\n", P, rho[nl], test_get(r, "n"),
+           test_get(r, "kinsol.nonlinear_iterations"));
     if (st != IC_OK) ok = 0, printf("# %s\n", ic_result_message(r));
     ic_result_free(r);
     nl++;

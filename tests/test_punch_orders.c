@@ -11,6 +11,7 @@
 #include <string.h>
 
 #include "impcontact.h"
+#include "solve.h"
 #include "tap.h"
 
 static const char *BASE[] = {"material.E", "210e9", "material.nu", "0.3", "load.P", "1e5", NULL};
@@ -30,17 +31,11 @@ static ic_result *run(const char *const *sets, const char *n, const char *tol) {
   return r;
 }
 
-static double get(const ic_result *r, const char *name) {
-  double v = NAN;
-  if (r && !ic_result_get(r, name, &v)) return v;
-  return NAN;
-}
-
 /* relative errors of a0 and p_max at n against a_plane, p_plane_max */
 static void errors(const char *const *sets, const char *n, double *ea, double *ep) {
   ic_result *r = run(sets, n, NULL);
-  *ea = fabs(get(r, "a0") / get(r, "a_plane") - 1.0);
-  *ep = fabs(get(r, "p_max") / get(r, "p_plane_max") - 1.0);
+  *ea = fabs(test_get(r, "a0") / test_get(r, "a_plane") - 1.0);
+  *ep = fabs(test_get(r, "p_max") / test_get(r, "p_plane_max") - 1.0);
   ic_result_free(r);
 }
 
@@ -79,9 +74,9 @@ int main(void) {
   {
     const char *flat[] = {"punch.profile", "flat", "punch.flat_halfwidth", "2e-4", "punch.R", "0.01", NULL};
     ic_result *r = run(flat, NULL, "1e-5");
-    double err = fabs(get(r, "a0") / get(r, "a_plane") - 1.0), est = get(r, "error_estimate.a0");
+    double err = fabs(test_get(r, "a0") / test_get(r, "a_plane") - 1.0), est = test_get(r, "error_estimate.a0");
     tap_ok(r && est >= err, "flat b/R = 0.02, tol 1e-5: a0 error %.2e <= estimate %.2e (n = %g)", err, est,
-           get(r, "n"));
+           test_get(r, "n"));
     ic_result_free(r);
   }
   /* 0 < k < 1: an infinite but integrable slope at the apex */
@@ -89,7 +84,7 @@ int main(void) {
   const char *tols[] = {"1e-3", "1e-4", NULL};
   for (size_t i = 0; tols[i]; i++) {
     ic_result *r = run(half, NULL, tols[i]);
-    double err = fabs(get(r, "a0") / get(r, "a_plane") - 1.0), est = get(r, "error_estimate.a0");
+    double err = fabs(test_get(r, "a0") / test_get(r, "a_plane") - 1.0), est = test_get(r, "error_estimate.a0");
     int warned = 0;
     for (size_t w = 0; r && w < ic_result_warning_count(r); w++)
       if (strstr(ic_result_warning(r, w), "singular at its apex like |x|^(-0.5)")) warned = 1;

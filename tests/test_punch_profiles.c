@@ -17,26 +17,10 @@
 
 #include "impcontact.h"
 #include "punch.h"
+#include "solve.h"
 #include "tap.h"
 
 static const double MU = 210e9 / 2.6, NU = 0.3; /* E = 210 GPa */
-
-static int run(const char **sets, ic_result **r) {
-  ic_scene *sc;
-  ic_scene_new(&sc);
-  int st = ic_scene_load_default(sc);
-  for (size_t i = 0; st == IC_OK && sets[i]; i += 2) st = ic_scene_set(sc, sets[i], sets[i + 1]);
-  if (st == IC_OK) st = ic_solve(sc, r);
-  else *r = NULL;
-  ic_scene_free(sc);
-  return st;
-}
-
-static double get(const ic_result *r, const char *name) {
-  double v = NAN;
-  if (r) ic_result_get(r, name, &v);
-  return v;
-}
 
 /* lam(rho) f(s; rho) against (mu a/((1-nu) P)) g'(a s), a = rho a_ref, and the derivatives. */
 static void table_checks(const char *what, ic_punch pu, double P) {
@@ -87,14 +71,14 @@ static void plane_scene(const char *what, const char **punch, double a_closed, d
   for (size_t i = 0; punch[i]; i++) sets[k++] = punch[i];
   sets[k] = NULL;
   ic_result *r;
-  int st = run(sets, &r);
+  int st = test_solve_default(sets, &r);
   tap_ok(st == IC_OK, "%s: solves (%d: %s)", what, st, r ? ic_result_message(r) : "");
-  double a0 = get(r, "a0"), err = fabs(a0 - a_closed) / a_closed, est = get(r, "error_estimate.a0");
+  double a0 = test_get(r, "a0"), err = fabs(a0 - a_closed) / a_closed, est = test_get(r, "error_estimate.a0");
   tap_ok(err <= tol, "%s: a0 = %.15g against the closed form %.15g (rel err %.2e <= %.0e)", what, a0,
          a_closed, err, tol);
   tap_ok(est >= err, "%s: the estimate %.2e is at least the true error %.2e (n = %g, %s)", what, est, err,
-         get(r, "n"), ic_result_method(r));
-  tap_rel(get(r, "a_plane"), a_closed, 1e-14, "a_plane is the closed form");
+         test_get(r, "n"), ic_result_method(r));
+  tap_rel(test_get(r, "a_plane"), a_closed, 1e-14, "a_plane is the closed form");
   ic_result_free(r);
 }
 
@@ -163,10 +147,10 @@ int main(void) {
     const char *sets[] = {"surface.profile", "none", "load.a0", "0.01", "punch.profile", "power",
                           "punch.exponent", "3", "punch.coefficient", "0.5", "solver.tol", "1e-6", NULL};
     ic_result *r;
-    int st = run(sets, &r);
+    int st = test_solve_default(sets, &r);
     double ck = sqrt(M_PI) * tgamma(2.0) / (2 * tgamma(2.5));
     tap_ok(st == IC_OK, "simplified problem, power k = 3, plane boundary: solves (%d)", st);
-    tap_rel(get(r, "P"), Estar * 0.5 * 3 * ck * 1e-6, 1e-8, "simplified, power k = 3: P = E* A k c_k a0^k");
+    tap_rel(test_get(r, "P"), Estar * 0.5 * 3 * ck * 1e-6, 1e-8, "simplified, power k = 3: P = E* A k c_k a0^k");
     ic_result_free(r);
   }
 
@@ -176,11 +160,11 @@ int main(void) {
     const char *pw[] = {"solver.tol", "1e-10", "punch.profile", "power", "punch.exponent", "2",
                         "punch.coefficient", "50", NULL};
     ic_result *rc, *rp;
-    int sc = run(cyl, &rc), sp = run(pw, &rp);
+    int sc = test_solve_default(cyl, &rc), sp = test_solve_default(pw, &rp);
     tap_ok(sc == IC_OK && sp == IC_OK, "default scene: cylinder and power k = 2 solve (%d, %d)", sc, sp);
-    tap_rel(get(rp, "a0"), get(rc, "a0"), 1e-12, "power k = 2, A = 1/(2R): a0 is the cylinder's");
-    tap_rel(get(rp, "p_max"), get(rc, "p_max"), 1e-12, "power k = 2, A = 1/(2R): p_max is the cylinder's");
-    tap_rel(get(rp, "a_plane"), get(rc, "a_H"), 1e-14, "power k = 2: a_plane is a_H");
+    tap_rel(test_get(rp, "a0"), test_get(rc, "a0"), 1e-12, "power k = 2, A = 1/(2R): a0 is the cylinder's");
+    tap_rel(test_get(rp, "p_max"), test_get(rc, "p_max"), 1e-12, "power k = 2, A = 1/(2R): p_max is the cylinder's");
+    tap_rel(test_get(rp, "a_plane"), test_get(rc, "a_H"), 1e-14, "power k = 2: a_plane is a_H");
     ic_result_free(rc), ic_result_free(rp);
   }
 
@@ -200,15 +184,15 @@ int main(void) {
       ref[k] = "solver.method", ref[k + 1] = "spectral", ref[k + 2] = "solver.n", ref[k + 3] = "1065";
       ref[k + 4] = NULL;
       ic_result *r, *rr;
-      int st = run(sets, &r), sr = run(ref, &rr);
+      int st = test_solve_default(sets, &r), sr = test_solve_default(ref, &rr);
       tap_ok(st == IC_OK && sr == IC_OK, "%s, micro-undulated boundary: solves (%d, %d)", names[c], st, sr);
       const char *q[] = {"a0", "lam"};
       for (size_t i = 0; i < 2; i++) {
-        double err = fabs(get(r, q[i]) - get(rr, q[i])) / get(rr, q[i]);
+        double err = fabs(test_get(r, q[i]) - test_get(rr, q[i])) / test_get(rr, q[i]);
         char en[40];
         snprintf(en, sizeof en, "error_estimate.%s", q[i]);
-        tap_ok(get(r, en) >= err, "%s: the estimate of %s (%.2e at n = %g) is at least its error %.2e", names[c], q[i],
-               get(r, en), get(r, "n"), err);
+        tap_ok(test_get(r, en) >= err, "%s: the estimate of %s (%.2e at n = %g) is at least its error %.2e", names[c], q[i],
+               test_get(r, en), test_get(r, "n"), err);
       }
       ic_result_free(r), ic_result_free(rr);
     }
@@ -221,21 +205,21 @@ int main(void) {
     const char *brk[] = {"punch.profile", "flat", "punch.flat_halfwidth", "5e-5", "solver.tol", "1e-4",
                          "solver.nonlinear", "bracket", NULL};
     ic_result *r, *rb;
-    int st = run(full, &r), sb = run(brk, &rb);
+    int st = test_solve_default(full, &r), sb = test_solve_default(brk, &rb);
     tap_ok(st == IC_OK && sb == IC_OK, "flat, micro-undulated boundary, full problem: kinsol and bracket (%d, %d)",
            st, sb);
-    tap_rel(get(rb, "a0"), get(r, "a0"), 1e-12, "flat: the bracket's a0 is Newton's");
-    double a0 = get(r, "a0"), est = get(r, "error_estimate.a0");
+    tap_rel(test_get(rb, "a0"), test_get(r, "a0"), 1e-12, "flat: the bracket's a0 is Newton's");
+    double a0 = test_get(r, "a0"), est = test_get(r, "error_estimate.a0");
     char a0s[40];
     snprintf(a0s, sizeof a0s, "%.17g", a0);
     const char *simp[] = {"punch.profile", "flat", "punch.flat_halfwidth", "5e-5", "solver.tol", "1e-4",
                           "load.a0", a0s, NULL};
     ic_result *r2;
-    int s2 = run(simp, &r2);
-    double Pback = get(r2, "P"), err = fabs(Pback - 1e5) / 1e5;
-    tap_ok(s2 == IC_OK && err <= 3.0 * (est + get(r2, "error_estimate.lam")),
+    int s2 = test_solve_default(simp, &r2);
+    double Pback = test_get(r2, "P"), err = fabs(Pback - 1e5) / 1e5;
+    tap_ok(s2 == IC_OK && err <= 3.0 * (est + test_get(r2, "error_estimate.lam")),
            "flat: P -> a0 -> P returns P = %.12g (rel err %.2e, within the estimates %.1e + %.1e)", Pback, err, est,
-           get(r2, "error_estimate.lam"));
+           test_get(r2, "error_estimate.lam"));
     ic_result_free(r), ic_result_free(rb), ic_result_free(r2);
   }
 
@@ -257,18 +241,18 @@ int main(void) {
     const char *tab[] = {"solver.tol", "1e-8", "punch.profile", "table", "punch.table", path, NULL};
     const char *far[] = {"punch.profile", "table", "punch.table", path, "load.P", "1e8", NULL};
     ic_result *rc, *rt, *rf;
-    int sc = run(cyl, &rc), st = run(tab, &rt), sf = run(far, &rf);
+    int sc = test_solve_default(cyl, &rc), st = test_solve_default(tab, &rt), sf = test_solve_default(far, &rf);
     tap_ok(sc == IC_OK && st == IC_OK, "table of the cylinder: solves (%d, %d: %s)", sc, st, ic_result_message(rt));
     /* a table is not known to be analytic: auto solves it by the spectral scheme, the
      * cylinder by the enriched one, so they agree within their estimates */
-    double ea = get(rt, "error_estimate.a0") + get(rc, "error_estimate.a0");
-    double ep = get(rt, "error_estimate.p_max") + get(rc, "error_estimate.p_max");
-    tap_rel(get(rt, "a0"), get(rc, "a0"), ea, "table of the cylinder: a0 is the cylinder's within the estimates");
+    double ea = test_get(rt, "error_estimate.a0") + test_get(rc, "error_estimate.a0");
+    double ep = test_get(rt, "error_estimate.p_max") + test_get(rc, "error_estimate.p_max");
+    tap_rel(test_get(rt, "a0"), test_get(rc, "a0"), ea, "table of the cylinder: a0 is the cylinder's within the estimates");
     tap_ok(!strcmp(ic_result_method(rt), "spectral"), "table punch: auto passes over the pair-estimate schemes (%s)",
            ic_result_method(rt));
-    tap_rel(get(rt, "P"), get(rc, "P"), 1e-14, "table of the cylinder: P");
-    tap_rel(get(rt, "a_plane"), get(rc, "a_H"), 1e-11, "table of the cylinder: a_plane is a_H");
-    tap_rel(get(rt, "p_max"), get(rc, "p_max"), ep, "table of the cylinder: p_max is the cylinder's within the estimates");
+    tap_rel(test_get(rt, "P"), test_get(rc, "P"), 1e-14, "table of the cylinder: P");
+    tap_rel(test_get(rt, "a_plane"), test_get(rc, "a_H"), 1e-11, "table of the cylinder: a_plane is a_H");
+    tap_rel(test_get(rt, "p_max"), test_get(rc, "p_max"), ep, "table of the cylinder: p_max is the cylinder's within the estimates");
     const char *m = rf ? ic_result_message(rf) : "";
     tap_ok(sf == IC_EINVAL && strstr(m, "punch table's range"), "a contact beyond the table is refused: %s", m);
     ic_result_free(rc), ic_result_free(rt), ic_result_free(rf);
@@ -291,7 +275,7 @@ int main(void) {
       if (i == 1) sets[k++] = "load.a0", sets[k++] = "1e-4";
       sets[k] = NULL;
       ic_result *r;
-      int st = run(sets, &r);
+      int st = test_solve_default(sets, &r);
       const char *m = r ? ic_result_message(r) : "";
       tap_ok(st == IC_EINVAL && strstr(m, bad[i].word), "refused, naming %s: %s", bad[i].word, m);
       ic_result_free(r);
