@@ -678,8 +678,9 @@ static double geometric_diff(double qc, double qb, double qa, size_t na, size_t 
  * ladders at K = 16 instead of 20, and on those 488 cells (tol 1e-6..1e-10) it never fell
  * below the true error.  Outside it (beta0 > 100: the edge layer; alpha0 < 0.01: the
  * kernel's shelf) the simulation found plateaus where two levels agree to 1e-8 with both
- * 2.5e-7 off ((0.95, 1518) at K = 16, 20), and divided estimates fell below the truth on
- * 35 of 488 cells; there the estimate stays the partner's. */
+ * 2.5e-7 off ((0.95, 1518) at K = 16, 20), and the division applied on every cell fell below
+ * the truth on 56, 16 and 6 of the 488 at tol 1e-6, 1e-8, 1e-10; there the estimate stays the
+ * partner's.  The replay is bench/estimate-sim/sim-mapped.py. */
 #define CLEAN_ALPHA_MIN 0.01
 #define CLEAN_BETA_MAX 100.0
 static int clean_regime(const ic_ladder *ld, double rho) {

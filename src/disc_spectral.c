@@ -541,7 +541,7 @@ const ic_disc_type ic_disc_enriched = {
      * beta0 in 1e-3..10) with the ladder at tol 1e-4..1e-10, the estimate of lam was never
      * below the true error, at worst 0.48 of it ((0.025, 0.003) at n = 15), and its median
      * 7-9 times it, against 31-33 as the partner's error; order 7 came within 2 % of the
-     * truth there, order 8 fell below it on 3 cells. */
+     * truth there, order 8 fell below it on 3 cells (bench/estimate-sim/sim-enriched.py). */
     .tail_order = 5.0,
     .resolve = 3.0,
     .n_trust = 15,
