@@ -23,8 +23,8 @@ libimpcontact_la_SOURCES = \
 	src/discretisation.c src/discretisation.h \
 	src/disc_paper.c src/disc_spectral.c src/disc_winkler.c src/disc_mapped.c \
 	src/kernel_sweeps.c src/kernel_sweeps.h src/mapped_tables.c src/mapped_tables.h \
-	src/linsolve.c src/linsolve.h \
-	src/solver.c src/solver.h src/newton.c src/asymmetric.c \
+	src/linsolve.c src/linsolve.h src/blas_threads.c \
+	src/solver.c src/solver.h \
 	src/pipeline.c src/ladder.c src/ladder.h src/result.c \
 	src/checks.c src/report.c src/convergence.c src/sweep.c \
 	src/record.c src/record.h src/write_text.c src/write_json.c src/write_tsv.c \
@@ -194,6 +194,29 @@ bench_bench_LDADD = libimpcontact.la
 bench_batch_SOURCES = bench/batch.c
 CLEANFILES = $(EXTRA_PROGRAMS) tests/impcontact-uninstalled
 
+# The KINSOL clients.  With configure's private KINSOL (--with-sundials-link=static, the default
+# where SUNDIALS is built with MPI: see configure.ac) they are compiled as a convenience
+# library's objects and linked with src/mpi_null.c and the static SUNDIALS archives into one
+# relocatable object whose only global names are ic_* (src/private-sundials.sh).
+IC_KINSOL_CLIENTS = src/newton.c src/asymmetric.c
+if PRIVATE_SUNDIALS
+noinst_LTLIBRARIES = libic_kinsol_clients.la
+libic_kinsol_clients_la_SOURCES = $(IC_KINSOL_CLIENTS) src/mpi_null.c
+libic_kinsol_clients_la_CFLAGS = $(AM_CFLAGS)
+libimpcontact_la_LIBADD += src/kinsol_private.lo
+EXTRA_libimpcontact_la_DEPENDENCIES += src/kinsol_private.lo
+src/kinsol_private.lo: $(libic_kinsol_clients_la_OBJECTS) $(SUNDIALS_ARCHIVES) $(srcdir)/src/private-sundials.sh
+	$(AM_V_GEN)$(SHELL) $(srcdir)/src/private-sundials.sh $@ '$(OBJCOPY)' '$(CC)' -- \
+	  $(libic_kinsol_clients_la_OBJECTS) -- $(SUNDIALS_ARCHIVES)
+CLEANFILES += src/kinsol_private.lo src/kinsol_private.o src/.libs/kinsol_private.o
+# the fuzz harnesses compile the clients and the MPI names with the library's sources
+IC_FUZZ_KINSOL = $(libic_kinsol_clients_la_SOURCES)
+else
+libimpcontact_la_SOURCES += $(IC_KINSOL_CLIENTS)
+IC_FUZZ_KINSOL =
+endif
+EXTRA_DIST += src/private-sundials.sh src/mpi_null.c
+
 # src/mapped_tables.c afresh from the code that computes its tables (after a change to the
 # mapped scheme's map parameter or to its Cauchy correction; make check compares them).
 mapped-tables: tests/test_mapped_tables$(EXEEXT)
@@ -283,11 +306,11 @@ FUZZ_CC = clang
 FUZZ_CFLAGS = -g -O1 -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined \
 	-fno-omit-frame-pointer
 fuzz:
-	@srcs=; for f in $(libimpcontact_la_SOURCES); do \
+	@srcs=; for f in $(libimpcontact_la_SOURCES) $(IC_FUZZ_KINSOL); do \
 	  case $$f in *.c) srcs="$$srcs $(abs_top_srcdir)/$$f";; esac; done; \
 	FUZZ_CC='$(FUZZ_CC)' FUZZ_CFLAGS='$(FUZZ_CFLAGS)' FUZZ_SECONDS='$(FUZZ_SECONDS)' \
 	FUZZ_CPPFLAGS='-I$(abs_top_builddir) -I$(abs_top_srcdir)/include -I$(abs_top_srcdir)/src $(GSL_CFLAGS) $(SUNDIALS_CFLAGS) $(UMFPACK_CFLAGS)' \
-	FUZZ_LIBS='$(SUNDIALS_LIBS) $(UMFPACK_LIBS) $(GSL_LIBS) -lm' FUZZ_SOURCES="$$srcs" \
+	FUZZ_LIBS='$(SUNDIALS_LIBS) $(SUNDIALS_ARCHIVES) $(UMFPACK_LIBS) $(GSL_LIBS) -lm' FUZZ_SOURCES="$$srcs" \
 	FUZZ_SRCDIR='$(abs_top_srcdir)' FUZZ_OUTDIR='$(abs_top_builddir)/tests/fuzz' \
 	$(SHELL) $(top_srcdir)/tests/fuzz/run.sh
 

@@ -140,6 +140,69 @@ AS_IF([test "$ic_mpi_needed" = yes], [
 dnl For a static link: what the static SUNDIALS libraries may need besides (MPI with MPI).
 SUNDIALS_LIBS_PRIVATE=
 AS_IF([test "$ic_sundials_mpi" = yes && test "$ic_mpi_needed" = no], [SUNDIALS_LIBS_PRIVATE=$MPI_LIBS])
+
+dnl ---- How KINSOL is linked.  A SUNDIALS 7 built with MPI (Debian 13's) makes every process
+dnl that loads libsundials_core.so load Open MPI: 43 libraries, about 170 ms before main, and
+dnl UCX's constructor rewriting the process's mmap.  A serial KINSOL solve never calls MPI,
+dnl so by default the library then takes KINSOL from the same package's static archives into
+dnl one private object, with src/mpi_null.c answering the MPI names (never reached) and every
+dnl SUNDIALS and MPI name made local: no MPI at run time, nothing exported.
+AC_ARG_WITH([sundials-link],
+  [AS_HELP_STRING([--with-sundials-link=auto|static|shared],
+    [static: a private copy of KINSOL from the static SUNDIALS archives (libsundials_*.a), so
+     that an MPI-built SUNDIALS does not load MPI; shared: link libsundials_*.so; auto
+     (default): static when the SUNDIALS headers need MPI (SUNDIALS 7 built with MPI) and the
+     archives link without it, else shared])],
+  [], [with_sundials_link=auto])
+AC_ARG_VAR([SUNDIALS_LIBDIR], [directory of the static SUNDIALS archives (default: the compiler's library path)])
+AS_CASE([$with_sundials_link], [auto|static|shared], [],
+  [AC_MSG_ERROR([--with-sundials-link=$with_sundials_link: use auto, static or shared])])
+ic_sundials_link=shared
+ic_sundials_link_why="SUNDIALS does not load MPI"
+AS_IF([test "$with_sundials_link" = shared], [ic_sundials_link_why="--with-sundials-link=shared"])
+AS_IF([test "$with_sundials_link" = static || { test "$with_sundials_link" = auto && test "$ic_mpi_needed" = yes; }], [
+  AC_MSG_CHECKING([for the static SUNDIALS archives])
+  SUNDIALS_ARCHIVES=
+  ic_missing=
+  for ic_a in sundials_kinsol sundials_sunlinsolspgmr sundials_nvecserial sundials_core; do
+    AS_IF([test -n "$SUNDIALS_LIBDIR"], [ic_f=$SUNDIALS_LIBDIR/lib$ic_a.a], [ic_f=`$CC $CFLAGS -print-file-name=lib$ic_a.a`])
+    AS_IF([test -f "$ic_f"], [SUNDIALS_ARCHIVES="$SUNDIALS_ARCHIVES $ic_f"], [ic_missing="$ic_missing lib$ic_a.a"])
+  done
+  AS_IF([test -z "$ic_missing"], [AC_MSG_RESULT([yes])], [AC_MSG_RESULT([no:$ic_missing])])
+  AC_CHECK_TOOL([OBJCOPY], [objcopy], [no])
+  AS_IF([test -n "$ic_missing"], [ic_why="no static archives ($ic_missing)"],
+    [test "$ic_sundials_major" -lt 7], [ic_why="SUNDIALS $ic_sundials_version has no libsundials_core"],
+    [test "x$OBJCOPY" = xno], [ic_why="no objcopy"],
+    [ic_why=])
+  AS_IF([test -z "$ic_why"], [
+    dnl The archives must link into a program with src/mpi_null.c and no MPI library.
+    AC_MSG_CHECKING([whether KINSOL links from the archives without MPI])
+    ic_save_LIBS=$LIBS
+    ic_save_CPPFLAGS2=$CPPFLAGS
+    CPPFLAGS="$CPPFLAGS $SUNDIALS_CFLAGS"
+    LIBS="$srcdir/src/mpi_null.c $SUNDIALS_ARCHIVES -lm $LIBS"
+    AC_LINK_IFELSE([AC_LANG_PROGRAM([[#include <kinsol/kinsol.h>
+#include <nvector/nvector_serial.h>
+#include <sunlinsol/sunlinsol_spgmr.h>]],
+      [[SUNContext ctx; if (SUNContext_Create(SUN_COMM_NULL, &ctx)) return 1;
+        N_Vector v = N_VNew_Serial(2, ctx); SUNLinearSolver ls = SUNLinSol_SPGMR(v, SUN_PREC_RIGHT, 3, ctx);
+        void *k = KINCreate(ctx); KINFree(&k); SUNLinSolFree(ls); N_VDestroy(v); SUNContext_Free(&ctx);]])],
+      [AC_MSG_RESULT([yes])], [AC_MSG_RESULT([no]); ic_why="the archives do not link without MPI (see config.log)"])
+    LIBS=$ic_save_LIBS
+    CPPFLAGS=$ic_save_CPPFLAGS2])
+  AS_IF([test -z "$ic_why"], [
+    ic_sundials_link=static
+    AS_IF([test "$with_sundials_link" = static], [ic_sundials_link_why="--with-sundials-link=static"],
+      [ic_sundials_link_why="SUNDIALS $ic_sundials_version is built with MPI; its shared libraries would load it"])
+    dnl Nothing of SUNDIALS or MPI to link against: the private object carries it.
+    SUNDIALS_LIBS=
+    SUNDIALS_LIBS_PRIVATE=],
+    [AS_IF([test "$with_sundials_link" = static], [AC_MSG_ERROR([--with-sundials-link=static: $ic_why])])
+     ic_sundials_link_why="$ic_why"
+     AC_MSG_WARN([KINSOL linked from the shared SUNDIALS libraries, which load MPI: $ic_why])])
+])
+AC_SUBST([SUNDIALS_ARCHIVES])
+AM_CONDITIONAL([PRIVATE_SUNDIALS], [test "$ic_sundials_link" = static])
 CPPFLAGS=$ic_save_CPPFLAGS
 AC_SUBST([SUNDIALS_LIBS])
 AC_SUBST([SUNDIALS_LIBS_PRIVATE])
@@ -231,10 +294,15 @@ AS_CASE([$ic_sundials_mpi/$ic_mpi_needed],
   [yes/yes], [ic_mpi_use="compiles and links the library (the SUNDIALS headers include <mpi.h>)"],
   [yes/no], [ic_mpi_use="only in impcontact.pc's Libs.private (the SUNDIALS headers do not need <mpi.h>)"],
   [ic_mpi_use="not used (SUNDIALS without MPI)"])
+AS_IF([test "$ic_sundials_link" = static],
+  [ic_mpi_use="compiles the library only: a private KINSOL from the static archives, no MPI at run time"
+   ic_kinsol_link="private copy from the static archives ($ic_sundials_link_why)"],
+  [ic_kinsol_link="shared libsundials ($ic_sundials_link_why)"])
 cat <<_IC_EOF
 impcontact $PACKAGE_VERSION (libtool $IC_LT_VERSION), prefix $prefix
   GSL       $ic_gsl_version (pkg-config gsl)
   SUNDIALS  $ic_sundials_version, sundials_core: ${ic_sundials_core:-no (SUNDIALS 6)}, built with MPI: $ic_sundials_mpi
+  KINSOL    $ic_kinsol_link
   MPI       $ic_mpi_use
             flags from $ic_mpi_source: `echo $MPI_CFLAGS $MPI_LIBS`
   UMFPACK   $ic_umfpack_version ($ic_umfpack_source)

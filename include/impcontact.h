@@ -55,6 +55,24 @@ IC_API const char *ic_version(void);
 /* Input/usage errors versus "no trustworthy answer": helps map to exit codes. */
 IC_API int ic_status_is_input_error(int status);
 
+/* ---------------------------------------------------------------- BLAS threads
+ * UMFPACK factors the dense system blocks with the BLAS that libblas.so.3 is.  A threaded
+ * BLAS (OpenBLAS, MKL, BLIS) gains nothing on blocks of this size and its workers spin between
+ * calls, so each of the library's factorisations and solves runs with ic_set_blas_threads'
+ * count, 1 by default, 0 to leave the BLAS as the program set it.  Where the BLAS has one
+ * process-wide count (OpenBLAS with pthreads: Debian's), the library sets it while one of its
+ * threads is inside UMFPACK and restores it when the last one leaves: a program that runs its
+ * own BLAS calls concurrently with solves should set the count itself and pass 0 here.
+ * Returns the previous count (-1 for n < 0, which changes nothing).  Thread-safe. */
+IC_API int ic_set_blas_threads(int n);
+/* The BLAS UMFPACK calls: "OpenBLAS", "MKL", "BLIS", "reference" or "unknown"; *threads (if
+ * not NULL) gets its process-wide thread count now (1 where it has none). */
+IC_API const char *ic_blas_name(int *threads);
+/* For programs (not libraries): set the BLAS's process-wide thread count, as impcontact(1)
+ * does at start unless OPENBLAS_NUM_THREADS, OMP_NUM_THREADS, MKL_NUM_THREADS or
+ * BLIS_NUM_THREADS is set.  IC_EUNSUP when the BLAS has no such control, IC_EINVAL for n < 1. */
+IC_API int ic_blas_set_program_threads(int n);
+
 /* ---------------------------------------------------------------- scenes */
 
 typedef struct ic_scene ic_scene;

@@ -348,7 +348,22 @@ static int run(int argc, char **argv, cli_options *o) {
   return bad_out ? EXIT_USAGE : 0;
 }
 
+/* One BLAS thread per solve thread (batch --jobs N runs N of them): the blocks are too small
+ * for a threaded BLAS to gain, and its idle workers spin.  The program's choice, so it is made
+ * here, and a user's own setting of the BLAS's variables is kept (impcontact(1), ENVIRONMENT). */
+static void blas_policy(void) {
+  static const char *const vars[] = {"OPENBLAS_NUM_THREADS", "GOTO_NUM_THREADS", "OMP_NUM_THREADS",
+                                     "MKL_NUM_THREADS", "BLIS_NUM_THREADS"};
+  for (size_t i = 0; i < sizeof vars / sizeof vars[0]; i++)
+    if (getenv(vars[i])) {
+      ic_set_blas_threads(0);
+      return;
+    }
+  (void)ic_blas_set_program_threads(1); /* IC_EUNSUP: an unthreaded BLAS */
+}
+
 int main(int argc, char **argv) {
+  blas_policy();
   cli_options o = {.fmt = IC_FORMAT_TEXT, .progress = isatty(STDERR_FILENO), .batch = {.jobs = 1}};
   o.sets.items = calloc((size_t)argc + 1, sizeof(char *));
   o.sweeps.items = calloc((size_t)argc + 1, sizeof(char *));

@@ -87,8 +87,10 @@ int ic_lu_factor(ic_lu *lu, const double *A, double *rcond) {
     if (st != UMFPACK_OK) return st == UMFPACK_ERROR_out_of_memory ? IC_ENOMEM : IC_ESING;
   }
   if (lu->numeric) umfpack_di_free_numeric(&lu->numeric);
+  int blas = ic_blas_enter();
   int st = umfpack_di_numeric(lu->Ap, lu->Ai, lu->Ax, lu->symbolic, &lu->numeric, lu->control,
                               info);
+  ic_blas_leave(blas);
   if (rcond) *rcond = info[UMFPACK_RCOND];
   if (st == UMFPACK_WARNING_singular_matrix) return IC_ESING;
   if (st != UMFPACK_OK) return st == UMFPACK_ERROR_out_of_memory ? IC_ENOMEM : IC_ESING;
@@ -97,16 +99,20 @@ int ic_lu_factor(ic_lu *lu, const double *A, double *rcond) {
 
 int ic_lu_solve(ic_lu *lu, const double *b, double *x) {
   double info[UMFPACK_INFO];
+  int blas = ic_blas_enter();
   int st = umfpack_di_wsolve(UMFPACK_A, lu->Ap, lu->Ai, lu->Ax, x, b, lu->numeric, lu->control,
                              info, lu->Wi, lu->W);
+  ic_blas_leave(blas);
   if (st == UMFPACK_WARNING_singular_matrix) return IC_ESING;
   return st == UMFPACK_OK ? IC_OK : IC_ESING;
 }
 
 int ic_lu_solve_unrefined(ic_lu *lu, const double *b, double *x) {
   double info[UMFPACK_INFO];
+  int blas = ic_blas_enter();
   int st = umfpack_di_wsolve(UMFPACK_A, lu->Ap, lu->Ai, lu->Ax, x, b, lu->numeric,
                              lu->control_plain, info, lu->Wi, lu->W);
+  ic_blas_leave(blas);
   if (st == UMFPACK_WARNING_singular_matrix) return IC_ESING;
   return st == UMFPACK_OK ? IC_OK : IC_ESING;
 }

@@ -24,4 +24,9 @@ int ic_lu_solve(ic_lu *lu, const double *b, double *x);
  * the factorised matrix is itself only an approximation. */
 int ic_lu_solve_unrefined(ic_lu *lu, const double *b, double *x);
 
+/* UMFPACK's BLAS at ic_set_blas_threads' count for the call between (src/blas_threads.c):
+ * int e = ic_blas_enter(); ...umfpack...; ic_blas_leave(e); */
+int ic_blas_enter(void);
+void ic_blas_leave(int entered);
+
 #endif

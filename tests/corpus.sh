@@ -7,15 +7,16 @@
 #
 # A case's record is its standard output, its standard error and its exit status.  Run
 # times are masked (the numbers after "time", the "time*_s" members and columns, the
-# convergence table's last column).  On the platform that recorded the corpus
-# (tests/corpus/expected/PLATFORM: the architecture and the versions of the compiler,
-# SUNDIALS, SuiteSparse and GSL) every other number must agree to the last printed digit
-# or within 1e-14 relative (a changed summation order).  Elsewhere the libraries
-# themselves move the last digits (Debian 13 against 12: answers by about 1e-13, error
-# estimates and rcond, which are differences of close numbers, in their fifth digit):
-# values within 1e-11, figures (estimates, errors and rcond, by their column or JSON
-# member, and numbers printed to three digits or fewer) within 25 %, both below 5e-12
-# equal.  Integers (n, iteration counts), words and messages must match exactly everywhere.
+# convergence table's last column).  Integers (n, iteration counts), words and messages must
+# match exactly.  Floating-point numbers are compared to what the libraries underneath fix,
+# the same on every machine: the BLAS that UMFPACK calls (whichever libblas.so.3 the
+# alternatives system selects: the reference BLAS or OpenBLAS, invisible in any package
+# version), libm and SUNDIALS move the last digits of every answer.  Values must agree within
+# 1e-11 relative; figures (error estimates, errors and rcond, by their column or JSON member,
+# and numbers printed to three digits or fewer: differences of close numbers) within 25 %;
+# both below 5e-12 count as equal.  doc/validation.md gives the deviations measured across
+# Debian 12 and 13 with either BLAS (`CORPUS_MEASURE=1 sh tests/corpus.sh` prints them).
+# tests/corpus/expected/PLATFORM says where the corpus was recorded, for the reader only.
 #
 # Environment: IMPCONTACT (the program), srcdir (the source tree).
 set -u
@@ -37,6 +38,7 @@ platform() {
   for p in libsundials-dev libsuitesparse-dev libgsl-dev; do
     printf '%s %s\n' "$p" "$(dpkg-query -W -f '${Version}' "$p" 2> /dev/null || echo unknown)"
   done
+  printf 'libblas.so.3 %s\n' "$(readlink -f /usr/lib/"$(uname -m)"-linux-gnu/libblas.so.3 2> /dev/null || echo unknown)"
 }
 
 run_case() { # NAME ARGS: the record of one case on standard output
@@ -70,8 +72,9 @@ mask() {
     { print }'
 }
 
-same() { # EXPECTED GOT STRICT
-  awk -v strict="$3" '
+same() { # EXPECTED GOT: a reason on standard output when they differ; CORPUS_MEASURE=1
+  # appends the largest relative deviations of values and of figures ("# dev value|figure R")
+  awk -v measure="${CORPUS_MEASURE:-0}" '
     function split_nums(s, out,   n, re) {
       n = 0; re = "[-+]?[0-9]+([.][0-9]*)?([eE][-+]?[0-9]+)?"
       while (match(s, re)) {
@@ -84,9 +87,8 @@ same() { # EXPECTED GOT STRICT
     }
     function sig(t,   m) { m = t; sub(/[eE].*/, "", m); gsub(/[^0-9]/, "", m); sub(/^0+/, "", m); return length(m) }
     function isnum(t) { return t ~ /^[-+]?[0-9]+([.][0-9]*)?([eE][-+]?[0-9]+)?$/ }
-    # Do two printed numbers agree?  Integers exactly; else to 1e-14 (a changed summation
-    # order), and off the recording platform: errors at the rounding level, and figures
-    # (estimates, errors, rcond: fig) within 25 %, values within 1e-11.
+    # Do two printed numbers agree?  Integers exactly; figures (estimates, errors, rcond:
+    # fig) within 25 %, values within 1e-11, both below 5e-12 equal.
     function agree(p, q, fig,   u, v, au, av, d, m) {
       if (p == q) return 1
       # two integers (counts) must be equal; a float that rounds to a whole number prints
@@ -94,16 +96,16 @@ same() { # EXPECTED GOT STRICT
       if (p !~ /[.eE]/ && q !~ /[.eE]/) return 0
       u = p + 0; v = q + 0; au = u < 0 ? -u : u; av = v < 0 ? -v : v
       d = au > av ? au - av : av - au; m = au > av ? au : av
-      if (u * v > 0 && d <= 1e-14 * m) return 1
-      if (strict) return 0
       if (au < 5e-12 && av < 5e-12) return 1
       if (u * v <= 0) return 0
+      if (fig) { if (d / m > devf) devf = d / m } else if (d / m > devv) devv = d / m
       return fig ? d <= 0.25 * m : d <= 1e-11 * m
     }
     function fail(l, x, y) { print "# line " l ": " x " expected, " y " got"; print "# - " a[l]; print "# + " b[l]; exit 1 }
     FNR == NR { a[FNR] = $0; na = FNR; next }
     { b[FNR] = $0; nb = FNR }
     END {
+      devv = 0; devf = 0
       if (na != nb) { print "# " na " lines expected, " nb " got"; exit 1 }
       for (l = 1; l <= na; l++) {
         if (a[l] ~ /\t/) { # a table row: the column header names the figures
@@ -129,14 +131,12 @@ same() { # EXPECTED GOT STRICT
           if (!agree(p, q, fig || (sig(p) <= 3 && sig(q) <= 3))) fail(l, p, q)
         }
       }
+      if (measure) printf "# dev value %.3g\n# dev figure %.3g\n", devv, devf
     }' "$1" "$2"
 }
 
-strict=0
-platform > "$tmp/platform"
-if [ $update = 1 ]; then cp "$tmp/platform" "$dir/expected/PLATFORM"
-elif cmp -s "$tmp/platform" "$dir/expected/PLATFORM"; then strict=1; fi
-[ $update = 1 ] || echo "# $( [ $strict = 1 ] && echo 'the recording platform: last digit or 1e-14' || echo 'another platform: the docs-check tolerance')"
+if [ $update = 1 ]; then platform > "$dir/expected/PLATFORM"
+else echo "# recorded on: $(tr '\n' ' ' < "$dir/expected/PLATFORM")"; echo "# this machine: $(platform | tr '\n' ' ')"; fi
 T=0
 FAILED=0
 while IFS='	' read -r name args || [ -n "$name" ]; do
@@ -146,8 +146,8 @@ while IFS='	' read -r name args || [ -n "$name" ]; do
   T=$((T + 1))
   if [ ! -f "$dir/expected/$name.out" ]; then
     echo "not ok $T - $name: no recorded output"; FAILED=1
-  elif same "$dir/expected/$name.out" "$tmp/got" $strict > "$tmp/why"; then
-    echo "ok $T - $name"
+  elif same "$dir/expected/$name.out" "$tmp/got" > "$tmp/why"; then
+    echo "ok $T - $name"; [ "${CORPUS_MEASURE:-0}" = 0 ] || cat "$tmp/why"
   else
     echo "not ok $T - $name: impcontact $args"; cat "$tmp/why"; FAILED=1
   fi
