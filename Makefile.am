@@ -74,7 +74,8 @@ check_PROGRAMS = tests/test_microgeometry tests/test_winkler tests/test_schemes 
 	tests/test_checks tests/test_stress \
 	tests/test_threads tests/test_honesty tests/test_messages tests/test_batch tests/test_record \
 	tests/test_punch tests/test_plan tests/test_roundtrip tests/test_punch_profiles tests/test_mapped \
-	tests/test_complete tests/test_punch_orders tests/test_asymmetric tests/test_mapped_tables
+	tests/test_complete tests/test_punch_orders tests/test_asymmetric tests/test_mapped_tables \
+	tests/test_idle
 tests_test_mapped_SOURCES = tests/test_mapped.c tests/tap.h
 tests_test_mapped_CFLAGS = $(AM_CFLAGS) -pthread
 tests_test_mapped_LDFLAGS = -static -pthread
@@ -126,6 +127,9 @@ tests_test_threads_CFLAGS = $(AM_CFLAGS) -pthread
 tests_test_threads_LDFLAGS = -static -pthread
 tests_test_threads_LDADD = $(TEST_LIBS)
 tests_test_messages_SOURCES = tests/test_messages.c tests/tap.h
+# linked against the shared library, as a user's program is (no -static)
+tests_test_idle_SOURCES = tests/test_idle.c tests/tap.h tests/solve.h
+tests_test_idle_LDADD = libimpcontact.la
 tests_test_messages_LDADD = libimpcontact.la
 tests_test_batch_SOURCES = tests/test_batch.c tests/tap.h
 tests_test_batch_CFLAGS = $(AM_CFLAGS) -pthread

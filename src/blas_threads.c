@@ -20,6 +20,7 @@
 #include <dlfcn.h>
 #include <stdatomic.h>
 #include <stddef.h>
+#include <stdlib.h>
 #include <string.h>
 #include <threads.h>
 
@@ -75,7 +76,10 @@ static void blas_find(void) {
       break;
     }
   }
-  if (!blas.get && strstr(info.dli_fname, "/blas/libblas.so")) blas.name = "reference"; /* no threads */
+  /* Debian's reference BLAS, behind the alternatives' link: no threads */
+  char *real = blas.get ? NULL : realpath(info.dli_fname, NULL);
+  if (real && strstr(real, "/blas/libblas.so")) blas.name = "reference";
+  free(real);
   dlclose(h); /* RTLD_NOLOAD took a reference to a library that stays loaded */
 }
 
