@@ -192,11 +192,12 @@ docs-update: src/impcontact$(EXEEXT) examples/api-example$(EXEEXT)
 .PHONY: docs-check docs-update
 
 # Benchmarks are programs, not tests: `make bench` builds and runs them.
-EXTRA_PROGRAMS = bench/bench bench/batch
+EXTRA_PROGRAMS = bench/bench bench/batch bench/process
 bench_bench_SOURCES = bench/bench.c
 bench_bench_LDADD = libimpcontact.la
 bench_batch_SOURCES = bench/batch.c
-CLEANFILES = $(EXTRA_PROGRAMS) tests/impcontact-uninstalled
+bench_process_SOURCES = bench/process.c
+CLEANFILES = $(EXTRA_PROGRAMS) tests/impcontact-uninstalled bench-busy.pid
 
 # The KINSOL clients.  With configure's private KINSOL (--with-sundials-link=static, the default
 # where SUNDIALS is built with MPI: see configure.ac) they are compiled as a convenience
@@ -228,17 +229,30 @@ mapped-tables: tests/test_mapped_tables$(EXEEXT)
 	mv $(srcdir)/src/mapped_tables.c.tmp $(srcdir)/src/mapped_tables.c
 .PHONY: mapped-tables
 
-bench: bench/bench$(EXEEXT) bench/batch$(EXEEXT) src/impcontact$(EXEEXT)
+# The whole process as a user runs it: the program itself (not libtool's wrapper script) with
+# the built library.  BENCH_BUSY=1 keeps the second core busy with a spinning shell meanwhile
+# (what a shared machine or a second job does to the BLAS's threads).
+IC_BENCH_RUN = LD_LIBRARY_PATH='$(abs_top_builddir)/.libs' ./bench/process$(EXEEXT) 21
+bench: bench/bench$(EXEEXT) bench/batch$(EXEEXT) bench/process$(EXEEXT) src/impcontact$(EXEEXT)
+	@if [ '$(BENCH_BUSY)' = 1 ]; then sh -c 'while :; do :; done' & echo $$! > bench-busy.pid; \
+	  echo "# BENCH_BUSY=1: a spinning shell keeps another core busy"; fi; \
+	trap 'test -f bench-busy.pid && kill `cat bench-busy.pid` && rm -f bench-busy.pid' EXIT; \
+	. /etc/os-release 2> /dev/null; echo "# $${PRETTY_NAME:-unknown system}, $$(nproc) cores; KINSOL: $(IC_SUNDIALS_LINK) SUNDIALS, BLAS under UMFPACK: $$(readlink -f /usr/lib/*-linux-gnu/libblas.so.3 | head -1)"; \
+	$(IC_BENCH_RUN) 'impcontact --version' src/.libs/impcontact$(EXEEXT) --version && \
+	$(IC_BENCH_RUN) 'impcontact (the default physical scene)' src/.libs/impcontact$(EXEEXT) && \
+	$(MAKE) $(AM_MAKEFLAGS) bench-solves
+bench-solves:
 	@for i in 1 2 3 4 5 6 7 8 9 10 11; do ./bench/bench$(EXEEXT) --first; done | \
 	  sed -n 's/^# first solve in this process ([^)]*): \([0-9.]*\) ms, \([0-9]*\) page faults.*/\1 \2/p' | sort -n | \
 	  $(AWK) '{ t[NR] = $$1; f[NR] = $$2 } END { m = int((NR + 1) / 2); printf "# first solve in a fresh process, %d processes: median %s ms (min %s, max %s), %s page faults\n", NR, t[m], t[1], t[NR], f[m] }'
-	./bench/bench$(EXEEXT)
+	IC_BENCH_QUICK='$(BENCH_QUICK)' ./bench/bench$(EXEEXT)
 	IMPCONTACT=./src/impcontact$(EXEEXT) $(SHELL) $(srcdir)/bench/fig2-sweep.sh $(srcdir)/examples/fig2.scene
 	./bench/batch$(EXEEXT) ./src/impcontact$(EXEEXT) $(srcdir)/examples/batch-study.sh $(BATCH_LINES)
 
-# `make bench BATCH_LINES=20000` for a quicker batch-throughput run (default 100000 lines).
+# `make bench BATCH_LINES=20000` for a quicker batch-throughput run (default 100000 lines);
+# BENCH_QUICK=1 leaves out the stress matrix's "before" column (5 of the bench's 6 minutes).
 BATCH_LINES = 100000
-.PHONY: bench
+.PHONY: bench bench-solves
 
 # `make symbols`: rewrite debian/libimpcontact0.symbols from include/impcontact.h after a
 # public function was added (tests/abi.sh fails until the two agree).

@@ -202,6 +202,7 @@ AS_IF([test "$with_sundials_link" = static || { test "$with_sundials_link" = aut
      AC_MSG_WARN([KINSOL linked from the shared SUNDIALS libraries, which load MPI: $ic_why])])
 ])
 AC_SUBST([SUNDIALS_ARCHIVES])
+AC_SUBST([IC_SUNDIALS_LINK], [$ic_sundials_link])
 AM_CONDITIONAL([PRIVATE_SUNDIALS], [test "$ic_sundials_link" = static])
 CPPFLAGS=$ic_save_CPPFLAGS
 AC_SUBST([SUNDIALS_LIBS])

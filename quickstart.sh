@@ -14,8 +14,15 @@ if [ -r /etc/os-release ]; then
   esac
 fi
 apt-get update -qq
+# libblas-dev and liblapack-dev (Debian's reference BLAS and LAPACK) before libsundials-dev:
+# they satisfy the "libopenblas-dev | libblas-dev" of the PETSc, hypre and SuperLU development
+# packages that libsundials-dev pulls in, which would otherwise install OpenBLAS and make it
+# libblas.so.3 for every program on the machine.  Loading OpenBLAS costs each process some
+# 4 ms of CPU (its relocations and thread pool), more than a solve, and a runtime install of
+# the packages gets the reference BLAS anyway.  With OpenBLAS selected the library still runs
+# UMFPACK's BLAS at one thread per solve (README, "BLAS").
 apt-get install -y -qq --no-install-recommends \
-  build-essential autoconf automake libtool pkg-config \
+  build-essential autoconf automake libtool pkg-config libblas-dev liblapack-dev \
   libsundials-dev libsuitesparse-dev libgsl-dev gnuplot-nox mandoc >/dev/null
 # A SUNDIALS built with MPI (Debian's) needs the MPI compile flags once its headers include
 # <mpi.h> (SUNDIALS 7, Debian 13): configure takes them from the MPI development package's

@@ -89,6 +89,10 @@ static int solve_once(const char *text, double *lam, double *est, double *n, dou
  * on the stiff cells of tests/test_mapped.c), and beside it the method auto chose before
  * the mapped scheme (enriched within alpha0 >= 0.01, beta0 <= 10, else spectral; one
  * solve).  Returns the largest warm time; counts cells that failed or were dishonest. */
+/* IC_BENCH_QUICK=1 (make bench BENCH_QUICK=1): the stress matrix without its "before" column, the
+ * old auto's solves of up to n = 2048 that take most of the run (for comparing releases) */
+static int quick;
+
 static double stress_matrix(double tol, int reps, double beta_max, int *failed, int *dishonest) {
   static const double as[] = {1e-4, 1e-3, 1e-2, 0.1, 1, 10, 100, 1000}, bs[] = {0, 1e-3, 1, 1e2, 1e4, 1e5};
   char text[512];
@@ -125,7 +129,9 @@ static double stress_matrix(double tol, int reps, double beta_max, int *failed, 
       if (err > 1e-13 && nratio < 64) ratios[nratio++] = est / err; /* above rounding */
       printf("%-7g %-6g | %-11s %4.0f %9.2e %9.2e %9.3f %7.1f |", a, b, scheme, n, est, err, 1e3 * warm, faults);
       int enriched = a >= 0.01 && b <= 10;
-      if (b == 0 || (enriched && !strcmp(scheme, "enriched")))
+      if (quick)
+        printf(" (not run: BENCH_QUICK)\n");
+      else if (b == 0 || (enriched && !strcmp(scheme, "enriched")))
         printf(" (same)\n");
       else {
         /* the old auto: enriched in its range, spectral beyond it or where enriched fails */
@@ -224,6 +230,7 @@ static void full_table(int reps) {
 }
 
 int main(int argc, char **argv) {
+  quick = getenv("IC_BENCH_QUICK") && *getenv("IC_BENCH_QUICK") == '1';
   int only_full = argc > 1 && !strcmp(argv[1], "--full");
   int only_first = argc > 1 && !strcmp(argv[1], "--first"); /* make bench: in fresh processes */
   if (only_full || only_first) argc--, argv++;
