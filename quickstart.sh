@@ -20,7 +20,7 @@ apt-get update -qq
 # libblas.so.3 for every program on the machine.  Loading OpenBLAS costs each process some
 # 4 ms of CPU (its relocations and thread pool), more than a solve, and a runtime install of
 # the packages gets the reference BLAS anyway.  With OpenBLAS selected the library still runs
-# UMFPACK's BLAS at one thread per solve (README, "BLAS").
+# UMFPACK's BLAS at one thread per solve (README, "MPI and the BLAS").
 apt-get install -y -qq --no-install-recommends \
   build-essential autoconf automake libtool pkg-config libblas-dev liblapack-dev \
   libsundials-dev libsuitesparse-dev libgsl-dev gnuplot-nox mandoc >/dev/null

@@ -229,7 +229,37 @@ static void full_table(int reps) {
   }
 }
 
+/* --cells: three warm figures, medians of 51 solves after 5, for comparing two builds or two
+ * releases by alternating runs of each (README, "Run times by release"): the published cell
+ * (0.5, 2) at tol 1e-10, the stiff cell (1, 1e5) at 1e-8 (mapped, K = 64: the largest blocks
+ * the default reaches) and the default physical scene (the full problem, KINSOL). */
+static int cells(void) {
+  static const char *const texts[] = {"[model]\nalpha0=0.5\nbeta0=2\n[solver]\ntol=1e-10\n",
+                                      "[model]\nalpha0=1\nbeta0=1e5\n[solver]\ntol=1e-8\n", NULL};
+  static const char *const names[] = {"(0.5, 2), tol 1e-10", "(1, 1e5), tol 1e-8", "the default physical scene"};
+  for (size_t c = 0; c < 3; c++) {
+    double t[51];
+    for (int r = -5; r < 51; r++) {
+      ic_scene *sc;
+      ic_result *res = NULL;
+      double dt = NAN;
+      if (ic_scene_new(&sc)) return 1;
+      int st = texts[c] ? ic_scene_read_string(sc, texts[c], "<bench>") : ic_scene_load_default(sc);
+      if (!st) st = ic_solve(sc, &res);
+      if (!st) ic_result_get(res, "time_s", &dt);
+      ic_result_free(res);
+      ic_scene_free(sc);
+      if (st) return 1;
+      if (r >= 0) t[r] = dt;
+    }
+    qsort(t, 51, sizeof *t, cmp);
+    printf("# warm %s: median %.3f ms (51 solves)\n", names[c], 1e3 * t[25]);
+  }
+  return 0;
+}
+
 int main(int argc, char **argv) {
+  if (argc > 1 && !strcmp(argv[1], "--cells")) return cells();
   quick = getenv("IC_BENCH_QUICK") && *getenv("IC_BENCH_QUICK") == '1';
   int only_full = argc > 1 && !strcmp(argv[1], "--full");
   int only_first = argc > 1 && !strcmp(argv[1], "--first"); /* make bench: in fresh processes */

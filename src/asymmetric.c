@@ -315,6 +315,9 @@ static double cot_half(double c, double s) { return c >= 0 ? (1.0 + c) / s : s /
  * moments' integrands are even, periodic and entire: the same nodes integrate them (only
  * even j have m0 != 0, only odd j m1 != 0). */
 static int mapped_cauchy(size_t N, const double *t, double *T, double *m0, double *m1) {
+  /* the ladder's N is 8..2048; the bound also tells GCC 14 that N * sizeof(double) cannot
+   * wrap (it warned -Wstringop-overflow on the memsets below, for an N of SIZE_MAX) */
+  if (N == 0 || N > 1u << 16) return IC_EINVAL;
   size_t R = N + 1, L = (size_t)ceil((40.0 / acosh(1.0 / ASYM_MAP_A) + 4.0 * (double)R) / (2.0 * (double)R));
   if (L % 2 == 0) L++;
   size_t M = 2 * R * L, half = M / 2;
