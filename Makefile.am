@@ -172,7 +172,7 @@ EXTRA_DIST = tests/cli.sh tests/man.sh examples/api-example.c impcontact.pc.in R
 	tests/output.sh tests/premises.sh tests/terminal.sh \
 	tests/batch.sh \
 	tests/abi.sh tests/version.sh tests/header-functions.sh \
-	tests/corpus.sh tests/corpus doc/architecture.md tests/layering.sh
+	tests/corpus.sh tests/corpus doc/architecture.md doc/validation.md tests/layering.sh
 
 # ------------------------------------------------ theory, completion, docs-check
 # doc/theory.md goes to $(docdir); the bash completion to bash-completion's directory

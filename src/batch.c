@@ -18,6 +18,7 @@
 #include <errno.h>
 #include <math.h>
 #include <pthread.h>
+#include <sched.h>
 #include <stdint.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -183,6 +184,18 @@ static int hand_back(slot *s, ic_batch_result_fn on_result, void *data) {
   return on_result(data, &o);
 }
 
+/* The cores this process may run on: its affinity mask (what taskset, a Slurm or cgroup
+ * cpuset leaves it), not the machine's online count, which on a 64-core node running a
+ * 4-core job would start 64 solve threads on 4 cores. */
+long ic_batch_cores(void) {
+#ifdef CPU_COUNT
+  cpu_set_t set;
+  if (sched_getaffinity(0, sizeof set, &set) == 0 && CPU_COUNT(&set) > 0) return CPU_COUNT(&set);
+#endif
+  long n = sysconf(_SC_NPROCESSORS_ONLN);
+  return n < 1 ? 1 : n;
+}
+
 /* The number of threads and the ring's depth that opt asks for. */
 static int engine_size(const ic_batch_options *opt, long *jobs_out, size_t *q_out, char *msg,
                        size_t msglen) {
@@ -191,10 +204,7 @@ static int engine_size(const ic_batch_options *opt, long *jobs_out, size_t *q_ou
     snprintf(msg, msglen, "ic_batch_run: jobs = %ld: expected 0 (available cores) or more", jobs);
     return IC_EINVAL;
   }
-  if (jobs == 0) {
-    jobs = sysconf(_SC_NPROCESSORS_ONLN);
-    if (jobs < 1) jobs = 1;
-  }
+  if (jobs == 0) jobs = ic_batch_cores();
   if (jobs > 1024) jobs = 1024;
   /* A deep ring keeps the workers busy behind a slow head and lets the
    * calling thread sleep through half of it; each queued result holds some

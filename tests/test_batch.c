@@ -8,10 +8,12 @@
 #include "config.h"
 
 #include <pthread.h>
+#include <sched.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
+#include "batch.h"
 #include "impcontact.h"
 #include "tap.h"
 
@@ -112,8 +114,29 @@ static int collect(void *data, const char *text, size_t len, const ic_batch_outc
   return IC_OK;
 }
 
+/* jobs = 0 counts the cores of the affinity mask (taskset, a Slurm or cgroup cpuset), not the
+ * machine's: pinned to one core, it is one. */
+static void cores_of_the_mask(void) {
+  cpu_set_t all, one;
+  if (sched_getaffinity(0, sizeof all, &all) != 0) {
+    tap_ok(1, "jobs = 0: # SKIP no affinity mask here");
+    return;
+  }
+  int first = 0;
+  while (first < CPU_SETSIZE && !CPU_ISSET(first, &all)) first++;
+  CPU_ZERO(&one);
+  CPU_SET(first, &one);
+  long before = ic_batch_cores();
+  int pinned = sched_setaffinity(0, sizeof one, &one) == 0;
+  long after = ic_batch_cores();
+  if (pinned) sched_setaffinity(0, sizeof all, &all);
+  tap_ok(before == CPU_COUNT(&all) && (!pinned || after == 1),
+         "jobs = 0: the affinity mask's cores (%ld of them; pinned to one core: %ld)", before, after);
+}
+
 int main(void) {
   (void)tap_rel;
+  cores_of_the_mask();
   make_sets();
   ic_scene *base = base_scene();
   for (int i = 0; i < NSETS; i++) { /* the answers alone */
