@@ -226,6 +226,19 @@ static int parse_options(int argc, char **argv, cli_options *o) {
     default: return option_error(c, argv);
     }
   }
+  /* An item without '=' first: "-s surface.amplitude 1e-6" leaves 1e-6 as a second scene */
+  const strlist *lists[] = {&o->sets, &o->sweeps};
+  for (size_t l = 0; l < 2; l++)
+    for (size_t i = 0; i < lists[l]->n; i++)
+      if (!strchr(lists[l]->items[i], '=')) {
+        const char *opt = l ? "--sweep" : "-s", *what = l ? "LIST" : "VALUE";
+        if (optind < argc)
+          fprintf(stderr, "%s: %s %s: expected SECTION.KEY=%s, with '=' (did you mean %s %s=%s?)\n", prog, opt,
+                  lists[l]->items[i], what, opt, lists[l]->items[i], argv[optind]);
+        else
+          fprintf(stderr, "%s: %s %s: expected SECTION.KEY=%s, with '='\n", prog, opt, lists[l]->items[i], what);
+        return EXIT_USAGE;
+      }
   if (argc - optind > 1) {
     fprintf(stderr, "%s: more than one scene given (%s, %s)\n", prog, argv[optind], argv[optind + 1]);
     return EXIT_USAGE;

@@ -215,15 +215,19 @@ static const char *suggest_keys(const char *name, char *buf, size_t len) {
   const char *ndot = strchr(name, '.');
   buf[0] = '\0';
   if (!nl) return NULL;
-  for (int pass = 0; pass < 2 && nc == 0; pass++) /* exact tail, then prefixes */
+  /* the exact tail in its section; the exact tail in another section (a key in the wrong
+   * section: material.R -> punch.R, before a prefix in its own would give material.E);
+   * then prefixes in its section */
+  for (int pass = 0; pass < 3 && nc == 0; pass++)
     for (int k = 0; k < IC_NKEYS; k++) {
       const char *dot = strchr(keys[k].name, '.');
       const char *tail = ndot ? ndot + 1 : name;
       int sec_ok = !ndot || ((size_t)(dot - keys[k].name) == (size_t)(ndot - name) &&
                              !strncasecmp(keys[k].name, name, (size_t)(ndot - name)));
-      int hit = pass == 0 ? sec_ok && !strcasecmp(dot + 1, tail)
-                          : *tail && sec_ok && !strncasecmp(dot + 1, tail, strlen(tail));
-      if (!ndot && pass == 1 && !hit) /* "materialE": a prefix of the whole name */
+      int hit = pass == 0   ? sec_ok && !strcasecmp(dot + 1, tail)
+                : pass == 1 ? !strcasecmp(dot + 1, tail)
+                            : *tail && sec_ok && !strncasecmp(dot + 1, tail, strlen(tail));
+      if (!ndot && pass == 2 && !hit) /* "materialE": a prefix of the whole name */
         hit = !strncasecmp(keys[k].name, name, nl) && nl > 2;
       if (hit && nc < 3) cand[nc++] = k;
     }
