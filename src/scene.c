@@ -225,7 +225,7 @@ static const char *suggest_keys(const char *name, char *buf, size_t len) {
       int sec_ok = !ndot || ((size_t)(dot - keys[k].name) == (size_t)(ndot - name) &&
                              !strncasecmp(keys[k].name, name, (size_t)(ndot - name)));
       int hit = pass == 0   ? sec_ok && !strcasecmp(dot + 1, tail)
-                : pass == 1 ? !strcasecmp(dot + 1, tail)
+                : pass == 1 ? !strcmp(dot + 1, tail) /* case-sensitive: surface.p is a prefix */
                             : *tail && sec_ok && !strncasecmp(dot + 1, tail, strlen(tail));
       if (!ndot && pass == 2 && !hit) /* "materialE": a prefix of the whole name */
         hit = !strncasecmp(keys[k].name, name, nl) && nl > 2;
