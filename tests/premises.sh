@@ -59,5 +59,18 @@ ok $? "rubber (E = 1e6 Pa) at a light load: no premise warning"
 [ $rc = 0 ] && [ "$(grep -c 'elastic modulus E = 70 Pa' "$tmp/j")" = 1 ]
 ok $? "a sweep row carries the premise warning of its own point (rc $rc)"
 
+# ---- punches other than the cylinder: the slope of the profile at the contact's ends, not
+# a0 against R (a flat's R is its corners' radius: (a0 - b)/R = 0.05 here)
+"$IMPCONTACT" -q --format=json -s punch.profile=flat -s punch.flat_halfwidth=5e-4 -s punch.R=5e-4 \
+  -s load.P=1e6 -s solver.tol=1e-3 > "$tmp/j" 2> /dev/null
+w=$(warnings "$tmp/j")
+case "$w" in *"a0 > R/10"*|*"punch's slope"*) false;; *) true;; esac
+ok $? "a flat punch (b = R = 0.5 mm, a0 = 0.525 mm): no warning of a0 against its corner radius"
+"$IMPCONTACT" -q --format=json -s punch.profile=power -s punch.exponent=1 -s punch.coefficient=0.2 \
+  -s solver.tol=1e-3 > "$tmp/j" 2> /dev/null
+w=$(warnings "$tmp/j")
+case "$w" in *"punch's slope at the contact's ends, 0.2, is not small"*) true;; *) false;; esac
+ok $? "a wedge of slope 0.2: its slope is warned of"
+
 echo "1..$n"
 [ $failed = 0 ]
