@@ -83,15 +83,19 @@ static void free_records(ic_record *recs, size_t n) {
 }
 
 /* On success msg summarises the warnings (the caller shows it unless quiet). */
-static void summarise_warnings(const ic_record *recs, size_t total, char *msg, size_t msglen) {
+static void summarise_warnings(const ic_record *recs, size_t total, ic_format format, char *msg, size_t msglen) {
   size_t warned = 0, first = 0;
   for (size_t i = total; i-- > 0;)
     if (recs[i].nwarnings) warned++, first = i;
   msg[0] = '\0';
   if (!warned) return;
   char *w = ic_record_warnings_joined(&recs[first]);
-  snprintf(msg, msglen, "%zu of %zu sweep points raised warnings (see the warnings column); the first, point %zu: %s",
-           warned, total, first + 1, w ? w : "");
+  /* where each point's own are: the text table has no room for them */
+  const char *where = format == IC_FORMAT_TSV    ? "see the warnings column"
+                      : format == IC_FORMAT_JSON ? "see each point's \"warnings\""
+                                                 : "--format=json or tsv lists each point's";
+  snprintf(msg, msglen, "%zu of %zu sweep points raised warnings (%s); the first, point %zu: %s", warned, total,
+           where, first + 1, w ? w : "");
   free(w);
 }
 
@@ -128,7 +132,7 @@ int ic_sweep_write_with(const ic_scene *sc, ic_plan_cache *cache, FILE *f, ic_fo
         used[c] |= recs[i].values[c].present;
     ic_sweep_table t = {sc->sweeps, na, total, swept, recs, used};
     ic_writer_for(format)->sweep(f, &t);
-    summarise_warnings(recs, total, msg, msglen);
+    summarise_warnings(recs, total, format, msg, msglen);
     st = ferror(f) ? IC_EIO : IC_OK;
   }
   free_records(recs, total);

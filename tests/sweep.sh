@@ -47,5 +47,10 @@ for bad in "model.alfa0=1,2:unknown key" "solver.method=1,2:not a numeric key" "
   "$IMPCONTACT" -s model.alpha0=0.5 -s model.beta0=2 --sweep "$arg" > "$tmp/o" 2> "$tmp/e"; rc=$?
   [ $rc = 2 ] && [ ! -s "$tmp/o" ] && grep -q "${arg%%=*}" "$tmp/e"; ok $? "--sweep $arg: exit 2 naming the key ($(cat "$tmp/e"))"
 done
+# the summary of the points' warnings says where each point's are, in the format given
+for f in text json tsv; do "$IMPCONTACT" -f $f --sweep load.P=1e9,2e10 > /dev/null 2> "$tmp/w$f"; done
+grep -q "json or tsv lists each point's" "$tmp/wtext" && ! grep -q "warnings column" "$tmp/wtext" &&
+  grep -q "see the warnings column" "$tmp/wtsv" && grep -q 'each point.s "warnings"' "$tmp/wjson"
+ok $? "a sweep's warning summary points where each format has them (text: no warnings column)"
 echo "1..$n"
 [ $failed = 0 ]
