@@ -1068,11 +1068,15 @@ int ic_asym_solve(ic_result *r) {
     R->d.punch = view;
     r->have_level = 1;
     if (!p->n_fixed && !met) {
+      /* the largest of those the ladder judged: p_max counts where it is bounded */
+      double e = fmax(fmax(fmax(r->est_a0, r->est_lam), fmax(r->est_centre, r->est_tilt)),
+                      ic_punch_pressure_bounded(&p->punch) ? r->est_pmax : 0.0);
       snprintf(r->msg, sizeof r->msg,
-               "the asymmetric contact did not meet solver.tol = %.3g within n = %zu (estimate %.3g)", p->tol, r->n,
-               /* the largest of those the ladder judged: p_max counts where it is bounded */
-               fmax(fmax(fmax(r->est_a0, r->est_lam), fmax(r->est_centre, r->est_tilt)),
-                    ic_punch_pressure_bounded(&p->punch) ? r->est_pmax : 0.0));
+               "the asymmetric contact did not meet solver.tol = %.3g within n = %zu (estimate %.3g; its "
+               "ladder's ceiling is n = %zu, %s); solver.tol = %g is met at that n",
+               p->tol, r->n, e, cap,
+               cap < p->n_max ? "the asymmetric contact's largest n whatever solver.n_max" : "solver.n_max",
+               ic_tol_passing(e));
       st = IC_ETOL;
     }
   } else if (!st)

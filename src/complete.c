@@ -202,8 +202,9 @@ int ic_complete_solve(double alpha0, double beta0, size_t n_fixed, size_t n_max,
     if (nm > n_max) {
       st = IC_ETOL;
       snprintf(msg, len,
-               "complete contact: the tolerance %g is not met by n = %zu (solver.n_max), estimate %.3g",
-               tol, m, out->have_estimate ? fmax(out->est_edge, out->est_centre) : NAN);
+               "complete contact: the tolerance %g is not met by n = %zu, the last level within n = %zu "
+               "(estimate %.3g)",
+               tol, m, n_max, out->have_estimate ? fmax(out->est_edge, out->est_centre) : NAN);
       break;
     }
     m = nm;

@@ -35,6 +35,7 @@
 #include <string.h>
 
 #include "ladder.h"
+#include "util.h"
 
 /* The partner below n, never below the scheme's smallest n. */
 static size_t coarse_of(const ic_disc_type *t, size_t n) {
@@ -511,13 +512,14 @@ int ic_ladder_run(ic_result *r, const ic_disc_type *t) {
       if (n_max < p->n_max) /* the scheme's own limit, not the user's */
         snprintf(r->msg, sizeof r->msg,
                  "solver.tol = %g not met: error estimate %.3g at n = %zu, the %s scheme's largest n; "
-                 "regime: %s; try solver.method = auto or spectral, or a looser solver.tol",
-                 p->tol, e, n, t->name, regime(p));
+                 "regime: %s; try solver.method = auto or spectral, or solver.tol = %g, which this n meets",
+                 p->tol, e, n, t->name, regime(p), ic_tol_passing(e));
       else
         snprintf(r->msg, sizeof r->msg,
                  "solver.tol = %g not met: error estimate %.3g at n = %zu of the %s scheme "
-                 "(solver.n_max = %zu); regime: %s; try a larger solver.n_max or a looser solver.tol",
-                 p->tol, e, n, t->name, n_max, regime(p));
+                 "(solver.n_max = %zu); regime: %s; try a larger solver.n_max, or solver.tol = %g, which "
+                 "this n meets",
+                 p->tol, e, n, t->name, n_max, regime(p), ic_tol_passing(e));
       return IC_ETOL;
     }
     /* Aim at the n where the estimate would meet solver.tol, at the scheme's rate (below

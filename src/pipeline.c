@@ -45,9 +45,14 @@ static int solve_complete(ic_result *r) {
                              &r->complete, r->msg, sizeof r->msg);
   if (st == IC_ETOL) {
     size_t l = strlen(r->msg);
+    double est = r->complete.have_estimate ? fmax(r->complete.est_edge, r->complete.est_centre) : NAN;
     snprintf(r->msg + l, sizeof r->msg - l,
-             "; the edge coefficient of complete contact converges like n^-2 (impcontact(5), "
-             "punch.R): loosen solver.tol");
+             "%s; the edge coefficient of complete contact converges like n^-2 (impcontact(5), punch.R): "
+             "solver.tol = %g is met at that n",
+             n_max < p->n_max ? "; n = 384 is the complete contact's ceiling whatever solver.n_max (its dense "
+                                "collocation costs n^2 quadratures)"
+                              : " (solver.n_max)",
+             ic_tol_passing(est));
   }
   if (st) {
     ic_complete_free(&r->complete);

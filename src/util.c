@@ -100,6 +100,15 @@ int ic_read_whole_file(const char *path, char **buf, size_t *len, size_t max, ch
   return IC_OK;
 }
 
+double ic_tol_passing(double estimate) {
+  if (!(estimate > 0) || !isfinite(estimate)) return NAN;
+  double d = pow(10.0, floor(log10(estimate)));
+  static const double steps[] = {1.0, 2.0, 5.0, 10.0};
+  for (size_t i = 0; i < 4; i++)
+    if (steps[i] * d >= estimate * (1.0 - 1e-12)) return steps[i] * d;
+  return 10.0 * d;
+}
+
 double ic_clock(void) {
   struct timespec ts;
   clock_gettime(CLOCK_MONOTONIC, &ts);

@@ -15,6 +15,9 @@ int ic_read_whole_file(const char *path, char **buf, size_t *len, size_t max, ch
                        size_t msglen);
 /* Monotonic clock in seconds. */
 double ic_clock(void);
+/* The tolerance a refusal can offer: the smallest of 1, 2, 5 times a power of ten at or
+ * above the estimate reached (2e-05 for 1.94e-05); NAN for an estimate that is not finite. */
+double ic_tol_passing(double estimate);
 /* The shortest of %.15g, %.16g, %.17g that reads back as the same double (0.05, not
  * 0.050000000000000003); "nan"/"inf" as printf writes them.  Returns buf. */
 char *ic_format_double(char *buf, size_t len, double v);
