@@ -289,7 +289,7 @@ figures: src/impcontact$(EXEEXT)
 	done
 	@echo "  FIGURE   doc/pressure.png"
 	@./src/impcontact$(EXEEXT) --format=tsv -s output.points=201 $(srcdir)/examples/steel.scene > doc/pressure.tsv && \
-	  $(GNUPLOT) -e "in='doc/pressure.tsv'; out='doc/pressure.png'" $(srcdir)/examples/pressure.gp
+	  $(GNUPLOT) -e "in='doc/pressure.tsv'; out='doc/pressure.png'; name='steel, P = 1e5 N/m'" $(srcdir)/examples/pressure.gp
 	@for f in $(FIGURE_PUNCH_SCENES); do \
 	  echo "  FIGURE   doc/$$f.png"; \
 	  ./src/impcontact$(EXEEXT) --no-progress -q --format=tsv -s output.points=401 $(srcdir)/examples/$$f.scene > doc/$$f.tsv && \

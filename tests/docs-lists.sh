@@ -90,5 +90,9 @@ ok $? "libimpcontact(3) ic_result_get() names every value the reports carry ($(w
 grep -q 'mandoc -l man/impcontact.1' "$srcdir/README.md" && grep -q ' mandoc' "$srcdir/quickstart.sh"
 ok $? "the README reads the uninstalled pages with mandoc, which the quick start installs"
 
+# ---- the gnuplot scripts draw any user's data: no scene's material or load in a fixed title
+m=$(grep -lE '^set title ".*(steel|aluminium|P = [0-9])' "$srcdir"/examples/*.gp | sed 's#.*/##' | tr '\n' ' ')
+[ -z "$m" ]; ok $? "the gnuplot scripts' titles name no fixed scene${m:+: $m}"
+
 echo "1..$n"
 exit $((failed > 0))
