@@ -3,7 +3,9 @@
 set terminal pngcairo size 800,560 enhanced font "Sans,12"
 set output out
 set datafile separator "\t"
-set title "Contact half-width against load (steel, sine micro-undulations)"
+# name='...' (gnuplot -e) names the scene in the title
+if (!exists("name")) name = ""
+set title (name eq "" ? "Contact half-width against load" : "Contact half-width against load (".name.")") noenhanced
 set xlabel "load P (N/m)"
 set ylabel "half-width (m)"
 set logscale xy
