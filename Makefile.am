@@ -285,9 +285,8 @@ figures: src/impcontact$(EXEEXT)
 	@for f in $(FIGURE_SCENES); do \
 	  echo "  FIGURE   doc/$$f.png"; \
 	  ./src/impcontact$(EXEEXT) --no-progress --format=tsv $(srcdir)/examples/$$f.scene > doc/$$f.tsv && \
-	  $(GNUPLOT) -e "in='doc/$$f.tsv'; out='doc/$$f.png'" \
-	    $$(case $$f in load-width) echo "-e name='steel, sine micro-undulations'";; esac) \
-	    $(srcdir)/examples/$$f.gp || exit 1; \
+	  case $$f in load-width) n='steel, sine micro-undulations';; *) n=;; esac; \
+	  $(GNUPLOT) -e "in='doc/$$f.tsv'; out='doc/$$f.png'; name='$$n'" $(srcdir)/examples/$$f.gp || exit 1; \
 	done
 	@echo "  FIGURE   doc/pressure.png"
 	@./src/impcontact$(EXEEXT) --format=tsv -s output.points=201 $(srcdir)/examples/steel.scene > doc/pressure.tsv && \
