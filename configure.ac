@@ -269,6 +269,12 @@ AC_SUBST([SAN_CFLAGS])
 AC_SUBST([SAN_LDFLAGS])
 
 WARN_CFLAGS="-Wall -Wextra -Wpedantic -Wshadow -Wstrict-prototypes -Wmissing-prototypes"
+dnl CI builds with --enable-werror on Debian 12 (GCC 12) and 13 (GCC 14): a new compiler's
+dnl warning fails there, not in a user's build.
+AC_ARG_ENABLE([werror],
+  [AS_HELP_STRING([--enable-werror], [treat compiler warnings as errors (what CI builds with)])],
+  [], [enable_werror=no])
+AS_IF([test "x$enable_werror" = xyes], [WARN_CFLAGS="$WARN_CFLAGS -Werror"])
 AC_SUBST([WARN_CFLAGS])
 
 # Bash completion: where bash-completion.pc says (made relative to our prefix, so that
