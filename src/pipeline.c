@@ -126,9 +126,9 @@ static void finish_values(ic_result *r) {
     r->kappa = p->kappa;
   }
   if (p->complete) {
-    r->a_H = r->a0 = r->aH_load = p->flat_b;
+    r->a_H = r->a0 = r->aH_load = r->a_plane = p->flat_b;
     r->P = r->P_H = p->P;
-    r->p_max = r->p_H_max = NAN; /* infinite at the corners: the edge coefficient instead */
+    r->p_max = r->p_H_max = r->p_plane_max = NAN; /* infinite at the corners: the edge coefficient */
     return;
   }
   if (p->physical) {
@@ -136,7 +136,9 @@ static void finish_values(ic_result *r) {
     r->a0 = r->rho * p->a_H;
     if (p->problem == IC_PROBLEM_FULL) {
       r->P = p->P;
-      r->P_H = p->P; /* a_H is the Hertz width of the same load */
+      /* P_H is the plane-boundary (Hertz) load of the half-width a0 in both problems: the
+       * paper's lam = P_H/P, so that P_over_PH is P/P_H (not the load of a_H, which is P) */
+      r->P_H = r->no_lam ? NAN : r->lam * r->P;
     } else {
       /* a_H^2 = 2 P_H R (1-nu)/(pi mu) gives the Hertz load of the prescribed width */
       r->P_H = ic_punch_load_from_width(&p->punch, p->mu, p->nu, p->a_H);
@@ -146,6 +148,7 @@ static void finish_values(ic_result *r) {
     /* Hertz for the same load P (its width is a_H only in the full problem) */
     r->aH_load = ic_punch_width_from_load(&p->punch, p->mu, p->nu, r->P);
     r->p_H_max = ic_punch_peak_pressure(&p->punch, r->P, r->aH_load);
+    r->a_plane = r->aH_load, r->p_plane_max = r->p_H_max;
   }
 }
 
@@ -156,9 +159,9 @@ static int finish(ic_result *r) {
     if (st) return st;
     /* another punch than the cylinder: a_plane and p_plane_max are the tilted (or eccentric)
      * plane contact's, not the centred one's (the cylinder's are Hertz's, shifted) */
-    if (!ic_punch_is_cylinder(&r->plan->punch)) {
-      r->aH_load = r->plane_known ? r->plane_a : NAN;
-      r->p_H_max = r->plane_known ? r->plane_pmax : NAN;
+    if (!ic_punch_is_cylinder(&r->plan->punch)) { /* a_H and p_H_max stay the centred ones */
+      r->a_plane = r->plane_known ? r->plane_a : NAN;
+      r->p_plane_max = r->plane_known ? r->plane_pmax : NAN;
     }
   }
   if (r->have_level && !ic_punch_pressure_bounded(&r->plan->punch)) {

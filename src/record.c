@@ -39,7 +39,7 @@ static size_t collect(const ic_result *r, named *out) {
   PUT("a0", r->a0, phys);
   PUT("a_H", r->a_H, phys);
   PUT("P", r->P, phys);
-  PUT("P_H", r->P_H, phys);
+  PUT("P_H", r->P_H, phys && !isnan(r->P_H));
   PUT("p_max", r->p_max, phys && !cc);
   PUT("p_H_max", r->p_H_max, phys && !cc);
   PUT("t", p->t, tk);
@@ -58,8 +58,8 @@ static size_t collect(const ic_result *r, named *out) {
    * blank result (one header for every line), so a flat or power punch's line fills these
    * columns and a cylinder's says NA (its plane references are a_H and p_H_max).  A plane
    * reference that could not be solved (the asymmetric contact's, ic_asym_plane) is absent. */
-  PUT("a_plane", r->aH_load, plane && !isnan(r->aH_load));
-  PUT("p_plane_max", r->p_H_max, plane && !cc && !isnan(r->p_H_max));
+  PUT("a_plane", r->a_plane, plane && !isnan(r->a_plane));
+  PUT("p_plane_max", r->p_plane_max, plane && !cc && !isnan(r->p_plane_max));
   /* complete contact (a flat with sharp corners): the edge coefficient
    * C = lim sqrt(b^2 - x^2) p(x) (C/P = 1/pi on a plane boundary) and the centre pressure */
   const ic_complete *k = &r->complete;

@@ -115,6 +115,9 @@ struct ic_result {
   double alpha0, beta0, kappa, lam, rho;
   double a0, a_H, P, P_H, p_max, p_H_max, pstar_max, s_max;
   double aH_load; /* Hertz half-width for the load P (= a_H in the full problem) */
+  /* the plane-boundary reference of this contact: the centred one's (aH_load, p_H_max), or
+   * for the asymmetric contact of a punch other than the cylinder the tilted one's */
+  double a_plane, p_plane_max;
   /* the asymmetric contact: on (centre - a0, centre + a0), the tilt (given or solved), the
    * moment about x = 0, and the estimates of the centre (relative to a0) and the tilt */
   int asym, no_lam; /* no_lam: lam (P_plane/P) undefined for this contact: not reported */

@@ -43,12 +43,14 @@ static void put_answer(FILE *f, const ic_record *rec) {
     fprintf(f, "  load             P = %.6g N/m\n", V("P"));
     /* an asymmetric punch other than the cylinder: beside a0 the tilted plane contact's
      * half-width (a_plane), not the centred one's a_H */
-    if (!isnan(V("centre")) && !isnan(V("a_plane")))
+    int tilted_plane = !isnan(V("centre")) && !isnan(V("a_plane"));
+    if (tilted_plane)
       fprintf(f, "  half-width       a0 = %.10g m     (plane %.10g m)\n", V("a0"), V("a_plane"));
     else
       fprintf(f, "  half-width       a0 = %.10g m     (%s a_H = %.10g m)\n", V("a0"), plane_label(rec), V("a_H"));
     fprintf(f, "  a0/a_H           %.12f\n", V("a0_over_aH"));
-    fprintf(f, "  peak pressure    p_max = %.10g Pa (%s %.10g Pa)\n", V("p_max"), plane_label(rec), V("p_H_max"));
+    fprintf(f, "  peak pressure    p_max = %.10g Pa (%s %.10g Pa)\n", V("p_max"), plane_label(rec),
+            V(tilted_plane ? "p_plane_max" : "p_H_max"));
   } else if (rec->physical) {
     fprintf(f, "  half-width       a0 = %.10g m (prescribed)\n", V("a0"));
     fprintf(f, "  load             P = %.10g N/m   (%s P_H = %.10g N/m)\n", V("P"), plane_label(rec), V("P_H"));

@@ -75,6 +75,13 @@ static void round_trip(size_t s, const char *load, const char *nonlinear) {
   tap_ok(e <= bound && ef <= 1e-8 && eg <= 1e-8,
          "%s: a0 = %.6e m, the simplified problem gives back P to %.2e <= the estimates %.1e + %.1e",
          label, get(f, "a0"), e, ef, eg);
+  /* one meaning of P_H in both problems: the plane-boundary load of the half-width a0, so
+   * that P_over_PH is P/P_H in each (the full problem's is lam P, the simplified one's the
+   * load of the prescribed a0) */
+  double PHf = get(f, "P_H"), rf = rel(get(f, "P_over_PH"), P / PHf), rg = rel(get(g, "P_over_PH"), Pback / PH);
+  tap_ok(rel(PHf, PH) <= bound && rf <= 1e-14 && rg <= 1e-14,
+         "%s: P_H = %.6e N/m in both problems (%.1e apart), P_over_PH = P/P_H in each (%.1e, %.1e)", label, PHf,
+         rel(PHf, PH), rf, rg);
   double worst = 0;
   const char *params[] = {"alpha0", "beta0", "kappa"};
   int both = 0;
