@@ -57,8 +57,16 @@
 
 /* Closing point of a table: y_last must equal y_first within this, relative to max|y| ... */
 #define MG_CLOSE_RTOL 1e-9
-/* ... or within this absolutely (heights are metres; 1e-15 m is far below any roughness). */
+/* ... or within this absolutely (heights are metres; 1e-15 m is far below any roughness) ... */
 #define MG_CLOSE_ATOL 1e-15
+/* ... or within this fraction of the table's peak-to-valley range: a measured period's closing row
+ * carries the instrument's noise (1 nm on a 2 um profile is 5e-4 of it); the spline closes the
+ * table at the first row's value, which moves the averages by about that fraction of one
+ * interval's share (doc/validation.md, "Measured tables"). */
+#define MG_CLOSE_RANGE 1e-2
+/* Samples evenly spaced within this fraction of their mean spacing are the FFT convention's
+ * when the last row does not close the period: x0, x0 + dx, ..., x0 + (n-1) dx over [x0, x0 + n dx). */
+#define MG_EVEN_RTOL 1e-6
 
 /* ------------------------------------------------------------------ messages, GSL setup */
 
@@ -174,11 +182,39 @@ static int mg_push(mg_table *t, size_t *cap, double x, double y)
 
 static double mg_close_tol(const double *y, size_t n)
 {
-  double m = 0.0;
-  for (size_t i = 0; i < n; i++)
+  double m = 0.0, lo = n ? y[0] : 0.0, hi = lo;
+  for (size_t i = 0; i < n; i++) {
     if (fabs(y[i]) > m)
       m = fabs(y[i]);
+    lo = fmin(lo, y[i]), hi = fmax(hi, y[i]);
+  }
+  return fmax(fmax(MG_CLOSE_RTOL * m, MG_CLOSE_ATOL), MG_CLOSE_RANGE * (hi - lo));
+}
+
+static int mg_rel_differ(double a, double b, double rtol)
+{
+  return !(fabs(a - b) <= rtol * fmax(fabs(a), fabs(b)));
+}
+
+/* The closure of a table whose period is not known: max|y| relative, or absolute */
+static double mg_close_tol_strict(const double *y, size_t n)
+{
+  double m = 0.0;
+  for (size_t i = 0; i < n; i++)
+    m = fmax(m, fabs(y[i]));
   return fmax(MG_CLOSE_RTOL * m, MG_CLOSE_ATOL);
+}
+
+/* The samples' spacing when they are evenly spaced (MG_EVEN_RTOL), else 0. */
+static double mg_even_spacing(const mg_table *t)
+{
+  if (t->n < 2)
+    return 0.0;
+  double dx = (t->x[t->n - 1] - t->x[0]) / (double)(t->n - 1);
+  for (size_t i = 1; i < t->n; i++)
+    if (fabs(t->x[i] - t->x[i - 1] - dx) > MG_EVEN_RTOL * dx)
+      return 0.0;
+  return dx;
 }
 
 /* Longest table line accepted, newline excluded (the scene parser's limit too).  A row is two
@@ -288,22 +324,28 @@ static int mg_table_row(mg_table_reader *rd, char *line, mg_table *out, char *ms
   return IC_OK;
 }
 
-/* The whole table read: enough rows, and a last row that closes the period. */
+/* The whole table read: enough rows, and one period: a last row that closes it (within
+ * MG_CLOSE_RANGE of the range), or evenly spaced samples, which may also be one period without
+ * the repeated end (what profilometers and FFT scripts write; mg_tab_prepare decides by
+ * surface.period). */
 static int mg_table_check(const mg_table_reader *rd, const mg_table *out, char *msg, size_t msglen)
 {
-  if (out->n < MG_TABLE_MIN_POINTS)
+  double dx = mg_even_spacing(out);
+  if (out->n < MG_TABLE_MIN_POINTS - (dx > 0))
     return mg_fail(msg, msglen, IC_EINVAL,
-                   "%s:%zu: %zu data rows, need at least %d (one period: at least %d samples and a "
-                   "last row repeating the first, shifted by the period)",
+                   "%s:%zu: %zu data rows, need at least %d (one period: at least %d samples, and a "
+                   "last row repeating the first, shifted by the period, unless they are evenly spaced)",
                    rd->path, rd->lineno, out->n, MG_TABLE_MIN_POINTS, MG_TABLE_MIN_POINTS - 1);
   double tol = mg_close_tol(out->y, out->n);
   double y0 = out->y[0], yl = out->y[out->n - 1];
-  if (!(fabs(yl - y0) <= tol))
-    return mg_fail(msg, msglen, IC_EINVAL,
-                   "%s:%zu: value %.17g differs from the first row's %.17g (line %zu): the table "
-                   "must cover exactly one period, its last row the first shifted by the period",
-                   rd->path, rd->last_line, yl, y0, rd->first_line);
-  return IC_OK;
+  /* evenly spaced: whether the end repeats is for surface.period to say (mg_tab_prepare) */
+  if (fabs(yl - y0) <= tol || dx > 0)
+    return IC_OK;
+  return mg_fail(msg, msglen, IC_EINVAL,
+                 "%s:%zu: value %.17g differs from the first row's %.17g (line %zu) by more than 1 %% of "
+                 "the table's range: the table must cover exactly one period, its last row the first "
+                 "shifted by the period (or, evenly spaced, one period without its repeated end)",
+                 rd->path, rd->last_line, yl, y0, rd->first_line);
 }
 
 /* periodic: the surface's tables (one period, closed); else a punch's (any ends). */
@@ -427,7 +469,7 @@ static void mg_tab_free(mg_tab *t)
  * whose mean is not zero, its mean (the spline's integral over the period) is subtracted: only
  * h' enters eq. (15), and h' does not see a constant, so this merely makes the stored h match
  * the convention. */
-static int mg_tab_prepare(const mg_table *t, const char *key, int is_shape, mg_tab *out,
+static int mg_tab_prepare(const mg_table *t, const char *key, int is_shape, double period, mg_tab *out,
                           char *msg, size_t msglen)
 {
   memset(out, 0, sizeof *out);
@@ -452,43 +494,57 @@ static int mg_tab_prepare(const mg_table *t, const char *key, int is_shape, mg_t
                      "%.17g",
                      key, i + 1, t->x[i], t->x[i - 1]);
   }
-  double tol = mg_close_tol(t->y, t->n);
-  if (!(fabs(t->y[t->n - 1] - t->y[0]) <= tol))
+  /* evenly spaced samples over [x0, x0 + n dx) = one surface.period: the FFT convention,
+   * closed by the first sample shifted by the period */
+  double dx = mg_even_spacing(t);
+  int open = period > 0.0 && dx > 0.0 && !mg_rel_differ(t->x[t->n - 1] - t->x[0] + dx, period, MG_PERIOD_RTOL);
+  /* evenly spaced without surface.period: a last sample near the first may be the FFT
+   * convention's, so only a tight closure says the table is closed */
+  double tol = dx > 0.0 && !(period > 0.0) ? mg_close_tol_strict(t->y, t->n) : mg_close_tol(t->y, t->n);
+  if (!open && !(fabs(t->y[t->n - 1] - t->y[0]) <= tol))
     return mg_fail(msg, msglen, IC_EINVAL,
-                   "%s: last value %.17g differs from the first %.17g: the table must cover "
-                   "exactly one period, its last point the first shifted by the period",
-                   key, t->y[t->n - 1], t->y[0]);
+                   "%s: last value %.17g differs from the first %.17g by more than 1 %% of the table's "
+                   "range: the table must cover exactly one period, its last point the first shifted by "
+                   "the period%s",
+                   key, t->y[t->n - 1], t->y[0],
+                   dx > 0.0 ? "; evenly spaced samples without the repeated end need surface.period = n dx, "
+                              "and a closing row off by instrument noise needs surface.period too" : "");
 
-  size_t n = t->n;
-  double *y = malloc(n * sizeof *y);
-  if (!y)
+  size_t n = t->n + (size_t)open;
+  double *y = malloc(n * sizeof *y), *x = malloc(n * sizeof *x);
+  if (!y || !x) {
+    free(y), free(x);
     return mg_fail(msg, msglen, IC_ENOMEM, "%s: out of memory", key);
-  memcpy(y, t->y, n * sizeof *y);
+  }
+  memcpy(y, t->y, t->n * sizeof *y);
+  memcpy(x, t->x, t->n * sizeof *x);
+  if (open)
+    x[n - 1] = t->x[t->n - 1] + dx;
   y[n - 1] = y[0];
 
   out->n = n;
-  out->x0 = t->x[0];
-  out->span = t->x[n - 1] - t->x[0];
+  out->x0 = x[0];
+  out->span = x[n - 1] - x[0];
   out->sp = gsl_spline_alloc(gsl_interp_cspline_periodic, n);
   out->acc = gsl_interp_accel_alloc();
   if (!out->sp || !out->acc) {
-    free(y);
+    free(y), free(x);
     mg_tab_free(out);
     return mg_fail(msg, msglen, IC_ENOMEM, "%s: out of memory for the spline", key);
   }
-  int gs = gsl_spline_init(out->sp, t->x, y, n);
+  int gs = gsl_spline_init(out->sp, x, y, n); /* GSL keeps its own copy of x and y */
   if (gs == GSL_SUCCESS && is_shape) {
     double integ = 0.0;
-    gs = gsl_spline_eval_integ_e(out->sp, t->x[0], t->x[n - 1], out->acc, &integ);
+    gs = gsl_spline_eval_integ_e(out->sp, x[0], x[n - 1], out->acc, &integ);
     if (gs == GSL_SUCCESS) {
       double mean = integ / out->span;
       for (size_t i = 0; i < n; i++)
         y[i] -= mean;
       y[n - 1] = y[0];
-      gs = gsl_spline_init(out->sp, t->x, y, n);
+      gs = gsl_spline_init(out->sp, x, y, n);
     }
   }
-  free(y);
+  free(y), free(x);
   if (gs != GSL_SUCCESS) {
     mg_tab_free(out);
     return mg_fail(msg, msglen, mg_status_from_gsl(gs), "%s: periodic spline failed: gsl: %s",
@@ -580,11 +636,6 @@ static void mg_geom_free(mg_geom *G)
   if (G->has_shape)
     mg_tab_free(&G->shp);
   G->has_prof = G->has_shape = 0;
-}
-
-static int mg_rel_differ(double a, double b, double rtol)
-{
-  return !(fabs(a - b) <= rtol * fmax(fabs(a), fabs(b)));
 }
 
 /* The kinds of S and the scalars the chosen kinds use, into G. */
@@ -722,12 +773,12 @@ static int mg_geom_build(const mg_surface *s, mg_geom *G, char *msg, size_t msgl
   if (st)
     return st;
   if (s->profile == MG_PROFILE_TABLE) {
-    if ((st = mg_tab_prepare(s->profile_table, "surface.table", 0, &G->prof, msg, msglen)))
+    if ((st = mg_tab_prepare(s->profile_table, "surface.table", 0, s->period, &G->prof, msg, msglen)))
       return st;
     G->has_prof = 1;
   }
   if (s->shape == MG_SHAPE_TABLE) {
-    if ((st = mg_tab_prepare(s->shape_table, "surface.shape_table", 1, &G->shp, msg, msglen))) {
+    if ((st = mg_tab_prepare(s->shape_table, "surface.shape_table", 1, s->period, &G->shp, msg, msglen))) {
       mg_geom_free(G);
       return st;
     }

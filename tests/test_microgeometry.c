@@ -762,7 +762,7 @@ static void test_table_read(void)
       {"0 0\n1 nan\n2 1\n3 1\n4 0\n", ":2:", "a NaN"},
       {"0 0\n1 1\n2 1e999\n3 1\n4 0\n", ":3:", "an overflowing number"},
       {"# c\n0 0\n1 1\n2 0\n", ":4:", "too few rows"},
-      {"0 0\n1 1\n2 1\n3 1\n\n4 0.5\n", ":6:", "a last row not repeating the first"},
+      {"0 0\n1 1\n2 1\n3.5 1\n\n4 0.5\n", ":6:", "a last row not repeating the first (uneven samples)"},
       {"0;0\n1;1\n2;1\n3;1\n4;0\n", ":1:", "semicolon separators"},
       {"x h\n0 0\n1 1\nx h\n3 1\n4 0\n", ":4:", "a second header line"},
   };
