@@ -35,6 +35,7 @@ static double median_time(const char *text, int reps, double *lam, double *n, in
     ic_result *r = NULL;
     ic_scene_new(&sc);
     int st = ic_scene_read_string(sc, text, "<bench>");
+    if (st == IC_OK) st = ic_scene_set(sc, "output.flat_layer", "no"); /* the solve alone */
     if (st == IC_OK) st = ic_solve(sc, &r);
     ic_scene_free(sc);
     if (st) {
@@ -70,6 +71,7 @@ static int solve_once(const char *text, double *lam, double *est, double *n, dou
   ic_result *r = NULL;
   ic_scene_new(&sc);
   int st = ic_scene_read_string(sc, text, "<bench>");
+  if (st == IC_OK) st = ic_scene_set(sc, "output.flat_layer", "no"); /* the solve alone */
   if (st == IC_OK) st = ic_solve(sc, &r);
   ic_scene_free(sc);
   if (!st) {
@@ -213,7 +215,9 @@ static void full_table(int reps) {
     double a0 = NAN, lam, nf = NAN, ns = NAN, tf[64], ts[64];
     int st;
     ic_scene_new(&sc);
-    if (ic_scene_read_string(sc, fd, "<bench>") == IC_OK && ic_solve(sc, &r) == IC_OK) ic_result_get(r, "a0", &a0);
+    if (ic_scene_read_string(sc, fd, "<bench>") == IC_OK && ic_scene_set(sc, "output.flat_layer", "no") == IC_OK &&
+        ic_solve(sc, &r) == IC_OK)
+      ic_result_get(r, "a0", &a0);
     ic_result_free(r);
     ic_scene_free(sc);
     snprintf(stext, sizeof stext, sd, a0);
@@ -245,6 +249,7 @@ static int cells(void) {
       double dt = NAN;
       if (ic_scene_new(&sc)) return 1;
       int st = texts[c] ? ic_scene_read_string(sc, texts[c], "<bench>") : ic_scene_load_default(sc);
+      if (!st) st = ic_scene_set(sc, "output.flat_layer", "no"); /* the solve alone */
       if (!st) st = ic_solve(sc, &res);
       if (!st) ic_result_get(res, "time_s", &dt);
       ic_result_free(res);

@@ -139,7 +139,9 @@ static void slot_solve(const ic_scene *base, slot *s) {
     if (st == IC_EINVAL) slot_message(s, ic_scene_message(c));
   }
   if (st == IC_OK) {
-    st = ic_solve(c, &s->r);
+    /* the flat-layer baseline doubles a line's cost: only where the line or the base asks */
+    st = ic_solve_hinted(c, NULL, NULL, &s->r);
+    if (!st && s->r->plan->flat_layer_set) ic_solve_flat_layer(c, s->r);
     if (st) {
       slot_message(s, s->r ? ic_result_message(s->r) : ic_strerror(st));
       ic_result_free(s->r);

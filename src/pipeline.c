@@ -239,7 +239,49 @@ int ic_plan_execute(const ic_plan *p, const ic_hint *hint, ic_result **out) {
   return IC_OK;
 }
 
-int ic_solve(const ic_scene *sc, ic_result **out) { return ic_solve_hinted(sc, NULL, NULL, out); }
+/* The model's own baseline (output.flat_layer): the same scene with a flat boundary,
+ * surface.amplitude = 0 (a table's profile as a sine of amplitude 0), over the same layer of
+ * depth H with the same shape and decay.  Eq. (15) still gives t = mu H/6, k = (lambda +
+ * 2 mu)/H for the linear decay there: much of a0/a_H can be the layer's, not the
+ * undulations' (doc/theory.md, "What the undulations do").  The text report says so where
+ * the undulations move a0 less than the layer does: a note, not a warning (no premise is
+ * violated, and it holds for most scenes of the paper's model, the default one included). */
+void ic_solve_flat_layer(const ic_scene *sc, ic_result *r) {
+  const ic_plan *p = r->plan;
+  if (!p->flat_layer || !p->physical || !p->averaging || p->problem != IC_PROBLEM_FULL || p->asym || p->complete)
+    return;
+  ic_scene *c = NULL;
+  ic_result *f = NULL;
+  if (ic_scene_clone(sc, &c)) return;
+  int st = IC_OK;
+  if (p->surface.profile == MG_PROFILE_TABLE) { /* a sine of amplitude 0 over the table's period */
+    const mg_table *t = p->surface.profile_table;
+    double l = p->surface.period > 0 ? p->surface.period : t && t->n ? t->x[t->n - 1] - t->x[0] : 0.0;
+    char buf[32];
+    snprintf(buf, sizeof buf, "%.17g", l);
+    st = l > 0 ? ic_scene_set(c, "surface.profile", "sine") : IC_EINVAL;
+    if (!st) st = ic_scene_set(c, "surface.period", buf);
+  }
+  if (!st) st = ic_scene_set(c, "surface.amplitude", "0");
+  if (!st) st = ic_scene_set(c, "output.flat_layer", "no");
+  if (!st) st = ic_solve_hinted(c, NULL, NULL, &f);
+  if (!st && isfinite(f->a0)) {
+    r->have_flat = 1;
+    r->a0_flat = f->a0;
+  }
+  ic_result_free(f);
+  ic_scene_free(c);
+}
+
+int ic_solve(const ic_scene *sc, ic_result **out) {
+  int st = ic_solve_hinted(sc, NULL, NULL, out);
+  if (!st && *out && (*out)->plan) {
+    double t0 = ic_clock(), t = (*out)->time_s;
+    ic_solve_flat_layer(sc, *out);
+    (*out)->time_s = t + (ic_clock() - t0);
+  }
+  return st;
+}
 
 int ic_solve_hinted(const ic_scene *sc, const ic_hint *hint, ic_plan_cache *cache, ic_result **out) {
   double t0 = ic_clock();

@@ -176,6 +176,8 @@ static void solver_keys(const ctx *c, ic_plan *p) {
                ic_scene_choice(sc, IC_K_SOLVER_NONLINEAR) == IC_NONLINEAR_BRACKET;
   p->pressure = active(c, IC_K_OUTPUT_PRESSURE) && ic_scene_num(sc, IC_K_OUTPUT_PRESSURE) != 0;
   p->points = active(c, IC_K_OUTPUT_POINTS) ? (size_t)ic_scene_num(sc, IC_K_OUTPUT_POINTS) : 41;
+  p->flat_layer_set = active(c, IC_K_OUTPUT_FLAT_LAYER);
+  p->flat_layer = !p->flat_layer_set || ic_scene_num(sc, IC_K_OUTPUT_FLAT_LAYER) != 0;
 }
 
 /* [model]: the nondimensional simplified problem. */

@@ -89,6 +89,7 @@ typedef struct ic_plan {
   int bracket;
   int pressure;
   size_t points;
+  int flat_layer, flat_layer_set; /* output.flat_layer (default yes), and whether the scene set it */
   char *warnings[IC_MAX_WARNINGS]; /* keys the scene sets to no effect */
   size_t nwarnings;
 } ic_plan;
@@ -138,6 +139,9 @@ struct ic_result {
   ic_level level; /* final level, for the pressure (empty for Hertz) */
   ic_complete complete; /* complete contact (plan->complete): its expansion and estimates */
   int have_complete;
+  /* output.flat_layer: a0 of the same scene with a flat boundary over the same layer */
+  int have_flat;
+  double a0_flat;
   int have_level;
   char *warnings[IC_MAX_WARNINGS];
   size_t nwarnings;
@@ -146,6 +150,8 @@ struct ic_result {
 /* Solve a scene: prepare its plan (tables through cache, or a private one if NULL), then
  * execute it from the warm start hint (may be NULL). */
 int ic_solve_hinted(const ic_scene *sc, const ic_hint *hint, ic_plan_cache *cache, ic_result **out);
+/* The flat-layer baseline of a solved r (output.flat_layer), which ic_solve adds itself. */
+void ic_solve_flat_layer(const ic_scene *sc, ic_result *r);
 /* Named scalar results, in report order; returns the count.  IC_RESULT_NVALUES bounds how
  * many names a result lists (tests/test_record.c checks that the list stays below it). */
 enum { IC_RESULT_NVALUES = 64 };

@@ -119,6 +119,10 @@ static const key_info keys[IC_NKEYS] = {
                               "include the pressure table: yes or no (default no)"},
     [IC_K_OUTPUT_POINTS] = {"output.points", T_INT, "", R_LO | R_HI, 2, 100000, NULL,
                             "points of the pressure table; default 41"},
+    [IC_K_OUTPUT_FLAT_LAYER] = {"output.flat_layer", T_BOOL, "", 0, 0, 0, NULL,
+                                "also solve the same layer under a flat boundary (surface.amplitude = 0) "
+                                "and report a0_flat_layer: yes or no (default yes for a single solve; "
+                                "sweeps and batch lines only when set)"},
 };
 
 const char *ic_scene_name(ic_key k) { return keys[k].name; }

@@ -49,6 +49,15 @@ static void put_answer(FILE *f, const ic_record *rec) {
     else
       fprintf(f, "  half-width       a0 = %.10g m     (%s a_H = %.10g m)\n", V("a0"), plane_label(rec), V("a_H"));
     fprintf(f, "  a0/a_H           %.12f\n", V("a0_over_aH"));
+    if (!isnan(V("a0_flat_layer"))) {
+      double und = V("a0") / V("a0_flat_layer") - 1.0, lay = V("a0_flat_layer") / V("a_H") - 1.0;
+      fprintf(f, "  flat layer       a0 = %.10g m: the same layer of depth H under a flat boundary (the\n"
+                 "                   undulations move a0 by %+.3g %%, the layer alone %+.3g %% from Hertz)\n",
+              V("a0_flat_layer"), 100.0 * und, 100.0 * lay);
+      if (fabs(und) < fabs(lay))
+        fprintf(f, "                   so surface.H and surface.decay, not the undulations, make most of\n"
+                   "                   this answer (impcontact(5), output.flat_layer)\n");
+    }
     fprintf(f, "  peak pressure    p_max = %.10g Pa (%s %.10g Pa)\n", V("p_max"), plane_label(rec),
             V(tilted_plane ? "p_plane_max" : "p_H_max"));
   } else if (rec->physical) {

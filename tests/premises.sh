@@ -72,5 +72,25 @@ w=$(warnings "$tmp/j")
 case "$w" in *"punch's slope at the contact's ends, 0.2, is not small"*) true;; *) false;; esac
 ok $? "a wedge of slope 0.2: its slope is warned of"
 
+# ---- the model's own baseline: the same layer under a flat boundary (output.flat_layer)
+"$IMPCONTACT" -q --format=json > "$tmp/j" 2> /dev/null
+"$IMPCONTACT" -q --format=json -s surface.amplitude=0 -s output.flat_layer=no > "$tmp/j0" 2> /dev/null
+fl=$(sed -n 's/^  "a0_flat_layer": \([^,]*\),$/\1/p' "$tmp/j"); z=$(sed -n 's/^  "a0": \([^,]*\),$/\1/p' "$tmp/j0")
+[ -n "$fl" ] && [ "$fl" = "$z" ]
+ok $? "the default scene's a0_flat_layer ($fl m) is the a0 of the same scene at surface.amplitude = 0 ($z m)"
+"$IMPCONTACT" -q > "$tmp/t" 2> /dev/null
+grep -q "^  flat layer       a0 = 9.007097041e-05 m: the same layer of depth H under a flat boundary" "$tmp/t" &&
+  grep -q "undulations move a0 by +0.258 %, the layer alone +21.3 % from Hertz" "$tmp/t" &&
+  grep -q "so surface.H and surface.decay, not the undulations, make most of" "$tmp/t"
+ok $? "the text report gives the flat-layer baseline, and says the layer, not the 1 um undulations, makes most of a0/a_H"
+"$IMPCONTACT" -q --format=json "${srcdir:-$(dirname "$0")/..}/examples/measured.scene" > "$tmp/j" 2> /dev/null
+"$IMPCONTACT" -q --format=json -s surface.profile=sine -s surface.amplitude=0 -s surface.period=1e-5 -s output.flat_layer=no \
+  "${srcdir:-$(dirname "$0")/..}/examples/measured.scene" > "$tmp/j0" 2> /dev/null
+fl=$(sed -n 's/^  "a0_flat_layer": \([^,]*\),$/\1/p' "$tmp/j"); z=$(sed -n 's/^  "a0": \([^,]*\),$/\1/p' "$tmp/j0")
+[ -n "$fl" ] && [ "$fl" = "$z" ]
+ok $? "a table profile's baseline is the flat boundary over the same layer ($fl m)"
+"$IMPCONTACT" -q --format=json -s output.flat_layer=no > "$tmp/j" 2> /dev/null
+! grep -q a0_flat_layer "$tmp/j"; ok $? "output.flat_layer = no leaves it out"
+
 echo "1..$n"
 [ $failed = 0 ]
