@@ -156,7 +156,9 @@ typedef void (*ic_progress_fn)(size_t done, size_t total, void *data);
 /* Solve every point of the sweep grid (all combinations of the axes, the
  * last axis fastest), each warm-started from its predecessor, and write one
  * table: TSV with a header line, JSON {"rows": [...]}, or aligned text.
- * Nothing is written unless every point succeeds.  On success msg is empty, or
+ * Every point's scene is checked before the first solve (an invalid point is refused at once,
+ * msg naming every invalid point); nothing is written unless every point succeeds.  On
+ * success msg is empty, or
  * summarises the points that raised warnings (each row counts its own). */
 IC_API int ic_sweep_write(const ic_scene *sc, FILE *f, ic_format format, ic_progress_fn progress,
                           void *data, char *msg, size_t msglen);
@@ -216,8 +218,10 @@ IC_API int ic_batch_run(const ic_scene *base, ic_batch_next_fn next, void *next_
 
 /* JSON Lines on top of ic_batch_run (impcontact --batch): each input line is
  * one flat JSON object {"id": ..., "section.key": value, ...}; each output line
- * {"id": ..., <the members of the JSON report>} or {"id": ..., "error": "...",
- * "status": 1|2}; or, for IC_FORMAT_TSV, a header and one row per line. */
+ * {"id": ..., <the members of the JSON report>, "inputs": {<the line's overrides>}} or
+ * {"id": ..., "error": "...", "status": 1|2, "inputs": {...}} ("inputs" left out for a line
+ * that did not parse); or, for IC_FORMAT_TSV, a header and one row per line, the overrides
+ * in its last column. */
 typedef struct ic_batch_idset ic_batch_idset;
 
 /* Called with each whole output line (ending in a newline) in input order;

@@ -857,6 +857,10 @@ typedef struct {
   ic_batch_idset *seen, *taken; /* ids of all lines; of skipped ones */
   char id[ID_MAX + 2], where[600], error[1200];
   const char *keys[MAX_MEMBERS], *vals[MAX_MEMBERS];
+  /* each handed-out line's overrides as a JSON object (NULL for a line that did not parse),
+   * until its outcome echoes them: outcomes come in input order, so a queue */
+  char **inputs;
+  size_t in_head, in_tail, in_cap;
   /* output */
   ic_batch_write_fn write;
   void *write_data;
@@ -868,6 +872,54 @@ typedef struct {
   char *msg;
   size_t msglen;
 } jsonl;
+
+/* The line's overrides (all members but the id) as one JSON object, values as given. */
+static char *inputs_json(const jobject *o, size_t idm) {
+  char *buf = NULL;
+  size_t len = 0;
+  FILE *f = open_memstream(&buf, &len);
+  if (!f) return NULL;
+  fputc('{', f);
+  for (size_t i = 0, k = 0; i < o->n; i++) {
+    if (i == idm) continue;
+    fputs(k++ ? ", " : "", f);
+    ic_json_string(f, o->key[i]);
+    fputs(": ", f);
+    switch (o->kind[i]) {
+    case V_STRING: ic_json_string(f, o->val[i]); break;
+    case V_NUMBER: fputs(o->val[i], f); break;
+    case V_TRUE: fputs("true", f); break;
+    case V_FALSE: fputs("false", f); break;
+    default: fputs("null", f); break;
+    }
+  }
+  fputc('}', f);
+  if (fclose(f)) {
+    free(buf);
+    return NULL;
+  }
+  return buf;
+}
+
+/* Queue the echo of a handed-out line (text may be NULL: nothing to echo). */
+static int inputs_push(jsonl *j, char *text) {
+  if (j->in_tail == j->in_cap) {
+    if (j->in_head > 0) { /* slide the live part down before growing */
+      memmove(j->inputs, j->inputs + j->in_head, (j->in_tail - j->in_head) * sizeof *j->inputs);
+      j->in_tail -= j->in_head, j->in_head = 0;
+    }
+    if (j->in_tail == j->in_cap) {
+      size_t cap = j->in_cap ? 2 * j->in_cap : 64;
+      char **q = realloc(j->inputs, cap * sizeof *q);
+      if (!q) return -1;
+      j->inputs = q, j->in_cap = cap;
+    }
+  }
+  j->inputs[j->in_tail++] = text;
+  return 0;
+}
+
+static char *inputs_pop(jsonl *j) { return j->in_head < j->in_tail ? j->inputs[j->in_head++] : NULL; }
 
 static int jsonl_next(void *data, ic_batch_item *it) {
   jsonl *j = data;
@@ -923,6 +975,12 @@ static int jsonl_next(void *data, ic_batch_item *it) {
     if (!bad && times > 1)
       snprintf(err, sizeof err, "duplicate id %s (an earlier line has it)", j->id), bad = 1;
     snprintf(j->where, sizeof j->where, "%s:%zu", j->name, j->line);
+    char *echo = bad ? NULL : inputs_json(&j->obj, idm);
+    if ((!bad && !echo) || inputs_push(j, echo)) {
+      free(echo);
+      snprintf(j->msg, j->msglen, "out of memory");
+      return -1;
+    }
     memset(it, 0, sizeof *it);
     it->id = j->id;
     it->where = j->where;
@@ -979,9 +1037,11 @@ static int jsonl_result(void *data, const ic_batch_outcome *o) {
   jsonl *j = data;
   FILE *f = j->mem;
   int input = o->status && ic_status_is_input_error(o->status);
+  char *echo = inputs_pop(j);
   if (o->status == IC_OK) j->counts->solved++;
   else if (input) j->counts->invalid++;
   else j->counts->failed++;
+  int st = IC_OK;
   if (j->opt->format == IC_FORMAT_TSV) {
     tsv_id(f, o->id);
     fprintf(f, "\t%d\t", o->status ? (input ? 2 : 1) : 0);
@@ -989,25 +1049,34 @@ static int jsonl_result(void *data, const ic_batch_outcome *o) {
       tsv_field(f, o->message);
       fputs("\tNA\tNA\tNA", f);
       for (size_t i = ic_tsv_batch_columns(); i-- > 0;) fputs("\tNA", f);
-      fputs("\tNA\n", f);
+      fputs("\tNA", f);
     } else {
       ic_record rec;
-      if (ic_record_make(o->result, 0, &rec)) return IC_ENOMEM;
+      if (ic_record_make(o->result, 0, &rec)) {
+        free(echo);
+        return IC_ENOMEM;
+      }
       fputc('\t', f);
       ic_tsv_batch_values(f, &rec);
-      fputc('\n', f);
       ic_record_free(&rec);
     }
+    fprintf(f, "\t%s\n", echo ? echo : "NA");
   } else if (o->status) {
     fprintf(f, "{\"id\": %s, \"error\": ", o->id);
     ic_json_string(f, o->message);
-    fprintf(f, ", \"status\": %d}\n", input ? 2 : 1);
+    fprintf(f, ", \"status\": %d", input ? 2 : 1);
+    if (echo) fprintf(f, ", \"inputs\": %s", echo);
+    fputs("}\n", f);
   } else {
-    char lead[ID_MAX + 16];
+    char lead[ID_MAX + 16], *tail = NULL;
     snprintf(lead, sizeof lead, "\"id\": %s", o->id);
-    int st = ic_report_json_line(o->result, f, lead);
-    if (st) return st;
+    if (echo && !(tail = malloc(strlen(echo) + 16))) st = IC_ENOMEM;
+    if (tail) sprintf(tail, "\"inputs\": %s", echo);
+    if (!st) st = ic_report_json_line(o->result, f, lead, tail);
+    free(tail);
   }
+  free(echo);
+  if (st) return st;
   if (ferror(f)) return IC_ENOMEM;
   return jsonl_emit(j, o);
 }
@@ -1043,7 +1112,7 @@ int ic_batch_jsonl(const ic_scene *base, FILE *in, const char *name, ic_batch_wr
   if (st == IC_OK && opt->format == IC_FORMAT_TSV && !opt->no_header) {
     fputs("id\tstatus\terror\t", j.mem);
     ic_tsv_batch_header(j.mem);
-    fputc('\n', j.mem);
+    fputs("\tinputs\n", j.mem);
     st = ferror(j.mem) ? IC_ENOMEM : jsonl_emit(&j, NULL);
   }
   if (st == IC_OK) {
@@ -1055,6 +1124,8 @@ int ic_batch_jsonl(const ic_scene *base, FILE *in, const char *name, ic_batch_wr
   free(j.out);
   free(j.rd.buf);
   free(j.obj.buf);
+  while (j.in_head < j.in_tail) free(j.inputs[j.in_head++]);
+  free(j.inputs);
   ic_batch_idset_free(j.seen);
   ic_batch_idset_free(j.taken);
   return st;

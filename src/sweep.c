@@ -9,6 +9,7 @@
 
 #include "record.h"
 #include "result.h"
+#include "util.h"
 
 /* The scene of sweep point idx: the swept values (the last axis runs fastest) set in a
  * clone of sc, with where the point is, "key = value, ..." for messages. */
@@ -35,45 +36,78 @@ static int point_scene(const ic_scene *sc, size_t idx, double *swept, char *wher
   return st;
 }
 
-/* One point's solve, warm-started from its neighbour's answer when there is one; its plan
- * takes the tables (and, where the surface is unchanged, the averages) from the sweep's
- * cache. */
-static int solve_point(const ic_scene *c, const ic_hint *hint, ic_plan_cache *cache, ic_result **r) {
-  int st = ic_solve_hinted(c, hint, cache, r);
+/* One point's plan, executed warm-started from its neighbour's answer when there is one. */
+static int solve_point(const ic_plan *p, const ic_hint *hint, ic_result **r) {
+  int st = ic_plan_execute(p, hint, r);
   if (st && st != IC_ENOMEM && hint) { /* the neighbour's start may mislead: start afresh */
     ic_result_free(*r);
     *r = NULL;
-    st = ic_solve_hinted(c, NULL, cache, r);
+    st = ic_plan_execute(p, NULL, r);
   }
   return st;
 }
 
-/* Sweep point idx solved into its record; the hint then starts the next point from it. */
-static int run_point(const ic_scene *sc, size_t idx, ic_hint *hint, int have_hint, ic_plan_cache *cache,
-                     double *swept, ic_record *rec, char *msg, size_t msglen) {
-  ic_scene *c = NULL;
-  char where[512];
-  int st = point_scene(sc, idx, swept, where, sizeof where, &c);
-  if (st) {
-    if (c) snprintf(msg, msglen, "sweep point %zu (%s): %s", idx + 1, where, ic_scene_message(c));
-    ic_scene_free(c);
-    return st;
-  }
+/* Sweep point idx solved from its plan into its record; the hint then starts the next
+ * point from it.  prep_s: the time its plan took, part of the point's time_s. */
+static int run_point(const ic_plan *p, double prep_s, const char *where, size_t idx, ic_hint *hint,
+                     int have_hint, ic_record *rec, char *msg, size_t msglen) {
   ic_result *r = NULL;
-  st = solve_point(c, have_hint ? hint : NULL, cache, &r);
-  ic_scene_free(c);
+  int st = solve_point(p, have_hint ? hint : NULL, &r);
   if (st) {
-    snprintf(msg, msglen, "sweep point %zu (%s): %s", idx + 1, where,
-             r ? ic_result_message(r) : "out of memory");
+    snprintf(msg, msglen, "sweep point %zu (%s): %s", idx + 1, where, r ? ic_result_message(r) : "out of memory");
     ic_result_free(r);
     return st;
   }
+  r->time_s += prep_s;
   hint->rho = r->rho;
   hint->n = r->have_level ? r->n_prev : 0; /* one step below: n may also decrease */
   hint->disc = r->scheme;
   st = ic_record_make(r, 0, rec);
   ic_result_free(r);
   return st;
+}
+
+/* Every point's scene and plan, before any solve: an input that one point makes invalid
+ * (2A > H at point 3) is refused at once, naming every such point, rather than after the
+ * points before it were solved and then discarded.  The plans take the tables (and, where
+ * the surface is unchanged, the averages) from the sweep's cache. */
+typedef struct {
+  ic_plan **plans;
+  double *prep_s;
+  char (*where)[256];
+} sweep_points;
+
+static int prepare_points(const ic_scene *sc, ic_plan_cache *cache, size_t total, double *swept,
+                          sweep_points *pts, char *msg, size_t msglen) {
+  size_t bad = 0, na = sc->nsweeps;
+  char list[160] = "";
+  size_t ll = 0;
+  int first_st = IC_OK;
+  for (size_t i = 0; i < total; i++) {
+    char why[sizeof((ic_result *)0)->msg] = "";
+    ic_scene *c = NULL;
+    double t0 = ic_clock();
+    int st = point_scene(sc, i, swept + i * na, pts->where[i], sizeof pts->where[i], &c);
+    if (st && c) snprintf(why, sizeof why, "%s", ic_scene_message(c));
+    if (!st) st = ic_plan_prepare(c, cache, 0, &pts->plans[i], NULL, why, sizeof why);
+    pts->prep_s[i] = ic_clock() - t0;
+    ic_scene_free(c);
+    if (st == IC_ENOMEM) return st;
+    if (!st) continue;
+    if (!bad++) {
+      first_st = st;
+      snprintf(msg, msglen, "sweep point %zu (%s): %s", i + 1, pts->where[i], why[0] ? why : ic_strerror(st));
+    }
+    if (ll < sizeof list - 16) ll += (size_t)snprintf(list + ll, sizeof list - ll, "%s%zu", bad > 1 ? ", " : "", i + 1);
+  }
+  if (!bad) return IC_OK;
+  size_t len = strlen(msg);
+  if (ll >= sizeof list - 16) snprintf(list + ll, sizeof list - ll, ", ...");
+  snprintf(msg + len, msglen - len,
+           "; %zu of %zu sweep points are invalid (point%s %s) and none was solved: narrow the sweep axis, "
+           "or solve the points as a batch (--batch), which reports each invalid line and solves the others",
+           bad, total, bad > 1 ? "s" : "", list);
+  return first_st;
 }
 
 static void free_records(ic_record *recs, size_t n) {
@@ -118,10 +152,15 @@ int ic_sweep_write_with(const ic_scene *sc, ic_plan_cache *cache, FILE *f, ic_fo
   for (size_t a = 0; a < na; a++) total *= sc->sweeps[a].count;
   ic_record *recs = calloc(total, sizeof *recs);
   double *swept = calloc(total * na, sizeof *swept);
-  int st = recs && swept ? IC_OK : IC_ENOMEM;
+  sweep_points pts = {calloc(total, sizeof *pts.plans), calloc(total, sizeof *pts.prep_s),
+                      calloc(total, sizeof *pts.where)};
+  int st = recs && swept && pts.plans && pts.prep_s && pts.where ? IC_OK : IC_ENOMEM;
+  if (st == IC_OK) st = prepare_points(sc, cache, total, swept, &pts, msg, msglen);
   ic_hint hint = {0};
   for (size_t i = 0; i < total && st == IC_OK; i++) {
-    st = run_point(sc, i, &hint, i > 0, cache, swept + i * na, &recs[i], msg, msglen);
+    st = run_point(pts.plans[i], pts.prep_s[i], pts.where[i], i, &hint, i > 0, &recs[i], msg, msglen);
+    ic_plan_unref(pts.plans[i]); /* the record keeps what it reports */
+    pts.plans[i] = NULL;
     if (st == IC_OK && progress) progress(i + 1, total, data);
   }
   if (st == IC_OK) {
@@ -135,6 +174,10 @@ int ic_sweep_write_with(const ic_scene *sc, ic_plan_cache *cache, FILE *f, ic_fo
     summarise_warnings(recs, total, format, msg, msglen);
     st = ferror(f) ? IC_EIO : IC_OK;
   }
+  for (size_t i = 0; pts.plans && i < total; i++) ic_plan_unref(pts.plans[i]);
+  free(pts.plans);
+  free(pts.prep_s);
+  free(pts.where);
   free_records(recs, total);
   free(swept);
   return st;

@@ -10,6 +10,8 @@ tmp=$(mktemp -d); trap 'rm -rf "$tmp"' EXIT
 ex=$srcdir/examples
 # run times differ from run to run: everything else must not
 notime() { sed 's/"time_\([a-z_]*\)s": [^,]*, //g' "$@"; }
+# each line ends by echoing its input's overrides, "inputs": {...} (tested on its own below)
+noinputs() { sed 's/, "inputs": {[^{}]*}}$/}/' "$@"; }
 
 # a small study: nondimensional lines and physical full-problem lines (default scene)
 sh "$ex/batch-study.sh" 40 7 model.alpha0=0.05:2 model.beta0=0.5:5 > "$tmp/nd.jsonl"; ok $? "batch-study.sh writes a study"
@@ -21,7 +23,7 @@ sh "$ex/batch-study.sh" 12 3 load.P=2e4:3e5 surface.amplitude=5e-7:1.5e-6 > "$tm
 [ $rc = 0 ] && [ "$(wc -l < "$tmp/nd1")" = 40 ]; ok $? "40 nondimensional lines: exit 0, 40 output lines ($(cat "$tmp/err"))"
 grep -q 'batch: 40 lines solved, 0 without a trustworthy answer, 0 with an input error' "$tmp/err"
 ok $? "summary on stderr"
-awk '{ if ($0 !~ /^\{"id": [0-9]+, "problem": "simplified", .*"lam": .*"warnings": \[[^]]*\]\}$/) bad=1; if ($2 != NR ",") bad=1 } END{exit bad}' "$tmp/nd1"
+noinputs "$tmp/nd1" | awk '{ if ($0 !~ /^\{"id": [0-9]+, "problem": "simplified", .*"lam": .*"warnings": \[[^]]*\]\}$/) bad=1; if ($2 != NR ",") bad=1 } END{exit bad}' 
 ok $? "each output line: {\"id\": ..., the --format=json keys} in input order"
 
 # the members are exactly those of --format=json
@@ -29,7 +31,7 @@ line=$(sed -n 5p "$tmp/nd.jsonl")
 a=$(echo "$line" | sed 's/.*"model.alpha0": \([^,]*\),.*/\1/'); b=$(echo "$line" | sed 's/.*"model.beta0": \([^}]*\)}.*/\1/')
 "$IMPCONTACT" -f json -s solver.tol=1e-8 -s model.alpha0="$a" -s model.beta0="$b" | tr -d '\n' |
   sed 's/^{ *//; s/}$//; s/,  */, /g; s/\[ */[/g' | notime > "$tmp/single"
-sed -n 5p "$tmp/nd1" | sed 's/^{"id": 5, //; s/}$//' | notime > "$tmp/line5"
+sed -n 5p "$tmp/nd1" | noinputs | sed 's/^{"id": 5, //; s/}$//' | notime > "$tmp/line5"
 [ "$(cat "$tmp/single")" = "$(cat "$tmp/line5")" ]; ok $? "line 5 = the --format=json report of the same scene, on one line"
 
 # --jobs: byte for byte the same output (but the run times)
@@ -94,7 +96,7 @@ EOF
 [ $rc = 2 ]; ok $? "malformed lines: exit 2 after the whole batch (got $rc)"
 [ "$(wc -l < "$tmp/mo")" = 16 ]; ok $? "malformed lines: one output line per input line (16)"
 expect() { # line, id, pattern
-  sed -n "$1p" "$tmp/mo" | grep -q "^{\"id\": $2, $3"; ok $? "line $1: $3 ($(sed -n "$1p" "$tmp/mo" | cut -c1-150))"; }
+  sed -n "$1p" "$tmp/mo" | noinputs | grep -q "^{\"id\": $2, $3"; ok $? "line $1: $3 ($(sed -n "$1p" "$tmp/mo" | cut -c1-150))"; }
 expect 1 '"a"' '"problem": "simplified"'
 expect 2 2 "\"error\": \".*mixed.jsonl:2: bad JSON: expected ',' or '}' at column 50\", \"status\": 2}"
 expect 3 '"c"' '"error": ".*mixed.jsonl:3: model.alfa0 = 0.5: unknown key (did you mean model.alpha0?)", "status": 2}'
@@ -111,7 +113,7 @@ expect 13 13 '"error": ".*id: expected a number or a string", "status": 2}'
 expect 14 14 '"problem"'
 expect 15 15 '"error": ".*text after the object.*", "status": 2}'
 expect 16 '"o"' '"error": ".*mixed.jsonl:16: solver.method = fast: unknown value.*", "status": 2}'
-[ "$(grep -c '"status": 2}' "$tmp/mo")" = 12 ] && [ "$(grep -c '^impcontact: .*mixed.jsonl:[0-9]*: ' "$tmp/err")" = 12 ]
+[ "$(noinputs "$tmp/mo" | grep -c '"status": 2}')" = 12 ] && [ "$(grep -c '^impcontact: .*mixed.jsonl:[0-9]*: ' "$tmp/err")" = 12 ]
 ok $? "12 bad lines, each named on stderr with its line"
 grep -q 'batch: 4 lines solved, 0 without a trustworthy answer, 12 with an input error' "$tmp/err"; ok $? "summary counts 4 + 12"
 ! grep -q '"pressure"' "$tmp/nd1"; ok $? "no pressure unless output.pressure is asked for"
@@ -131,16 +133,25 @@ notime "$tmp/mres" | cmp -s - "$tmp/mo.n"; ok $? "malformed lines, resumed after
 # a line without a trustworthy answer: status 1, exit 1 (no input error)
 printf '{"id": 1, "model.alpha0": 0.5, "model.beta0": 2}\n{"id": 2, "model.alpha0": 0.5, "model.beta0": 2, "solver.tol": 1e-15, "solver.n_max": 8}\n' > "$tmp/tol.jsonl"
 "$IMPCONTACT" -q --batch "$tmp/tol.jsonl" > "$tmp/to" 2> "$tmp/err"; rc=$?
-[ $rc = 1 ] && sed -n 2p "$tmp/to" | grep -q '^{"id": 2, "error": ".*tol.jsonl:2: .*", "status": 1}$' && sed -n 1p "$tmp/to" | grep -q '"lam"'
+[ $rc = 1 ] && sed -n 2p "$tmp/to" | noinputs | grep -q '^{"id": 2, "error": ".*tol.jsonl:2: .*", "status": 1}$' && sed -n 1p "$tmp/to" | grep -q '"lam"'
 ok $? "a line that cannot meet its tolerance: status 1, exit 1 ($(sed -n 2p "$tmp/to" | cut -c1-120))"
 
 # standard input, TSV, -o
 "$IMPCONTACT" -q -s solver.tol=1e-8 --batch - < "$tmp/nd.jsonl" | notime | cmp -s - "$tmp/nd1.n"; ok $? "--batch - reads standard input"
 "$IMPCONTACT" -q --format=tsv --batch "$tmp/mixed.jsonl" > "$tmp/t.tsv" 2> /dev/null; rc=$?
-[ $rc = 2 ] && [ "$(wc -l < "$tmp/t.tsv")" = 17 ] && head -1 "$tmp/t.tsv" | grep -q '^id	status	error	problem	model	method	alpha0	beta0	.*	warnings$'
+[ $rc = 2 ] && [ "$(wc -l < "$tmp/t.tsv")" = 17 ] && head -1 "$tmp/t.tsv" | grep -q '^id	status	error	problem	model	method	alpha0	beta0	.*	warnings	inputs$'
 ok $? "--format=tsv: a header and one row per line"
 awk -F'\t' 'NR==1{nf=NF} NF!=nf{bad=1} NR==2 && !($1=="a" && $2==0 && $3=="" && $4=="simplified") {bad=1} NR==4 && !($1=="c" && $2==2 && $3 ~ /unknown key/ && $4=="NA") {bad=1} END{exit bad}' "$tmp/t.tsv"
 ok $? "--format=tsv: rows as wide as the header; id, status, error, values"
+# every line echoes its overrides as given (the id aside), so results need no join back to
+# the input: as the last JSON member and as the last TSV column (JSON text); none where the
+# line did not parse
+sed -n 7p "$tmp/mo" | grep -q ', "inputs": {"model.alpha0": "0.25", "model.beta0": 1, "output.pressure": true, "output.points": 5}}$' &&
+  sed -n 3p "$tmp/mo" | grep -q '"status": 2, "inputs": {"model.alfa0": 0.5, "model.beta0": 2}}$' &&
+  sed -n 2p "$tmp/mo" | grep -vq '"inputs"'
+ok $? "JSON lines echo each line's inputs as given (and none for a line that did not parse)"
+awk -F'\t' 'NR==2 && $NF != "{\"model.alpha0\": 0.5, \"model.beta0\": 2}" {bad=1} NR==3 && $NF != "NA" {bad=1} END{exit bad}' "$tmp/t.tsv"
+ok $? "TSV rows end with the inputs column ($(sed -n 2p "$tmp/t.tsv" | awk -F'\t' '{print $NF}'))"
 "$IMPCONTACT" -q -s solver.tol=1e-8 --batch "$tmp/nd.jsonl" -o "$tmp/o.jsonl"
 notime "$tmp/o.jsonl" | cmp -s - "$tmp/nd1.n" && [ -z "$(ls "$tmp" | grep 'o.jsonl.tmp')" ]; ok $? "-o FILE: the same lines, written whole at the end"
 

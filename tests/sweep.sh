@@ -52,5 +52,11 @@ for f in text json tsv; do "$IMPCONTACT" -f $f --sweep load.P=1e9,2e10 > /dev/nu
 grep -q "json or tsv lists each point's" "$tmp/wtext" && ! grep -q "warnings column" "$tmp/wtext" &&
   grep -q "see the warnings column" "$tmp/wtsv" && grep -q 'each point.s "warnings"' "$tmp/wjson"
 ok $? "a sweep's warning summary points where each format has them (text: no warnings column)"
+# a point that makes the scene invalid (2A > H at points 2 and 4) is refused before any point
+# is solved: exit 2, every invalid point named, the batch mode offered, nothing on stdout
+"$IMPCONTACT" --sweep surface.amplitude=1e-6,6e-5,2e-6,7e-5 > "$tmp/o" 2> "$tmp/e"; rc=$?
+[ $rc = 2 ] && [ ! -s "$tmp/o" ] && grep -q "sweep point 2 (surface.amplitude = 6e-05)" "$tmp/e" &&
+  grep -q "2 of 4 sweep points are invalid (points 2, 4) and none was solved" "$tmp/e" && grep -q -- "--batch" "$tmp/e"
+ok $? "an invalid sweep point is refused before any solve, naming every invalid point ($(cat "$tmp/e"))"
 echo "1..$n"
 [ $failed = 0 ]

@@ -121,7 +121,7 @@ int main(void) {
   char *report = write_mem(report_json, &a), *line = NULL, *sweep = NULL;
   size_t len = 0;
   FILE *m = open_memstream(&line, &len);
-  if (m) ic_report_json_line(rn, m, "\"id\": 7"), fclose(m);
+  if (m) ic_report_json_line(rn, m, "\"id\": 7", NULL), fclose(m);
   ic_sweep_axis ax = {.key = 0, .count = 1};
   double swept = 1;
   int used[IC_RECORD_MAX_VALUES];
