@@ -71,6 +71,12 @@ int mg_table_read(const char *path, mg_table *out, char *msg, size_t msglen);
  * first): a punch's table, which need not be periodic nor symmetric. */
 int mg_table_read_open(const char *path, mg_table *out, char *msg, size_t msglen);
 void mg_table_free(mg_table *t);
+/* A measured scan into one period of *out (new arrays): fold_period > 0 averages the scan's
+ * whole periods of that length into one (evenly spaced, without the repeated end); detrend
+ * removes its straight-line trend first (least squares when folding, else the line through the
+ * first and last rows). */
+int mg_table_condition(const mg_table *scan, double fold_period, int detrend, mg_table *out, char *msg,
+                       size_t msglen);
 
 /* Validate the surface description (A >= 0, l > 0, H > 2A (max h0 < H),
  * finite values, table periodic and increasing, enough points).  The message

@@ -101,6 +101,8 @@ struct ic_plan_cache {
     char *path;
     mg_table table;
     int periodic; /* read as a surface's (one closed period) or a punch's table */
+    double fold;  /* a surface's scan folded into periods of this length (0: not folded) */
+    int detrend;  /* ... with its trend removed */
   } tables[CACHE_TABLES];
   size_t ntables, reads, averagings;
   int have_avg; /* the averages of surface (tables compared by identity) */
@@ -131,12 +133,15 @@ size_t ic_plan_cache_averagings(const ic_plan_cache *c) { return c ? c->averagin
 
 /* The table of key k, read once per cache (a full cache reads again, into a table the
  * plan then owns through the cache as well); periodic: a surface's, else a punch's (any ends). */
-static int load_table(const ic_scene *sc, ic_key k, ic_plan_cache *c, const mg_table **t, int periodic,
-                      char *msg, size_t len) {
+/* A table file through the cache: a punch's (periodic = 0), a surface's one period, or a
+ * surface's scan made one period (fold > 0 or detrend: mg_table_condition). */
+static int load_table_as(const ic_scene *sc, ic_key k, ic_plan_cache *c, const mg_table **t, int periodic,
+                         double fold, int detrend, char *msg, size_t len) {
   char *path = ic_path_join(sc->dir, ic_scene_text(sc, k));
   if (!path) return IC_ENOMEM;
   for (size_t i = 0; i < c->ntables; i++)
-    if (!strcmp(c->tables[i].path, path) && c->tables[i].periodic == periodic) {
+    if (!strcmp(c->tables[i].path, path) && c->tables[i].periodic == periodic && c->tables[i].fold == fold &&
+        c->tables[i].detrend == detrend) {
       free(path);
       *t = &c->tables[i].table;
       return IC_OK;
@@ -147,8 +152,14 @@ static int load_table(const ic_scene *sc, ic_key k, ic_plan_cache *c, const mg_t
   }
   char why[700];
   mg_table tab;
-  int st = periodic ? mg_table_read(path, &tab, why, sizeof why) : mg_table_read_open(path, &tab, why, sizeof why);
+  int scan = periodic && (fold > 0.0 || detrend);
+  int st = periodic && !scan ? mg_table_read(path, &tab, why, sizeof why) : mg_table_read_open(path, &tab, why, sizeof why);
   c->reads++;
+  if (!st && scan) {
+    mg_table raw = tab;
+    st = mg_table_condition(&raw, fold, detrend, &tab, why, sizeof why);
+    mg_table_free(&raw);
+  }
   if (st) {
     free(path);
     return ic_scene_fail(sc, msg, len, k, "%s", why);
@@ -156,8 +167,15 @@ static int load_table(const ic_scene *sc, ic_key k, ic_plan_cache *c, const mg_t
   c->tables[c->ntables].path = path;
   c->tables[c->ntables].table = tab;
   c->tables[c->ntables].periodic = periodic;
+  c->tables[c->ntables].fold = fold;
+  c->tables[c->ntables].detrend = detrend;
   *t = &c->tables[c->ntables++].table;
   return IC_OK;
+}
+
+static int load_table(const ic_scene *sc, ic_key k, ic_plan_cache *c, const mg_table **t, int periodic,
+                      char *msg, size_t len) {
+  return load_table_as(sc, k, c, t, periodic, 0.0, 0, msg, len);
 }
 
 /* ---------------------------------------------------------------- scene -> plan */
@@ -430,15 +448,23 @@ static int surface_keys(const ctx *c, ic_plan *p, int prof, char *msg, size_t le
     s->decay_gamma = ic_scene_num(sc, IC_K_SURFACE_DECAY_GAMMA);
   }
   int st;
+  /* measured scans: folded into one period of surface.period, detrended */
+  int fold = active(c, IC_K_SURFACE_FOLD) && ic_scene_num(sc, IC_K_SURFACE_FOLD) != 0;
+  int detrend = active(c, IC_K_SURFACE_DETREND) && ic_scene_num(sc, IC_K_SURFACE_DETREND) != 0;
+  if (fold && !(s->period > 0.0))
+    return missing(sc, msg, len, IC_K_SURFACE_PERIOD, "surface.fold averages the scan's periods of this length");
+  double fold_l = fold ? s->period : 0.0;
   if (prof == IC_PROFILE_TABLE) {
     if (!active(c, IC_K_SURFACE_TABLE))
       return missing(sc, msg, len, IC_K_SURFACE_TABLE, "profile = table needs the table file");
-    if ((st = load_table(sc, IC_K_SURFACE_TABLE, p->cache, &s->profile_table, 1, msg, len))) return st;
+    if ((st = load_table_as(sc, IC_K_SURFACE_TABLE, p->cache, &s->profile_table, 1, fold_l, detrend, msg, len)))
+      return st;
   }
   if (s->shape == MG_SHAPE_TABLE) {
     if (!active(c, IC_K_SURFACE_SHAPE_TABLE))
       return missing(sc, msg, len, IC_K_SURFACE_SHAPE_TABLE, "shape = table needs the table file");
-    if ((st = load_table(sc, IC_K_SURFACE_SHAPE_TABLE, p->cache, &s->shape_table, 1, msg, len))) return st;
+    if ((st = load_table_as(sc, IC_K_SURFACE_SHAPE_TABLE, p->cache, &s->shape_table, 1, fold_l, detrend, msg, len)))
+      return st;
   }
   char why[700];
   if (mg_surface_check(s, why, sizeof why)) return surface_failed(c, why, msg, len);
@@ -595,6 +621,9 @@ static void warn_unused(const ic_scene *sc, ic_plan *p) {
       why = "surface.profile is not table";
     else if (p->averaging && k == IC_K_SURFACE_SHAPE_TABLE && p->surface.shape != MG_SHAPE_TABLE)
       why = "surface.shape is not table";
+    else if (p->averaging && (k == IC_K_SURFACE_FOLD || k == IC_K_SURFACE_DETREND) && prof != IC_PROFILE_TABLE &&
+             p->surface.shape != MG_SHAPE_TABLE)
+      why = "neither surface.profile nor surface.shape is a table";
     else if (p->averaging && k == IC_K_SURFACE_DECAY_GAMMA && p->surface.decay != MG_DECAY_SINH)
       why = "surface.decay is not sinh";
     else if (k == IC_K_SOLVER_N_MAX && p->n_fixed)

@@ -105,6 +105,12 @@ static const key_info keys[IC_NKEYS] = {
                             "profile table file (x1 in m, h0 in m), one period"},
     [IC_K_SURFACE_SHAPE_TABLE] = {"surface.shape_table", T_PATH, "", 0, 0, 0, NULL,
                                   "micro-shape table file (x1 in m, h in m), one period"},
+    [IC_K_SURFACE_FOLD] = {"surface.fold", T_BOOL, "", 0, 0, 0, NULL,
+                           "the tables are scans over several periods: average their whole periods "
+                           "into one (needs surface.period): yes or no (default no)"},
+    [IC_K_SURFACE_DETREND] = {"surface.detrend", T_BOOL, "", 0, 0, 0, NULL,
+                              "remove the tables' straight-line trend (a tilted specimen) first: yes "
+                              "or no (default no)"},
     [IC_K_SOLVER_METHOD] = {"solver.method", T_CHOICE, "", 0, 0, 0, methods,
                             "discretisation: auto (enriched, mapped beyond its range, spectral beyond both), enriched, mapped, spectral, paper"},
     [IC_K_SOLVER_N] = {"solver.n", T_INT, "", R_LO | R_HI, 2, 8191, NULL,

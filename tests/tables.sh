@@ -51,5 +51,33 @@ got=$("$IMPCONTACT" -q -f json "$tmp/open.scene" | a0)
 e=$(rel "$got" "$ref"); below "$e" 1e-10
 ok $? "... and with surface.period = 1e-5 in the scene it is solved (a0 within $e)"
 
+# a scan longer than one period, as a profilometer writes it: 5.3 periods from an arbitrary
+# start, 50 samples per period (the spacing does not divide l), a tilt of 2e-3 and +-2 nm of
+# noise; surface.fold averages its 5 whole periods, surface.detrend removes the tilt
+scan() { awk -v tilt="$1" -v noise="$2" 'BEGIN { pi = atan2(0, -1); l = 1e-5; A = 1e-6; srand(7)
+  for (i = 0; i < 265; i++) { x = 3.3e-6 + i * l / 50.3; y = A * (1 - cos(2 * pi * x / l)) + tilt * x
+    y += noise * (2 * rand() - 1); printf "%.15e %.15e\n", x, y } }'; }
+scan 0 0 > "$tmp/scan.tab"
+got=$("$IMPCONTACT" -q -f json -s surface.profile=table -s surface.table="$tmp/scan.tab" -s surface.period=1e-5 -s surface.fold=yes | a0)
+e=$(rel "$got" "$ref"); below "$e" 1e-6
+ok $? "a clean scan of 5.3 periods, folded: a0 within $e of the analytic sine's"
+scan 2e-3 2e-9 > "$tmp/tilted.tab"
+"$IMPCONTACT" -q -s surface.profile=table -s surface.table="$tmp/tilted.tab" -s surface.period=1e-5 -s surface.fold=yes > "$tmp/o" 2> "$tmp/e"; rc=$?
+[ $rc = 2 ] && [ ! -s "$tmp/o" ] && grep -q "does not close.*surface.detrend = yes" "$tmp/e"
+ok $? "the tilted scan folded without detrend does not close: refused with the remedy (exit $rc)"
+got=$("$IMPCONTACT" -q -f json -s surface.profile=table -s surface.table="$tmp/tilted.tab" -s surface.period=1e-5 -s surface.fold=yes -s surface.detrend=yes | a0)
+e=$(rel "$got" "$ref"); below "$e" 1e-4
+ok $? "the tilted, noisy scan folded and detrended: a0 within $e of the analytic sine's"
+sed 's/^table = open.tab$/table = scan.tab\nfold = yes/; /^period/d' "$tmp/open.scene" > "$tmp/fold.scene"
+"$IMPCONTACT" -q "$tmp/fold.scene" > "$tmp/o" 2> "$tmp/e"; rc=$?
+[ $rc = 2 ] && grep -q "surface.period" "$tmp/e"; ok $? "surface.fold without surface.period is refused naming it (exit $rc: $(cat "$tmp/e"))"
+"$IMPCONTACT" -q -s surface.profile=table -s surface.table="$tmp/scan.tab" -s surface.period=1e-4 -s surface.fold=yes > "$tmp/o" 2> "$tmp/e"; rc=$?
+[ $rc = 2 ] && grep -q "less than one surface.period" "$tmp/e"; ok $? "a scan shorter than one period is refused (exit $rc)"
+# one tilted period whose last row repeats the first: detrend removes the ramp through the ends
+awk 'BEGIN { pi = atan2(0, -1); l = 1e-5; A = 1e-6
+  for (i = 0; i <= 64; i++) { x = i * l / 64; printf "%.15e %.15e\n", x, A * (1 - cos(2 * pi * x / l)) + 1e-2 * x } }' > "$tmp/ramp.tab"
+got=$("$IMPCONTACT" -q -f json -s surface.profile=table -s surface.table="$tmp/ramp.tab" -s surface.detrend=yes | a0)
+e=$(rel "$got" "$ref"); below "$e" 1e-10
+ok $? "one tilted period, detrended: a0 within $e of the analytic sine's"
 echo "1..$n"
 exit $((failed > 0))
