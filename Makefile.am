@@ -177,7 +177,7 @@ EXTRA_DIST = tests/cli.sh tests/man.sh examples/api-example.c impcontact.pc.in R
 # ------------------------------------------------ theory, completion, docs-check
 # doc/theory.md goes to $(docdir); the bash completion to bash-completion's directory
 # (configure: --with-bash-completion-dir).
-dist_doc_DATA = doc/theory.md
+dist_doc_DATA = doc/theory.md CITATION.cff
 dist_bashcompletion_DATA = completion/impcontact
 EXTRA_DIST += tests/ux.sh tests/completion.sh tests/docs-check.sh tests/docs-lists.sh tests/docs-table.sh tests/tables.sh \
 	tests/install-docs.sh

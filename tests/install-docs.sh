@@ -12,6 +12,8 @@ env -u MAKEFLAGS -u MFLAGS -u MAKELEVEL $MAKE -C "$TOP_BUILDDIR" install-data DE
 ok $rc "make install-data DESTDIR=... (rc $rc)"
 doc=$(find "$tmp/dest" -path '*/doc/impcontact/theory.md' | head -n 1)
 [ -n "$doc" ] && cmp -s "$doc" "${srcdir:-..}/doc/theory.md"; ok $? "theory.md installed in docdir (${doc#"$tmp/dest"})"
+cff=$(find "$tmp/dest" -path '*/doc/impcontact/CITATION.cff' | head -n 1)
+[ -n "$cff" ] && cmp -s "$cff" "${srcdir:-..}/CITATION.cff"; ok $? "CITATION.cff installed in docdir (${cff#"$tmp/dest"})"
 comp=$(find "$tmp/dest" -path '*/bash-completion/completions/impcontact' | head -n 1)
 [ -n "$comp" ]; ok $? "bash completion installed (${comp#"$tmp/dest"})"
 ! grep -rq 'shared/\|MATH\.md' "$tmp/dest"; ok $? "nothing installed refers to shared/ or MATH.md"

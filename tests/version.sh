@@ -1,7 +1,7 @@
 #!/bin/sh
 # tests/version.sh - one version everywhere: IC_VERSION_* in impcontact.h (the source),
 # configure's PACKAGE_VERSION, ic_version() through `impcontact --version`, the top entry
-# of NEWS and of debian/changelog.  TAP output.
+# of NEWS and of debian/changelog, and CITATION.cff's version.  TAP output.
 #
 # Environment: IMPCONTACT    the command-line tool (default ../src/impcontact)
 #              TOP_BUILDDIR  the configured build directory (default: .)
@@ -34,6 +34,13 @@ if [ -f "$srcdir/debian/changelog" ]; then
   [ "$got" = "$v" ]; ok $? "debian/changelog's top entry is $v (got '$got')"
 else
   skip "debian/changelog's top entry is $v" "no debian/ directory"
+fi
+
+if [ -f "$srcdir/CITATION.cff" ]; then
+  got=$(sed -n 's/^version: *//p' "$srcdir/CITATION.cff")
+  [ "$got" = "$v" ]; ok $? "CITATION.cff's version is $v (got '$got')"
+else
+  ok 1 "CITATION.cff exists"
 fi
 
 echo "1..$n"
