@@ -3,8 +3,7 @@
  * UMFPACK hands its dense fronts (a whole system block here: 20 to 2000 unknowns) to the
  * BLAS.  A threaded BLAS (OpenBLAS, which Debian selects once PETSc's or hypre's packages
  * are installed) then wakes its pool for every large front, and the workers spin after each
- * call: while another process kept the second core busy, the stiff cell (1, 1e5) took 17 ms
- * instead of 8, and batch --jobs N ran N pools (doc/validation.md, "BLAS threads").
+ * call, which slows solves on a busy machine (doc/validation.md, "BLAS threads").
  *
  * So each factorisation and solve runs with ic_set_blas_threads' count (1 by default).
  * OpenBLAS built with pthreads (Debian's) has one process-wide count — its
@@ -41,18 +40,11 @@ static struct {
 static once_flag blas_once = ONCE_FLAG_INIT;
 static atomic_int threads_per_solve = 1; /* 0: the BLAS's own setting */
 
-/* dlsym's object pointer to a function pointer: POSIX's way, without ISO C's cast */
-static get_fn get_in(void *h, const char *name) {
+/* dlsym's object pointer into the function pointer *out: POSIX's way, without ISO C's cast */
+static void symbol_in(void *h, const char *name, void *out, size_t size) {
   void *p = dlsym(h, name);
-  get_fn f = NULL;
-  if (p) memcpy(&f, &p, sizeof f);
-  return f;
-}
-static set_fn set_in(void *h, const char *name) {
-  void *p = dlsym(h, name);
-  set_fn f = NULL;
-  if (p) memcpy(&f, &p, sizeof f);
-  return f;
+  memset(out, 0, size);
+  if (p) memcpy(out, &p, size);
 }
 
 static void blas_find(void) {
@@ -69,8 +61,10 @@ static void blas_find(void) {
       {"BLIS", "bli_thread_get_num_threads", "bli_thread_set_num_threads"},
   };
   for (size_t k = 0; k < sizeof kinds / sizeof kinds[0]; k++) {
-    get_fn g = get_in(h, kinds[k].get);
-    set_fn s = set_in(h, kinds[k].set);
+    get_fn g;
+    set_fn s;
+    symbol_in(h, kinds[k].get, &g, sizeof g);
+    symbol_in(h, kinds[k].set, &s, sizeof s);
     if (g && s) {
       blas.name = kinds[k].name, blas.get = g, blas.set = s;
       break;

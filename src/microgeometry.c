@@ -60,10 +60,8 @@
 #define MG_CLOSE_RTOL 1e-9
 /* ... or within this absolutely (heights are metres; 1e-15 m is far below any roughness) ... */
 #define MG_CLOSE_ATOL 1e-15
-/* ... or within this fraction of the table's peak-to-valley range: a measured period's closing row
- * carries the instrument's noise (1 nm on a 2 um profile is 5e-4 of it); the spline closes the
- * table at the first row's value, which moves the averages by about that fraction of one
- * interval's share (doc/validation.md, "Measured tables"). */
+/* ... or within this fraction of the table's range: a measured closing row carries the
+ * instrument's noise (doc/validation.md, "Measured tables"). */
 #define MG_CLOSE_RANGE 1e-2
 /* Samples evenly spaced within this fraction of their mean spacing are the FFT convention's
  * when the last row does not close the period: x0, x0 + dx, ..., x0 + (n-1) dx over [x0, x0 + n dx). */
@@ -181,22 +179,6 @@ static int mg_push(mg_table *t, size_t *cap, double x, double y)
   return IC_OK;
 }
 
-static double mg_close_tol(const double *y, size_t n)
-{
-  double m = 0.0, lo = n ? y[0] : 0.0, hi = lo;
-  for (size_t i = 0; i < n; i++) {
-    if (fabs(y[i]) > m)
-      m = fabs(y[i]);
-    lo = fmin(lo, y[i]), hi = fmax(hi, y[i]);
-  }
-  return fmax(fmax(MG_CLOSE_RTOL * m, MG_CLOSE_ATOL), MG_CLOSE_RANGE * (hi - lo));
-}
-
-static int mg_rel_differ(double a, double b, double rtol)
-{
-  return !(fabs(a - b) <= rtol * fmax(fabs(a), fabs(b)));
-}
-
 /* The closure of a table whose period is not known: max|y| relative, or absolute */
 static double mg_close_tol_strict(const double *y, size_t n)
 {
@@ -204,6 +186,20 @@ static double mg_close_tol_strict(const double *y, size_t n)
   for (size_t i = 0; i < n; i++)
     m = fmax(m, fabs(y[i]));
   return fmax(MG_CLOSE_RTOL * m, MG_CLOSE_ATOL);
+}
+
+/* The closure of a table whose period is known: that, or MG_CLOSE_RANGE of the range */
+static double mg_close_tol(const double *y, size_t n)
+{
+  double lo = n ? y[0] : 0.0, hi = lo;
+  for (size_t i = 0; i < n; i++)
+    lo = fmin(lo, y[i]), hi = fmax(hi, y[i]);
+  return fmax(mg_close_tol_strict(y, n), MG_CLOSE_RANGE * (hi - lo));
+}
+
+static int mg_rel_differ(double a, double b, double rtol)
+{
+  return !(fabs(a - b) <= rtol * fmax(fabs(a), fabs(b)));
 }
 
 /* The samples' spacing when they are evenly spaced (MG_EVEN_RTOL), else 0. */
