@@ -439,8 +439,8 @@ static int sys_init(asys *A, const ic_plan *p, size_t N, char *msg, size_t msgle
   A->kernel = p->model == IC_MODEL_TWO_PARAMETER;
   A->aH = p->a_H;
   A->simp = p->problem != IC_PROBLEM_FULL;
-  double Pref = A->simp ? ic_punch_load_from_width(&p->punch, p->mu, p->nu, p->a_H) : p->P;
-  A->Q = p->mu * p->a_H / ((1.0 - p->nu) * Pref);
+  double Pref = A->simp ? ic_punch_load_from_width(&p->punch, p->mu_c, p->nu, p->a_H) : p->P;
+  A->Q = p->mu_c * p->a_H / ((1.0 - p->nu) * Pref);
   A->tilt_given = p->tilt;
   A->MP = A->moment ? p->M / (p->P * p->a_H) : 0.0;
   A->cscale = 1.0;
@@ -899,7 +899,7 @@ int ic_asym_solve(ic_result *r) {
              p->n_fixed, ASYM_N_MIN, ASYM_N_CAP);
     return IC_EINVAL;
   }
-  if (p->problem != IC_PROBLEM_FULL && !(ic_punch_load_from_width(&p->punch, p->mu, p->nu, p->a_H) > 0)) {
+  if (p->problem != IC_PROBLEM_FULL && !(ic_punch_load_from_width(&p->punch, p->mu_c, p->nu, p->a_H) > 0)) {
     snprintf(r->msg, sizeof r->msg, "the tilted punch's prescribed half-width has no centred plane-boundary load to "
                                     "measure the load in (a flat punch: load.a0 must exceed the flat)");
     return IC_EINVAL;
@@ -1006,7 +1006,7 @@ int ic_asym_solve(ic_result *r) {
       const asym_level *b = &lv[nl - 2];
       /* the tilt relative to itself, or to the slope scale of the contact, 1/Q ((1-nu) P/(mu a_H):
        * a_H/R for the cylinder), where it is near 0 */
-      double Q = p->mu * p->a_H / ((1.0 - p->nu) * p->P);
+      double Q = p->mu_c * p->a_H / ((1.0 - p->nu) * p->P);
       double e[5] = {rel(L->rho, b->rho, L->rho), rel(L->lam, b->lam, L->lam),
                      rel(L->pmax / L->rho, b->pmax / b->rho, L->pmax / L->rho), rel(L->xi, b->xi, L->rho),
                      p->moment_given ? rel(L->tilt, b->tilt, fmax(fabs(L->tilt), 1.0 / Q)) : 0.0};
@@ -1050,7 +1050,7 @@ int ic_asym_solve(ic_result *r) {
     r->centre = L->xi * p->a_H;
     r->tilt = L->tilt;
     /* the load: given, or (simplified) the centred plane load of a0 over lam = q */
-    double P = p->problem == IC_PROBLEM_FULL ? p->P : ic_punch_load_from_width(&p->punch, p->mu, p->nu, p->a_H) / L->lam;
+    double P = p->problem == IC_PROBLEM_FULL ? p->P : ic_punch_load_from_width(&p->punch, p->mu_c, p->nu, p->a_H) / L->lam;
     /* a given moment is reported as given (the solve meets it to its tolerance); a given
      * tilt's moment is the solution's */
     r->moment = p->moment_given ? p->M : P * (r->centre + L->rho * p->a_H * L->m1);
@@ -1064,7 +1064,7 @@ int ic_asym_solve(ic_result *r) {
     L->c = NULL;
     ic_punch view = {.type = &view_type, .data = &p->punch};
     view.param[0] = L->rho * p->a_H, view.param[1] = r->centre, view.param[2] = r->tilt;
-    view.param[3] = p->mu * L->rho * p->a_H / ((1.0 - p->nu) * P) / r->lam;
+    view.param[3] = p->mu_c * L->rho * p->a_H / ((1.0 - p->nu) * P) / r->lam;
     R->d.punch = view;
     r->have_level = 1;
     if (!p->n_fixed && !met) {
@@ -1112,7 +1112,7 @@ int ic_asym_plane(ic_result *r) {
   q.model = IC_MODEL_HERTZ;
   q.problem = IC_PROBLEM_FULL;
   q.P = r->P;
-  double aH = ic_punch_width_from_load(&p->punch, p->mu, p->nu, r->P);
+  double aH = ic_punch_width_from_load(&p->punch, p->mu_c, p->nu, r->P);
   q.a_H = aH > 0 && isfinite(aH) ? aH : r->a0;
   memset(&q.scaling, 0, sizeof q.scaling);
   ic_result *t = calloc(1, sizeof *t);

@@ -141,12 +141,12 @@ static void finish_values(ic_result *r) {
       r->P_H = r->no_lam ? NAN : r->lam * r->P;
     } else {
       /* a_H^2 = 2 P_H R (1-nu)/(pi mu) gives the Hertz load of the prescribed width */
-      r->P_H = ic_punch_load_from_width(&p->punch, p->mu, p->nu, p->a_H);
+      r->P_H = ic_punch_load_from_width(&p->punch, p->mu_c, p->nu, p->a_H);
       r->P = r->P_H / r->lam;
     }
     r->p_max = r->pstar_max * r->P / r->a0;
     /* Hertz for the same load P (its width is a_H only in the full problem) */
-    r->aH_load = ic_punch_width_from_load(&p->punch, p->mu, p->nu, r->P);
+    r->aH_load = ic_punch_width_from_load(&p->punch, p->mu_c, p->nu, r->P);
     r->p_H_max = ic_punch_peak_pressure(&p->punch, r->P, r->aH_load);
     r->a_plane = r->aH_load, r->p_plane_max = r->p_H_max;
   }

@@ -330,6 +330,23 @@ static int asym_keys(const ctx *c, ic_plan *p, char *msg, size_t len) {
   return IC_OK;
 }
 
+/* punch.E and punch.nu: the punch's own half-plane compliance in series with the
+ * half-space's (two elastic bodies, no friction); without them the punch is rigid. */
+static int elastic_punch(const ctx *c, ic_plan *p, char *msg, size_t len) {
+  const ic_scene *sc = c->sc;
+  double Estar = p->E / (1.0 - p->nu * p->nu);
+  p->mu_c = p->mu;
+  p->E_composite = Estar;
+  if (!active(c, IC_K_PUNCH_E)) return IC_OK;
+  if (!active(c, IC_K_PUNCH_NU)) return missing(sc, msg, len, IC_K_PUNCH_NU, "an elastic punch (punch.E) needs its Poisson's ratio");
+  p->elastic_punch = 1;
+  p->E_punch = ic_scene_num(sc, IC_K_PUNCH_E);
+  p->nu_punch = ic_scene_num(sc, IC_K_PUNCH_NU);
+  p->E_composite = 1.0 / (1.0 / Estar + (1.0 - p->nu_punch * p->nu_punch) / p->E_punch);
+  p->mu_c = 0.5 * (1.0 - p->nu) * p->E_composite;
+  return IC_OK;
+}
+
 /* [material], [punch], [load]: the physical problem's solid, cylinder and load. */
 static int material_and_load(const ctx *c, ic_plan *p, char *msg, size_t len) {
   const ic_scene *sc = c->sc;
@@ -354,6 +371,7 @@ static int material_and_load(const ctx *c, ic_plan *p, char *msg, size_t len) {
   p->lambda = 2.0 * p->mu * p->nu / (1.0 - 2.0 * p->nu);
   int st = punch_keys(c, p, msg, len);
   if (st) return st;
+  if ((st = elastic_punch(c, p, msg, len))) return st;
   if (active(c, IC_K_LOAD_A0) && active(c, IC_K_LOAD_P))
     return conflict(sc, msg, len, IC_K_LOAD_P, IC_K_LOAD_A0,
                     "load.a0 prescribes the half-width (simplified problem), load.P the load "
@@ -379,7 +397,7 @@ static int material_and_load(const ctx *c, ic_plan *p, char *msg, size_t len) {
   } else {
     p->problem = IC_PROBLEM_FULL;
     p->P = ic_scene_num(sc, IC_K_LOAD_P);
-    p->a_H = ic_punch_width_from_load(&p->punch, p->mu, p->nu, p->P);
+    p->a_H = ic_punch_width_from_load(&p->punch, p->mu_c, p->nu, p->P);
   }
   if (c->punch_profile == IC_PUNCH_FLAT) {
     /* The rounded corners carry the pressure from the flat's edge b to the contact's edge a:
@@ -533,12 +551,12 @@ static void layer_parameters(ic_plan *p) {
   if (p->model == IC_MODEL_TWO_PARAMETER && !(p->t > 0)) p->model = IC_MODEL_WINKLER;
   if (p->model == IC_MODEL_TWO_PARAMETER) {
     p->ell = sqrt(2.0 * p->t / p->k);
-    double c = p->mu / (4.0 * p->t * (1.0 - p->nu));
+    double c = p->mu_c / (4.0 * p->t * (1.0 - p->nu));
     p->alpha0 = p->ell / p->a_H;
     p->beta0 = p->a_H * c;
     p->scaling = (ic_scaling){.Ahat = p->ell / p->a_H, .Chat = p->a_H * c, .cpow = 1.0};
   } else {
-    double c = p->mu / (2.0 * p->k * (1.0 - p->nu));
+    double c = p->mu_c / (2.0 * p->k * (1.0 - p->nu));
     p->kappa = c / p->a_H;
     p->scaling = (ic_scaling){.Ahat = 0.0, .Chat = c / p->a_H, .cpow = -1.0};
   }
@@ -624,6 +642,8 @@ static void warn_unused(const ic_scene *sc, ic_plan *p) {
     else if (p->averaging && (k == IC_K_SURFACE_FOLD || k == IC_K_SURFACE_DETREND) && prof != IC_PROFILE_TABLE &&
              p->surface.shape != MG_SHAPE_TABLE)
       why = "neither surface.profile nor surface.shape is a table";
+    else if (p->physical && k == IC_K_PUNCH_NU && !p->elastic_punch)
+      why = "punch.E is not given: the punch is rigid";
     else if (p->averaging && k == IC_K_SURFACE_DECAY_GAMMA && p->surface.decay != MG_DECAY_SINH)
       why = "surface.decay is not sinh";
     else if (k == IC_K_SOLVER_N_MAX && p->n_fixed)

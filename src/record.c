@@ -84,6 +84,11 @@ static size_t collect(const ic_result *r, named *out) {
   PUT("contact_right_plane", r->plane_centre + r->plane_a, as && phys && r->plane_known);
   PUT("error_estimate.centre", r->est_centre, as && r->have_estimate);
   PUT("error_estimate.tilt", r->est_tilt, as && r->have_estimate && p->moment_given);
+  /* an elastic punch (punch.E, punch.nu): its constants and the composite plane-strain
+   * modulus that Hertz, the plane references and the Cauchy term take */
+  PUT("E_punch", p->E_punch, phys && p->elastic_punch);
+  PUT("nu_punch", p->nu_punch, phys && p->elastic_punch);
+  PUT("E_composite", p->E_composite, phys && p->elastic_punch);
 #undef PUT
   return n;
 }
@@ -123,7 +128,8 @@ const char *ic_value_unit(const char *name) {
            {"R", "m"},       {"a_plane", "m"},   {"p_plane_max", "Pa"},
            {"edge_coefficient", "N/m"},          {"p_centre", "Pa"},
            {"contact_left", "m"}, {"contact_right", "m"}, {"centre", "m"}, {"tilt", "rad"},
-           {"M", "N"}, {"contact_left_plane", "m"}, {"contact_right_plane", "m"}, {"error_estimate.centre", ""}};
+           {"M", "N"}, {"contact_left_plane", "m"}, {"contact_right_plane", "m"}, {"error_estimate.centre", ""},
+           {"E_punch", "Pa"}, {"E_composite", "Pa"}};
   for (size_t i = 0; i < sizeof u / sizeof *u; i++)
     if (!strcmp(u[i].name, name)) return u[i].unit;
   return "";

@@ -69,6 +69,13 @@ typedef struct ic_plan {
   int complete;
   double flat_b;
   double E, nu, mu, lambda, R, a0_given, P;
+  /* the half-plane's compliance (1 - nu)/mu of every Cauchy term, Hertz and plane reference
+   * is (1 - nu)/mu_c: mu_c = mu for a rigid punch; an elastic one (punch.E, punch.nu) adds
+   * its own, 1/E*_c = (1 - nu^2)/E + (1 - nu_p^2)/E_p, mu_c = (1 - nu) E*_c / 2.  t and k
+   * stay the half-space's (mu, lambda): the boundary layer is its own. */
+  double mu_c;
+  int elastic_punch;
+  double E_punch, nu_punch, E_composite;
   double t, k, ell;
   double alpha0, beta0, kappa; /* simplified problem */
   ic_scaling scaling;          /* full problem */

@@ -77,6 +77,10 @@ static const key_info keys[IC_NKEYS] = {
     [IC_K_PUNCH_TILT] = {"punch.tilt", T_REAL, "rad", R_NONE, 0, 0, NULL,
                          "tilt of the punch, g(x) - tilt x; default 0; set (even to 0), the "
                          "contact is solved with both ends unknown"},
+    [IC_K_PUNCH_E] = {"punch.E", T_REAL, "Pa", R_LO | R_LO_OPEN, 0, 0, NULL,
+                      "Young's modulus of an elastic punch (with punch.nu); default: rigid"},
+    [IC_K_PUNCH_NU] = {"punch.nu", T_REAL, "", R_LO | R_HI | R_HI_OPEN, 0, 0.5, NULL,
+                       "Poisson's ratio of an elastic punch, 0 <= nu < 0.5 (with punch.E)"},
     [IC_K_LOAD_A0] = {"load.a0", T_REAL, "m", R_LO | R_LO_OPEN, 0, 0, NULL,
                       "prescribed contact half-width; > 0; selects the simplified problem"},
     [IC_K_LOAD_P] = {"load.P", T_REAL, "N/m", R_LO | R_LO_OPEN, 0, 0, NULL,

@@ -14,6 +14,10 @@
 
 /* The layer's parameters and the model's: averaged from the micro-geometry, or given. */
 static void put_parameters(FILE *f, const ic_record *rec) {
+  if (!isnan(V("E_composite")))
+    fprintf(f, "  bodies           elastic punch E = %.6g Pa, nu = %.6g: composite E* = %.10g Pa\n"
+               "                   (a rigid punch's %.10g Pa; the layer is the half-space's)\n",
+            V("E_punch"), V("nu_punch"), V("E_composite"), V("E") / (1.0 - V("nu") * V("nu")));
   if (rec->averaging)
     fprintf(f, "  micro-geometry   t = %.6g N/m, k = %.6g Pa/m, ell = %.6g m\n", V("t"), V("k"),
             V("ell"));

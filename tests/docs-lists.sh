@@ -68,6 +68,7 @@ done <<'SCENES'
 examples/winkler.scene
 examples/measured.scene
 examples/tilted-cylinder.scene
+examples/elastic-punch.scene
 examples/moment-flat.scene
 examples/sharp-flat.scene
 examples/fretting-pad.scene
