@@ -22,6 +22,7 @@ libimpcontact_la_SOURCES = \
 	src/punch.c src/punch.h src/complete.c src/complete.h \
 	src/discretisation.c src/discretisation.h \
 	src/disc_paper.c src/disc_spectral.c src/disc_winkler.c src/disc_mapped.c \
+	src/mapped_angle.c src/mapped_angle.h \
 	src/kernel_sweeps.c src/kernel_sweeps.h src/mapped_tables.c src/mapped_tables.h \
 	src/linsolve.c src/linsolve.h src/blas_threads.c \
 	src/solver.c src/solver.h \

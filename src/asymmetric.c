@@ -26,7 +26,7 @@
  * and the edge layer is resolved: N = 41 for the same 1e-8.  Its Cauchy image is cos((j+1) t)
  * plus a smooth correction by the trapezoidal rule (mapped_cauchy), int p* and int s p*
  * quadratures in t, (24) an equation (all c_j free); the pressure at s needs t = g^-1(acos s)
- * (map_inverse).
+ * (ic_map_inverse, mapped_angle.h).
  *
  * The layer's columns, in either angle (th = g(t), g(t) = t for the plain one),
  *
@@ -85,7 +85,7 @@
 #include <sunlinsol/sunlinsol_spgmr.h>
 
 #include "impcontact.h"
-#include "mapped_tables.h"
+#include "mapped_angle.h"
 #include "punch.h"
 #include "result.h"
 #include "solver.h"
@@ -104,46 +104,9 @@ static int gen_init(ic_disc *d) {
 }
 static void gen_release(ic_disc *d) { (void)d; }
 
-/* The mapped angle (disc_mapped.c's map, its parameter): th = g(t) = t - (a/2) sin 2t maps
- * [0, pi] onto itself, odd, with g(pi - t) = pi - g(t) and g'(0) = g'(pi) = 1 - a. */
-#define ASYM_MAP_A 0.995
-static double map_g(double a, double t) { return t - 0.5 * a * sin(2.0 * t); }
-static double map_dg(double a, double t) { return 1.0 - a * cos(2.0 * t); }
-
-/* t in [0, pi] with g(t) = th.  On [0, pi/2] the cubic Hermite interpolant of the inverse
- * from the mapped scheme's table of g and g' (mapped_tables.c, made for the same a), then
- * Newton; g is convex there (g'' = 2a sin 2t >= 0), so Newton from anywhere above the root
- * falls monotonically onto it: the fallback start pi/2 where the table is not this map's.
- * [pi/2, pi] by the symmetry g(pi - t) = pi - g(t). */
-static double map_inverse(double th) {
-  if (th > 0.5 * M_PI) return M_PI - map_inverse(M_PI - th);
-  if (!(th > 0)) return 0.0;
-  double t = 0.5 * M_PI;
-  int steps = 2;
-  if (ic_mapped_table_a == ASYM_MAP_A) {
-    const double *tt = ic_mapped_inv_th, *dg = ic_mapped_inv_dg;
-    size_t lo = 0, hi = IC_MAPPED_INV_CELLS;
-    while (hi - lo > 1) {
-      size_t mid = (lo + hi) / 2;
-      if (tt[mid] <= th) lo = mid;
-      else hi = mid;
-    }
-    double h = tt[hi] - tt[lo], u = (th - tt[lo]) / h, cell = 0.5 * M_PI / IC_MAPPED_INV_CELLS;
-    double m0 = h / dg[lo], m1 = h / dg[hi], u2 = u * u, u3 = u2 * u;
-    t = cell * (double)lo * (2 * u3 - 3 * u2 + 1) + m0 * (u3 - 2 * u2 + u) + cell * (double)hi * (-2 * u3 + 3 * u2) +
-        m1 * (u3 - u2);
-  } else
-    steps = 60;
-  for (int k = 0; k < steps; k++) t -= (map_g(ASYM_MAP_A, t) - th) / map_dg(ASYM_MAP_A, t);
-  return fmin(fmax(t, 0.0), 0.5 * M_PI);
-}
-
-/* acos(s), well conditioned near +-1 */
-static double angle_of(double s) {
-  if (s > 0.5) return 2.0 * asin(sqrt(0.5 * (1.0 - s)));
-  if (s < -0.5) return M_PI - 2.0 * asin(sqrt(0.5 * (1.0 + s)));
-  return acos(s);
-}
+/* The mapped angle: mapped_angle.h, the symmetric scheme's map.  Two Newton steps after the
+ * tabulated start (one leaves 1.3e-15). */
+#define MAP_NEWTON 2
 
 static double gen_pressure(const ic_disc *d, const double *x, double s) {
   if (!(fabs(s) < 1.0)) return 0.0;
@@ -158,7 +121,7 @@ static double gen_pressure(const ic_disc *d, const double *x, double s) {
 /* The mapped basis: p*(cos g(t)) = sum c_j sin((j+1) t) = sin t sum c_j U_j(cos t). */
 static double gen_pressure_m(const ic_disc *d, const double *x, double s) {
   if (!(fabs(s) < 1.0)) return 0.0;
-  double t = map_inverse(angle_of(s)), ct = cos(t);
+  double t = ic_map_inverse(ic_map_acos(s), MAP_NEWTON), ct = cos(t);
   double b1 = 0.0, b2 = 0.0;
   for (size_t k = d->n; k-- > 0;) {
     double b0 = x[k] + 2.0 * ct * b1 - b2;
@@ -285,8 +248,6 @@ static void sys_free(asys *A) {
   memset(A, 0, sizeof *A);
 }
 
-/* cot(x/2) from cos x and sin x, by whichever half-angle form is well conditioned. */
-static double cot_half(double c, double s) { return c >= 0 ? (1.0 + c) / s : s / (1.0 - c); }
 
 /* The mapped basis' constant blocks at the collocation angles t_i (i = 0..N, in t):
  *
@@ -318,7 +279,7 @@ static int mapped_cauchy(size_t N, const double *t, double *T, double *m0, doubl
   /* the ladder's N is 8..2048; the bound also tells GCC 14 that N * sizeof(double) cannot
    * wrap (it warned -Wstringop-overflow on the memsets below, for an N of SIZE_MAX) */
   if (N == 0 || N > 1u << 16) return IC_EINVAL;
-  size_t R = N + 1, L = (size_t)ceil((40.0 / acosh(1.0 / ASYM_MAP_A) + 4.0 * (double)R) / (2.0 * (double)R));
+  size_t R = N + 1, L = (size_t)ceil((40.0 / acosh(1.0 / IC_MAP_A) + 4.0 * (double)R) / (2.0 * (double)R));
   if (L % 2 == 0) L++;
   size_t M = 2 * R * L, half = M / 2;
   double h = 2.0 * M_PI / (double)M;
@@ -326,14 +287,14 @@ static int mapped_cauchy(size_t N, const double *t, double *T, double *m0, doubl
   if (!buf) return IC_ENOMEM;
   double *cth = buf, *sth = cth + R, *c1 = sth + R, *s1 = c1 + R, *Ep = s1 + R, *Em = Ep + R, *Sj = Em + R;
   for (size_t i = 0; i < R; i++) {
-    double th = map_g(ASYM_MAP_A, t[i]);
+    double th = ic_map_g(t[i]);
     cth[i] = cos(th), sth[i] = sin(th), c1[i] = cos(t[i]), s1[i] = sin(t[i]);
   }
   memset(T, 0, R * N * sizeof(double));
   memset(m0, 0, N * sizeof(double));
   memset(m1, 0, N * sizeof(double));
   for (size_t m = 1; 2 * m <= half; m++) {
-    double tau = h * (double)m, th = map_g(ASYM_MAP_A, tau), dg = map_dg(ASYM_MAP_A, tau);
+    double tau = h * (double)m, th = ic_map_g(tau), dg = ic_map_dg(tau);
     double cgj = cos(th), sgj = sin(th), ctj = cos(tau), stj = sin(tau);
     double w = 2 * m == half ? 0.5 : 1.0; /* tau = pi/2 is its own reflection */
     for (size_t i = 0; i < R; i++) {
@@ -342,10 +303,10 @@ static int mapped_cauchy(size_t N, const double *t, double *T, double *m0, doubl
       double um = c1[i] * ctj + s1[i] * stj, vm = s1[i] * ctj - c1[i] * stj;     /* t - tau */
       double up = c1[i] * ctj - s1[i] * stj, vp = s1[i] * ctj + c1[i] * stj;     /* t + tau */
       /* E(tau) = D(t, tau) - D(t, -tau) (g' even) */
-      double e_dir = (dg * cot_half(cm, sm) - cot_half(um, vm)) - (dg * cot_half(cp, sp) - cot_half(up, vp));
+      double e_dir = (dg * ic_cot_half(cm, sm) - ic_cot_half(um, vm)) - (dg * ic_cot_half(cp, sp) - ic_cot_half(up, vp));
       /* E(pi - tau): g(t) - g(pi - tau) = (g(t) + g(tau)) - pi, g(t) + g(pi - tau) = (g(t) - g(tau)) + pi
        * (cos and sin change sign); likewise for t -+ (pi - tau) */
-      double e_ref = (dg * cot_half(-cp, -sp) - cot_half(-up, -vp)) - (dg * cot_half(-cm, -sm) - cot_half(-um, -vm));
+      double e_ref = (dg * ic_cot_half(-cp, -sp) - ic_cot_half(-up, -vp)) - (dg * ic_cot_half(-cm, -sm) - ic_cot_half(-um, -vm));
       Ep[i] = w * (e_dir + e_ref), Em[i] = w * (e_dir - e_ref);
     }
     double sc = stj, sprev = 0.0, c2 = 2.0 * ctj; /* sin((j+1) tau) by the recurrence */
@@ -416,7 +377,7 @@ int ic_asym_mapped_block(size_t N, double *T, double *m0, double *m1, double *s)
   if (!t) return IC_ENOMEM;
   for (size_t i = 0; i <= N; i++) {
     t[i] = M_PI * (2.0 * (double)i + 1.0) / (2.0 * (double)(N + 1));
-    s[i] = cos(map_g(ASYM_MAP_A, t[i]));
+    s[i] = cos(ic_map_g(t[i]));
   }
   int st = mapped_cauchy(N, t, T, m0, m1);
   free(t);
@@ -430,7 +391,7 @@ static int sys_init(asys *A, const ic_plan *p, size_t N, char *msg, size_t msgle
   A->winkler = p->model == IC_MODEL_WINKLER;
   A->basis = basis_of(p);
   A->wb = A->basis == ASYM_WINKLER;
-  A->ma = A->basis == ASYM_MAPPED ? ASYM_MAP_A : 0.0;
+  A->ma = A->basis == ASYM_MAPPED ? IC_MAP_A : 0.0;
   A->j0 = A->basis == ASYM_PLAIN ? 1 : 0;
   A->nc = N - A->j0;
   A->irho = A->nc, A->ixi = A->nc + 1, A->itilt = A->nc + 2;
@@ -475,7 +436,7 @@ static int sys_init(asys *A, const ic_plan *p, size_t N, char *msg, size_t msgle
     return IC_OK;
   }
   if (A->basis == ASYM_MAPPED) {
-    for (size_t i = 0; i < R; i++) A->s[i] = cos(map_g(A->ma, A->th[i])); /* th[i]: the mapped angle t_i */
+    for (size_t i = 0; i < R; i++) A->s[i] = cos(ic_map_g(A->th[i])); /* th[i]: the mapped angle t_i */
     int st = mapped_blocks(N, A->th, A->T, A->m0, A->m1);
     if (st) sys_free(A);
     return st;
@@ -542,7 +503,7 @@ static int kernel_nodes(asys *A, double alpha) {
         double Lside = side > 0 ? M_PI - ti : ti, t = 0.0, h = h0;
         while (t < Lside) {
           double t1 = fmin(t + h, Lside);
-          if (fabs(s - cos(map_g(A->ma, ti + side * t))) > 80.0 * ag) break;
+          if (fabs(s - cos(ic_map_g_with(A->ma, ti + side * t))) > 80.0 * ag) break;
           for (size_t q = 0; pass && q < ASYM_GL; q++) {
             double tq, wq;
             gsl_integration_glfixed_point(t, t1, q, &tq, &wq, A->gl);
@@ -878,7 +839,7 @@ static double n_needed(const ic_plan *p) {
   const ic_disc_regime *g = &p->regime;
   int basis = basis_of(p);
   if (basis == ASYM_MAPPED && p->model == IC_MODEL_TWO_PARAMETER)
-    return 6.0 * M_PI * cbrt(2.0 * ASYM_MAP_A / 3.0) *
+    return 6.0 * M_PI * cbrt(2.0 * IC_MAP_A / 3.0) *
            fmax(pow(fmax(g->beta_hi, 0.0), 1.0 / 6.0), g->alpha_lo > 0 ? pow(g->alpha_lo, -1.0 / 6.0) : INFINITY);
   if (p->model == IC_MODEL_TWO_PARAMETER)
     return 3.0 * fmax(M_PI * sqrt(fmax(g->beta_hi, 0.0)), g->alpha_lo > 0 ? 2.0 / g->alpha_lo : INFINITY);
