@@ -76,7 +76,7 @@ check_PROGRAMS = tests/test_microgeometry tests/test_winkler tests/test_schemes 
 	tests/test_threads tests/test_honesty tests/test_messages tests/test_batch tests/test_record \
 	tests/test_punch tests/test_plan tests/test_roundtrip tests/test_punch_profiles tests/test_mapped \
 	tests/test_complete tests/test_punch_orders tests/test_asymmetric tests/test_mapped_tables \
-	tests/test_idle
+	tests/test_idle tests/test_continuation
 tests_test_mapped_SOURCES = tests/test_mapped.c tests/tap.h
 tests_test_mapped_CFLAGS = $(AM_CFLAGS) -pthread
 tests_test_mapped_LDFLAGS = -static -pthread
@@ -117,6 +117,9 @@ tests_test_punch_LDADD = $(TEST_LIBS)
 tests_test_checks_SOURCES = tests/test_checks.c tests/tap.h
 tests_test_checks_LDFLAGS = -static
 tests_test_checks_LDADD = $(TEST_LIBS)
+tests_test_continuation_SOURCES = tests/test_continuation.c tests/tap.h
+tests_test_continuation_LDFLAGS = -static
+tests_test_continuation_LDADD = $(TEST_LIBS)
 tests_test_full_SOURCES = tests/test_full.c tests/tap.h tests/solve.h
 tests_test_full_LDFLAGS = -static
 tests_test_full_LDADD = $(TEST_LIBS)
@@ -204,7 +207,7 @@ CLEANFILES = $(EXTRA_PROGRAMS) tests/impcontact-uninstalled bench-busy.pid
 # where SUNDIALS is built with MPI: see configure.ac) they are compiled as a convenience
 # library's objects and linked with src/mpi_null.c and the static SUNDIALS archives into one
 # relocatable object whose only global names are ic_* (src/private-sundials.sh).
-IC_KINSOL_CLIENTS = src/newton.c src/asymmetric.c
+IC_KINSOL_CLIENTS = src/kinsol_driver.c src/kinsol_driver.h src/newton.c src/asymmetric.c
 if PRIVATE_SUNDIALS
 noinst_LTLIBRARIES = libic_kinsol_clients.la
 libic_kinsol_clients_la_SOURCES = $(IC_KINSOL_CLIENTS) src/mpi_null.c

@@ -85,6 +85,7 @@
 #include <sunlinsol/sunlinsol_spgmr.h>
 
 #include "impcontact.h"
+#include "kinsol_driver.h"
 #include "mapped_angle.h"
 #include "punch.h"
 #include "result.h"
@@ -691,70 +692,61 @@ static int cb_psolve(N_Vector uu, N_Vector us, N_Vector ff, N_Vector fs, N_Vecto
 /* One KINSOL run from u (in place on success). */
 static int kinsol_run(asys *A, SUNContext ctx, double *uio, ic_nonlinear_stats *stats) {
   size_t nu = A->nu;
-  int result = IC_ENOMEM;
-  void *kmem = NULL;
-  SUNLinearSolver LS = NULL;
-  N_Vector u = N_VNew_Serial((sunindextype)nu, ctx), scale = N_VNew_Serial((sunindextype)nu, ctx);
-  N_Vector fscale = N_VNew_Serial((sunindextype)nu, ctx), cons = N_VNew_Serial((sunindextype)nu, ctx);
-  if (!u || !scale || !fscale || !cons) goto done;
-  double *ud = N_VGetArrayPointer(u);
-  memcpy(ud, uio, nu * sizeof(double));
-  N_VConst(1.0, scale);
-  N_VConst(0.0, cons);
-  N_VGetArrayPointer(cons)[A->irho] = 2.0; /* rho > 0 */
+  double *fs = malloc(nu * sizeof(double));
+  if (!fs) return IC_ENOMEM;
   /* rows scaled by the size of their terms at the start (the kernel's are large at large
    * beta0, and their rounding sets the residual's floor) */
-  {
-    double *fs = N_VGetArrayPointer(fscale);
-    result = IC_ENOCONV;
-    A->have_J = 0;
-    if (jacobian_at(A, ud)) {
-      snprintf(A->msg, A->msglen, "the asymmetric system could not be evaluated at its start");
-      goto done;
-    }
-    for (size_t i = 0; i < nu; i++) {
-      double t = fabs(A->y[i]);
-      for (size_t j = 0; j < nu; j++) t += fabs(A->J[i + j * nu] * (j < A->nc ? ud[j] : 1.0));
-      if (i <= A->N && A->j0) t += 2.0 / M_PI * fabs(A->T[i]);
-      fs[i] = 1.0 / (t > 1e-300 ? t : 1.0);
-    }
+  A->have_J = 0;
+  if (jacobian_at(A, uio)) {
+    snprintf(A->msg, A->msglen, "the asymmetric system could not be evaluated at its start");
+    free(fs);
+    return IC_ENOCONV;
   }
-  kmem = KINCreate(ctx);
-  if (!kmem) goto done;
-  ic_kinsol_quiet(kmem, ctx, A->kinsol_msg);
-  LS = SUNLinSol_SPGMR(u, SUN_PREC_RIGHT, 10, ctx);
-  if (!LS) goto done;
-  if (KINInit(kmem, cb_residual, u) != KIN_SUCCESS || KINSetUserData(kmem, A) != KIN_SUCCESS ||
-      KINSetLinearSolver(kmem, LS, NULL) != KIN_SUCCESS ||
-      KINSetPreconditioner(kmem, cb_psetup, cb_psolve) != KIN_SUCCESS ||
-      KINSetJacTimesVecFn(kmem, cb_jtimes) != KIN_SUCCESS || KINSetConstraints(kmem, cons) != KIN_SUCCESS ||
-      KINSetFuncNormTol(kmem, 1e-13) != KIN_SUCCESS || KINSetScaledStepTol(kmem, 1e-15) != KIN_SUCCESS ||
-      KINSetMaxSetupCalls(kmem, 1) != KIN_SUCCESS || KINSetEtaForm(kmem, KIN_ETACONSTANT) != KIN_SUCCESS ||
-      KINSetEtaConstValue(kmem, 1e-10) != KIN_SUCCESS || KINSetNumMaxIters(kmem, 100) != KIN_SUCCESS) {
+  for (size_t i = 0; i < nu; i++) {
+    double t = fabs(A->y[i]);
+    for (size_t j = 0; j < nu; j++) t += fabs(A->J[i + j * nu] * (j < A->nc ? uio[j] : 1.0));
+    if (i <= A->N && A->j0) t += 2.0 / M_PI * fabs(A->T[i]);
+    fs[i] = 1.0 / (t > 1e-300 ? t : 1.0);
+  }
+  /* the exact Jacobian's LU at every Newton step (one setup each): the system is small */
+  ic_newton_system sys = {.n = nu, .residual = cb_residual, .psetup = cb_psetup, .psolve = cb_psolve,
+                          .jtimes = cb_jtimes, .data = A, .fscale = fs, .positive = A->irho,
+                          .krylov_dim = 10, .krylov_restarts = 0, .max_setup_calls = 1, .eta = 1e-10,
+                          .kinsol_msg = A->kinsol_msg};
+  int flag, st = ic_newton_solve(&sys, ctx, uio, NULL, stats, &flag);
+  if (st == IC_EUNSUP) {
     snprintf(A->msg, A->msglen, "KINSOL could not be set up");
-    goto done;
-  }
-  int flag = KINSol(kmem, u, KIN_LINESEARCH, scale, fscale);
-  int ok = ic_kinsol_finish(kmem, flag, stats);
-  if (!ok) {
+    st = IC_ENOCONV;
+  } else if (st == IC_ENOCONV)
     snprintf(A->msg, A->msglen, "Newton-Krylov failed on the asymmetric contact (KINSOL flag %d%s%s)", flag,
              A->kinsol_msg[0] ? ": " : "", A->kinsol_msg);
-    goto done;
-  }
-  memcpy(uio, ud, nu * sizeof(double));
-  result = IC_OK;
-done:
-  if (kmem) KINFree(&kmem);
-  if (LS) SUNLinSolFree(LS);
-  if (u) N_VDestroy(u);
-  if (scale) N_VDestroy(scale);
-  if (fscale) N_VDestroy(fscale);
-  if (cons) N_VDestroy(cons);
-  return result;
+  free(fs);
+  return st;
+}
+
+/* One step of the continuation in the layer's stiffness: the layer's terms scaled by t, from
+ * the state of the last solved step (u0). */
+typedef struct {
+  asys *A;
+  SUNContext ctx;
+  double *u, *u0;
+  ic_nonlinear_stats *stats;
+} layer_step;
+
+static int layer_solve(double t, int first, void *data) {
+  layer_step *ls = data;
+  (void)first;
+  ls->A->cscale = t;
+  memcpy(ls->u0, ls->u, ls->A->nu * sizeof(double));
+  int st = kinsol_run(ls->A, ls->ctx, ls->u, ls->stats);
+  ls->stats->continuation_steps++;
+  if (st != IC_OK) memcpy(ls->u, ls->u0, ls->A->nu * sizeof(double));
+  return st;
 }
 
 /* Solve at the system's N from u; on failure, continuation in the layer's coefficient
- * (from the plane boundary, where the start is close). */
+ * (from the plane boundary, where the start is close): t from 0 to 1, steps from 1/8
+ * growing by half after each success. */
 static int level_solve(asys *A, SUNContext ctx, double *u, ic_nonlinear_stats *stats) {
   double *u0 = malloc(A->nu * sizeof(double));
   if (!u0) return IC_ENOMEM;
@@ -764,26 +756,10 @@ static int level_solve(asys *A, SUNContext ctx, double *u, ic_nonlinear_stats *s
     char first[512];
     snprintf(first, sizeof first, "%s", A->msg);
     memcpy(u, u0, A->nu * sizeof(double));
-    double t = 0.0, step = 0.125;
-    int halvings = 0;
-    st = IC_OK;
-    while (st == IC_OK || halvings < 12) {
-      A->cscale = t;
-      memcpy(u0, u, A->nu * sizeof(double));
-      st = kinsol_run(A, ctx, u, stats);
-      stats->continuation_steps++;
-      if (st == IC_OK) {
-        if (t == 1.0) break;
-        t = fmin(1.0, t + step);
-        step *= 1.5;
-      } else if (st == IC_ENOCONV && t > 0.0 && halvings < 12) {
-        memcpy(u, u0, A->nu * sizeof(double));
-        step *= 0.5;
-        t -= step;
-        halvings++;
-      } else
-        break;
-    }
+    layer_step ls = {.A = A, .ctx = ctx, .u = u, .u0 = u0, .stats = stats};
+    ic_continuation c = {.from = 0.0, .to = 1.0, .step = 0.125, .grow = 1.5, .max_halvings = 12};
+    int steps;
+    st = ic_continue(&c, layer_solve, &ls, &steps);
     A->cscale = 1.0;
     if (st) {
       char second[512];

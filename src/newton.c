@@ -46,6 +46,7 @@
 #include <sunlinsol/sunlinsol_spgmr.h>
 
 #include "impcontact.h"
+#include "kinsol_driver.h"
 #include "solver.h"
 
 
@@ -176,159 +177,54 @@ static int full_psolve(N_Vector uu, N_Vector us, N_Vector ff, N_Vector fs, N_Vec
   return 0;
 }
 
-/* KINSOL's messages into the caller's buffer (IC_KINSOL_MSG_LEN chars) instead of stderr. */
-#if SUNDIALS_VERSION_MAJOR < 7
-static void kinsol_quiet(int code, const char *module, const char *function, char *text, void *data) {
-  (void)code, (void)module;
-  snprintf(data, IC_KINSOL_MSG_LEN, "%s: %s", function, text);
-}
-#else
-/* SUNDIALS 7: KINSetErrHandlerFn is gone; errors go through the context's
- * handler stack, whose default handler logs them to stderr. */
-static void kinsol_quiet(int line, const char *func, const char *file, const char *msg,
-                         SUNErrCode code, void *data, SUNContext ctx) {
-  (void)line, (void)file, (void)code, (void)ctx;
-  snprintf(data, IC_KINSOL_MSG_LEN, "%s: %s", func ? func : "?", msg ? msg : "");
-}
-#endif
-
-void ic_kinsol_quiet(void *kmem, void *ctx, char *msg) {
-  msg[0] = '\0';
-#if SUNDIALS_VERSION_MAJOR < 7
-  (void)ctx;
-  KINSetErrHandlerFn(kmem, kinsol_quiet, msg);
-#else
-  (void)kmem;
-  SUNContext_ClearErrHandlers((SUNContext)ctx); /* drop the default stderr logger; once per run */
-  SUNContext_PushErrHandler((SUNContext)ctx, kinsol_quiet, msg);
-#endif
-}
-
-int ic_kinsol_finish(void *kmem, int flag, ic_nonlinear_stats *stats) {
-  long nni = 0, nli = 0, npe = 0, nfe = 0;
-  double fnorm = NAN;
-  KINGetNumNonlinSolvIters(kmem, &nni);
-  KINGetNumLinIters(kmem, &nli);
-  KINGetNumPrecEvals(kmem, &npe);
-  KINGetNumFuncEvals(kmem, &nfe);
-  KINGetFuncNorm(kmem, &fnorm);
-  stats->nni += nni, stats->nli += nli, stats->npe += npe, stats->nfe += nfe;
-  stats->fnorm = fnorm;
-  stats->flag = flag;
-  /* The residuals are scaled by the size of their terms, so 1e-11 is a few hundred
-   * roundings: a step below tolerance, or a line search that cannot decrease the residual
-   * further, at that level is convergence. */
-  return flag == KIN_SUCCESS || flag == KIN_INITIAL_GUESS_OK ||
-         ((flag == KIN_STEP_LT_STPTOL || flag == KIN_LINESEARCH_NONCONV) && fnorm < 1e-11);
-}
-
-/* KINSOL's return flags in words. */
-static const char *kinsol_sentence(int flag) {
-  switch (flag) {
-  case KIN_MEM_FAIL: return "KINSOL ran out of memory";
-  case KIN_ILL_INPUT: return "KINSOL rejected its input";
-  case KIN_LINESEARCH_NONCONV:
-    return "the line search could not find a step that reduces the residual enough";
-  case KIN_MAXITER_REACHED: return "Newton's method did not converge within the iteration limit";
-  case KIN_MXNEWT_5X_EXCEEDED:
-    return "five successive Newton steps were longer than the maximum step (the iteration diverges)";
-  case KIN_LINESEARCH_BCFAIL: return "the line search failed its beta condition repeatedly";
-  case KIN_LINSOLV_NO_RECOVERY: return "the Krylov solver failed and could not recover";
-  case KIN_LINIT_FAIL: return "the linear solver could not be initialised";
-  case KIN_LSETUP_FAIL: return "the preconditioner setup (UMFPACK factorisation) failed";
-  case KIN_LSOLVE_FAIL: return "the preconditioned Krylov solve failed";
-  case KIN_SYSFUNC_FAIL: return "the residual could not be evaluated";
-  case KIN_FIRST_SYSFUNC_ERR: return "the residual failed at the initial guess";
-  case KIN_REPTD_SYSFUNC_ERR: return "the residual failed repeatedly";
-  case KIN_STEP_LT_STPTOL: return "Newton's steps became smaller than the step tolerance";
-  default: return "KINSOL failed";
-  }
-}
-
 /* One KINSOL run from u (in L->x form: x[m-1] = rho on entry and exit). */
 static int kinsol_run(full_data *fd, SUNContext ctx, double *rho_io, ic_nonlinear_stats *stats) {
   ic_level *L = fd->L;
   size_t m = L->m;
-  int result = IC_ENOMEM;
-  void *kmem = NULL;
-  SUNLinearSolver LS = NULL;
-  N_Vector u = N_VNew_Serial((sunindextype)m, ctx);
-  N_Vector scale = N_VNew_Serial((sunindextype)m, ctx);
-  N_Vector constraints = N_VNew_Serial((sunindextype)m, ctx);
-  N_Vector fscale = N_VNew_Serial((sunindextype)m, ctx);
-  if (!u || !scale || !constraints || !fscale) goto done;
-  double *ud = N_VGetArrayPointer(u);
-  memcpy(ud, L->x, m * sizeof(double));
-  ud[m - 1] = *rho_io;
-  N_VConst(1.0, scale);
-  /* Each equation is scaled by the size of its terms at the start (row sums
-   * of |M0| + coef |K| against |x|): with large beta0 the kernel terms are
-   * large, their rounding sets the floor of the residual, and an unscaled
-   * tolerance would be out of reach. */
-  {
-    double rho0 = *rho_io, coef = coef_of(&fd->sc, rho0), lam0 = lam_of(L, rho0);
-    double *fs = N_VGetArrayPointer(fscale);
-    if (assemble_at(fd, rho0, 1) != 0) goto done; /* dK too: the first J v is at rho0 */
-    for (size_t i = 0; i < m; i++) {
-      double t = fabs(L->b[i]);
-      for (size_t j = 0; j < m; j++) {
-        double xj = j == m - 1 ? lam0 : L->x[j];
-        t += fabs((L->M0[i + j * m] + coef * L->K[i + j * m]) * xj);
-      }
-      fs[i] = 1.0 / (t > 1e-300 ? t : 1.0);
+  double *u = malloc(3 * m * sizeof(double)), *fs = u ? u + m : NULL, *last = u ? u + 2 * m : NULL;
+  if (!u) return IC_ENOMEM;
+  memcpy(u, L->x, m * sizeof(double));
+  u[m - 1] = *rho_io;
+  /* each equation scaled by the size of its terms at the start (row sums of |M0| + coef |K|
+   * against |x|) */
+  double rho0 = *rho_io, coef = coef_of(&fd->sc, rho0), lam0 = lam_of(L, rho0);
+  if (assemble_at(fd, rho0, 1) != 0) { /* dK too: the first J v is at rho0 */
+    free(u);
+    return IC_ENOMEM;
+  }
+  for (size_t i = 0; i < m; i++) {
+    double t = fabs(L->b[i]);
+    for (size_t j = 0; j < m; j++) {
+      double xj = j == m - 1 ? lam0 : L->x[j];
+      t += fabs((L->M0[i + j * m] + coef * L->K[i + j * m]) * xj);
     }
+    fs[i] = 1.0 / (t > 1e-300 ? t : 1.0);
   }
-  N_VConst(0.0, constraints);
-  N_VGetArrayPointer(constraints)[m - 1] = 2.0; /* rho > 0 */
-  kmem = KINCreate(ctx);
-  if (!kmem) goto done;
-  ic_kinsol_quiet(kmem, ctx, fd->kinsol_msg);
   /* Krylov space of 5, restarted up to 3 times: the preconditioner (full_psetup) is renewed
-   * every 10 Newton iterations, and SPGMR needs 1 to 5 iterations per step (2 where the
-   * preconditioner is current: J P^{-1} is then the identity plus rank one); a smaller space
-   * is less to allocate for every level. */
-  LS = SUNLinSol_SPGMR(u, SUN_PREC_RIGHT, 5, ctx);
-  if (!LS) goto done;
-  result = IC_ENOCONV;
-  if (SUNLinSol_SPGMRSetMaxRestarts(LS, 3) != 0 || KINInit(kmem, full_residual, u) != KIN_SUCCESS || KINSetUserData(kmem, fd) != KIN_SUCCESS ||
-      KINSetLinearSolver(kmem, LS, NULL) != KIN_SUCCESS ||
-      KINSetPreconditioner(kmem, full_psetup, full_psolve) != KIN_SUCCESS ||
-      KINSetJacTimesVecFn(kmem, full_jtimes) != KIN_SUCCESS ||
-      KINSetConstraints(kmem, constraints) != KIN_SUCCESS ||
-      KINSetFuncNormTol(kmem, 1e-13) != KIN_SUCCESS ||
-      KINSetScaledStepTol(kmem, 1e-15) != KIN_SUCCESS ||
-      /* The preconditioner from up to 10 iterations back (KINSOL's default): Newton's steps
-       * are exact all the same (jtimes is), and a level that starts from the level before
-       * converges in one or two steps, so it factors once, at its start (full_psetup). */
-      KINSetMaxSetupCalls(kmem, 10) != KIN_SUCCESS ||
-      /* Tight Krylov solves are cheap (a few iterations) and keep Newton's quadratic
-       * convergence. */
-      KINSetEtaForm(kmem, KIN_ETACONSTANT) != KIN_SUCCESS ||
-      KINSetEtaConstValue(kmem, 1e-8) != KIN_SUCCESS || KINSetNumMaxIters(kmem, 100) != KIN_SUCCESS) {
+   * every 10 Newton iterations (KINSOL's default), and SPGMR needs 1 to 5 iterations per step
+   * (2 where the preconditioner is current: J P^{-1} is then the identity plus rank one);
+   * Newton's steps are exact all the same (jtimes is), and a level that starts from the
+   * level before converges in one or two steps, so it factors once, at its start. */
+  ic_newton_system sys = {.n = m, .residual = full_residual, .psetup = full_psetup, .psolve = full_psolve,
+                          .jtimes = full_jtimes, .data = fd, .fscale = fs, .positive = m - 1,
+                          .krylov_dim = 5, .krylov_restarts = 3, .max_setup_calls = 10, .eta = 1e-8,
+                          .kinsol_msg = fd->kinsol_msg};
+  int flag, st = ic_newton_solve(&sys, ctx, u, last, stats, &flag);
+  if (st == IC_EUNSUP) {
     snprintf(fd->msg, fd->msglen, "KINSOL could not be set up");
-    goto done;
-  }
-  int flag = KINSol(kmem, u, KIN_LINESEARCH, scale, fscale);
-  int ok = ic_kinsol_finish(kmem, flag, stats);
-  if (!ok) {
+    st = IC_ENOCONV;
+  } else if (st == IC_ENOCONV) {
     snprintf(fd->msg, fd->msglen, "Newton–Krylov failed (KINSOL flag %d): %s%s%s%s", flag,
-             kinsol_sentence(flag), fd->kinsol_msg[0] ? " [KINSOL: " : "", fd->kinsol_msg,
+             ic_kinsol_sentence(flag), fd->kinsol_msg[0] ? " [KINSOL: " : "", fd->kinsol_msg,
              fd->kinsol_msg[0] ? "]" : "");
-    *rho_io = ud[m - 1]; /* the last iterate, for a polish */
-    goto done;
+    *rho_io = last[m - 1]; /* the last iterate, for a polish */
+  } else if (st == IC_OK) {
+    memcpy(L->x, u, m * sizeof(double));
+    *rho_io = u[m - 1];
+    L->x[m - 1] = lam_of(L, u[m - 1]);
   }
-  memcpy(L->x, ud, m * sizeof(double));
-  *rho_io = ud[m - 1];
-  L->x[m - 1] = lam_of(L, ud[m - 1]);
-  result = IC_OK;
-done:
-  if (kmem) KINFree(&kmem);
-  if (LS) SUNLinSolFree(LS);
-  if (u) N_VDestroy(u);
-  if (scale) N_VDestroy(scale);
-  if (constraints) N_VDestroy(constraints);
-  if (fscale) N_VDestroy(fscale);
-  return result;
+  free(u);
+  return st;
 }
 
 static int solve_bracket_from(ic_level *L, const ic_scaling *sc, double rho0, double d,
@@ -342,6 +238,29 @@ static int start_linear(ic_level *L, const ic_scaling *sc, double rho) {
   int st = ic_level_follow_rho(L, rho);
   if (st == IC_OK) st = ic_level_kernel(L, alpha_of(sc, rho), 1);
   if (st == IC_OK) st = ic_level_solve_linear(L, coef_of(sc, rho), alpha_of(sc, rho));
+  return st;
+}
+
+/* One step of the continuation in load: the scene's scaling at sigma = 10^t. */
+typedef struct {
+  full_data *fd;
+  ic_level *L;
+  const ic_scaling *sc;
+  SUNContext ctx;
+  ic_nonlinear_stats *stats;
+  double rho; /* the last solved step's */
+} load_step;
+
+static int load_solve(double t, int first, void *data) {
+  load_step *ls = data;
+  double sigma = pow(10.0, t), r = ls->rho;
+  ic_scaling s2 = *ls->sc;
+  s2.Ahat = ls->sc->Ahat / sigma;
+  s2.Chat = ls->sc->Chat * pow(sigma, ls->sc->cpow);
+  ls->fd->sc = s2;
+  int st = first ? start_linear(ls->L, &s2, r) : IC_OK;
+  if (st == IC_OK) st = kinsol_run(ls->fd, ls->ctx, &r, ls->stats);
+  if (st == IC_OK) ls->rho = r;
   return st;
 }
 
@@ -372,37 +291,18 @@ static int solve_kinsol(ic_level *L, const ic_scaling *sc, double *rho_io,
       rho = *rho_io;
   }
   if (st == IC_ENOCONV) {
-    /* Continuation in load from a Hertz-like state: a_H -> sigma a_H scales
-     * Ahat by 1/sigma and Chat by sigma^cpow; sigma -> 0 (two-parameter) or
-     * sigma -> inf (Winkler) makes the layer term vanish and rho -> 1. */
+    /* Continuation in load from a Hertz-like state: a_H -> sigma a_H scales Ahat by 1/sigma
+     * and Chat by sigma^cpow; sigma -> 0 (two-parameter) or sigma -> inf (Winkler) makes the
+     * layer term vanish and rho -> 1.  t = log10 sigma from -+4 to 0 in steps of 1/2. */
     char first[512];
     snprintf(first, sizeof first, "%s", msg);
-    double lsig = sc->cpow > 0 ? -4.0 : 4.0, step = -lsig / 8.0;
-    rho = 1.0;
-    ic_scaling s2 = *sc;
-    st = IC_OK;
-    int steps = 0, halvings = 0;
-    for (;;) {
-      double sigma = pow(10.0, lsig);
-      s2.Ahat = sc->Ahat / sigma;
-      s2.Chat = sc->Chat * pow(sigma, sc->cpow);
-      fd.sc = s2;
-      double r = rho;
-      if (steps == 0) st = start_linear(L, &s2, r);
-      if (st == IC_OK) st = kinsol_run(&fd, ctx, &r, stats);
-      steps++;
-      if (st == IC_OK) {
-        rho = r;
-        if (lsig == 0.0) break;
-        lsig += step;
-        if ((step > 0 && lsig > 0) || (step < 0 && lsig < 0)) lsig = 0.0;
-      } else if (st == IC_ENOCONV && halvings < 20 && steps > 1) {
-        lsig -= step, step *= 0.5, lsig += step, halvings++;
-      } else {
-        snprintf(msg, msglen, "%s; continuation in load also failed", first);
-        break;
-      }
-    }
+    load_step ls = {.fd = &fd, .L = L, .sc = sc, .ctx = ctx, .stats = stats, .rho = 1.0};
+    double from = sc->cpow > 0 ? -4.0 : 4.0;
+    ic_continuation c = {.from = from, .to = 0.0, .step = -from / 8.0, .grow = 1.0, .max_halvings = 20};
+    int steps;
+    st = ic_continue(&c, load_solve, &ls, &steps);
+    if (st == IC_OK) rho = ls.rho;
+    else snprintf(msg, msglen, "%s; continuation in load also failed", first);
     stats->continuation_steps = steps;
   }
   if (st == IC_OK) *rho_io = rho;
