@@ -62,9 +62,10 @@ got=$("$IMPCONTACT" -q -f json -s surface.profile=table -s surface.table="$tmp/s
 e=$(rel "$got" "$ref"); below "$e" 1e-6
 ok $? "a clean scan of 5.3 periods, folded: a0 within $e of the analytic sine's"
 scan 2e-3 2e-9 > "$tmp/tilted.tab"
-"$IMPCONTACT" -q -s surface.profile=table -s surface.table="$tmp/tilted.tab" -s surface.period=1e-5 -s surface.fold=yes > "$tmp/o" 2> "$tmp/e"; rc=$?
+scan 1e-2 0 > "$tmp/steep.tab" # its periods end 1e-7 m (5 % of the range) from where they start
+"$IMPCONTACT" -q -s surface.profile=table -s surface.table="$tmp/steep.tab" -s surface.period=1e-5 -s surface.fold=yes > "$tmp/o" 2> "$tmp/e"; rc=$?
 [ $rc = 2 ] && [ ! -s "$tmp/o" ] && grep -q "does not close.*surface.detrend = yes" "$tmp/e"
-ok $? "the tilted scan folded without detrend does not close: refused with the remedy (exit $rc)"
+ok $? "a scan tilted by 1e-2 folded without detrend does not close: refused with the remedy (exit $rc)"
 got=$("$IMPCONTACT" -q -f json -s surface.profile=table -s surface.table="$tmp/tilted.tab" -s surface.period=1e-5 -s surface.fold=yes -s surface.detrend=yes | a0)
 e=$(rel "$got" "$ref"); below "$e" 1e-4
 ok $? "the tilted, noisy scan folded and detrended: a0 within $e of the analytic sine's"
