@@ -424,113 +424,136 @@ int mg_table_read_open(const char *path, mg_table *out, char *msg, size_t msglen
  * closes.  Detrending removes a tilt of the specimen: the least-squares line of the whole
  * periods when folding (a periodic part biases its slope by O(1/periods^2)), else the line
  * through the first and last rows (which then close exactly). */
-int mg_table_condition(const mg_table *scan, double fold_period, int detrend, mg_table *out, char *msg,
-                       size_t msglen)
+/* A scan interpolated by GSL's cubic spline (its natural ends), for folding. */
+typedef struct {
+  const double *x, *y;
+  size_t n;
+  gsl_interp *ip;
+  gsl_interp_accel *acc;
+} mg_scan;
+
+/* The trend's slope from the means of the scan's whole periods, on which the periodic part has
+ * no say (one period: the line through its ends). */
+static int mg_scan_slope(const mg_scan *S, size_t periods, double l, double *c1)
 {
-  memset(out, 0, sizeof *out);
-  size_t n = scan->n;
-  double x0 = scan->x[0], span = scan->x[n - 1] - x0;
-  double *y = malloc(n * sizeof *y);
-  if (!y)
-    return mg_fail(msg, msglen, IC_ENOMEM, "out of memory");
-  memcpy(y, scan->y, n * sizeof *y);
-  size_t periods = 0, M = n;
-  if (fold_period > 0.0) {
-    periods = (size_t)floor(span / fold_period * (1.0 + MG_PERIOD_RTOL));
-    M = (size_t)lround(fold_period / (span / (double)(n - 1)));
-    if (periods < 1 || M < MG_TABLE_MIN_POINTS - 1) {
-      free(y);
-      return mg_fail(msg, msglen, IC_EINVAL,
-                     periods < 1 ? "the scan spans %.10g m, less than one surface.period (%.10g m): "
-                                   "nothing to fold"
-                                 : "the scan's spacing gives %.0f samples per surface.period, need at least %d",
-                     periods < 1 ? span : (double)M, periods < 1 ? fold_period : MG_TABLE_MIN_POINTS - 1);
-    }
+  double x0 = S->x[0], xl = S->x[S->n - 1], c0, c00, c01, c11, ss;
+  *c1 = 0.0;
+  if (periods < 2) {
+    double ya = 0.0, yb = 0.0;
+    int gs = gsl_interp_eval_e(S->ip, S->x, S->y, x0, S->acc, &ya);
+    if (gs == GSL_SUCCESS)
+      gs = gsl_interp_eval_e(S->ip, S->x, S->y, fmin(x0 + l, xl), S->acc, &yb);
+    *c1 = (yb - ya) / l;
+    return gs;
   }
-  if (detrend && fold_period <= 0.0) {
-    double c1 = (y[n - 1] - y[0]) / span;
-    for (size_t i = 0; i < n; i++)
-      y[i] -= c1 * (scan->x[i] - x0);
-    y[n - 1] = y[0]; /* exactly, whatever the rounding */
+  double *xm = malloc(2 * periods * sizeof *xm), *ym = xm ? xm + periods : NULL;
+  int gs = xm ? GSL_SUCCESS : GSL_ENOMEM;
+  for (size_t k = 0; k < periods && gs == GSL_SUCCESS; k++) {
+    double a = x0 + (double)k * l, b = fmin(a + l, xl), v = 0.0;
+    gs = gsl_interp_eval_integ_e(S->ip, S->x, S->y, a, b, S->acc, &v);
+    xm[k] = 0.5 * (a + b), ym[k] = v / (b - a);
   }
-  out->x = malloc(M * sizeof *out->x);
-  out->y = malloc(M * sizeof *out->y);
-  if (!out->x || !out->y) {
-    free(y);
-    mg_table_free(out);
-    return mg_fail(msg, msglen, IC_ENOMEM, "out of memory");
-  }
-  out->n = M;
-  if (fold_period <= 0.0) {
-    memcpy(out->x, scan->x, n * sizeof *out->x);
-    memcpy(out->y, y, n * sizeof *out->y);
-    free(y);
-    return IC_OK;
-  }
-  gsl_interp *ip = gsl_interp_alloc(n >= 3 ? gsl_interp_cspline : gsl_interp_linear, n);
-  gsl_interp_accel *acc = gsl_interp_accel_alloc();
-  int gs = ip && acc ? gsl_interp_init(ip, scan->x, y, n) : GSL_ENOMEM;
-  double l = fold_period, h = l / (double)M, c1 = 0.0;
-  /* the trend's slope from the periods' means, on which the periodic part has no say (one
-   * period: the line through its ends) */
-  if (detrend && gs == GSL_SUCCESS) {
-    double *xm = malloc(periods * sizeof *xm), *ym = malloc(periods * sizeof *ym), c0, c00, c01, c11, ss;
-    for (size_t k = 0; xm && ym && k < periods && gs == GSL_SUCCESS; k++) {
-      double a = x0 + (double)k * l, b = fmin(a + l, scan->x[n - 1]), v = 0.0;
-      gs = gsl_interp_eval_integ_e(ip, scan->x, y, a, b, acc, &v);
-      xm[k] = 0.5 * (a + b), ym[k] = v / (b - a);
-    }
-    if (!xm || !ym)
-      gs = GSL_ENOMEM;
-    else if (gs == GSL_SUCCESS && periods >= 2)
-      gsl_fit_linear(xm, 1, ym, 1, periods, &c0, &c1, &c00, &c01, &c11, &ss);
-    else if (gs == GSL_SUCCESS) {
-      double ya = 0.0, yb = 0.0;
-      gs = gsl_interp_eval_e(ip, scan->x, y, x0, acc, &ya);
-      if (gs == GSL_SUCCESS)
-        gs = gsl_interp_eval_e(ip, scan->x, y, fmin(x0 + l, scan->x[n - 1]), acc, &yb);
-      c1 = (yb - ya) / l;
-    }
-    free(xm), free(ym);
-  }
-  /* sample j of the folded period, and (j = M) the closing value the periods' next
-   * starts give, which must repeat the first within the closing rule */
-  double lo = INFINITY, hi = -INFINITY, closing = 0.0;
+  if (gs == GSL_SUCCESS)
+    gsl_fit_linear(xm, 1, ym, 1, periods, &c0, c1, &c00, &c01, &c11, &ss);
+  free(xm);
+  return gs;
+}
+
+/* The folded period's M samples into out (trend c1 removed), and *jump: how far the periods'
+ * next starts (j = M) land from its first value, against *range, its peak-to-valley. */
+static int mg_scan_fold(const mg_scan *S, size_t periods, size_t M, double l, double c1, mg_table *out,
+                        double *jump, double *range)
+{
+  double x0 = S->x[0], xl = S->x[S->n - 1], h = l / (double)M, lo = INFINITY, hi = -INFINITY;
+  int gs = GSL_SUCCESS;
   for (size_t j = 0; j <= M && gs == GSL_SUCCESS; j++) {
     double sum = 0.0, v = 0.0;
     for (size_t k = 0; k < periods && gs == GSL_SUCCESS; k++) {
-      double xx = fmin(x0 + (double)k * l + (double)j * h, scan->x[n - 1]);
-      gs = gsl_interp_eval_e(ip, scan->x, y, xx, acc, &v);
+      double xx = fmin(x0 + (double)k * l + (double)j * h, xl);
+      gs = gsl_interp_eval_e(S->ip, S->x, S->y, xx, S->acc, &v);
       sum += v - c1 * (xx - x0);
     }
     if (j == M) {
-      closing = sum / (double)periods;
+      *jump = sum / (double)periods - out->y[0];
       break;
     }
     out->x[j] = x0 + (double)j * h;
     out->y[j] = sum / (double)periods;
     lo = fmin(lo, out->y[j]), hi = fmax(hi, out->y[j]);
   }
-  double jump = gs == GSL_SUCCESS ? closing - out->y[0] : 0.0;
-  if (!(fabs(jump) <= fmax(MG_CLOSE_RANGE * (hi - lo), MG_CLOSE_ATOL))) {
-    gsl_interp_free(ip);
-    gsl_interp_accel_free(acc);
-    free(y);
-    mg_table_free(out);
+  *range = hi - lo;
+  return gs;
+}
+
+/* Fold the scan (values y) into periods of l: M samples per period (about the scan's own
+ * spacing), the whole periods averaged. */
+static int mg_fold(const mg_table *scan, const double *y, double l, int detrend, mg_table *out, char *msg,
+                   size_t msglen)
+{
+  size_t n = scan->n;
+  double span = scan->x[n - 1] - scan->x[0];
+  size_t periods = (size_t)floor(span / l * (1.0 + MG_PERIOD_RTOL));
+  size_t M = (size_t)lround(l / (span / (double)(n - 1)));
+  if (periods < 1)
+    return mg_fail(msg, msglen, IC_EINVAL,
+                   "the scan spans %.10g m, less than one surface.period (%.10g m): nothing to fold", span, l);
+  if (M < MG_TABLE_MIN_POINTS - 1)
+    return mg_fail(msg, msglen, IC_EINVAL, "the scan's spacing gives %zu samples per surface.period, need at least %d",
+                   M, MG_TABLE_MIN_POINTS - 1);
+  out->x = malloc(M * sizeof *out->x);
+  out->y = malloc(M * sizeof *out->y);
+  out->n = M;
+  mg_scan S = {scan->x, y, n, gsl_interp_alloc(n >= 3 ? gsl_interp_cspline : gsl_interp_linear, n),
+               gsl_interp_accel_alloc()};
+  int gs = out->x && out->y && S.ip && S.acc ? gsl_interp_init(S.ip, scan->x, y, n) : GSL_ENOMEM;
+  double c1 = 0.0, jump = 0.0, range = 0.0;
+  if (gs == GSL_SUCCESS && detrend)
+    gs = mg_scan_slope(&S, periods, l, &c1);
+  if (gs == GSL_SUCCESS)
+    gs = mg_scan_fold(&S, periods, M, l, c1, out, &jump, &range);
+  gsl_interp_free(S.ip);
+  gsl_interp_accel_free(S.acc);
+  if (gs != GSL_SUCCESS)
+    return mg_fail(msg, msglen, mg_status_from_gsl(gs), "folding the scan failed: gsl: %s", gsl_strerror(gs));
+  if (!(fabs(jump) <= fmax(MG_CLOSE_RANGE * range, MG_CLOSE_ATOL)))
     return mg_fail(msg, msglen, IC_EINVAL,
                    "the scan folded into periods of %.10g m does not close: its periods end %.3g m from "
                    "where they start, more than 1 %% of the range (a tilted specimen: surface.detrend = "
                    "yes; else surface.period is not the scan's period)",
                    l, jump);
-  }
-  gsl_interp_free(ip);
-  gsl_interp_accel_free(acc);
-  free(y);
-  if (gs != GSL_SUCCESS) {
-    mg_table_free(out);
-    return mg_fail(msg, msglen, mg_status_from_gsl(gs), "folding the scan failed: gsl: %s", gsl_strerror(gs));
-  }
   return IC_OK;
+}
+
+int mg_table_condition(const mg_table *scan, double fold_period, int detrend, mg_table *out, char *msg,
+                       size_t msglen)
+{
+  memset(out, 0, sizeof *out);
+  size_t n = scan->n;
+  double *y = malloc(n * sizeof *y);
+  if (!y)
+    return mg_fail(msg, msglen, IC_ENOMEM, "out of memory");
+  memcpy(y, scan->y, n * sizeof *y);
+  int st;
+  if (fold_period > 0.0)
+    st = mg_fold(scan, y, fold_period, detrend, out, msg, msglen);
+  else {
+    if (detrend) { /* one period: the line through its first and last rows */
+      double x0 = scan->x[0], c1 = (y[n - 1] - y[0]) / (scan->x[n - 1] - x0);
+      for (size_t i = 0; i < n; i++)
+        y[i] -= c1 * (scan->x[i] - x0);
+      y[n - 1] = y[0]; /* exactly, whatever the rounding */
+    }
+    out->x = malloc(n * sizeof *out->x);
+    out->n = n;
+    out->y = y, y = NULL;
+    st = out->x ? IC_OK : mg_fail(msg, msglen, IC_ENOMEM, "out of memory");
+    if (!st)
+      memcpy(out->x, scan->x, n * sizeof *out->x);
+  }
+  free(y);
+  if (st)
+    mg_table_free(out);
+  return st;
 }
 
 void mg_table_free(mg_table *t)
