@@ -921,6 +921,31 @@ static int inputs_push(jsonl *j, char *text) {
 
 static char *inputs_pop(jsonl *j) { return j->in_head < j->in_tail ? j->inputs[j->in_head++] : NULL; }
 
+/* The line's members but the id as the item's overrides (true/false as words); a null value
+ * makes the line an error. */
+static void line_overrides(jsonl *j, size_t idm, ic_batch_item *it) {
+  size_t n = 0;
+  for (size_t i = 0; i < j->obj.n; i++) {
+    if (i == idm) continue;
+    const char *v = j->obj.val[i];
+    switch (j->obj.kind[i]) {
+    case V_TRUE: v = "true"; break;
+    case V_FALSE: v = "false"; break;
+    case V_NULL:
+      snprintf(j->error, sizeof j->error, "%s: %s = null: not a value (leave the key out to keep "
+               "the scene's value)", j->where, j->obj.key[i]);
+      it->error = j->error;
+      return;
+    default: break;
+    }
+    j->keys[n] = j->obj.key[i];
+    j->vals[n++] = v;
+  }
+  it->n = n;
+  it->keys = j->keys;
+  it->values = j->vals;
+}
+
 static int jsonl_next(void *data, ic_batch_item *it) {
   jsonl *j = data;
   for (;;) {
@@ -989,26 +1014,7 @@ static int jsonl_next(void *data, ic_batch_item *it) {
       it->error = j->error;
       return 1;
     }
-    size_t n = 0;
-    for (size_t i = 0; i < j->obj.n; i++) {
-      if (i == idm) continue;
-      const char *v = j->obj.val[i];
-      switch (j->obj.kind[i]) {
-      case V_TRUE: v = "true"; break;
-      case V_FALSE: v = "false"; break;
-      case V_NULL:
-        snprintf(j->error, sizeof j->error, "%s: %s = null: not a value (leave the key out to keep "
-                 "the scene's value)", j->where, j->obj.key[i]);
-        it->error = j->error;
-        return 1;
-      default: break;
-      }
-      j->keys[n] = j->obj.key[i];
-      j->vals[n++] = v;
-    }
-    it->n = n;
-    it->keys = j->keys;
-    it->values = j->vals;
+    line_overrides(j, idm, it);
     return 1;
   }
 }
