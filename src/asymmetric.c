@@ -825,12 +825,9 @@ static double n_needed(const ic_plan *p) {
 
 static double rel(double a, double b, double scale) { return fabs(a - b) / fmax(fabs(scale), 1e-300); }
 
-int ic_asym_solve(ic_result *r) {
-  const ic_plan *p = r->plan;
-  r->stages |= IC_STAGE_DISCRETISATION | IC_STAGE_NEWTON;
-  r->scheme = &ic_disc_asymmetric;
-  r->asym = 1;
-  size_t cap = p->n_max < ASYM_N_CAP ? p->n_max : ASYM_N_CAP;
+/* The scene's refusals before any solve: a fixed n out of range, a prescribed width without a
+ * plane load, a layer the basis cannot resolve within cap (about *need unknowns). */
+static int asym_refusals(ic_result *r, const ic_plan *p, size_t cap, double *need) {
   if (p->n_fixed && (p->n_fixed < ASYM_N_MIN || p->n_fixed > ASYM_N_CAP)) {
     snprintf(r->msg, sizeof r->msg, "solver.n = %zu is out of range for the asymmetric contact (expected %d..%d)",
              p->n_fixed, ASYM_N_MIN, ASYM_N_CAP);
@@ -841,196 +838,231 @@ int ic_asym_solve(ic_result *r) {
                                     "measure the load in (a flat punch: load.a0 must exceed the flat)");
     return IC_EINVAL;
   }
-  double need = n_needed(p);
-  if (!p->n_fixed && need > (double)cap) {
-    if (p->model == IC_MODEL_TWO_PARAMETER)
-      snprintf(r->msg, sizeof r->msg,
-               "the asymmetric contact's %s Chebyshev basis cannot resolve this layer (alpha0 = %.3g, "
-               "beta0 = %.3g: about n = %.0f needed, solver.n_max allows %zu)",
-               basis_of(p) == ASYM_MAPPED ? "mapped" : "plain", p->regime.alpha0, p->regime.beta0, need, cap);
-    else
-      snprintf(r->msg, sizeof r->msg,
-               "the asymmetric contact's plain Chebyshev basis cannot resolve this Winkler layer (kappa = %.3g: "
-               "about n = %.0f needed, solver.n_max allows %zu)",
-               p->scaling.Chat, need, cap);
-    return IC_ETOL;
-  }
-  /* the levels: a fixed n with its partner 2n/3 (for the estimate), or the ladder */
-  size_t seq[32], nseq = 0;
+  *need = n_needed(p);
+  if (p->n_fixed || *need <= (double)cap) return IC_OK;
+  if (p->model == IC_MODEL_TWO_PARAMETER)
+    snprintf(r->msg, sizeof r->msg,
+             "the asymmetric contact's %s Chebyshev basis cannot resolve this layer (alpha0 = %.3g, "
+             "beta0 = %.3g: about n = %.0f needed, solver.n_max allows %zu)",
+             basis_of(p) == ASYM_MAPPED ? "mapped" : "plain", p->regime.alpha0, p->regime.beta0, *need, cap);
+  else
+    snprintf(r->msg, sizeof r->msg,
+             "the asymmetric contact's plain Chebyshev basis cannot resolve this Winkler layer (kappa = %.3g: "
+             "about n = %.0f needed, solver.n_max allows %zu)",
+             p->scaling.Chat, *need, cap);
+  return IC_ETOL;
+}
+
+/* The levels: a fixed n with its partner 2n/3 (for the estimate), or the ladder from about a
+ * third of the n needed.  Returns their count (at most 32). */
+static size_t asym_sequence(const ic_plan *p, size_t cap, double need, size_t *seq) {
+  size_t nseq = 0;
   if (p->n_fixed) {
     size_t nc = 2 * p->n_fixed / 3;
     if (nc >= ASYM_N_MIN) seq[nseq++] = nc;
     seq[nseq++] = p->n_fixed;
-  } else {
-    size_t n0 = ASYM_N_FIRST;
-    if (need > 0) while (grow(n0) <= need / 3.0 && grow(n0) <= cap) n0 = grow(n0);
-    /* the mapped angle at beta0 >= 1e4: levels below N = 41 can agree on a plateau of p_max's
-     * error (as the mapped scheme's below K = 24: disc_mapped.c's mapped_floor); measured at
-     * (alpha0, beta0) = (6e-4, 2.2e4), (3.4e-3, 3.8e4): from N = 27 the pair (41, 62) put
-     * p_max's estimate at 0.8 and 0.7 times its error */
-    if (basis_of(p) == ASYM_MAPPED && p->model == IC_MODEL_TWO_PARAMETER && p->regime.beta_hi >= 1e4)
-      while (n0 < ASYM_N_STIFF && grow(n0) <= cap) n0 = grow(n0);
-    for (size_t n = n0; n <= cap && nseq < 32; n = grow(n)) seq[nseq++] = n;
+    return nseq;
   }
+  size_t n0 = ASYM_N_FIRST;
+  if (need > 0) while (grow(n0) <= need / 3.0 && grow(n0) <= cap) n0 = grow(n0);
+  /* the mapped angle at beta0 >= 1e4: levels below N = 41 can agree on a plateau of p_max's
+   * error (as the mapped scheme's below K = 24), so they start there (doc/validation.md,
+   * "The asymmetric contact's first level") */
+  if (basis_of(p) == ASYM_MAPPED && p->model == IC_MODEL_TWO_PARAMETER && p->regime.beta_hi >= 1e4)
+    while (n0 < ASYM_N_STIFF && grow(n0) <= cap) n0 = grow(n0);
+  for (size_t n = n0; n <= cap && nseq < 32; n = grow(n)) seq[nseq++] = n;
+  return nseq;
+}
+
+/* The first level's start: the centred width (or the hint's), the contact centred on the tilted
+ * punch's lowest point (or at M/P, with the slope there, for a given moment). */
+typedef struct {
+  double rho, tilt, c;
+} asym_start;
+
+static asym_start asym_first_start(const ic_result *r, const ic_plan *p) {
+  asym_start s = {.rho = r->hint.rho > 0 ? r->hint.rho : 1.0, .tilt = p->tilt};
+  if (p->moment_given) {
+    s.c = p->M / p->P;
+    s.tilt = ic_punch_slope(&p->punch, s.c);
+  } else
+    s.c = lowest_point(&p->punch, p->tilt, p->a_H);
+  return s;
+}
+
+/* The level's answer from its solution u into L. */
+static int asym_level_keep(const ic_plan *p, const asys *A, const double *u, size_t N, asym_level *L) {
+  L->N = N;
+  L->c = malloc(N * sizeof(double));
+  if (!L->c) return IC_ENOMEM;
+  for (size_t j = 0; j < N; j++) L->c[j] = coef_j(A, u, j);
+  L->rho = A->simp ? 1.0 : u[A->irho], L->xi = u[A->ixi], L->tilt = tilt_of(A, u);
+  L->m1 = 0.0;
+  for (size_t j = 0; j < N; j++) L->m1 += A->m1[j] * L->c[j];
+  /* lam = P_plane(a)/P, the centred plane-boundary load of the half-width a over P; NAN where
+   * there is none (a tilted flat in contact over less than its flat's width) */
+  L->lam = A->simp ? u[A->irho] /* q = P_H/P */
+           : ic_punch_is_cylinder(&p->punch) ? L->rho * L->rho
+           : ic_punch_rho_ok(&p->punch, L->rho) ? ic_punch_lam(&p->punch, L->rho) : NAN;
+  L->rcond = A->rcond;
+  ic_level tmp = {.d = {.type = disc_of(A->basis), .n = N, .m = N}, .x = L->c};
+  L->pmax = ic_level_pressure_max(&tmp, &L->s_max);
+  return IC_OK;
+}
+
+/* One level of N unknowns solved from the level before (prev, or the first start) into L. */
+static int asym_level_solve(ic_result *r, const ic_plan *p, size_t N, const asym_level *prev,
+                            const asym_start *s0, SUNContext ctx, asym_level *L) {
+  asys A;
+  int st = sys_init(&A, p, N, r->msg, sizeof r->msg);
+  if (st) return st;
+  double *u = calloc(A.nu, sizeof(double));
+  if (!u) {
+    sys_free(&A);
+    return IC_ENOMEM;
+  }
+  if (prev) {
+    for (size_t j = A.j0; j < N && j < prev->N; j++) u[j - A.j0] = prev->c[j];
+    u[A.irho] = prev->rho, u[A.ixi] = prev->xi;
+    if (A.moment) u[A.itilt] = prev->tilt;
+  } else {
+    /* p* = (3/4)(1 - s^2), or (mapped) sin g(t) / int sin g(t) de, about Hertz's (2/pi) sqrt(1 - s^2) */
+    if (A.basis != ASYM_PLAIN) u[0] = A.wb ? 0.75 : 1.0 / A.m0[0];
+    u[A.irho] = s0->rho, u[A.ixi] = s0->c / p->a_H;
+    if (A.moment) u[A.itilt] = s0->tilt;
+  }
+  st = level_solve(&A, ctx, u, &r->nl);
+  if (!st) st = asym_level_keep(p, &A, u, N, L);
+  free(u);
+  sys_free(&A);
+  return st;
+}
+
+/* The estimate of level L from the level b below it (r's est_*), and the difference d that
+ * sets it; *d_prev the difference of the pair before.  Returns factor d, what solver.tol is
+ * held against. */
+static double asym_estimate(ic_result *r, const ic_plan *p, const asym_level *L, const asym_level *b,
+                            double *d_prev) {
+  /* the tilt relative to itself, or to the slope scale of the contact, 1/Q ((1-nu) P/(mu a_H):
+   * a_H/R for the cylinder), where it is near 0 */
+  double Q = p->mu_c * p->a_H / ((1.0 - p->nu) * p->P);
+  double e[5] = {rel(L->rho, b->rho, L->rho), rel(L->lam, b->lam, L->lam),
+                 rel(L->pmax / L->rho, b->pmax / b->rho, L->pmax / L->rho), rel(L->xi, b->xi, L->rho),
+                 p->moment_given ? rel(L->tilt, b->tilt, fmax(fabs(L->tilt), 1.0 / Q)) : 0.0};
+  double d = fmax(fmax(e[0], e[1]), fmax(e[3], e[4]));
+  if (ic_punch_pressure_bounded(&p->punch)) d = fmax(d, e[2]);
+  /* The difference to the level below, times a factor: where the last two differences fall
+   * at an observed order p, 2/(r^p - 1) (at least 1: the finer level's error is d/(r^p - 1)
+   * if the order holds, so the margin is 2); where they do not fall (the first pair, or
+   * oscillating convergence: the flat punch's log terms), 2. */
+  double r_n = (double)L->N / (double)b->N, factor = 2.0;
+  if (isfinite(*d_prev) && d < *d_prev && d > 0) {
+    double pobs = log(*d_prev / d) / log(r_n);
+    factor = fmax(1.0, 2.0 / (pow(r_n, pobs) - 1.0));
+  }
+  /* not below rounding: where two levels agree to the last bits (the mapped basis from
+   * n = 62 on the default cylinder) the error is still at rounding (tests/test_asymmetric.c) */
+  r->est_a0 = fmax(factor * e[0], ASYM_ROUNDING(L->N));
+  r->est_lam = fmax(factor * e[1], ASYM_ROUNDING(L->N));
+  r->est_pmax = fmax(factor * e[2], ASYM_ROUNDING(L->N));
+  r->est_centre = fmax(factor * e[3], ASYM_ROUNDING(L->N));
+  r->est_tilt = p->moment_given ? fmax(factor * e[4], ASYM_ROUNDING(L->N)) : 0.0;
+  r->have_estimate = 1;
+  r->n_prev = b->N;
+  *d_prev = d;
+  return factor * d;
+}
+
+/* The finest level's answer into r, its coefficients into r's level (taken from L). */
+static void asym_result(ic_result *r, const ic_plan *p, asym_level *L) {
+  r->n = L->N;
+  r->rho = L->rho;
+  r->no_lam = !isfinite(L->lam);
+  r->lam = r->no_lam ? 1.0 : L->lam; /* the checks' lam f is the right-hand side either way */
+  r->pstar_max = L->pmax;
+  r->s_max = L->s_max;
+  r->rcond = L->rcond;
+  r->centre = L->xi * p->a_H;
+  r->tilt = L->tilt;
+  /* the load: given, or (simplified) the centred plane load of a0 over lam = q */
+  double P = p->problem == IC_PROBLEM_FULL ? p->P : ic_punch_load_from_width(&p->punch, p->mu_c, p->nu, p->a_H) / L->lam;
+  /* a given moment is reported as given (the solve meets it to its tolerance); a given
+   * tilt's moment is the solution's */
+  r->moment = p->moment_given ? p->M : P * (r->centre + L->rho * p->a_H * L->m1);
+  /* the level the pressure, the checks and the record read */
+  ic_level *R = &r->level;
+  memset(R, 0, sizeof *R);
+  R->d = (ic_disc){.type = disc_of(basis_of(p)), .n = L->N, .m = L->N};
+  R->m = L->N;
+  R->block = R->x = L->c; /* the level owns x through its block (ic_level_free) */
+  R->rcond = L->rcond;
+  L->c = NULL;
+  ic_punch view = {.type = &view_type, .data = &p->punch};
+  view.param[0] = L->rho * p->a_H, view.param[1] = r->centre, view.param[2] = r->tilt;
+  view.param[3] = p->mu_c * L->rho * p->a_H / ((1.0 - p->nu) * P) / r->lam;
+  R->d.punch = view;
+  r->have_level = 1;
+}
+
+/* The ladder's refusal: solver.tol not met within cap. */
+static int asym_not_met(ic_result *r, const ic_plan *p, size_t cap) {
+  /* the largest of those the ladder judged: p_max counts where it is bounded */
+  double e = fmax(fmax(fmax(r->est_a0, r->est_lam), fmax(r->est_centre, r->est_tilt)),
+                  ic_punch_pressure_bounded(&p->punch) ? r->est_pmax : 0.0);
+  snprintf(r->msg, sizeof r->msg,
+           "the asymmetric contact did not meet solver.tol = %.3g within n = %zu (estimate %.3g; its "
+           "ladder's ceiling is n = %zu, %s); solver.tol = %g is met at that n",
+           p->tol, r->n, e, cap, cap < p->n_max ? "the asymmetric contact's largest n whatever solver.n_max" : "solver.n_max",
+           ic_tol_passing(e));
+  return IC_ETOL;
+}
+
+/* A tabulated punch: the contact must stay within the samples (beyond them the profile is the
+ * interpolant's linear extension, not the punch). */
+static int asym_table_range(ic_result *r, const ic_plan *p) {
+  double x0, x1;
+  if (!r->have_level || !ic_punch_table_span(&p->punch, &x0, &x1)) return IC_OK;
+  double left = r->centre - r->rho * p->a_H, right = r->centre + r->rho * p->a_H;
+  if (left >= x0 && right <= x1) return IC_OK;
+  snprintf(r->msg, sizeof r->msg,
+           "punch.table: the contact %.6g m .. %.6g m leaves the table's range %.6g m .. %.6g m: extend "
+           "punch.table",
+           left, right, x0, x1);
+  return IC_EINVAL;
+}
+
+int ic_asym_solve(ic_result *r) {
+  const ic_plan *p = r->plan;
+  r->stages |= IC_STAGE_DISCRETISATION | IC_STAGE_NEWTON;
+  r->scheme = &ic_disc_asymmetric;
+  r->asym = 1;
+  size_t cap = p->n_max < ASYM_N_CAP ? p->n_max : ASYM_N_CAP, seq[32];
+  double need = 0.0, d_prev = INFINITY;
+  int st = asym_refusals(r, p, cap, &need);
+  if (st) return st;
+  size_t nseq = asym_sequence(p, cap, need, seq), nl = 0;
   SUNContext ctx = NULL;
   if (SUNContext_Create(IC_SUN_COMM_NULL, &ctx) != 0) return IC_ENOMEM;
   asym_level lv[32];
   memset(lv, 0, sizeof lv);
-  size_t nl = 0;
-  int st = IC_OK, met = 0;
-  double d_prev = INFINITY;
-  /* the start: the centred width, the contact centred on the tilted punch's lowest point */
-  double rho0 = r->hint.rho > 0 ? r->hint.rho : 1.0;
-  double tilt0 = p->tilt, c0;
-  if (p->moment_given) {
-    c0 = p->M / p->P;
-    tilt0 = ic_punch_slope(&p->punch, c0);
-  } else
-    c0 = lowest_point(&p->punch, p->tilt, p->a_H);
+  asym_start s0 = asym_first_start(r, p);
+  int met = 0;
   r->have_nonlinear = 1;
-  for (size_t k = 0; k < nseq; k++) {
-    size_t N = seq[k];
-    asys A;
-    if ((st = sys_init(&A, p, N, r->msg, sizeof r->msg))) break;
-    double *u = calloc(A.nu, sizeof(double));
-    if (!u) {
-      sys_free(&A);
-      st = IC_ENOMEM;
-      break;
-    }
-    if (nl) {
-      const asym_level *b = &lv[nl - 1];
-      for (size_t j = A.j0; j < N && j < b->N; j++) u[j - A.j0] = b->c[j];
-      u[A.irho] = b->rho, u[A.ixi] = b->xi;
-      if (A.moment) u[A.itilt] = b->tilt;
-    } else {
-      /* p* = (3/4)(1 - s^2), or (mapped) sin g(t) / int sin g(t) de, about Hertz's (2/pi) sqrt(1 - s^2) */
-      if (A.basis != ASYM_PLAIN) u[0] = A.wb ? 0.75 : 1.0 / A.m0[0];
-      u[A.irho] = rho0, u[A.ixi] = c0 / p->a_H;
-      if (A.moment) u[A.itilt] = tilt0;
-    }
-    st = level_solve(&A, ctx, u, &r->nl);
-    if (st) {
-      free(u);
-      sys_free(&A);
-      break;
-    }
-    asym_level *L = &lv[nl++];
-    L->N = N;
-    L->c = malloc(N * sizeof(double));
-    if (!L->c) {
-      free(u);
-      sys_free(&A);
-      st = IC_ENOMEM;
-      break;
-    }
-    for (size_t j = 0; j < N; j++) L->c[j] = coef_j(&A, u, j);
-    L->rho = A.simp ? 1.0 : u[A.irho], L->xi = u[A.ixi], L->tilt = tilt_of(&A, u);
-    L->m1 = 0.0;
-    for (size_t j = 0; j < N; j++) L->m1 += A.m1[j] * L->c[j];
-    /* lam = P_plane(a)/P, the centred plane-boundary load of the half-width a over P; NAN where
-     * there is none (a tilted flat in contact over less than its flat's width) */
-    L->lam = A.simp ? u[A.irho] /* q = P_H/P */
-             : ic_punch_is_cylinder(&p->punch) ? L->rho * L->rho
-             : ic_punch_rho_ok(&p->punch, L->rho) ? ic_punch_lam(&p->punch, L->rho) : NAN;
-    L->rcond = A.rcond;
-    const ic_disc_type *dt = disc_of(A.basis);
-    ic_level tmp = {.d = {.type = dt, .n = N, .m = N}, .x = L->c};
-    L->pmax = ic_level_pressure_max(&tmp, &L->s_max);
-    free(u);
-    sys_free(&A);
-    if (nl >= 2) {
-      const asym_level *b = &lv[nl - 2];
-      /* the tilt relative to itself, or to the slope scale of the contact, 1/Q ((1-nu) P/(mu a_H):
-       * a_H/R for the cylinder), where it is near 0 */
-      double Q = p->mu_c * p->a_H / ((1.0 - p->nu) * p->P);
-      double e[5] = {rel(L->rho, b->rho, L->rho), rel(L->lam, b->lam, L->lam),
-                     rel(L->pmax / L->rho, b->pmax / b->rho, L->pmax / L->rho), rel(L->xi, b->xi, L->rho),
-                     p->moment_given ? rel(L->tilt, b->tilt, fmax(fabs(L->tilt), 1.0 / Q)) : 0.0};
-      double d = fmax(fmax(e[0], e[1]), fmax(e[3], e[4]));
-      if (ic_punch_pressure_bounded(&p->punch)) d = fmax(d, e[2]);
-      /* The difference to the level below, times a factor: where the last two differences fall
-       * at an observed order p, 2/(r^p - 1) (at least 1: the finer level's error is d/(r^p - 1)
-       * if the order holds, so the margin is 2); where they do not fall (the first pair, or
-       * oscillating convergence: the flat punch's log terms), 2. */
-      double r_n = (double)L->N / (double)b->N, factor = 2.0;
-      if (isfinite(d_prev) && d < d_prev && d > 0) {
-        double pobs = log(d_prev / d) / log(r_n);
-        factor = fmax(1.0, 2.0 / (pow(r_n, pobs) - 1.0));
-      }
-      /* not below rounding: where two levels agree to the last bits (the mapped basis from
-       * n = 62 on the default cylinder) the error is still at rounding (tests/test_asymmetric.c) */
-      r->est_a0 = fmax(factor * e[0], ASYM_ROUNDING(L->N));
-      r->est_lam = fmax(factor * e[1], ASYM_ROUNDING(L->N));
-      r->est_pmax = fmax(factor * e[2], ASYM_ROUNDING(L->N));
-      r->est_centre = fmax(factor * e[3], ASYM_ROUNDING(L->N));
-      r->est_tilt = p->moment_given ? fmax(factor * e[4], ASYM_ROUNDING(L->N)) : 0.0;
-      r->have_estimate = 1;
-      r->n_prev = b->N;
-      if (!p->n_fixed && nl >= 3 && factor * d <= p->tol) {
-        met = 1;
-        break;
-      }
-      d_prev = d;
-    }
+  for (size_t k = 0; k < nseq && !met; k++) {
+    if ((st = asym_level_solve(r, p, seq[k], nl ? &lv[nl - 1] : NULL, &s0, ctx, &lv[nl]))) break;
+    nl++;
+    if (nl >= 2) met = asym_estimate(r, p, &lv[nl - 1], &lv[nl - 2], &d_prev) <= p->tol && !p->n_fixed && nl >= 3;
   }
   SUNContext_Free(&ctx);
   if (!st && nl) {
-    asym_level *L = &lv[nl - 1];
-    r->n = L->N;
-    r->rho = L->rho;
-    r->no_lam = !isfinite(L->lam);
-    r->lam = r->no_lam ? 1.0 : L->lam; /* the checks' lam f is the right-hand side either way */
-    r->pstar_max = L->pmax;
-    r->s_max = L->s_max;
-    r->rcond = L->rcond;
-    r->centre = L->xi * p->a_H;
-    r->tilt = L->tilt;
-    /* the load: given, or (simplified) the centred plane load of a0 over lam = q */
-    double P = p->problem == IC_PROBLEM_FULL ? p->P : ic_punch_load_from_width(&p->punch, p->mu_c, p->nu, p->a_H) / L->lam;
-    /* a given moment is reported as given (the solve meets it to its tolerance); a given
-     * tilt's moment is the solution's */
-    r->moment = p->moment_given ? p->M : P * (r->centre + L->rho * p->a_H * L->m1);
-    /* the level the pressure, the checks and the record read */
-    ic_level *R = &r->level;
-    memset(R, 0, sizeof *R);
-    R->d = (ic_disc){.type = disc_of(basis_of(p)), .n = L->N, .m = L->N};
-    R->m = L->N;
-    R->block = R->x = L->c; /* the level owns x through its block (ic_level_free) */
-    R->rcond = L->rcond;
-    L->c = NULL;
-    ic_punch view = {.type = &view_type, .data = &p->punch};
-    view.param[0] = L->rho * p->a_H, view.param[1] = r->centre, view.param[2] = r->tilt;
-    view.param[3] = p->mu_c * L->rho * p->a_H / ((1.0 - p->nu) * P) / r->lam;
-    R->d.punch = view;
-    r->have_level = 1;
-    if (!p->n_fixed && !met) {
-      /* the largest of those the ladder judged: p_max counts where it is bounded */
-      double e = fmax(fmax(fmax(r->est_a0, r->est_lam), fmax(r->est_centre, r->est_tilt)),
-                      ic_punch_pressure_bounded(&p->punch) ? r->est_pmax : 0.0);
-      snprintf(r->msg, sizeof r->msg,
-               "the asymmetric contact did not meet solver.tol = %.3g within n = %zu (estimate %.3g; its "
-               "ladder's ceiling is n = %zu, %s); solver.tol = %g is met at that n",
-               p->tol, r->n, e, cap,
-               cap < p->n_max ? "the asymmetric contact's largest n whatever solver.n_max" : "solver.n_max",
-               ic_tol_passing(e));
-      st = IC_ETOL;
-    }
+    asym_result(r, p, &lv[nl - 1]);
+    if (!p->n_fixed && !met) st = asym_not_met(r, p, cap);
   } else if (!st)
     st = IC_ENOCONV;
   for (size_t k = 0; k < nl; k++) free(lv[k].c);
-  /* a tabulated punch: the contact must stay within the samples (beyond them the profile is
-   * the interpolant's linear extension, not the punch) */
-  double x0, x1;
-  if ((!st || st == IC_ETOL) && r->have_level && ic_punch_table_span(&p->punch, &x0, &x1)) {
-    double left = r->centre - r->rho * p->a_H, right = r->centre + r->rho * p->a_H;
-    if (left < x0 || right > x1) {
-      snprintf(r->msg, sizeof r->msg,
-               "punch.table: the contact %.6g m .. %.6g m leaves the table's range %.6g m .. %.6g m: extend "
-               "punch.table",
-               left, right, x0, x1);
-      st = IC_EINVAL;
-    }
+  if (!st || st == IC_ETOL) {
+    int t = asym_table_range(r, p);
+    if (t) st = t;
   }
   return st;
 }
