@@ -372,6 +372,45 @@ static int mapped_blocks(size_t N, const double *t, double *T, double *m0, doubl
   return IC_OK;
 }
 
+/* The Winkler basis p_j = (1-s^2) U_j(s) = sin(th) sin((j+1) th): p* vanishes linearly at
+ * the edges, as the Winkler layer makes it (src/disc_winkler.c).  Its Cauchy image
+ *   (1/pi) PV int p_j(e)/(s-e) de = (1/pi) [p_j(s) log((1+s)/(1-s)) + int (p_j(e) - p_j(s))/(s-e) de],
+ * the last integral of a polynomial of degree j+1 in e, exact by Gauss-Legendre with
+ * an even count (no node at a collocation point's s = 0); int p_j and int s p_j likewise.
+ * The layer's -2 p_j' = 2 (cos th sin((j+1) th)/sin th + (j+1) cos((j+1) th)). */
+static int winkler_blocks(asys *A) {
+  size_t N = A->N, R = N + 1;
+  size_t ng = N + 4 + (N % 2);
+  gsl_integration_glfixed_table *g = gsl_integration_glfixed_table_alloc(ng);
+  double *eq = malloc(ng * sizeof(double)), *wq = malloc(ng * sizeof(double)), *pq = malloc(ng * N * sizeof(double));
+  if (!g || !eq || !wq || !pq) {
+    if (g) gsl_integration_glfixed_table_free(g);
+    free(eq), free(wq), free(pq);
+    return IC_ENOMEM;
+  }
+  for (size_t q = 0; q < ng; q++) {
+    gsl_integration_glfixed_point(-1.0, 1.0, q, &eq[q], &wq[q], g);
+    double ph = acos(eq[q]);
+    for (size_t j = 0; j < N; j++) {
+      pq[q + j * ng] = sin(ph) * sin((double)(j + 1) * ph);
+      A->m0[j] += wq[q] * pq[q + j * ng];
+      A->m1[j] += wq[q] * eq[q] * pq[q + j * ng];
+    }
+  }
+  for (size_t i = 0; i < R; i++) {
+    double th = A->th[i], si = A->s[i], lg = log((1.0 + si) / (1.0 - si));
+    for (size_t j = 0; j < N; j++) {
+      double kk = (double)(j + 1), pj = sin(th) * sin(kk * th), sum = 0.0;
+      for (size_t q = 0; q < ng; q++) sum += wq[q] * (pq[q + j * ng] - pj) / (si - eq[q]);
+      A->T[i + j * R] = (pj * lg + sum) / M_PI;
+      A->K[i + j * R] = 2.0 * (cos(th) * sin(kk * th) / sin(th) + kk * cos(kk * th));
+    }
+  }
+  gsl_integration_glfixed_table_free(g);
+  free(eq), free(wq), free(pq);
+  return IC_OK;
+}
+
 /* result.h: for tests/test_asymmetric.c */
 int ic_asym_mapped_block(size_t N, double *T, double *m0, double *m1, double *s) {
   double *t = malloc((N + 1) * sizeof(double));
@@ -442,42 +481,9 @@ static int sys_init(asys *A, const ic_plan *p, size_t N, char *msg, size_t msgle
     if (st) sys_free(A);
     return st;
   }
-  /* The Winkler basis p_j = (1-s^2) U_j(s) = sin(th) sin((j+1) th): p* vanishes linearly at
-   * the edges, as the Winkler layer makes it (src/disc_winkler.c).  Its Cauchy image
-   *   (1/pi) PV int p_j(e)/(s-e) de = (1/pi) [p_j(s) log((1+s)/(1-s)) + int (p_j(e) - p_j(s))/(s-e) de],
-   * the last integral of a polynomial of degree j+1 in e, exact by Gauss-Legendre with
-   * an even count (no node at a collocation point's s = 0); int p_j and int s p_j likewise.
-   * The layer's -2 p_j' = 2 (cos th sin((j+1) th)/sin th + (j+1) cos((j+1) th)). */
-  size_t ng = N + 4 + (N % 2);
-  gsl_integration_glfixed_table *g = gsl_integration_glfixed_table_alloc(ng);
-  double *eq = malloc(ng * sizeof(double)), *wq = malloc(ng * sizeof(double)), *pq = malloc(ng * N * sizeof(double));
-  if (!g || !eq || !wq || !pq) {
-    if (g) gsl_integration_glfixed_table_free(g);
-    free(eq), free(wq), free(pq);
-    sys_free(A);
-    return IC_ENOMEM;
-  }
-  for (size_t q = 0; q < ng; q++) {
-    gsl_integration_glfixed_point(-1.0, 1.0, q, &eq[q], &wq[q], g);
-    double ph = acos(eq[q]);
-    for (size_t j = 0; j < N; j++) {
-      pq[q + j * ng] = sin(ph) * sin((double)(j + 1) * ph);
-      A->m0[j] += wq[q] * pq[q + j * ng];
-      A->m1[j] += wq[q] * eq[q] * pq[q + j * ng];
-    }
-  }
-  for (size_t i = 0; i < R; i++) {
-    double th = A->th[i], si = A->s[i], lg = log((1.0 + si) / (1.0 - si));
-    for (size_t j = 0; j < N; j++) {
-      double kk = (double)(j + 1), pj = sin(th) * sin(kk * th), sum = 0.0;
-      for (size_t q = 0; q < ng; q++) sum += wq[q] * (pq[q + j * ng] - pj) / (si - eq[q]);
-      A->T[i + j * R] = (pj * lg + sum) / M_PI;
-      A->K[i + j * R] = 2.0 * (cos(th) * sin(kk * th) / sin(th) + kk * cos(kk * th));
-    }
-  }
-  gsl_integration_glfixed_table_free(g);
-  free(eq), free(wq), free(pq);
-  return IC_OK;
+  int st = winkler_blocks(A);
+  if (st) sys_free(A);
+  return st;
 }
 
 /* The kernel's quadrature nodes (two-parameter model), product integration in the mapped

@@ -605,18 +605,9 @@ static void mg_tab_free(mg_tab *t)
  * whose mean is not zero, its mean (the spline's integral over the period) is subtracted: only
  * h' enters eq. (15), and h' does not see a constant, so this merely makes the stored h match
  * the convention. */
-static int mg_tab_prepare(const mg_table *t, const char *key, int is_shape, double period, mg_tab *out,
-                          char *msg, size_t msglen)
+/* A table's points: finite, x1 strictly increasing. */
+static int mg_tab_points(const mg_table *t, const char *key, char *msg, size_t msglen)
 {
-  memset(out, 0, sizeof *out);
-  if (!t)
-    return mg_fail(msg, msglen, IC_EINVAL, "%s: no table given (%s = table needs one)", key,
-                   is_shape ? "surface.shape" : "surface.profile");
-  if (t->n < MG_TABLE_MIN_POINTS)
-    return mg_fail(msg, msglen, IC_EINVAL,
-                   "%s: %zu points, need at least %d (at least %d samples per period and a last "
-                   "point repeating the first, shifted by the period)",
-                   key, t->n, MG_TABLE_MIN_POINTS, MG_TABLE_MIN_POINTS - 1);
   if (!t->x || !t->y)
     return mg_fail(msg, msglen, IC_EINVAL, "%s: table has no data arrays", key);
   for (size_t i = 0; i < t->n; i++) {
@@ -630,6 +621,24 @@ static int mg_tab_prepare(const mg_table *t, const char *key, int is_shape, doub
                      "%.17g",
                      key, i + 1, t->x[i], t->x[i - 1]);
   }
+  return IC_OK;
+}
+
+static int mg_tab_prepare(const mg_table *t, const char *key, int is_shape, double period, mg_tab *out,
+                          char *msg, size_t msglen)
+{
+  memset(out, 0, sizeof *out);
+  if (!t)
+    return mg_fail(msg, msglen, IC_EINVAL, "%s: no table given (%s = table needs one)", key,
+                   is_shape ? "surface.shape" : "surface.profile");
+  if (t->n < MG_TABLE_MIN_POINTS)
+    return mg_fail(msg, msglen, IC_EINVAL,
+                   "%s: %zu points, need at least %d (at least %d samples per period and a last "
+                   "point repeating the first, shifted by the period)",
+                   key, t->n, MG_TABLE_MIN_POINTS, MG_TABLE_MIN_POINTS - 1);
+  int st = mg_tab_points(t, key, msg, msglen);
+  if (st)
+    return st;
   /* evenly spaced samples over [x0, x0 + n dx) = one surface.period: the FFT convention,
    * closed by the first sample shifted by the period */
   double dx = mg_even_spacing(t);
