@@ -17,12 +17,12 @@
 
 #include <errno.h>
 #include <math.h>
-#include <pthread.h>
 #include <sched.h>
 #include <stdint.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <threads.h>
 #include <unistd.h>
 
 #include "batch.h"
@@ -62,10 +62,10 @@ typedef struct {
   ic_result **spent; /* jobs lists of q */
   size_t *nspent;
   size_t nworkers;
-  pthread_mutex_t mu;
-  pthread_cond_t work, done;
+  mtx_t mu;
+  cnd_t work, done;
   long jobs; /* 1: no threads, each set solved by the calling thread when read */
-  pthread_t *threads;
+  thrd_t *threads;
   struct worker_arg *args;
   long started;
 } engine;
@@ -153,13 +153,13 @@ static void slot_solve(const ic_scene *base, slot *s) {
   ic_scene_free(c);
 }
 
-static void *worker(void *arg) {
+static int worker(void *arg) {
   engine *e = ((worker_arg *)arg)->e;
   size_t me = ((worker_arg *)arg)->id;
   ic_result **mine = e->spent + me * e->q, *drop[64];
-  pthread_mutex_lock(&e->mu);
+  mtx_lock(&e->mu);
   for (;;) {
-    while (!e->stop && e->take == e->tail) pthread_cond_wait(&e->work, &e->mu);
+    while (!e->stop && e->take == e->tail) cnd_wait(&e->work, &e->mu);
     if (e->stop) break;
     slot *s = &e->slots[e->take++ % e->q];
     s->state = SLOT_RUNNING;
@@ -167,17 +167,17 @@ static void *worker(void *arg) {
     size_t nd = e->nspent[me] < 64 ? e->nspent[me] : 64;
     e->nspent[me] -= nd;
     memcpy(drop, mine + e->nspent[me], nd * sizeof *drop);
-    pthread_mutex_unlock(&e->mu);
+    mtx_unlock(&e->mu);
     for (size_t i = 0; i < nd; i++) ic_result_free(drop[i]);
     slot_solve(e->base, s);
-    pthread_mutex_lock(&e->mu);
+    mtx_lock(&e->mu);
     s->state = SLOT_DONE;
     e->ndone++;
     if (e->want && e->ndone >= e->want && e->slots[e->head % e->q].state == SLOT_DONE)
-      pthread_cond_signal(&e->done);
+      cnd_signal(&e->done);
   }
-  pthread_mutex_unlock(&e->mu);
-  return NULL;
+  mtx_unlock(&e->mu);
+  return 0;
 }
 
 static int hand_back(slot *s, ic_batch_result_fn on_result, void *data) {
@@ -223,16 +223,16 @@ static int engine_size(const ic_batch_options *opt, long *jobs_out, size_t *q_ou
 /* Join the workers and free everything, the results still waiting included. */
 static void engine_stop(engine *e) {
   if (e->jobs > 1) {
-    pthread_mutex_lock(&e->mu);
+    mtx_lock(&e->mu);
     e->stop = 1;
-    pthread_cond_broadcast(&e->work);
-    pthread_mutex_unlock(&e->mu);
-    for (long i = 0; i < e->started; i++) pthread_join(e->threads[i], NULL);
+    cnd_broadcast(&e->work);
+    mtx_unlock(&e->mu);
+    for (long i = 0; i < e->started; i++) thrd_join(e->threads[i], NULL);
     for (size_t w = 0; w < e->nworkers; w++)
       for (size_t i = 0; i < e->nspent[w]; i++) ic_result_free(e->spent[w * e->q + i]);
-    pthread_cond_destroy(&e->done);
-    pthread_cond_destroy(&e->work);
-    pthread_mutex_destroy(&e->mu);
+    cnd_destroy(&e->done);
+    cnd_destroy(&e->work);
+    mtx_destroy(&e->mu);
   }
   for (size_t i = 0; i < e->q; i++) slot_clear(&e->slots[i]);
   free(e->slots);
@@ -253,14 +253,14 @@ static int engine_start(engine *e, char *msg, size_t msglen) {
   e->spent = calloc(jobs * e->q, sizeof *e->spent);
   e->nspent = calloc(jobs, sizeof *e->nspent);
   e->nworkers = jobs;
-  if (!e->threads || !e->args || !e->spent || !e->nspent || pthread_mutex_init(&e->mu, NULL) ||
-      pthread_cond_init(&e->work, NULL) || pthread_cond_init(&e->done, NULL)) {
+  if (!e->threads || !e->args || !e->spent || !e->nspent || mtx_init(&e->mu, mtx_plain) != thrd_success ||
+      cnd_init(&e->work) != thrd_success || cnd_init(&e->done) != thrd_success) {
     free(e->threads), free(e->args), free(e->spent), free(e->nspent), free(e->slots);
     return IC_ENOMEM;
   }
   for (; e->started < e->jobs; e->started++) {
     e->args[e->started] = (worker_arg){e, (size_t)e->started};
-    if (pthread_create(&e->threads[e->started], NULL, worker, &e->args[e->started]) != 0) break;
+    if (thrd_create(&e->threads[e->started], worker, &e->args[e->started]) != thrd_success) break;
   }
   if (e->started == 0) {
     snprintf(msg, msglen, "cannot start solver threads");
@@ -274,19 +274,19 @@ static int engine_start(engine *e, char *msg, size_t msglen) {
  * is full or the input has ended (eof). */
 static size_t engine_done_at_head(engine *e, int eof) {
   if (e->jobs == 1) return 1; /* the one slot, solved when read */
-  pthread_mutex_lock(&e->mu);
+  mtx_lock(&e->mu);
   slot *h = &e->slots[e->head % e->q];
   if (eof || e->tail - e->head == e->q) {
     /* Sleep until half the ring is done, not just the head: one wake-up
      * per q/2 sets instead of one per set (a futex and an IPI each). */
     size_t f = e->tail - e->head;
     e->want = eof ? 1 : f / 2 > 0 ? f / 2 : 1;
-    while (h->state != SLOT_DONE || e->ndone < e->want) pthread_cond_wait(&e->done, &e->mu);
+    while (h->state != SLOT_DONE || e->ndone < e->want) cnd_wait(&e->done, &e->mu);
     e->want = 0;
   }
   size_t k = 0;
   while (e->head + k < e->tail && e->slots[(e->head + k) % e->q].state == SLOT_DONE) k++;
-  pthread_mutex_unlock(&e->mu);
+  mtx_unlock(&e->mu);
   return k;
 }
 
@@ -301,7 +301,7 @@ static int engine_hand_back(engine *e, size_t k, ic_batch_result_fn on_result, v
     if (st && !msg[0]) snprintf(msg, msglen, "the batch was stopped: %s", ic_strerror(st));
   }
   if (e->jobs > 1) {
-    pthread_mutex_lock(&e->mu); /* the workers read head and ndone */
+    mtx_lock(&e->mu); /* the workers read head and ndone */
     for (size_t j = 0; j < i; j++) {
       slot *h = &e->slots[(e->head + j) % e->q];
       if (h->r && e->nspent[h->worker] < e->q) { /* (a list never holds more than q) */
@@ -311,7 +311,7 @@ static int engine_hand_back(engine *e, size_t k, ic_batch_result_fn on_result, v
     }
     e->ndone -= i;
     e->head += i;
-    pthread_mutex_unlock(&e->mu);
+    mtx_unlock(&e->mu);
   } else
     e->head += i;
   /* the workers never touch slots behind the head: clear them unlocked */
@@ -343,11 +343,11 @@ static int engine_feed(engine *e, ic_batch_next_fn next, void *next_data, int *e
     s->state = SLOT_DONE;
     e->tail++;
   } else {
-    pthread_mutex_lock(&e->mu);
+    mtx_lock(&e->mu);
     s->state = SLOT_READY;
     e->tail++;
-    pthread_cond_signal(&e->work);
-    pthread_mutex_unlock(&e->mu);
+    cnd_signal(&e->work);
+    mtx_unlock(&e->mu);
   }
   return IC_OK;
 }
