@@ -813,10 +813,8 @@ static size_t grow(size_t n) { return (3 * n + 1) / 2; }
  * reach.  The plain angle: the edge layer about beta0^(-1/2) wide in th, the kernel's scale
  * alpha0 (Winkler: kappa^(1/2)).  The mapped angle: the same edge layer about (3/(2a))^(1/3)
  * beta0^(-1/6) wide in t, and the kernel's shelf of width alpha0 in s at the edges about
- * alpha0^(1/6) in t: measured on the tilted default cylinder at tol 1e-8 (a0 and p_max)
- * with (alpha0, beta0) = (0.34, 2), (0.026, 300), (0.036, 2.1e3), (6e-3, 214),
- * (6e-4, 2.2e4), (6e-5, 2.2e6), the ladder needs N = 27, 41, 62, 41, 93, 140-210, and this
- * is 20, 43, 64, 40, 87, 187: the ladder starts at about a third of it. */
+ * alpha0^(1/6) in t; the ladder starts at about a third of it (doc/validation.md, "The
+ * asymmetric contact's first level"). */
 static double n_needed(const ic_plan *p) {
   const ic_disc_regime *g = &p->regime;
   int basis = basis_of(p);

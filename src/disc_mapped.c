@@ -605,15 +605,8 @@ static void map_pressure_many(const ic_disc *d, const double *x, const double *s
  * Times est_factor, and divided by `tail`: 1 where the estimate is of the partner's error
  * (a difference of the pair bounds the coarser level's error, not the finer's), or
  * (nc/nb)^P_FAST - 1 where it is of the finer level's (clean_regime).
- * This replaces the enriched scheme's pair rule (ic_estimate_pair), whose crossing guard
- * at order 4 (the predicted d2 at an algebraic rate, 0.27 d1 for K = 24, 32, 40) and a
- * p_max rule of d1 + d2 made the estimate 1e3-1e5 times the true error on the stiff
- * cells at tol 1e-8 (the partner is one step of 4 or 8 behind, where the error is 10-100
- * times larger).  Simulated on the level sequences (K = 4..128, the truth K = 192) of 488
- * cells (the stress matrix, the 24-scene grid, the seeded grid of tests/test_mapped.c,
- * 400 log-uniform cells of alpha0 in 1e-4..1e3, beta0 in 1e-3..1e5) with the ladder from
- * the floor up at tol 1e-6..1e-12: est_factor 2.5 never fell below the true error of lam
- * or p_max (above their rounding levels, 1e-13 and 1e-11), 2 did once. */
+ * est_factor 2.5 is the least that a simulation on 488 cells never found below the true
+ * error (doc/validation.md, "The mapped scheme's estimate"). */
 #define P_FAST 12.0
 static double rel_diff(double a, double b, size_t m) {
   double d = fabs(a - b) / fabs(a), floor_ = 1e-15 * (double)m;

@@ -535,13 +535,9 @@ const ic_disc_type ic_disc_enriched = {
     .estimate = ic_estimate_pair,
     .order = 7.0,
     .est_factor = 3.0,
-    /* Order 5, below the 7 it converges at: simulated on the level sequences (n = 8..47, the
-     * truth the mapped scheme at K = 192) of 455 cells of its range (the stress matrix's,
-     * the 24-scene grid, test_honesty's, 400 log-uniform cells of alpha0 in 0.01..1e3,
-     * beta0 in 1e-3..10) with the ladder at tol 1e-4..1e-10, the estimate of lam was never
-     * below the true error, at worst 0.48 of it ((0.025, 0.003) at n = 15), and its median
-     * 7-9 times it, against 31-33 as the partner's error; order 7 came within 2 % of the
-     * truth there, order 8 fell below it on 3 cells (bench/estimate-sim/sim-enriched.py). */
+    /* Order 5, below the 7 it converges at: the order a simulation on 455 cells never found
+     * the estimate below the true error with (doc/validation.md, "The enriched scheme's
+     * estimate"). */
     .tail_order = 5.0,
     .resolve = 3.0,
     .n_trust = 15,

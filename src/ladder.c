@@ -395,12 +395,9 @@ static double edge_width(double alpha0, double beta0) {
 }
 
 /* The smallest n whose levels the estimate may rest on at rho = a0/a_H: n theta_edge >=
- * t->resolve (the finest level of a triple or pair; measured on 150 random cells,
- * alpha0 in 1e-3..1e2, beta0 in 1e-2..1e3, fixed n from 8 to 210: the spectral estimate
- * was below the true error up to n theta_edge = 4.0, and at least 15x above it from 5.3
- * on; the enriched one, with its guard level, was honest from n theta_edge = 1 on inside
- * its range), not below t->n_trust, and for a scheme that only samples the kernel, a
- * node spacing (about pi/n at the centre) below alpha0. */
+ * t->resolve (the finest level of a triple or pair: doc/validation.md, "Resolving the edge
+ * layer"), not below t->n_trust, and for a scheme that only samples the kernel, a node
+ * spacing (about pi/n at the centre) below alpha0. */
 static size_t resolve_n(const ic_plan *p, const ic_disc_type *t, double rho) {
   if (p->model != IC_MODEL_TWO_PARAMETER) return 0;
   double alpha, beta;
