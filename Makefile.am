@@ -2,7 +2,7 @@
 ACLOCAL_AMFLAGS = -I m4
 
 AM_CPPFLAGS = -I$(top_srcdir)/include -I$(top_srcdir)/src
-AM_CFLAGS = -std=c11 $(WARN_CFLAGS) $(GSL_CFLAGS) $(SUNDIALS_CFLAGS) $(UMFPACK_CFLAGS) $(SAN_CFLAGS) \
+AM_CFLAGS = -std=c11 $(WARN_CFLAGS) $(GSL_CFLAGS) $(FFTW_CFLAGS) $(SUNDIALS_CFLAGS) $(UMFPACK_CFLAGS) $(SAN_CFLAGS) \
 	$(IC_VISIBILITY_CFLAGS)
 AM_LDFLAGS = $(SAN_LDFLAGS)
 
@@ -29,8 +29,11 @@ libimpcontact_la_SOURCES = \
 	src/checks.c src/report.c src/convergence.c src/sweep.c \
 	src/record.c src/record.h src/write_text.c src/write_json.c src/write_tsv.c \
 	src/batch.c src/batch.h \
+	src/explicit/explicit.c src/explicit/explicit.h src/explicit/explicit_object.h \
+	src/explicit/cg.c src/explicit/fftconv.c src/explicit/fftconv.h \
+	src/explicit/compare.c src/explicit/write.c \
 	src/util.c src/util.h
-libimpcontact_la_LIBADD = $(SUNDIALS_LIBS) $(UMFPACK_LIBS) $(GSL_LIBS) -lm -lpthread
+libimpcontact_la_LIBADD = $(SUNDIALS_LIBS) $(UMFPACK_LIBS) $(GSL_LIBS) $(FFTW_LIBS) -lm -lpthread
 # The ABI is the IC_API functions of impcontact.h (-fvisibility=hidden); the regex only keeps
 # a compiler without visibility support from exporting non-ic_ names.
 libimpcontact_la_LDFLAGS = -version-info $(IC_LT_VERSION) -export-symbols-regex '^ic_[a-z]' $(AM_LDFLAGS)
@@ -69,7 +72,7 @@ src_impcontact_LDADD = libimpcontact.la
 # ---------------------------------------------------------------- tests
 # Unit tests link the library's objects directly (internal headers);
 # CLI tests drive the installed-style binary.
-TEST_LIBS = libimpcontact.la $(SUNDIALS_LIBS) $(UMFPACK_LIBS) $(GSL_LIBS) -lm
+TEST_LIBS = libimpcontact.la $(SUNDIALS_LIBS) $(UMFPACK_LIBS) $(GSL_LIBS) $(FFTW_LIBS) -lm
 check_PROGRAMS = tests/test_microgeometry tests/test_winkler tests/test_schemes tests/test_full \
 	tests/test_checks tests/test_stress \
 	tests/test_threads tests/test_honesty tests/test_messages tests/test_batch tests/test_record \

@@ -43,6 +43,11 @@ PKG_CHECK_MODULES([GSL], [gsl >= 2.5], [],
   [AC_MSG_ERROR([GSL >= 2.5 not found by pkg-config ($GSL_PKG_ERRORS): install libgsl-dev (Debian 12 and 13: apt-get install libgsl-dev)])])
 ic_gsl_version=`$PKG_CONFIG --modversion gsl`
 
+dnl ---- FFTW 3 (pkg-config): the explicit solver's convolutions (src/explicit/)
+PKG_CHECK_MODULES([FFTW], [fftw3 >= 3.3], [],
+  [AC_MSG_ERROR([FFTW >= 3.3 not found by pkg-config ($FFTW_PKG_ERRORS): install libfftw3-dev (Debian 12 and 13: apt-get install libfftw3-dev)])])
+ic_fftw_version=`$PKG_CONFIG --modversion fftw3`
+
 dnl ---- SUNDIALS: no pkg-config file (Debian 12: 6.4, Debian 13: 7.1).  The version and
 dnl whether it was built with MPI come from sundials/sundials_config.h.
 AC_ARG_VAR([SUNDIALS_CFLAGS], [C preprocessor flags for SUNDIALS (e.g. -I/opt/sundials/include)])
@@ -308,6 +313,7 @@ AS_IF([test "$ic_sundials_link" = static],
 cat <<_IC_EOF
 impcontact $PACKAGE_VERSION (libtool $IC_LT_VERSION), prefix $prefix
   GSL       $ic_gsl_version (pkg-config gsl)
+  FFTW      $ic_fftw_version (pkg-config fftw3)
   SUNDIALS  $ic_sundials_version, sundials_core: ${ic_sundials_core:-no (SUNDIALS 6)}, built with MPI: $ic_sundials_mpi
   KINSOL    $ic_kinsol_link
   MPI       $ic_mpi_use

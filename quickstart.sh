@@ -23,7 +23,7 @@ apt-get update -qq
 # UMFPACK's BLAS at one thread per solve (README, "MPI and the BLAS").
 apt-get install -y -qq --no-install-recommends \
   build-essential autoconf automake libtool pkg-config libblas-dev liblapack-dev \
-  libsundials-dev libsuitesparse-dev libgsl-dev gnuplot-nox mandoc >/dev/null
+  libsundials-dev libsuitesparse-dev libgsl-dev libfftw3-dev gnuplot-nox mandoc >/dev/null
 # A SUNDIALS built with MPI (Debian's) needs the MPI compile flags once its headers include
 # <mpi.h> (SUNDIALS 7, Debian 13): configure takes them from the MPI development package's
 # pkg-config module.  libsundials-dev pulls that package in today; do not rely on it.

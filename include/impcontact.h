@@ -262,6 +262,46 @@ IC_API void ic_batch_idset_free(ic_batch_idset *ids);
 IC_API int ic_convergence_write(const ic_scene *sc, FILE *f, ic_format format, char *msg,
                                 size_t msglen);
 
+/* ------------------------------------------------------- explicit solution */
+
+/* The same body solved without the layer model: the undulations of the scene's surface
+ * profile drawn on a grid of explicit.points_per_period cells per period (at amplitude 0,
+ * explicit.cells_per_width cells per Hertz half-width), the elastic half-plane's pressure
+ * found by the constrained conjugate gradient of Polonsky & Keer with FFT convolutions
+ * (doc/explicit.md).  A physical full-problem scene (load.P) with a surface profile; others
+ * are refused with IC_EINVAL (IC_EUNSUP: a moment, or the sharp flat punch). */
+typedef struct ic_explicit ic_explicit;
+
+/* *out is allocated even on failure (except IC_ENOMEM), carrying the message. */
+IC_API int ic_explicit_solve(const ic_scene *sc, ic_explicit **out);
+IC_API void ic_explicit_free(ic_explicit *e);
+IC_API const char *ic_explicit_message(const ic_explicit *e);
+/* Named values: "a0" (half the distance of the outermost contact ends, m), "contact_left",
+ * "contact_right" (m), "spots" (count), "contact_fraction" (contact length within the ends),
+ * "a_moment" (2 sqrt(int x^2 p dx / P), m), "p_max" (peak local pressure, Pa), "p_period_max"
+ * (peak of the pressure averaged over one period, Pa), "approach" (m), "grid_points",
+ * "iterations", "time_s", "error_estimate.<quantity>" (relative), "order.a0" (observed),
+ * "a0_extrapolated"; after ic_explicit_compare "a_moment_model" and, when found, "H_match".
+ * IC_ENOTFOUND when not produced. */
+IC_API int ic_explicit_get(const ic_explicit *e, const char *name, double *value);
+/* Contact spots in increasing x: count, and spot i's ends (m). */
+IC_API size_t ic_explicit_spot_count(const ic_explicit *e);
+IC_API int ic_explicit_spot(const ic_explicit *e, size_t i, double *left, double *right);
+/* The grid: its cell count, cell i centred at x0 + (i + 1/2) dx. */
+IC_API size_t ic_explicit_grid(const ic_explicit *e, double *x0, double *dx);
+/* The pressure at x (Pa; 0 outside the window) and its average over the period centred at x
+ * (either pointer may be NULL; IC_ENOTFOUND for p_period at amplitude 0). */
+IC_API int ic_explicit_pressure(const ic_explicit *e, double x, double *p, double *p_period);
+/* The comparison with the model of the same scene: the model's a_moment, the layer depth
+ * H_match at which the model's a_moment equals the explicit one (surface.H from just above the
+ * profile's depth up to 100 times the scene's; absent when no root lies there), and the load
+ * curve (explicit.load_curve loads).  Solves the model repeatedly. */
+IC_API int ic_explicit_compare(const ic_scene *sc, const ic_result *model, ic_explicit *e);
+/* Write the comparison report: the model's report (its usual members) and the explicit
+ * solution beside it; JSON adds the object "explicit"; TSV is the table of quantities, or
+ * with output.pressure = yes the pressures on the explicit grid. */
+IC_API int ic_explicit_write(const ic_result *model, const ic_explicit *e, FILE *f, ic_format format);
+
 #ifdef __cplusplus
 }
 #endif

@@ -37,6 +37,8 @@ static void usage(FILE *f) {
           "  -o, --output=FILE            write the report to FILE instead of stdout (a file\n"
           "                               atomically; links followed, pipes and devices directly)\n"
           "      --convergence            table of n, error estimate, error and time per method\n"
+          "      --explicit               also solve the body explicitly (undulations drawn on a\n"
+          "                               grid, no layer model) and report both side by side\n"
           "      --sweep SECTION.KEY=LIST sweep a numeric key over LIST (a,b,c or start:stop:count\n"
           "                               or start:stop:count:log), or a choice key over a list\n"
           "                               of its values (surface.profile=sine,triangle);\n"
@@ -152,7 +154,7 @@ typedef struct {
   ic_format fmt;
   int have_format; /* --format given */
   const char *outpath;
-  int convergence, quiet, progress;
+  int convergence, quiet, progress, explicit_solve;
   strlist sets, sweeps;
   batch_args batch;
   const char *scene; /* the operand; NULL: the default scene */
@@ -189,7 +191,7 @@ static int parse_options(int argc, char **argv, cli_options *o) {
       {"output", required_argument, NULL, 'o'},   {"convergence", no_argument, NULL, 'C'},
       {"list-keys", no_argument, NULL, 'L'},      {"quiet", no_argument, NULL, 'q'},
       {"sweep", required_argument, NULL, 'W'},    {"progress", no_argument, NULL, 'P'},
-      {"no-progress", no_argument, NULL, 'N'},
+      {"no-progress", no_argument, NULL, 'N'},    {"explicit", no_argument, NULL, 'X'},
       {"batch", required_argument, NULL, 'B'},    {"jobs", required_argument, NULL, 'J'},
       {"shard", required_argument, NULL, 'K'},    {"resume", required_argument, NULL, 'R'},
       {"help", no_argument, NULL, 'h'},           {"version", no_argument, NULL, 'V'},
@@ -214,6 +216,7 @@ static int parse_options(int argc, char **argv, cli_options *o) {
       if (batch_option(&o->batch, c, optarg)) return EXIT_USAGE;
       break;
     case 'C': o->convergence = 1; break;
+    case 'X': o->explicit_solve = 1; break;
     case 'W': o->sweeps.items[o->sweeps.n++] = optarg; break;
     case 'P': o->progress = 1; break;
     case 'N': o->progress = 0; break;
@@ -272,6 +275,25 @@ static int load_scene(cli_options *o, ic_scene **out) {
   return -1;
 }
 
+/* --explicit: the explicit solution of the same scene beside the model's r, into mem. */
+static int solve_explicit(const ic_scene *sc, const cli_options *o, const ic_result *r, FILE *mem, char *msg,
+                          size_t msglen) {
+  ic_explicit *e = NULL;
+  watch w;
+  int watching = o->progress && watch_start(&w, o->scene);
+  int st = ic_explicit_solve(sc, &e);
+  if (!st) st = ic_explicit_compare(sc, r, e);
+  if (watching) watch_stop(&w);
+  if (st) {
+    snprintf(msg, msglen, "--explicit: %s", e && *ic_explicit_message(e) ? ic_explicit_message(e) : ic_strerror(st));
+  } else {
+    st = ic_explicit_write(r, e, mem, o->fmt);
+    if (st) snprintf(msg, msglen, "cannot format the report: %s", ic_strerror(st));
+  }
+  ic_explicit_free(e);
+  return st;
+}
+
 /* One solve, its report into mem.  The scene's premises are printed before
  * the solve (which absurd values can make long), and the result's warnings
  * after it, without repeating them. */
@@ -291,8 +313,12 @@ static int solve_single(const ic_scene *sc, const cli_options *o, FILE *mem, cha
       for (size_t i = 0; i < ic_result_warning_count(r); i++)
         if (!premise_seen(&early, ic_result_warning(r, i)))
           fprintf(stderr, "%s: warning: %s\n", prog, ic_result_warning(r, i));
-    st = ic_result_write(r, mem, o->fmt);
-    if (st) snprintf(msg, msglen, "cannot format the report: %s", ic_strerror(st));
+    if (o->explicit_solve) {
+      st = solve_explicit(sc, o, r, mem, msg, msglen);
+    } else {
+      st = ic_result_write(r, mem, o->fmt);
+      if (st) snprintf(msg, msglen, "cannot format the report: %s", ic_strerror(st));
+    }
   }
   premise_list_free(&early);
   ic_result_free(r);

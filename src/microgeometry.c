@@ -1199,3 +1199,30 @@ int mg_parameters(const mg_averages *avg, double mu, double lambda, double *t, d
   mg_clear(msg, msglen);
   return IC_OK;
 }
+
+/* ------------------------------------------------------------ sampling h0 (explicit solver) */
+
+int mg_profile_sample(const mg_surface *s, double x0, double dx, size_t n, double *h0,
+                      double *period, double *hmax, char *msg, size_t msglen)
+{
+  mg_gsl_init();
+  mg_geom G;
+  int st = mg_geom_build(s, &G, msg, msglen);
+  if (st != IC_OK)
+    return st;
+  mg_ctx c = {.G = &G};
+  /* profile_at's phase u counts from the integration origin X0 = phase0 l, so the point x
+   * has u = x / l - phase0 (the analytic profiles: phase0 = 0, a crest at x = 0; a table:
+   * its own abscissae) */
+  for (size_t i = 0; i < n && !c.bad; i++)
+    h0[i] = mg_profile_at(&c, (x0 + ((double)i + 0.5) * dx) / G.l - G.phase0);
+  if (period)
+    *period = G.l;
+  if (hmax)
+    *hmax = G.hmax;
+  if (c.bad)
+    st = mg_fail(msg, msglen, IC_EINVAL, "surface.table: evaluating the spline failed: gsl: %s",
+                 gsl_strerror(c.bad_gsl));
+  mg_geom_free(&G);
+  return st;
+}

@@ -85,4 +85,10 @@ int mg_averages_compute(const mg_surface *s, mg_averages *out, char *msg, size_t
 int mg_parameters(const mg_averages *avg, double mu, double lambda, double *t, double *k,
                   char *msg, size_t msglen);
 
+/* h0 at the n points x0 + (i + 1/2) dx (the cell centres of the explicit solver's grid), in
+ * the coordinates of the profile: the analytic profiles have a crest (h0 = 0) at x = 0, a
+ * table its own abscissae; *period (may be NULL) the period l, *hmax (may be NULL) max h0. */
+int mg_profile_sample(const mg_surface *s, double x0, double dx, size_t n, double *h0,
+                      double *period, double *hmax, char *msg, size_t msglen);
+
 #endif

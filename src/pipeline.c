@@ -15,6 +15,9 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include <gsl/gsl_errno.h>
+#include <gsl/gsl_integration.h>
+
 #include "ladder.h"
 #include "util.h"
 
@@ -206,6 +209,33 @@ static int failed(ic_result *r, int st, double t0) {
   return st;
 }
 
+/* a_moment = 2 sqrt(int x^2 p dx / P) of the model's pressure, the smooth measure of the
+ * contact's width the explicit solution is compared by (Hertz: a_moment = a0).  With s =
+ * sin(theta) the square-root ends of p* (and the inverse square roots of complete contact)
+ * become smooth factors of cos(theta), so GSL's adaptive Gauss-Kronrod converges fast. */
+static double moment_integrand(double th, void *data) {
+  const ic_result *r = data;
+  double s = sin(th), ps = 0.0;
+  ic_result_pressure(r, s, &ps);
+  double x = r->asym ? r->centre + s * r->a0 : s * r->a0;
+  return x * x * ps * cos(th);
+}
+
+static void model_moment(ic_result *r) {
+  if (!r->plan->physical || !(r->a0 > 0.0)) return;
+  gsl_integration_workspace *w = gsl_integration_workspace_alloc(200);
+  if (!w) return;
+  gsl_function F = {moment_integrand, r};
+  double v, err;
+  ic_gsl_quiet();
+  int st = gsl_integration_qag(&F, -M_PI / 2, M_PI / 2, 0.0, 1e-10, 200, GSL_INTEG_GAUSS21, w, &v, &err);
+  gsl_integration_workspace_free(w);
+  if ((st == GSL_SUCCESS || st == GSL_EROUND) && v >= 0.0) {
+    r->a_moment = 2.0 * sqrt(v);
+    r->have_a_moment = 1;
+  }
+}
+
 int ic_plan_execute(const ic_plan *p, const ic_hint *hint, ic_result **out) {
   ic_result *r = *out = result_new(hint);
   if (!r) return IC_ENOMEM;
@@ -235,6 +265,7 @@ int ic_plan_execute(const ic_plan *p, const ic_hint *hint, ic_result **out) {
   }
   if (!st) st = finish(r);
   if (st) return failed(r, st, t0);
+  model_moment(r);
   r->time_s = ic_clock() - t0;
   return IC_OK;
 }

@@ -55,6 +55,7 @@ static size_t collect(const ic_result *r, named *out) {
   PUT("error_estimate.a0", r->est_a0, r->have_estimate && full);
   PUT("error_estimate.p_max", r->est_pmax, r->have_estimate && !cc);
   PUT("a0_flat_layer", r->a0_flat, r->have_flat);
+  PUT("a_moment", r->a_moment, r->have_a_moment);
   /* Listed always, present only for their punches: the batch TSV's columns are those of a
    * blank result (one header for every line), so a flat or power punch's line fills these
    * columns and a cylinder's says NA (its plane references are a_H and p_H_max).  A plane
@@ -117,7 +118,7 @@ int ic_result_get(const ic_result *r, const char *name, double *value) {
 const char *ic_value_unit(const char *name) {
   static const struct {
     const char *name, *unit;
-  } u[] = {{"a0", "m"},      {"a0_flat_layer", "m"}, {"a_H", "m"},       {"P", "N/m"},     {"P_H", "N/m"},
+  } u[] = {{"a0", "m"},      {"a0_flat_layer", "m"}, {"a_moment", "m"}, {"a_H", "m"},       {"P", "N/m"},     {"P_H", "N/m"},
            {"p_max", "Pa"},  {"p_H_max", "Pa"},  {"t", "N/m"},     {"k", "Pa/m"},
            {"ell", "m"},     {"mu", "Pa"},       {"lambda", "Pa"}, {"E", "Pa"},
            {"R", "m"},       {"a_plane", "m"},   {"p_plane_max", "Pa"},

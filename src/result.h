@@ -142,6 +142,9 @@ struct ic_result {
   /* output.flat_layer: a0 of the same scene with a flat boundary over the same layer */
   int have_flat;
   double a0_flat;
+  /* a_moment = 2 sqrt(int x^2 p dx / P) of the model's pressure (physical scenes) */
+  int have_a_moment;
+  double a_moment;
   int have_level;
   char *warnings[IC_MAX_WARNINGS];
   size_t nwarnings;

@@ -123,6 +123,14 @@ static const key_info keys[IC_NKEYS] = {
                                 "also solve the same layer under a flat boundary (surface.amplitude = 0) "
                                 "and report a0_flat_layer: yes or no (default yes for a single solve; "
                                 "sweeps and batch lines only when set)"},
+    [IC_K_EXPLICIT_POINTS_PER_PERIOD] = {"explicit.points_per_period", T_INT, "", R_LO | R_HI, 8, 65536, NULL,
+                                         "--explicit: grid cells per undulation period; a multiple of 4; default 64"},
+    [IC_K_EXPLICIT_CELLS_PER_WIDTH] = {"explicit.cells_per_width", T_INT, "", R_LO | R_HI, 16, 1048576, NULL,
+                                       "--explicit at surface.amplitude = 0: grid cells per Hertz half-width a_H; default 1024"},
+    [IC_K_EXPLICIT_TOL] = {"explicit.tol", T_REAL, "", R_LO | R_LO_OPEN | R_HI | R_HI_OPEN, 0, 1, NULL,
+                           "--explicit: conjugate-gradient tolerance on the relative change of the pressure; default 1e-10"},
+    [IC_K_EXPLICIT_LOAD_CURVE] = {"explicit.load_curve", T_INT, "", R_LO | R_HI, 0, 64, NULL,
+                                  "--explicit: loads of the comparison's load curve (P/2^(k-1), k = 1..count); default 4; 0: none"},
 };
 
 const char *ic_scene_name(ic_key k) { return keys[k].name; }

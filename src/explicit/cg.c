@@ -1,0 +1,183 @@
+/* src/explicit/cg.c — the constrained conjugate gradient of Polonsky & Keer (1999) for the
+ * explicit contact problem (explicit.h), and the sub-cell ends of a contact spot. */
+#include "config.h"
+
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "impcontact.h"
+#include "explicit/explicit.h"
+#include "explicit/fftconv.h"
+
+/* Polonsky & Keer (1999), Wear 231, the algorithm of their Sec. 2, step by step:
+ *   (a) g = K p + shape; on the contact set Ic = {p > 0}: g -= mean_Ic g (that mean is delta);
+ *   (b) G = sum_Ic g^2; t = g + [restart ? 0 : G / G_old] t on Ic, 0 elsewhere;
+ *   (c) r = K t, r -= mean_Ic r; tau = sum_Ic g t / sum_Ic r t;
+ *   (d) p -= tau t on Ic, negative values set to 0;
+ *   (e) cells out of contact with g < 0 (overlap) enter it, p -= tau g there, and the next
+ *       direction restarts (steepest descent);
+ *   (f) p scaled to the load; stop when dx sum |p - p_old| / load < tol.
+ * The log kernel is positive definite on directions of zero sum, which is where (c) works:
+ * its constant (the datum of the displacement) drops out of tau. */
+int xp_solve(const xp_problem *pr, double *p, double *gap, xp_stats *st) {
+  size_t n = pr->n;
+  double dx = pr->dx;
+  double *g = malloc(n * sizeof *g), *t = calloc(n, sizeof *t), *r = malloc(n * sizeof *r);
+  xp_conv *c = xp_conv_new(n, dx, pr->Estar, pr->periodic);
+  if (!g || !t || !r || !c) {
+    free(g), free(t), free(r), xp_conv_free(c);
+    return IC_ENOMEM;
+  }
+  double sum = 0.0;
+  for (size_t i = 0; i < n; i++) sum += p[i] > 0.0 ? p[i] : 0.0;
+  if (!(sum > 0.0))
+    for (size_t i = 0; i < n; i++) p[i] = pr->load / (dx * (double)n);
+  int restart = 1, status = IC_ENOCONV;
+  double G_old = 1.0, delta = 0.0, change = INFINITY;
+  size_t it;
+  for (it = 0; it < pr->max_iter; it++) {
+    xp_conv_apply(c, p, g);                                   /* (a) */
+    double gbar = 0.0;
+    size_t nc = 0;
+    for (size_t i = 0; i < n; i++) {
+      g[i] += pr->shape[i];
+      if (p[i] > 0.0) gbar += g[i], nc++;
+    }
+    if (!nc) break;
+    gbar /= (double)nc;
+    delta = gbar;
+    double G = 0.0;
+    for (size_t i = 0; i < n; i++) {
+      g[i] -= gbar;
+      if (p[i] > 0.0) G += g[i] * g[i];
+    }
+    for (size_t i = 0; i < n; i++)                            /* (b) */
+      t[i] = p[i] > 0.0 ? g[i] + (restart ? 0.0 : G / G_old) * t[i] : 0.0;
+    G_old = G;
+    xp_conv_apply(c, t, r);                                   /* (c) */
+    double rbar = 0.0;
+    for (size_t i = 0; i < n; i++)
+      if (p[i] > 0.0) rbar += r[i];
+    rbar /= (double)nc;
+    double num = 0.0, den = 0.0;
+    for (size_t i = 0; i < n; i++)
+      if (p[i] > 0.0) num += g[i] * t[i], den += (r[i] - rbar) * t[i];
+    if (!(den > 0.0)) { /* converged to rounding (t = 0), or a lost direction: restart */
+      if (G == 0.0) {
+        status = IC_OK;
+        break;
+      }
+      restart = 1;
+      continue;
+    }
+    double tau = num / den;
+    memcpy(r, p, n * sizeof *r); /* r is done with: p_old */
+    int overlap = 0;
+    for (size_t i = 0; i < n; i++) {
+      if (p[i] > 0.0) {                                       /* (d) */
+        p[i] -= tau * t[i];
+        if (p[i] < 0.0) p[i] = 0.0;
+      } else if (g[i] < 0.0) {                                /* (e) */
+        p[i] = -tau * g[i];
+        overlap = 1;
+      }
+    }
+    restart = overlap;
+    sum = 0.0;                                                /* (f) */
+    for (size_t i = 0; i < n; i++) sum += p[i];
+    if (!(sum > 0.0) || !isfinite(sum)) {
+      status = IC_ENONFINITE;
+      break;
+    }
+    double scale = pr->load / (dx * sum), diff = 0.0;
+    for (size_t i = 0; i < n; i++) {
+      p[i] *= scale;
+      diff += fabs(p[i] - r[i]);
+    }
+    change = diff * dx / pr->load;
+    if (change < pr->tol) {
+      status = IC_OK;
+      it++;
+      break;
+    }
+  }
+  if (gap && status == IC_OK) {
+    xp_conv_apply(c, p, g);
+    double gbar = 0.0;
+    size_t nc = 0;
+    for (size_t i = 0; i < n; i++) {
+      g[i] += pr->shape[i];
+      if (p[i] > 0.0) gbar += g[i], nc++;
+    }
+    if (nc) delta = gbar / (double)nc;
+    for (size_t i = 0; i < n; i++) gap[i] = p[i] > 0.0 ? 0.0 : g[i] - delta;
+  }
+  if (st) *st = (xp_stats){delta, it, change};
+  free(g), free(t), free(r);
+  xp_conv_free(c);
+  return status;
+}
+
+/* Distance (in cells, outward from the centre of the end cell) to the end, from the gap of
+ * the two cells beyond it: g^(2/3) is linear in the distance near a smooth end. */
+static int end_by_gap(double g1, double g2, double *s) {
+  if (!(g1 >= 0.0) || !(g2 > g1)) return 0;
+  double q1 = cbrt(g1 * g1), q2 = cbrt(g2 * g2);
+  double v = 1.0 - q1 / (q2 - q1);
+  if (!(v >= 0.0 && v <= 1.0)) return 0;
+  *s = v;
+  return 1;
+}
+
+/* The same through three cells: g^(2/3) = c (s - s*) (1 + k (s - s*)) near the end, a
+ * quadratic in s whose root removes the curvature's O(dx) bias of the two-cell line. */
+static int end_by_gap3(double g1, double g2, double g3, double *s) {
+  if (!(g1 >= 0.0) || !(g2 > g1) || !(g3 > g2)) return 0;
+  double q1 = cbrt(g1 * g1), q2 = cbrt(g2 * g2), q3 = cbrt(g3 * g3);
+  /* q(s) = q1 + b (s - 1) + c (s - 1)(s - 2) */
+  double b = q2 - q1, c = 0.5 * (q3 - 2.0 * q2 + q1);
+  /* q(s*) = 0 with u = s* - 1 <= 0: c u^2 + (b - c) u + q1 = 0 */
+  double B = b - c, u;
+  if (fabs(c) < 1e-12 * fabs(B)) u = -q1 / B;
+  else {
+    double disc = B * B - 4.0 * c * q1;
+    if (disc < 0.0) return 0;
+    double sq = sqrt(disc), qq = -0.5 * (B + (B > 0 ? sq : -sq));
+    double u1 = qq / c, u2 = q1 / qq;
+    /* the root nearest the first cell beyond the end */
+    u = fabs(u1 + 0.5) < fabs(u2 + 0.5) ? u1 : u2;
+  }
+  double v = 1.0 + u;
+  if (!(v >= 0.0 && v <= 1.0)) return 0;
+  *s = v;
+  return 1;
+}
+
+/* ... or from the pressure of the end cell and the next one in: p^2 linear in distance. */
+static double end_by_pressure(double p0, double p1) {
+  double q0 = p0 * p0, q1 = p1 * p1;
+  if (!(q1 > q0)) return 0.5;
+  double v = q0 / (q1 - q0);
+  return v > 1.0 ? 1.0 : v;
+}
+
+void xp_spot_ends(const double *p, const double *gap, size_t n, double x0, double dx,
+                  size_t i_first, size_t i_last, double *left, double *right) {
+  double s;
+  /* left end: outward is -x */
+  if (gap && i_first >= 3 && end_by_gap3(gap[i_first - 1], gap[i_first - 2], gap[i_first - 3], &s))
+    ;
+  else if (gap && i_first >= 2 && end_by_gap(gap[i_first - 1], gap[i_first - 2], &s))
+    ;
+  else
+    s = i_last > i_first ? end_by_pressure(p[i_first], p[i_first + 1]) : 0.5;
+  *left = x0 + ((double)i_first + 0.5 - s) * dx;
+  if (gap && i_last + 3 < n && end_by_gap3(gap[i_last + 1], gap[i_last + 2], gap[i_last + 3], &s))
+    ;
+  else if (gap && i_last + 2 < n && end_by_gap(gap[i_last + 1], gap[i_last + 2], &s))
+    ;
+  else
+    s = i_last > i_first ? end_by_pressure(p[i_last], p[i_last - 1]) : 0.5;
+  *right = x0 + ((double)i_last + 0.5 + s) * dx;
+}
