@@ -78,7 +78,10 @@ check_PROGRAMS = tests/test_microgeometry tests/test_winkler tests/test_schemes 
 	tests/test_threads tests/test_honesty tests/test_messages tests/test_batch tests/test_record \
 	tests/test_punch tests/test_plan tests/test_roundtrip tests/test_punch_profiles tests/test_mapped \
 	tests/test_complete tests/test_punch_orders tests/test_asymmetric tests/test_mapped_tables \
-	tests/test_idle
+	tests/test_idle tests/test_explicit
+tests_test_explicit_SOURCES = tests/test_explicit.c tests/tap.h
+tests_test_explicit_LDFLAGS = -static
+tests_test_explicit_LDADD = $(TEST_LIBS)
 tests_test_mapped_SOURCES = tests/test_mapped.c tests/tap.h
 tests_test_mapped_CFLAGS = $(AM_CFLAGS) -pthread
 tests_test_mapped_LDFLAGS = -static -pthread

@@ -358,6 +358,12 @@ static int run(int argc, char **argv, cli_options *o) {
     return EXIT_USAGE;
   ic_scene *sc = NULL;
   if ((rc = load_scene(o, &sc)) >= 0) return rc;
+  if (o->explicit_solve && (o->convergence || o->batch.input || ic_scene_sweep_count(sc) > 0)) {
+    fprintf(stderr, "%s: --explicit solves one scene: not with %s\n", prog,
+            o->convergence ? "--convergence" : o->batch.input ? "--batch" : "a sweep (--sweep or [sweep])");
+    ic_scene_free(sc);
+    return EXIT_USAGE;
+  }
   if (o->batch.input) {
     rc = run_batch(sc, &o->batch, o->fmt, o->outpath, o->quiet);
     ic_scene_free(sc);

@@ -122,6 +122,7 @@ int xp_solve(const xp_problem *pr, double *p, double *gap, xp_stats *st) {
 /* Distance (in cells, outward from the centre of the end cell) to the end, from the gap of
  * the two cells beyond it: g^(2/3) is linear in the distance near a smooth end. */
 static int end_by_gap(double g1, double g2, double *s) {
+  if (g1 < 0.0 && g1 > -1e-9 * g2) g1 = 0.0;
   if (!(g1 >= 0.0) || !(g2 > g1)) return 0;
   double q1 = cbrt(g1 * g1), q2 = cbrt(g2 * g2);
   double v = 1.0 - q1 / (q2 - q1);
@@ -133,6 +134,7 @@ static int end_by_gap(double g1, double g2, double *s) {
 /* The same through three cells: g^(2/3) = c (s - s*) (1 + k (s - s*)) near the end, a
  * quadratic in s whose root removes the curvature's O(dx) bias of the two-cell line. */
 static int end_by_gap3(double g1, double g2, double g3, double *s) {
+  if (g1 < 0.0 && g1 > -1e-9 * g3) g1 = 0.0; /* the solve's rounding on a cell at the end */
   if (!(g1 >= 0.0) || !(g2 > g1) || !(g3 > g2)) return 0;
   double q1 = cbrt(g1 * g1), q2 = cbrt(g2 * g2), q3 = cbrt(g3 * g3);
   /* q(s) = q1 + b (s - 1) + c (s - 1)(s - 2) */
@@ -162,18 +164,63 @@ static double end_by_pressure(double p0, double p1) {
   return v > 1.0 ? 1.0 : v;
 }
 
+/* The pressure's square-root law fitted away from the end: p^2 by least squares as a quadratic
+ * in the distance through the cells 2 to 5 in from the end cell (the two cells at the end
+ * carry most of the grid's edge error, which depends on where the end falls in its cell).
+ * Its root, as a distance outward from the end cell's centre in cells; 0 if none in
+ * [-0.5, 1.5]. */
+static int end_by_pressure_fit(const double *p, size_t end, int dir, double *s) {
+  double S[5] = {0}, T[3] = {0};
+  for (int k = 2; k < 6; k++) {
+    double t = -(double)k, q = p[dir > 0 ? end - (size_t)k : end + (size_t)k];
+    q *= q;
+    double tp = 1.0;
+    for (int j = 0; j < 5; j++) {
+      S[j] += tp;
+      if (j < 3) T[j] += tp * q;
+      tp *= t;
+    }
+  }
+  double a[3][4] = {{S[0], S[1], S[2], T[0]}, {S[1], S[2], S[3], T[1]}, {S[2], S[3], S[4], T[2]}}, c[3];
+  for (int i = 0; i < 3; i++)
+    for (int j = i + 1; j < 3; j++) {
+      double f = a[j][i] / a[i][i];
+      for (int k = i; k < 4; k++) a[j][k] -= f * a[i][k];
+    }
+  for (int i = 2; i >= 0; i--) {
+    double v = a[i][3];
+    for (int k = i + 1; k < 3; k++) v -= a[i][k] * c[k];
+    c[i] = v / a[i][i];
+  }
+  double t;
+  if (fabs(c[2]) < 1e-12 * fabs(c[1])) t = -c[0] / c[1];
+  else {
+    double disc = c[1] * c[1] - 4.0 * c[2] * c[0];
+    if (!(disc >= 0.0)) return 0;
+    double sq = sqrt(disc), r1 = (-c[1] + sq) / (2.0 * c[2]), r2 = (-c[1] - sq) / (2.0 * c[2]);
+    t = fabs(r1 - 0.5) < fabs(r2 - 0.5) ? r1 : r2;
+  }
+  if (!(t >= -0.5 && t <= 1.5)) return 0;
+  *s = t;
+  return 1;
+}
+
 void xp_spot_ends(const double *p, const double *gap, size_t n, double x0, double dx,
                   size_t i_first, size_t i_last, double *left, double *right) {
   double s;
   /* left end: outward is -x */
-  if (gap && i_first >= 3 && end_by_gap3(gap[i_first - 1], gap[i_first - 2], gap[i_first - 3], &s))
+  if (i_last >= i_first + 11 && end_by_pressure_fit(p, i_first, -1, &s))
+    ;
+  else if (gap && i_first >= 3 && end_by_gap3(gap[i_first - 1], gap[i_first - 2], gap[i_first - 3], &s))
     ;
   else if (gap && i_first >= 2 && end_by_gap(gap[i_first - 1], gap[i_first - 2], &s))
     ;
   else
     s = i_last > i_first ? end_by_pressure(p[i_first], p[i_first + 1]) : 0.5;
   *left = x0 + ((double)i_first + 0.5 - s) * dx;
-  if (gap && i_last + 3 < n && end_by_gap3(gap[i_last + 1], gap[i_last + 2], gap[i_last + 3], &s))
+  if (i_last >= i_first + 11 && end_by_pressure_fit(p, i_last, 1, &s))
+    ;
+  else if (gap && i_last + 3 < n && end_by_gap3(gap[i_last + 1], gap[i_last + 2], gap[i_last + 3], &s))
     ;
   else if (gap && i_last + 2 < n && end_by_gap(gap[i_last + 1], gap[i_last + 2], &s))
     ;
