@@ -111,11 +111,11 @@ static void json_comparison(FILE *f, const ic_result *m, const ic_explicit *e) {
 static void text_report(FILE *f, const ic_result *m, const ic_explicit *e) {
   fprintf(f, "\nexplicit solution  the same body, undulations drawn on the grid (no layer model)\n");
   if (e->profiled)
-    fprintf(f, "  grid             %zu cells of %.4g m (%zu per period), %zu CG iterations, %.3g s\n", e->n, e->dx, e->m,
-            e->iterations, e->time_s);
+    fprintf(f, "  grid             %zu cells of %.4g m (%zu per period), %zu CG iterations\n", e->n, e->dx, e->m,
+            e->iterations);
   else
-    fprintf(f, "  grid             %zu cells of %.4g m (%zu per a_H: plane boundary), %zu CG iterations, %.3g s\n", e->n,
-            e->dx, e->cpw, e->iterations, e->time_s);
+    fprintf(f, "  grid             %zu cells of %.4g m (%zu per a_H: plane boundary), %zu CG iterations\n", e->n,
+            e->dx, e->cpw, e->iterations);
   fprintf(f, "  contact          %zu spot%s from %.10g m to %.10g m, contact fraction %.6g\n", e->nspots,
           e->nspots == 1 ? "" : "s", e->q[0].v[XQ_LEFT], e->q[0].v[XQ_RIGHT], e->q[0].v[XQ_FRACTION]);
   fprintf(f, "  half-width       a0 = %.10g m (outermost ends), a_moment = %.10g m\n", e->q[0].v[XQ_A0],
@@ -128,6 +128,7 @@ static void text_report(FILE *f, const ic_result *m, const ic_explicit *e) {
   fprintf(f, "  error estimate   %.2g (a0), %.2g (a_moment), %.2g (p_max)", e->est[XQ_A0], e->est[XQ_MOMENT], e->est[XQ_PMAX]);
   if (e->profiled) fprintf(f, ", %.2g (p_period_max)", e->est[XQ_PPERIOD]);
   fputs(", relative, from the grid of half the points\n", f);
+  fprintf(f, "  time             %.3g s\n", e->time_s);
   row r[8];
   size_t n = rows_of(m, e, r);
   fprintf(f, "\ncomparison         model           explicit        model - explicit (relative)\n");
@@ -141,7 +142,7 @@ static void text_report(FILE *f, const ic_result *m, const ic_explicit *e) {
     fprintf(f, "\nload curve         P (N/m)        a0 model       a0 explicit    a_moment model a_moment expl.\n");
     for (size_t k = 0; k < e->ncurve; k++) {
       const double *c = e->curve + k * XC_N;
-      fprintf(f, "                   %-14.6g %-14.8g %-14.8g %-14.8g %-14.8g\n", c[XC_P], c[XC_A0_MODEL], c[XC_A0],
+      fprintf(f, "                   %-14.6g %-14.8g %-14.8g %-14.8g %.8g\n", c[XC_P], c[XC_A0_MODEL], c[XC_A0],
               c[XC_MOMENT_MODEL], c[XC_MOMENT]);
     }
   }
