@@ -150,7 +150,7 @@ tests_test_roundtrip_LDADD = libimpcontact.la
 TESTS = $(check_PROGRAMS) tests/cli.sh tests/man.sh tests/bad-inputs.sh tests/install.sh tests/sweep.sh \
 	tests/fuzz-replay.sh tests/output.sh tests/premises.sh tests/terminal.sh \
 	tests/ux.sh tests/completion.sh tests/docs-check.sh tests/docs-lists.sh tests/install-docs.sh tests/batch.sh \
-	tests/abi.sh tests/version.sh tests/corpus.sh tests/layering.sh tests/tables.sh
+	tests/abi.sh tests/version.sh tests/corpus.sh tests/layering.sh tests/tables.sh tests/explicit.sh
 LOG_DRIVER = env AM_TAP_AWK='$(AWK)' $(SHELL) $(top_srcdir)/build-aux/tap-driver.sh
 # The shell tests run the program some thousand times.  libtool's wrapper script costs about
 # 0.1 s of CPU a run (bash, sed), five times the program's own start and a third of the
@@ -185,7 +185,7 @@ EXTRA_DIST = tests/cli.sh tests/man.sh examples/api-example.c impcontact.pc.in R
 # (configure: --with-bash-completion-dir).
 dist_doc_DATA = doc/theory.md
 dist_bashcompletion_DATA = completion/impcontact
-EXTRA_DIST += tests/ux.sh tests/completion.sh tests/docs-check.sh tests/docs-lists.sh tests/docs-table.sh tests/tables.sh \
+EXTRA_DIST += tests/ux.sh tests/completion.sh tests/docs-check.sh tests/docs-lists.sh tests/docs-table.sh tests/tables.sh tests/explicit.sh \
 	tests/install-docs.sh
 # `make docs-check`: rerun every marked example output of README.md and the man pages and
 # compare (also part of `make check`); `make docs-update`: rewrite them from fresh runs.
