@@ -198,7 +198,9 @@ docs-update: src/impcontact$(EXEEXT) examples/api-example$(EXEEXT)
 .PHONY: docs-check docs-update
 
 # Benchmarks are programs, not tests: `make bench` builds and runs them.
-EXTRA_PROGRAMS = bench/bench bench/batch bench/process
+EXTRA_PROGRAMS = bench/bench bench/batch bench/process bench/explicit
+bench_explicit_SOURCES = bench/explicit.c
+bench_explicit_LDADD = libimpcontact.la
 bench_bench_SOURCES = bench/bench.c
 bench_bench_LDADD = libimpcontact.la
 bench_batch_SOURCES = bench/batch.c

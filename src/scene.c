@@ -128,7 +128,7 @@ static const key_info keys[IC_NKEYS] = {
     [IC_K_EXPLICIT_CELLS_PER_WIDTH] = {"explicit.cells_per_width", T_INT, "", R_LO | R_HI, 16, 1048576, NULL,
                                        "--explicit at surface.amplitude = 0: grid cells per Hertz half-width a_H; default 1024"},
     [IC_K_EXPLICIT_TOL] = {"explicit.tol", T_REAL, "", R_LO | R_LO_OPEN | R_HI | R_HI_OPEN, 0, 1, NULL,
-                           "--explicit: conjugate-gradient tolerance on the relative change of the pressure; default 1e-10"},
+                           "--explicit: conjugate-gradient tolerance on the relative change of the pressure; default 1e-9"},
     [IC_K_EXPLICIT_LOAD_CURVE] = {"explicit.load_curve", T_INT, "", R_LO | R_HI, 0, 64, NULL,
                                   "--explicit: loads of the comparison's load curve (P/2^(k-1), k = 1..count); default 4; 0: none"},
 };

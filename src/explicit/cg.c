@@ -24,24 +24,28 @@ int xp_solve(const xp_problem *pr, double *p, double *gap, xp_stats *st) {
   size_t n = pr->n;
   double dx = pr->dx;
   double *g = malloc(n * sizeof *g), *t = calloc(n, sizeof *t), *r = malloc(n * sizeof *r);
+  double *u = malloc(n * sizeof *u);
   xp_conv *c = xp_conv_new(n, dx, pr->Estar, pr->periodic);
-  if (!g || !t || !r || !c) {
-    free(g), free(t), free(r), xp_conv_free(c);
+  if (!g || !t || !r || !u || !c) {
+    free(g), free(t), free(r), free(u), xp_conv_free(c);
     return IC_ENOMEM;
   }
   double sum = 0.0;
   for (size_t i = 0; i < n; i++) sum += p[i] > 0.0 ? p[i] : 0.0;
   if (!(sum > 0.0))
     for (size_t i = 0; i < n; i++) p[i] = pr->load / (dx * (double)n);
-  int restart = 1, status = IC_ENOCONV;
+  int restart = 1, status = IC_ENOCONV, have_u = 0;
   double G_old = 1.0, delta = 0.0, change = INFINITY;
   size_t it;
   for (it = 0; it < pr->max_iter; it++) {
-    xp_conv_apply(c, p, g);                                   /* (a) */
+    /* (a); u = K p is carried from the step before when the step was a plain one (no cell
+     * clipped or added: p_new = scale (p - tau t), so u_new = scale (u - tau K t)), and
+     * recomputed after the others and every 32 iterations (against the drift) */
+    if (!have_u || it % 32 == 0) xp_conv_apply(c, p, u);
     double gbar = 0.0;
     size_t nc = 0;
     for (size_t i = 0; i < n; i++) {
-      g[i] += pr->shape[i];
+      g[i] = u[i] + pr->shape[i];
       if (p[i] > 0.0) gbar += g[i], nc++;
     }
     if (!nc) break;
@@ -72,18 +76,20 @@ int xp_solve(const xp_problem *pr, double *p, double *gap, xp_stats *st) {
       continue;
     }
     double tau = num / den;
+    for (size_t i = 0; i < n; i++) u[i] -= tau * r[i];
     memcpy(r, p, n * sizeof *r); /* r is done with: p_old */
-    int overlap = 0;
+    int overlap = 0, clipped = 0;
     for (size_t i = 0; i < n; i++) {
       if (p[i] > 0.0) {                                       /* (d) */
         p[i] -= tau * t[i];
-        if (p[i] < 0.0) p[i] = 0.0;
+        if (p[i] < 0.0) p[i] = 0.0, clipped = 1;
       } else if (g[i] < 0.0) {                                /* (e) */
         p[i] = -tau * g[i];
         overlap = 1;
       }
     }
     restart = overlap;
+    have_u = !overlap && !clipped;
     sum = 0.0;                                                /* (f) */
     for (size_t i = 0; i < n; i++) sum += p[i];
     if (!(sum > 0.0) || !isfinite(sum)) {
@@ -93,6 +99,7 @@ int xp_solve(const xp_problem *pr, double *p, double *gap, xp_stats *st) {
     double scale = pr->load / (dx * sum), diff = 0.0;
     for (size_t i = 0; i < n; i++) {
       p[i] *= scale;
+      u[i] *= scale;
       diff += fabs(p[i] - r[i]);
     }
     change = diff * dx / pr->load;
@@ -114,7 +121,7 @@ int xp_solve(const xp_problem *pr, double *p, double *gap, xp_stats *st) {
     for (size_t i = 0; i < n; i++) gap[i] = p[i] > 0.0 ? 0.0 : g[i] - delta;
   }
   if (st) *st = (xp_stats){delta, it, change};
-  free(g), free(t), free(r);
+  free(g), free(t), free(r), free(u);
   xp_conv_free(c);
   return status;
 }

@@ -17,7 +17,7 @@
  * of this piecewise-constant scheme converge at order 1, a_moment and the pressures at order
  * 2, doc/explicit.md);
  * order.a0, the observed order log2(|Q_{n/4} - Q_{n/2}| / |Q_{n/2} - Q_n|), and a0_extrapolated,
- * Richardson's extrapolation with it, where it lies between 1 and 3.
+ * Richardson's extrapolation with it, where it lies between 0.9 and 3.
  */
 #include "config.h"
 
@@ -168,9 +168,16 @@ static int solve_window(ic_explicit *e, const ic_plan *pl, size_t n, double dx, 
     if (C.p)
       for (size_t i = 0; i < L.n; i++) L.p[i] = C.p[i / 2];
     level_free(&C);
-    xp_problem pr = {L.n, L.dx, 0, L.shape, e->P, e->Estar, e->tol, 20000 + 20 * (size_t)sqrt((double)L.n)};
+    /* the levels below n/4 only start the next: a loose tolerance, and an unconverged
+     * pressure is still a start */
+    int start_only = k >= 3;
+    xp_problem pr = {L.n, L.dx, 0, L.shape, e->P, e->Estar, start_only ? 1e-5 : e->tol,
+                     start_only ? 2000 : 20000 + 20 * (size_t)sqrt((double)L.n)};
     xp_stats xs;
     st = xp_solve(&pr, L.p, L.gap, &xs);
+    if (getenv("IC_EXPLICIT_TRACE"))
+      fprintf(stderr, "explicit: level %zu cells: %zu iterations, change %.3g, status %d\n", L.n, xs.iterations, xs.change, st);
+    if (start_only && st == IC_ENOCONV) st = IC_OK;
     e->iterations += xs.iterations;
     if (st) {
       fail(e, st, "explicit: the conjugate gradient on %zu cells %s (relative change %.3g after %zu iterations)",
@@ -262,7 +269,7 @@ int ic_explicit_solve(const ic_scene *sc, ic_explicit **out) {
   e->a_H = pl->a_H;
   e->L_ref = isfinite(pl->R) && pl->R > 0.0 ? pl->R : pl->a_H;
   e->profiled = pl->surface.profile == MG_PROFILE_TABLE || pl->surface.amplitude > 0.0;
-  e->tol = ic_scene_user_set(sc, IC_K_EXPLICIT_TOL) ? ic_scene_num(sc, IC_K_EXPLICIT_TOL) : 1e-10;
+  e->tol = ic_scene_user_set(sc, IC_K_EXPLICIT_TOL) ? ic_scene_num(sc, IC_K_EXPLICIT_TOL) : 1e-9;
   if (e->profiled) {
     double l = 0.0, hmax = 0.0, dummy;
     if ((st = mg_profile_sample(&pl->surface, 0.0, 1.0, 1, &dummy, &l, &hmax, e->msg, sizeof e->msg))) {
@@ -321,7 +328,7 @@ int ic_explicit_solve(const ic_scene *sc, ic_explicit **out) {
   }
   e->a0_extrapolated = NAN;
   double ord = e->order[XQ_A0];
-  if (ord >= 1.0 && ord <= 3.0)
+  if (ord >= 0.9 && ord <= 3.0)
     e->a0_extrapolated = e->q[0].v[XQ_A0] + (e->q[0].v[XQ_A0] - e->q[1].v[XQ_A0]) / (pow(2.0, ord) - 1.0);
   e->cum = malloc((e->n + 1) * sizeof *e->cum);
   if (!e->cum) return fail(e, IC_ENOMEM, "explicit: out of memory");
