@@ -281,11 +281,11 @@ EXAMPLE_FILES = examples/README.md examples/fig2.scene examples/fig3.scene \
 	examples/load-width.scene examples/fretting-pad.scene examples/wedge.scene examples/sharp-flat.scene \
 	examples/tilted-cylinder.scene examples/moment-flat.scene examples/punch.gp \
 	examples/fig2.gp examples/fig3.gp examples/load-width.gp \
-	examples/pressure.gp examples/work-precision.gp \
+	examples/pressure.gp examples/work-precision.gp examples/explicit.gp \
 	examples/batch-study.sh examples/batch-slurm.sh examples/batch-parallel.sh \
 	examples/batch-example.c
 EXTRA_DIST += $(EXAMPLE_FILES) doc/fig2.png doc/fig3.png doc/load-width.png \
-	doc/pressure.png doc/work-precision.png $(FIGURE_PUNCH_SCENES:%=doc/%.png)
+	doc/pressure.png doc/work-precision.png doc/explicit.png $(FIGURE_PUNCH_SCENES:%=doc/%.png)
 
 if HAVE_GNUPLOT
 figures: src/impcontact$(EXEEXT)
@@ -299,6 +299,11 @@ figures: src/impcontact$(EXEEXT)
 	@echo "  FIGURE   doc/pressure.png"
 	@./src/impcontact$(EXEEXT) --format=tsv -s output.points=201 $(srcdir)/examples/steel.scene > doc/pressure.tsv && \
 	  $(GNUPLOT) -e "in='doc/pressure.tsv'; out='doc/pressure.png'; name='steel, P = 1e5 N/m'" $(srcdir)/examples/pressure.gp
+	@echo "  FIGURE   doc/explicit.png"
+	@./src/impcontact$(EXEEXT) --no-progress -q --explicit --format=tsv -s output.pressure=yes -s explicit.load_curve=0 \
+	  > doc/explicit.tsv && \
+	  $(GNUPLOT) -e "in='doc/explicit.tsv'; out='doc/explicit.png'; name='default steel scene, P = 1e5 N/m'" \
+	  $(srcdir)/examples/explicit.gp
 	@for f in $(FIGURE_PUNCH_SCENES); do \
 	  echo "  FIGURE   doc/$$f.png"; \
 	  ./src/impcontact$(EXEEXT) --no-progress -q --format=tsv -s output.points=401 $(srcdir)/examples/$$f.scene > doc/$$f.tsv && \
