@@ -5,7 +5,7 @@
 # function that B's object defines.
 set -u
 top=${TOP_BUILDDIR:-.}
-objs=$(ls "$top"/src/.libs/*.o 2> /dev/null || ls "$top"/src/*.o 2> /dev/null)
+objs=$(ls "$top"/src/.libs/*.o "$top"/src/explicit/.libs/*.o 2> /dev/null || ls "$top"/src/*.o "$top"/src/explicit/*.o 2> /dev/null)
 if [ -z "$objs" ] || ! command -v nm > /dev/null; then
   echo "1..0 # SKIP no object files or no nm"; exit 0
 fi
