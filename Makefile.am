@@ -2,7 +2,7 @@
 ACLOCAL_AMFLAGS = -I m4
 
 AM_CPPFLAGS = -I$(top_srcdir)/include -I$(top_srcdir)/src
-AM_CFLAGS = -std=c11 $(WARN_CFLAGS) $(GSL_CFLAGS) $(SUNDIALS_CFLAGS) $(UMFPACK_CFLAGS) $(SAN_CFLAGS) \
+AM_CFLAGS = -std=c11 $(WARN_CFLAGS) $(GSL_CFLAGS) $(FFTW_CFLAGS) $(SUNDIALS_CFLAGS) $(UMFPACK_CFLAGS) $(SAN_CFLAGS) \
 	$(IC_VISIBILITY_CFLAGS)
 AM_LDFLAGS = $(SAN_LDFLAGS)
 
@@ -30,8 +30,11 @@ libimpcontact_la_SOURCES = \
 	src/checks.c src/report.c src/convergence.c src/sweep.c \
 	src/record.c src/record.h src/write_text.c src/write_json.c src/write_tsv.c \
 	src/batch.c src/batch.h \
+	src/explicit/explicit.c src/explicit/explicit.h src/explicit/explicit_object.h \
+	src/explicit/cg.c src/explicit/fftconv.c src/explicit/fftconv.h \
+	src/explicit/compare.c src/explicit/write.c \
 	src/util.c src/util.h
-libimpcontact_la_LIBADD = $(SUNDIALS_LIBS) $(UMFPACK_LIBS) $(GSL_LIBS) -lm -lpthread
+libimpcontact_la_LIBADD = $(SUNDIALS_LIBS) $(UMFPACK_LIBS) $(GSL_LIBS) $(FFTW_LIBS) -lm -lpthread
 # The ABI is the IC_API functions of impcontact.h (-fvisibility=hidden); the regex only keeps
 # a compiler without visibility support from exporting non-ic_ names.
 libimpcontact_la_LDFLAGS = -version-info $(IC_LT_VERSION) -export-symbols-regex '^ic_[a-z]' $(AM_LDFLAGS)
@@ -70,13 +73,16 @@ src_impcontact_LDADD = libimpcontact.la
 # ---------------------------------------------------------------- tests
 # Unit tests link the library's objects directly (internal headers);
 # CLI tests drive the installed-style binary.
-TEST_LIBS = libimpcontact.la $(SUNDIALS_LIBS) $(UMFPACK_LIBS) $(GSL_LIBS) -lm
+TEST_LIBS = libimpcontact.la $(SUNDIALS_LIBS) $(UMFPACK_LIBS) $(GSL_LIBS) $(FFTW_LIBS) -lm
 check_PROGRAMS = tests/test_microgeometry tests/test_winkler tests/test_schemes tests/test_full \
 	tests/test_checks tests/test_stress \
 	tests/test_threads tests/test_honesty tests/test_messages tests/test_batch tests/test_record \
 	tests/test_punch tests/test_plan tests/test_roundtrip tests/test_punch_profiles tests/test_mapped \
 	tests/test_complete tests/test_punch_orders tests/test_asymmetric tests/test_mapped_tables \
-	tests/test_idle tests/test_continuation
+	tests/test_idle tests/test_continuation tests/test_explicit
+tests_test_explicit_SOURCES = tests/test_explicit.c tests/tap.h
+tests_test_explicit_LDFLAGS = -static
+tests_test_explicit_LDADD = $(TEST_LIBS)
 tests_test_mapped_SOURCES = tests/test_mapped.c tests/tap.h
 tests_test_mapped_CFLAGS = $(AM_CFLAGS) -pthread
 tests_test_mapped_LDFLAGS = -static -pthread
@@ -148,7 +154,8 @@ tests_test_roundtrip_LDADD = libimpcontact.la
 TESTS = $(check_PROGRAMS) tests/cli.sh tests/man.sh tests/bad-inputs.sh tests/install.sh tests/sweep.sh \
 	tests/fuzz-replay.sh tests/output.sh tests/premises.sh tests/terminal.sh \
 	tests/ux.sh tests/completion.sh tests/docs-check.sh tests/docs-lists.sh tests/install-docs.sh tests/batch.sh \
-	tests/abi.sh tests/version.sh tests/corpus.sh tests/layering.sh tests/tables.sh tests/elastic.sh
+	tests/abi.sh tests/version.sh tests/corpus.sh tests/layering.sh tests/tables.sh tests/elastic.sh \
+	tests/explicit.sh
 LOG_DRIVER = env AM_TAP_AWK='$(AWK)' $(SHELL) $(top_srcdir)/build-aux/tap-driver.sh
 # The shell tests run the program some thousand times.  libtool's wrapper script costs about
 # 0.1 s of CPU a run (bash, sed), five times the program's own start and a third of the
@@ -172,11 +179,11 @@ TESTS_ENVIRONMENT = IMPCONTACT=$(abs_top_builddir)/tests/impcontact-uninstalled 
 dist_man_MANS = man/impcontact.1 man/impcontact.5 man/libimpcontact.3
 EXTRA_DIST = tests/cli.sh tests/man.sh examples/api-example.c impcontact.pc.in README.md \
 	tests/bad-inputs.sh tests/bad-inputs.tsv tests/bad \
-	tests/install.sh tests/sweep.sh quickstart.sh bench/fig2-sweep.sh bench/punch-orders.sh bench/corpus-moves.py \
+	tests/install.sh tests/sweep.sh quickstart.sh bench/fig2-sweep.sh bench/punch-orders.sh bench/explicit-study.sh bench/corpus-moves.py \
 	tests/output.sh tests/premises.sh tests/terminal.sh \
 	tests/batch.sh \
 	tests/abi.sh tests/version.sh tests/header-functions.sh \
-	tests/corpus.sh tests/corpus doc/architecture.md doc/validation.md tests/layering.sh
+	tests/corpus.sh tests/corpus doc/architecture.md doc/validation.md doc/explicit.md tests/layering.sh
 
 # ------------------------------------------------ theory, completion, docs-check
 # doc/theory.md goes to $(docdir); the bash completion to bash-completion's directory
@@ -184,6 +191,7 @@ EXTRA_DIST = tests/cli.sh tests/man.sh examples/api-example.c impcontact.pc.in R
 dist_doc_DATA = doc/theory.md CITATION.cff
 dist_bashcompletion_DATA = completion/impcontact
 EXTRA_DIST += tests/ux.sh tests/completion.sh tests/docs-check.sh tests/docs-lists.sh tests/docs-table.sh tests/tables.sh tests/elastic.sh \
+	tests/explicit.sh \
 	tests/install-docs.sh
 # `make docs-check`: rerun every marked example output of README.md and the man pages and
 # compare (also part of `make check`); `make docs-update`: rewrite them from fresh runs.
@@ -196,7 +204,9 @@ docs-update: src/impcontact$(EXEEXT) examples/api-example$(EXEEXT)
 .PHONY: docs-check docs-update
 
 # Benchmarks are programs, not tests: `make bench` builds and runs them.
-EXTRA_PROGRAMS = bench/bench bench/batch bench/process
+EXTRA_PROGRAMS = bench/bench bench/batch bench/process bench/explicit
+bench_explicit_SOURCES = bench/explicit.c
+bench_explicit_LDADD = libimpcontact.la
 bench_bench_SOURCES = bench/bench.c
 bench_bench_LDADD = libimpcontact.la
 bench_batch_SOURCES = bench/batch.c
@@ -277,11 +287,11 @@ EXAMPLE_FILES = examples/README.md examples/fig2.scene examples/fig3.scene \
 	examples/load-width.scene examples/fretting-pad.scene examples/wedge.scene examples/sharp-flat.scene \
 	examples/tilted-cylinder.scene examples/moment-flat.scene examples/elastic-punch.scene examples/punch.gp \
 	examples/fig2.gp examples/fig3.gp examples/load-width.gp \
-	examples/pressure.gp examples/work-precision.gp \
+	examples/pressure.gp examples/work-precision.gp examples/explicit.gp \
 	examples/batch-study.sh examples/batch-slurm.sh examples/batch-parallel.sh \
 	examples/batch-example.c
 EXTRA_DIST += $(EXAMPLE_FILES) doc/fig2.png doc/fig3.png doc/load-width.png \
-	doc/pressure.png doc/work-precision.png $(FIGURE_PUNCH_SCENES:%=doc/%.png)
+	doc/pressure.png doc/work-precision.png doc/explicit.png $(FIGURE_PUNCH_SCENES:%=doc/%.png)
 
 if HAVE_GNUPLOT
 figures: src/impcontact$(EXEEXT)
@@ -295,6 +305,11 @@ figures: src/impcontact$(EXEEXT)
 	@echo "  FIGURE   doc/pressure.png"
 	@./src/impcontact$(EXEEXT) --format=tsv -s output.points=201 $(srcdir)/examples/steel.scene > doc/pressure.tsv && \
 	  $(GNUPLOT) -e "in='doc/pressure.tsv'; out='doc/pressure.png'; name='steel, P = 1e5 N/m'" $(srcdir)/examples/pressure.gp
+	@echo "  FIGURE   doc/explicit.png"
+	@./src/impcontact$(EXEEXT) --no-progress -q --explicit --format=tsv -s output.pressure=yes -s explicit.load_curve=0 \
+	  > doc/explicit.tsv && \
+	  $(GNUPLOT) -e "in='doc/explicit.tsv'; out='doc/explicit.png'; name='default steel scene, P = 1e5 N/m'" \
+	  $(srcdir)/examples/explicit.gp
 	@for f in $(FIGURE_PUNCH_SCENES); do \
 	  echo "  FIGURE   doc/$$f.png"; \
 	  ./src/impcontact$(EXEEXT) --no-progress -q --format=tsv -s output.points=401 $(srcdir)/examples/$$f.scene > doc/$$f.tsv && \

@@ -65,6 +65,16 @@ ok $? "the text report names an elastic punch and its composite modulus (and a r
 [ -n "$(jv E_punch "$tmp/e.json")" ] && [ -n "$(jv nu_punch "$tmp/e.json")" ] && [ -z "$(jv E_punch "$tmp/r.json")" ]
 ok $? "JSON: E_punch, nu_punch and E_composite for an elastic punch only"
 
+# the explicit body takes the same composite modulus: at amplitude 0 it is the pair's Hertz
+if "$IMPCONTACT" --explicit -q -f json $steel $same -s surface.amplitude=0 > "$tmp/x.json" 2> /dev/null; then
+  xa=$(sed -n 's/^  "explicit": {"a0": \([^,]*\),.*/\1/p' "$tmp/x.json")
+  xe=$(sed -n 's/^  "explicit": .*"error_estimate": {"a0": \([^,]*\),.*/\1/p' "$tmp/x.json")
+  aH=$(jv a_H "$tmp/x.json"); e=$(rel "$xa" "$aH")
+  [ -n "$xe" ] && below "$e" "$xe"; ok $? "explicit body, elastic punch, amplitude 0: a0 the composite Hertz width within $e (estimate $xe)"
+else
+  ok 1 "impcontact --explicit with an elastic punch solves"
+fi
+
 # input errors
 "$IMPCONTACT" -q -s punch.E=210e9 > "$tmp/o" 2> "$tmp/err"; rc=$?
 [ $rc = 2 ] && [ ! -s "$tmp/o" ] && grep -q "punch.nu: missing key" "$tmp/err"; ok $? "punch.E without punch.nu: exit 2 naming punch.nu"
