@@ -20,6 +20,42 @@
  *   (f) p scaled to the load; stop when dx sum |p - p_old| / load < tol.
  * The log kernel is positive definite on directions of zero sum, which is where (c) works:
  * its constant (the datum of the displacement) drops out of tau. */
+/* (a): the gap g = K p + shape less its mean on the contact set (that mean, *delta, is the
+ * approach), and *G = sum of g^2 there; returns the contact set's size. */
+static size_t pk_gap_on_contact(size_t n, const double *u, const double *shape, const double *p, double *g,
+                                double *delta, double *G) {
+  double gbar = 0.0;
+  size_t nc = 0;
+  for (size_t i = 0; i < n; i++) {
+    g[i] = u[i] + shape[i];
+    if (p[i] > 0.0) gbar += g[i], nc++;
+  }
+  *G = 0.0;
+  if (!nc) return 0;
+  gbar /= (double)nc;
+  *delta = gbar;
+  for (size_t i = 0; i < n; i++) {
+    g[i] -= gbar;
+    if (p[i] > 0.0) *G += g[i] * g[i];
+  }
+  return nc;
+}
+
+/* (d) and (e): the step along t on the contact set, clipped at 0, and the overlapping cells
+ * out of it entered. */
+static void pk_step(size_t n, double tau, const double *t, const double *g, double *p, int *overlap,
+                    int *clipped) {
+  for (size_t i = 0; i < n; i++) {
+    if (p[i] > 0.0) {
+      p[i] -= tau * t[i];
+      if (p[i] < 0.0) p[i] = 0.0, *clipped = 1;
+    } else if (g[i] < 0.0) {
+      p[i] = -tau * g[i];
+      *overlap = 1;
+    }
+  }
+}
+
 int xp_solve(const xp_problem *pr, double *p, double *gap, xp_stats *st) {
   size_t n = pr->n;
   double dx = pr->dx;
@@ -42,20 +78,9 @@ int xp_solve(const xp_problem *pr, double *p, double *gap, xp_stats *st) {
      * clipped or added: p_new = scale (p - tau t), so u_new = scale (u - tau K t)), and
      * recomputed after the others and every 32 iterations (against the drift) */
     if (!have_u || it % 32 == 0) xp_conv_apply(c, p, u);
-    double gbar = 0.0;
-    size_t nc = 0;
-    for (size_t i = 0; i < n; i++) {
-      g[i] = u[i] + pr->shape[i];
-      if (p[i] > 0.0) gbar += g[i], nc++;
-    }
+    double G;
+    size_t nc = pk_gap_on_contact(n, u, pr->shape, p, g, &delta, &G);
     if (!nc) break;
-    gbar /= (double)nc;
-    delta = gbar;
-    double G = 0.0;
-    for (size_t i = 0; i < n; i++) {
-      g[i] -= gbar;
-      if (p[i] > 0.0) G += g[i] * g[i];
-    }
     for (size_t i = 0; i < n; i++)                            /* (b) */
       t[i] = p[i] > 0.0 ? g[i] + (restart ? 0.0 : G / G_old) * t[i] : 0.0;
     G_old = G;
@@ -79,15 +104,7 @@ int xp_solve(const xp_problem *pr, double *p, double *gap, xp_stats *st) {
     for (size_t i = 0; i < n; i++) u[i] -= tau * r[i];
     memcpy(r, p, n * sizeof *r); /* r is done with: p_old */
     int overlap = 0, clipped = 0;
-    for (size_t i = 0; i < n; i++) {
-      if (p[i] > 0.0) {                                       /* (d) */
-        p[i] -= tau * t[i];
-        if (p[i] < 0.0) p[i] = 0.0, clipped = 1;
-      } else if (g[i] < 0.0) {                                /* (e) */
-        p[i] = -tau * g[i];
-        overlap = 1;
-      }
-    }
+    pk_step(n, tau, t, g, p, &overlap, &clipped);
     restart = overlap;
     have_u = !overlap && !clipped;
     sum = 0.0;                                                /* (f) */
@@ -110,15 +127,10 @@ int xp_solve(const xp_problem *pr, double *p, double *gap, xp_stats *st) {
     }
   }
   if (gap && status == IC_OK) {
-    xp_conv_apply(c, p, g);
-    double gbar = 0.0;
-    size_t nc = 0;
-    for (size_t i = 0; i < n; i++) {
-      g[i] += pr->shape[i];
-      if (p[i] > 0.0) gbar += g[i], nc++;
-    }
-    if (nc) delta = gbar / (double)nc;
-    for (size_t i = 0; i < n; i++) gap[i] = p[i] > 0.0 ? 0.0 : g[i] - delta;
+    xp_conv_apply(c, p, u);
+    double G;
+    pk_gap_on_contact(n, u, pr->shape, p, g, &delta, &G);
+    for (size_t i = 0; i < n; i++) gap[i] = p[i] > 0.0 ? 0.0 : g[i];
   }
   if (st) *st = (xp_stats){delta, it, change};
   free(g), free(t), free(r), free(u);

@@ -236,60 +236,57 @@ static const char *const qnames[XQ_N] = {"a0", "contact_left", "contact_right", 
 
 const char *ic_explicit_quantity_name(int q) { return q >= 0 && q < XQ_N ? qnames[q] : NULL; }
 
-int ic_explicit_solve(const ic_scene *sc, ic_explicit **out) {
-  ic_explicit *e = calloc(1, sizeof *e);
-  *out = e;
-  if (!e) return IC_ENOMEM;
-  double t0 = now_s();
-  ic_plan *pl = NULL;
-  int st = ic_plan_prepare(sc, NULL, 0, &pl, NULL, e->msg, sizeof e->msg);
-  if (st) return e->status = st;
-  if (!pl->physical) {
-    st = fail(e, IC_EINVAL, "the explicit solution needs a physical scene (material, punch, load and "
-                            "surface in SI units): this one is nondimensional (model.* keys)");
-  } else if (pl->problem != IC_PROBLEM_FULL) {
-    st = fail(e, IC_EINVAL, "the explicit solution needs the load (load.P): load.a0 prescribes the "
-                            "model's half-width, which the explicit body does not have");
-  } else if (pl->surface.profile == MG_PROFILE_NONE) {
-    st = fail(e, IC_EINVAL, "surface.profile = none: the explicit solution needs a surface profile "
-                            "(sine, triangle or table; amplitude 0 gives Hertz's body)");
-  } else if (pl->asym && pl->moment_given) {
-    st = fail(e, IC_EUNSUP, "the explicit solution takes a given tilt (punch.tilt), not a moment "
-                            "(load.M, load.eccentricity)");
-  } else if (pl->complete) {
-    st = fail(e, IC_EUNSUP, "the explicit solution does not take the flat punch with sharp corners "
-                            "(punch.R = 0): its pressure is not bounded");
-  }
-  if (st) {
-    ic_plan_unref(pl);
-    return st;
-  }
+/* What the explicit body cannot be solved for, or IC_OK. */
+static int explicit_refusals(ic_explicit *e, const ic_plan *pl) {
+  if (!pl->physical)
+    return fail(e, IC_EINVAL, "the explicit solution needs a physical scene (material, punch, load and "
+                              "surface in SI units): this one is nondimensional (model.* keys)");
+  if (pl->problem != IC_PROBLEM_FULL)
+    return fail(e, IC_EINVAL, "the explicit solution needs the load (load.P): load.a0 prescribes the "
+                              "model's half-width, which the explicit body does not have");
+  if (pl->surface.profile == MG_PROFILE_NONE)
+    return fail(e, IC_EINVAL, "surface.profile = none: the explicit solution needs a surface profile "
+                              "(sine, triangle or table; amplitude 0 gives Hertz's body)");
+  if (pl->asym && pl->moment_given)
+    return fail(e, IC_EUNSUP, "the explicit solution takes a given tilt (punch.tilt), not a moment "
+                              "(load.M, load.eccentricity)");
+  if (pl->complete)
+    return fail(e, IC_EUNSUP, "the explicit solution does not take the flat punch with sharp corners "
+                              "(punch.R = 0): its pressure is not bounded");
+  return IC_OK;
+}
+
+/* The body's constants and the grid's keys: points per period on a profiled surface, cells
+ * per Hertz width on a flat one. */
+static int explicit_setup(ic_explicit *e, const ic_scene *sc, const ic_plan *pl) {
   e->Estar = pl->E_composite; /* the half-space's E*, or with an elastic punch the pair's */
   e->P = pl->P;
   e->a_H = pl->a_H;
   e->L_ref = isfinite(pl->R) && pl->R > 0.0 ? pl->R : pl->a_H;
   e->profiled = pl->surface.profile == MG_PROFILE_TABLE || pl->surface.amplitude > 0.0;
   e->tol = ic_scene_user_set(sc, IC_K_EXPLICIT_TOL) ? ic_scene_num(sc, IC_K_EXPLICIT_TOL) : 1e-9;
-  if (e->profiled) {
-    double l = 0.0, hmax = 0.0, dummy;
-    if ((st = mg_profile_sample(&pl->surface, 0.0, 1.0, 1, &dummy, &l, &hmax, e->msg, sizeof e->msg))) {
-      ic_plan_unref(pl);
-      return e->status = st;
-    }
-    e->l = l, e->hmax = hmax;
-    e->m = ic_scene_user_set(sc, IC_K_EXPLICIT_POINTS_PER_PERIOD)
-               ? (size_t)ic_scene_num(sc, IC_K_EXPLICIT_POINTS_PER_PERIOD) : 64;
-    if (e->m % 4) {
-      ic_plan_unref(pl);
-      return fail(e, IC_EINVAL, "explicit.points_per_period = %zu: a multiple of 4 (the grid is halved twice for "
-                  "the error estimate)", e->m);
-    }
-  } else {
+  if (!e->profiled) {
     e->l = isfinite(pl->surface.period) ? pl->surface.period : 0.0;
     e->cpw = ic_scene_user_set(sc, IC_K_EXPLICIT_CELLS_PER_WIDTH)
                  ? (size_t)ic_scene_num(sc, IC_K_EXPLICIT_CELLS_PER_WIDTH) : 1024;
+    return IC_OK;
   }
+  double l = 0.0, hmax = 0.0, dummy;
+  int st = mg_profile_sample(&pl->surface, 0.0, 1.0, 1, &dummy, &l, &hmax, e->msg, sizeof e->msg);
+  if (st) return e->status = st;
+  e->l = l, e->hmax = hmax;
+  e->m = ic_scene_user_set(sc, IC_K_EXPLICIT_POINTS_PER_PERIOD)
+             ? (size_t)ic_scene_num(sc, IC_K_EXPLICIT_POINTS_PER_PERIOD) : 64;
+  if (e->m % 4)
+    return fail(e, IC_EINVAL, "explicit.points_per_period = %zu: a multiple of 4 (the grid is halved twice for "
+                "the error estimate)", e->m);
+  return IC_OK;
+}
+
+/* Windows of growing width until the contact stays clear of the edges. */
+static int explicit_windows(ic_explicit *e, const ic_plan *pl) {
   double half = 1.3 * e->a_H + (e->profiled ? 2.0 * e->l : 0.0);
+  int st = IC_OK;
   for (int attempt = 0; attempt < 8; attempt++) {
     size_t n;
     double dx;
@@ -305,20 +302,20 @@ int ic_explicit_solve(const ic_scene *sc, ic_explicit **out) {
       n = 2 * hc;
       e->x0 = -(double)hc * dx;
     }
-    if (n > (size_t)1 << 27) {
-      st = fail(e, IC_EINVAL, "explicit: the window needs %zu cells (more than 2^27): fewer "
-                "explicit.points_per_period, or a scene with fewer periods under the contact", n);
-      break;
-    }
+    if (n > (size_t)1 << 27)
+      return fail(e, IC_EINVAL, "explicit: the window needs %zu cells (more than 2^27): fewer "
+                  "explicit.points_per_period, or a scene with fewer periods under the contact", n);
     int near = 0;
-    if ((st = solve_window(e, pl, n, dx, &near))) break;
-    if (!near) break;
+    if ((st = solve_window(e, pl, n, dx, &near))) return st;
+    if (!near) return IC_OK;
     half *= 1.5;
-    if (attempt == 7) st = fail(e, IC_ENOCONV, "explicit: the contact reaches the edge of every window tried (up to %g m)", half);
   }
-  ic_plan_unref(pl);
-  if (st) return st;
-  /* estimates and the observed order */
+  return fail(e, IC_ENOCONV, "explicit: the contact reaches the edge of every window tried (up to %g m)", half / 1.5);
+}
+
+/* The estimates from the three grids, the observed orders, a0 extrapolated where its order is
+ * one a grid's refinement can show. */
+static void explicit_estimates(ic_explicit *e) {
   for (int k = 0; k < XQ_N; k++) {
     double q1 = e->q[0].v[k], q2 = e->q[1].v[k], q4 = e->q[2].v[k];
     /* twice the difference: the error of a quantity converging at any order q >= log2(1.5)
@@ -330,6 +327,20 @@ int ic_explicit_solve(const ic_scene *sc, ic_explicit **out) {
   double ord = e->order[XQ_A0];
   if (ord >= 0.9 && ord <= 3.0)
     e->a0_extrapolated = e->q[0].v[XQ_A0] + (e->q[0].v[XQ_A0] - e->q[1].v[XQ_A0]) / (pow(2.0, ord) - 1.0);
+}
+
+int ic_explicit_solve(const ic_scene *sc, ic_explicit **out) {
+  ic_explicit *e = calloc(1, sizeof *e);
+  *out = e;
+  if (!e) return IC_ENOMEM;
+  double t0 = now_s();
+  ic_plan *pl = NULL;
+  int st = ic_plan_prepare(sc, NULL, 0, &pl, NULL, e->msg, sizeof e->msg);
+  if (st) return e->status = st;
+  if (!(st = explicit_refusals(e, pl)) && !(st = explicit_setup(e, sc, pl))) st = explicit_windows(e, pl);
+  ic_plan_unref(pl);
+  if (st) return st;
+  explicit_estimates(e);
   e->cum = malloc((e->n + 1) * sizeof *e->cum);
   if (!e->cum) return fail(e, IC_ENOMEM, "explicit: out of memory");
   e->cum[0] = 0.0;
