@@ -142,6 +142,16 @@ IC_API int ic_result_pressure(const ic_result *r, double s, double *p);
 /* Number and text of warnings (contact-assumption checks, model premises). */
 IC_API size_t ic_result_warning_count(const ic_result *r);
 IC_API const char *ic_result_warning(const ic_result *r, size_t i);
+/* Every named value, for bindings and generic writers: i = 0 .. ic_result_value_count(r) - 1
+ * (the same names, in report order, for every result; r may be NULL, which names them
+ * alone).  *name gets the name and *value the value; returns IC_OK when the scene produced
+ * it, IC_ENOTFOUND when not (or r is NULL), IC_EINVAL past the end (*name NULL).  Unlike ic_result_get it answers for a solve that failed with IC_ETOL
+ * too: the last level solved, whose error estimate missed solver.tol: its lam, P_over_PH, n,
+ * time_s and error_estimate.* (no value for other failures, nor the physical ones). */
+IC_API size_t ic_result_value_count(const ic_result *r);
+IC_API int ic_result_value(const ic_result *r, size_t i, const char **name, double *value);
+/* SI unit of a named value ("m", "Pa", "N/m", "s", ...; "" dimensionless or unknown). */
+IC_API const char *ic_result_unit(const char *name);
 
 typedef enum { IC_FORMAT_TEXT = 0, IC_FORMAT_JSON = 1, IC_FORMAT_TSV = 2 } ic_format;
 
@@ -160,6 +170,16 @@ typedef void (*ic_progress_fn)(size_t done, size_t total, void *data);
  * summarises the points that raised warnings (each row counts its own). */
 IC_API int ic_sweep_write(const ic_scene *sc, FILE *f, ic_format format, ic_progress_fn progress,
                           void *data, char *msg, size_t msglen);
+
+/* Called with each solved sweep point (index 0 .. total - 1, the order of ic_sweep_write's
+ * rows); result is valid during the call.  Return IC_OK to go on; any other status stops the
+ * sweep and ic_sweep_run returns it. */
+typedef int (*ic_sweep_point_fn)(void *data, size_t index, size_t total, const ic_result *result);
+
+/* The sweep of ic_sweep_write, warm starts and all, handing each point's result to fn
+ * instead of writing a table.  Stops at the first point that fails: msg names it as
+ * ic_sweep_write's does ("sweep point 3 (load.P = 2e5): ..."). */
+IC_API int ic_sweep_run(const ic_scene *sc, ic_sweep_point_fn fn, void *data, char *msg, size_t msglen);
 
 /* ------------------------------------------------------------- batches */
 

@@ -113,6 +113,44 @@ int ic_result_get(const ic_result *r, const char *name, double *value) {
   return IC_ENOTFOUND;
 }
 
+size_t ic_result_value_count(const ic_result *r) {
+  named v[IC_RESULT_NVALUES];
+  static const ic_result blank;
+  (void)r; /* the names are those of a blank result, the same for every result */
+  return collect(&blank, v);
+}
+
+int ic_result_value(const ic_result *r, size_t i, const char **name, double *value) {
+  named v[IC_RESULT_NVALUES];
+  static const ic_result blank;
+  if (!r) r = &blank; /* the names alone */
+  size_t n = collect(r, v);
+  if (i >= n) {
+    *name = NULL;
+    return IC_EINVAL;
+  }
+  *name = v[i].name;
+  if (!v[i].present) return IC_ENOTFOUND;
+  /* A failed solve: only the tolerance's failure leaves a solved level behind, and of it only
+   * the level's own values (the physical ones are derived after a success, by finish()). */
+  static const char *const partial[] = {"lam", "P_over_PH", "n", "time_s", "error_estimate.lam",
+                                        "error_estimate.a0", "error_estimate.p_max"};
+  if (r->status) {
+    size_t k = 0, nk = sizeof partial / sizeof *partial;
+    if (r->status != IC_ETOL || !r->have_estimate) return IC_ENOTFOUND;
+    while (k < nk && strcmp(partial[k], v[i].name)) k++;
+    if (k == nk) return IC_ENOTFOUND;
+  }
+  *value = v[i].value;
+  return IC_OK;
+}
+
+const char *ic_result_unit(const char *name) {
+  size_t l = strlen(name);
+  if (l >= 2 && !strcmp(name + l - 2, "_s")) return "s"; /* time_s, time_microgeometry_s */
+  return ic_value_unit(name);
+}
+
 /* SI units of the named values (the rest are dimensionless or carry theirs: time_s). */
 const char *ic_value_unit(const char *name) {
   static const struct {

@@ -48,9 +48,10 @@ static int solve_point(const ic_scene *c, const ic_hint *hint, ic_plan_cache *ca
   return st;
 }
 
-/* Sweep point idx solved into its record; the hint then starts the next point from it. */
-static int run_point(const ic_scene *sc, size_t idx, ic_hint *hint, int have_hint, ic_plan_cache *cache,
-                     double *swept, ic_record *rec, char *msg, size_t msglen) {
+/* Sweep point idx solved into *out (the caller frees it); the hint then starts the next
+ * point from it. */
+static int solve_sweep_point(const ic_scene *sc, size_t idx, ic_hint *hint, int have_hint, ic_plan_cache *cache,
+                             double *swept, ic_result **out, char *msg, size_t msglen) {
   ic_scene *c = NULL;
   char where[512];
   int st = point_scene(sc, idx, swept, where, sizeof where, &c);
@@ -71,8 +72,46 @@ static int run_point(const ic_scene *sc, size_t idx, ic_hint *hint, int have_hin
   hint->rho = r->rho;
   hint->n = r->have_level ? r->n_prev : 0; /* one step below: n may also decrease */
   hint->disc = r->scheme;
+  *out = r;
+  return IC_OK;
+}
+
+/* Sweep point idx solved into its record. */
+static int run_point(const ic_scene *sc, size_t idx, ic_hint *hint, int have_hint, ic_plan_cache *cache,
+                     double *swept, ic_record *rec, char *msg, size_t msglen) {
+  ic_result *r = NULL;
+  int st = solve_sweep_point(sc, idx, hint, have_hint, cache, swept, &r, msg, msglen);
+  if (st) return st;
   st = ic_record_make(r, 0, rec);
   ic_result_free(r);
+  return st;
+}
+
+int ic_sweep_run(const ic_scene *sc, ic_sweep_point_fn fn, void *data, char *msg, size_t msglen) {
+  if (!fn || msglen == 0) return IC_EINVAL;
+  msg[0] = '\0';
+  if (sc->nsweeps == 0) {
+    snprintf(msg, msglen, "no sweep axes: give --sweep section.key=LIST or a [sweep] section");
+    return IC_EINVAL;
+  }
+  size_t total = 1, na = sc->nsweeps;
+  for (size_t a = 0; a < na; a++) total *= sc->sweeps[a].count;
+  ic_plan_cache *cache = NULL;
+  int st = ic_plan_cache_new(&cache);
+  double *swept = st ? NULL : calloc(na, sizeof *swept);
+  if (!st && !swept) st = IC_ENOMEM;
+  ic_hint hint = {0};
+  for (size_t i = 0; i < total && st == IC_OK; i++) {
+    ic_result *r = NULL;
+    st = solve_sweep_point(sc, i, &hint, i > 0, cache, swept, &r, msg, msglen);
+    if (st == IC_OK) {
+      st = fn(data, i, total, r);
+      ic_result_free(r);
+    }
+  }
+  if (st && !msg[0]) snprintf(msg, msglen, "%s", ic_strerror(st));
+  free(swept);
+  if (cache) ic_plan_cache_unref(cache);
   return st;
 }
 
