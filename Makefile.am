@@ -358,3 +358,44 @@ CLEANFILES += tests/fuzz/fuzz_scene tests/fuzz/fuzz_table
 EXTRA_DIST += tests/fuzz-replay.sh tests/valgrind.sh tests/fuzz/run.sh tests/fuzz/fuzz_scene.c \
 	tests/fuzz/fuzz_table.c tests/fuzz/scene.dict tests/fuzz/corpus_scene tests/fuzz/corpus_table \
 	tests/fuzz/tables tests/fuzz/regressions
+
+# ------------------------------------------------------------- the Python package
+# python/impcontact: the C extension _impcontact over the public API (linked to the library,
+# no second copy of the solver) and the Python layer.  Installed into PYTHON_DIR/impcontact
+# (configure), the extension under the interpreter's own name (_impcontact.cpython-311-...so).
+# In the build tree python/ is importable: all-local links the built extension (and, in a
+# VPATH build, the Python files) into python/impcontact, so
+#   PYTHONPATH=python python3 -c 'import impcontact; print(impcontact.solve().a0)'
+# runs the freshly built library (the extension's run path names .libs).
+PY_FILES = python/impcontact/__init__.py python/impcontact/__init__.pyi python/impcontact/py.typed
+PY_TESTS = python/tests/conftest.py python/tests/test_solve.py python/tests/test_batch.py \
+	python/tests/test_sweep.py python/tests/test_docs.py python/tests/test_corpus.py \
+	python/tests/test_memory.py python/tests/test_example.py
+EXTRA_DIST += $(PY_FILES) $(PY_TESTS) python/impcontact/_impcontact.c python/setup.py python/pyproject.toml \
+	python/README.md tests/python.sh examples/python/load_width.py bench/python_bench.py bench/solve_loop.c
+TESTS += tests/python.sh
+if HAVE_PYTHON
+pyimpcontactdir = $(PYTHON_DIR)/impcontact
+pyimpcontact_LTLIBRARIES = python/impcontact/_impcontact.la
+pyimpcontact_DATA = $(PY_FILES)
+python_impcontact__impcontact_la_SOURCES = python/impcontact/_impcontact.c
+python_impcontact__impcontact_la_CFLAGS = $(AM_CFLAGS) $(PYTHON_CFLAGS)
+python_impcontact__impcontact_la_LDFLAGS = -module -avoid-version -shared -export-symbols-regex '^PyInit__impcontact$$' \
+	$(AM_LDFLAGS)
+python_impcontact__impcontact_la_LIBADD = libimpcontact.la
+all-local: python/impcontact/_impcontact.la
+	@cd python/impcontact && rm -f '_impcontact$(PYTHON_EXT_SUFFIX)' && \
+	  $(LN_S) .libs/_impcontact.so '_impcontact$(PYTHON_EXT_SUFFIX)'
+	@if test '$(abs_srcdir)' != '$(abs_builddir)'; then for f in $(PY_FILES); do \
+	  rm -f "$$f"; $(LN_S) '$(abs_srcdir)'/"$$f" "$$f"; done; fi
+clean-local:
+	rm -f 'python/impcontact/_impcontact$(PYTHON_EXT_SUFFIX)'
+	if test '$(abs_srcdir)' != '$(abs_builddir)'; then rm -f $(PY_FILES); fi
+	rm -rf python/impcontact/__pycache__ python/tests/__pycache__ python/.pytest_cache
+# the interpreter's name for the extension, and no libtool archive among Python's modules
+install-data-hook:
+	cd '$(DESTDIR)$(pyimpcontactdir)' && mv -f _impcontact.so '_impcontact$(PYTHON_EXT_SUFFIX)' && rm -f _impcontact.la
+uninstall-hook:
+	rm -f '$(DESTDIR)$(pyimpcontactdir)/_impcontact$(PYTHON_EXT_SUFFIX)'
+endif
+TESTS_ENVIRONMENT += PYTHON='$(PYTHON)' PYTHON_EXT_SUFFIX='$(PYTHON_EXT_SUFFIX)'; export PYTHON PYTHON_EXT_SUFFIX;

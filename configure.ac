@@ -15,6 +15,7 @@ AC_PROG_CC
 AC_USE_SYSTEM_EXTENSIONS
 AM_PROG_AR
 LT_INIT
+AC_PROG_LN_S
 PKG_PROG_PKG_CONFIG
 
 dnl libtool interface version current:revision:age (not the package version); the rule is
@@ -290,6 +291,81 @@ AS_IF([test "x$with_bash_completion_dir" = xyes],
   [bashcompletiondir=$with_bash_completion_dir])
 AC_SUBST([bashcompletiondir])
 
+dnl ---- the Python package (python/): a C extension over the public API, built where an
+dnl interpreter with its headers and NumPy is found.  auto (default) leaves it out silently
+dnl without them, yes fails.  The interpreter: PYTHON, else the first of python3 on PATH and
+dnl /usr/bin/python3 that has both (a python3 of pyenv or a venv first on PATH may lack NumPy
+dnl while the system's has it).
+AC_ARG_ENABLE([python],
+  [AS_HELP_STRING([--enable-python=auto|yes|no],
+    [build and install the Python 3 package impcontact (needs Python's headers and NumPy; default: auto)])],
+  [], [enable_python=auto])
+AS_CASE([$enable_python], [auto|yes|no], [], [AC_MSG_ERROR([--enable-python=$enable_python: use auto, yes or no])])
+AC_ARG_WITH([python-dir],
+  [AS_HELP_STRING([--with-python-dir=DIR],
+    [install the Python package into DIR/impcontact (default: the interpreter's directory for the prefix:
+     PREFIX/lib/python3/dist-packages for /usr on Debian, PREFIX/lib/python3.X/dist-packages for
+     /usr/local there, else PREFIX/lib/python3.X/site-packages)])],
+  [], [with_python_dir=])
+AC_ARG_VAR([PYTHON], [the Python 3 interpreter of the Python package])
+ic_python=no
+ic_python_why="--enable-python=no"
+PYTHON_CFLAGS=
+PYTHON_EXT_SUFFIX=
+PYTHON_DIR=
+AS_IF([test "$enable_python" != no], [
+  AS_IF([test -n "$PYTHON"], [ic_py_candidates=$PYTHON], [ic_py_candidates="python3 /usr/bin/python3"])
+  ic_python_why="no Python 3 interpreter ($ic_py_candidates)"
+  ic_py_tried=
+  for ic_py in $ic_py_candidates; do
+    ic_py_path=`command -v "$ic_py" 2>/dev/null`
+    test -n "$ic_py_path" || continue
+    case " $ic_py_tried " in *" $ic_py_path "*) continue;; esac
+    ic_py_tried="$ic_py_tried $ic_py_path"
+    AC_MSG_CHECKING([for Python's headers and NumPy with $ic_py_path])
+    ic_py_inc=`"$ic_py_path" -c 'import sys, sysconfig; assert sys.version_info >= (3, 9); print(sysconfig.get_paths()[["include"]])' 2>/dev/null`
+    AS_IF([test -z "$ic_py_inc"], [AC_MSG_RESULT([no: not Python >= 3.9]); ic_python_why="$ic_py_path is not Python >= 3.9"; continue])
+    AS_IF([! "$ic_py_path" -c 'import numpy' > /dev/null 2>&1],
+      [AC_MSG_RESULT([no: no NumPy]); ic_python_why="$ic_py_path cannot import numpy (Debian: python3-numpy)"; continue])
+    ic_save_CPPFLAGS3=$CPPFLAGS
+    CPPFLAGS="$CPPFLAGS -I$ic_py_inc"
+    AC_COMPILE_IFELSE([AC_LANG_PROGRAM([[#define PY_SSIZE_T_CLEAN
+#include <Python.h>]], [[return Py_IsInitialized();]])], [ic_py_h=yes], [ic_py_h=no])
+    CPPFLAGS=$ic_save_CPPFLAGS3
+    AS_IF([test $ic_py_h = no],
+      [AC_MSG_RESULT([no: no Python.h in $ic_py_inc]); ic_python_why="no Python.h for $ic_py_path (Debian: python3-dev)"; continue])
+    AC_MSG_RESULT([yes])
+    PYTHON=$ic_py_path
+    PYTHON_CFLAGS="-I$ic_py_inc"
+    PYTHON_EXT_SUFFIX=`"$PYTHON" -c 'import sysconfig; print(sysconfig.get_config_var("EXT_SUFFIX") or ".so")'`
+    ic_python=yes
+    break
+  done
+  AS_IF([test $ic_python = no && test "$enable_python" = yes], [AC_MSG_ERROR([--enable-python=yes: $ic_python_why])])
+])
+AS_IF([test $ic_python = yes], [
+  AS_IF([test -n "$with_python_dir"], [PYTHON_DIR=$with_python_dir], [
+    ic_py_prefix=$prefix
+    test "x$ic_py_prefix" = xNONE && ic_py_prefix=$ac_default_prefix
+    dnl the first of the prefix's candidate directories that the interpreter searches, given
+    dnl relative to ${prefix} so that make install prefix=... and distcheck follow
+    ic_py_rel=`"$PYTHON" -c '
+import sys
+p = sys.argv[[1]]
+v = "python%d.%d" % sys.version_info[[:2]]
+c = [[p + "/lib/python3/dist-packages", p + "/lib/" + v + "/dist-packages", p + "/lib/" + v + "/site-packages"]]
+print(next((d for d in c if d in sys.path), c[[2]])[[len(p):]])' "$ic_py_prefix"`
+    PYTHON_DIR="\${prefix}$ic_py_rel"])
+  ic_python_sum="yes, $PYTHON (`"$PYTHON" -c 'import sys, numpy; print("Python %d.%d.%d, NumPy %s" % (sys.version_info[[:3]] + (numpy.__version__,)))'`), into $PYTHON_DIR/impcontact"
+  ic_py_pytest=`"$PYTHON" -c 'import pytest; print(pytest.__version__)' 2>/dev/null`
+  AS_IF([test -n "$ic_py_pytest"], [ic_python_sum="$ic_python_sum; pytest $ic_py_pytest"],
+    [ic_python_sum="$ic_python_sum; no pytest: make check skips its tests"])
+], [ic_python_sum="no ($ic_python_why)"])
+AC_SUBST([PYTHON_CFLAGS])
+AC_SUBST([PYTHON_EXT_SUFFIX])
+AC_SUBST([PYTHON_DIR])
+AM_CONDITIONAL([HAVE_PYTHON], [test $ic_python = yes])
+
 AC_CONFIG_FILES([Makefile impcontact.pc])
 AC_OUTPUT
 
@@ -314,4 +390,5 @@ impcontact $PACKAGE_VERSION (libtool $IC_LT_VERSION), prefix $prefix
             flags from $ic_mpi_source: `echo $MPI_CFLAGS $MPI_LIBS`
   UMFPACK   $ic_umfpack_version ($ic_umfpack_source)
   exports   $ic_exports
+  Python    $ic_python_sum
 _IC_EOF
