@@ -192,7 +192,9 @@ docs-update: src/impcontact$(EXEEXT) examples/api-example$(EXEEXT)
 .PHONY: docs-check docs-update
 
 # Benchmarks are programs, not tests: `make bench` builds and runs them.
-EXTRA_PROGRAMS = bench/bench bench/batch bench/process
+EXTRA_PROGRAMS = bench/bench bench/batch bench/process bench/solve_loop
+bench_solve_loop_SOURCES = bench/solve_loop.c
+bench_solve_loop_LDADD = libimpcontact.la
 bench_bench_SOURCES = bench/bench.c
 bench_bench_LDADD = libimpcontact.la
 bench_batch_SOURCES = bench/batch.c
@@ -253,6 +255,17 @@ bench-solves:
 # BENCH_QUICK=1 leaves out the stress matrix's "before" column (5 of the bench's 6 minutes).
 BATCH_LINES = 100000
 .PHONY: bench bench-solves
+
+# `make bench-python`: the Python package's per-call overhead and batch throughput
+# (bench/python_bench.py; PY_BENCH_LINES cells, PY_BENCH_REPEATS runs each).
+PY_BENCH_LINES = 10000
+PY_BENCH_REPEATS = 3
+bench-python: bench/solve_loop$(EXEEXT) src/impcontact$(EXEEXT) all
+	PYTHONPATH='$(abs_top_builddir)/python' LD_LIBRARY_PATH='$(abs_top_builddir)/.libs' '$(PYTHON)' \
+	  $(srcdir)/bench/python_bench.py '$(abs_top_builddir)/src/.libs/impcontact$(EXEEXT)' \
+	  '$(abs_top_builddir)/bench/.libs/solve_loop$(EXEEXT)' $(srcdir)/examples/batch-study.sh \
+	  $(PY_BENCH_LINES) $(PY_BENCH_REPEATS)
+.PHONY: bench-python
 
 # `make symbols`: rewrite debian/libimpcontact0.symbols from include/impcontact.h after a
 # public function was added (tests/abi.sh fails until the two agree).
@@ -364,9 +377,11 @@ EXTRA_DIST += tests/fuzz-replay.sh tests/valgrind.sh tests/fuzz/run.sh tests/fuz
 # no second copy of the solver) and the Python layer.  Installed into PYTHON_DIR/impcontact
 # (configure), the extension under the interpreter's own name (_impcontact.cpython-311-...so).
 # In the build tree python/ is importable: all-local links the built extension (and, in a
-# VPATH build, the Python files) into python/impcontact, so
-#   PYTHONPATH=python python3 -c 'import impcontact; print(impcontact.solve().a0)'
-# runs the freshly built library (the extension's run path names .libs).
+# VPATH build, the Python files) into python/impcontact, and impcontact -> python/impcontact
+# at the top, so from the top of the build tree
+#   python3 -c 'import impcontact; print(impcontact.solve().a0)'
+# runs the freshly built library (the extension's run path names .libs), and from anywhere
+# with PYTHONPATH=BUILDDIR/python.
 PY_FILES = python/impcontact/__init__.py python/impcontact/__init__.pyi python/impcontact/py.typed
 PY_TESTS = python/tests/conftest.py python/tests/test_solve.py python/tests/test_batch.py \
 	python/tests/test_sweep.py python/tests/test_docs.py python/tests/test_corpus.py \
@@ -378,6 +393,8 @@ if HAVE_PYTHON
 pyimpcontactdir = $(PYTHON_DIR)/impcontact
 pyimpcontact_LTLIBRARIES = python/impcontact/_impcontact.la
 pyimpcontact_DATA = $(PY_FILES)
+pyexampledir = $(docdir)/examples/python
+pyexample_DATA = examples/python/load_width.py
 python_impcontact__impcontact_la_SOURCES = python/impcontact/_impcontact.c
 python_impcontact__impcontact_la_CFLAGS = $(AM_CFLAGS) $(PYTHON_CFLAGS)
 python_impcontact__impcontact_la_LDFLAGS = -module -avoid-version -shared -export-symbols-regex '^PyInit__impcontact$$' \
@@ -388,8 +405,10 @@ all-local: python/impcontact/_impcontact.la
 	  $(LN_S) .libs/_impcontact.so '_impcontact$(PYTHON_EXT_SUFFIX)'
 	@if test '$(abs_srcdir)' != '$(abs_builddir)'; then for f in $(PY_FILES); do \
 	  rm -f "$$f"; $(LN_S) '$(abs_srcdir)'/"$$f" "$$f"; done; fi
+	@test -e impcontact || $(LN_S) python/impcontact impcontact
 clean-local:
 	rm -f 'python/impcontact/_impcontact$(PYTHON_EXT_SUFFIX)'
+	if test -h impcontact; then rm -f impcontact; fi
 	if test '$(abs_srcdir)' != '$(abs_builddir)'; then rm -f $(PY_FILES); fi
 	rm -rf python/impcontact/__pycache__ python/tests/__pycache__ python/.pytest_cache
 # the interpreter's name for the extension, and no libtool archive among Python's modules
@@ -398,4 +417,5 @@ install-data-hook:
 uninstall-hook:
 	rm -f '$(DESTDIR)$(pyimpcontactdir)/_impcontact$(PYTHON_EXT_SUFFIX)'
 endif
-TESTS_ENVIRONMENT += PYTHON='$(PYTHON)' PYTHON_EXT_SUFFIX='$(PYTHON_EXT_SUFFIX)'; export PYTHON PYTHON_EXT_SUFFIX;
+TESTS_ENVIRONMENT += PYTHON='$(PYTHON)' PYTHON_EXT_SUFFIX='$(PYTHON_EXT_SUFFIX)' IC_SAN_CFLAGS='$(SAN_CFLAGS)'; \
+	export PYTHON PYTHON_EXT_SUFFIX IC_SAN_CFLAGS;

@@ -1,6 +1,7 @@
 #!/bin/sh
 # quickstart.sh — install the build dependencies (Debian 12 or 13, as root), build, and solve the
-# built-in default scene.  Used by the README's first quick-start command and by .ci/run.
+# built-in default scene, with the program and (python3-dev, python3-numpy: the Python package)
+# from Python.  Used by the README's first quick-start command and by .ci/run.
 set -eu
 cd "$(dirname "$0")"
 export DEBIAN_FRONTEND=noninteractive
@@ -23,7 +24,8 @@ apt-get update -qq
 # UMFPACK's BLAS at one thread per solve (README, "MPI and the BLAS").
 apt-get install -y -qq --no-install-recommends \
   build-essential autoconf automake libtool pkg-config libblas-dev liblapack-dev \
-  libsundials-dev libsuitesparse-dev libgsl-dev gnuplot-nox mandoc >/dev/null
+  libsundials-dev libsuitesparse-dev libgsl-dev gnuplot-nox mandoc \
+  python3-dev python3-numpy python3-pytest >/dev/null
 # A SUNDIALS built with MPI (Debian's) needs the MPI compile flags once its headers include
 # <mpi.h> (SUNDIALS 7, Debian 13): configure takes them from the MPI development package's
 # pkg-config module.  libsundials-dev pulls that package in today; do not rely on it.
@@ -34,3 +36,8 @@ autoreconf -fi
 ./configure --quiet
 make -j"$(nproc)"
 ./src/impcontact
+# The Python package, built where configure found Python's headers and NumPy: from the top of
+# the build tree `import impcontact` finds it (make links impcontact -> python/impcontact here).
+if [ -d impcontact ] && [ -x /usr/bin/python3 ]; then
+  /usr/bin/python3 -c 'import impcontact; print("python3: impcontact.solve().a0 =", impcontact.solve().a0, "m")'
+fi

@@ -14,6 +14,11 @@ if [ -z "${PYTHON:-}" ] || [ ! -e "$ext" ]; then
   echo "1..0 # SKIP the Python package is not built (configure: --enable-python, Python's headers and NumPy)"
   exit 0
 fi
+if [ -n "${IC_SAN_CFLAGS:-}" ]; then
+  # the interpreter is not built with ASan, whose runtime must come first in a process
+  echo "1..0 # SKIP built with --enable-sanitizers: python3 cannot load an ASan extension"
+  exit 0
+fi
 if ! "$PYTHON" -c 'import pytest' > /dev/null 2>&1; then
   echo "1..0 # SKIP $PYTHON has no pytest (Debian: python3-pytest)"
   exit 0
