@@ -33,6 +33,7 @@ export PYTHONPATH LD_LIBRARY_PATH MPLBACKEND srcdir IMPCONTACT
 (cd "$tmp" && "$PYTHON" -m pytest -p no:cacheprovider -rA -q --tb=short "$srcdir/python/tests") > "$tmp/log" 2>&1
 rc=$?
 awk -v rc="$rc" '
+  { sub(/[^ ]*python\/tests\//, "python/tests/") }
   /^PASSED / { n++; sub(/^PASSED /, ""); print "ok " n " - " $0; next }
   /^(FAILED|ERROR) / { n++; t = $1; sub(/^(FAILED|ERROR) /, ""); print "not ok " n " - " $0 " (" t ")"; bad++; next }
   /^SKIPPED / { n++; sub(/^SKIPPED \[[0-9]+\] /, ""); print "ok " n " - " $0 " # SKIP"; next }
