@@ -28,7 +28,8 @@ trap 'rm -rf "$tmp"' EXIT
 PYTHONPATH=$(cd "$TOP_BUILDDIR/python" && pwd)${PYTHONPATH:+:$PYTHONPATH}
 LD_LIBRARY_PATH=$(cd "$TOP_BUILDDIR" && pwd)/.libs${LD_LIBRARY_PATH:+:$LD_LIBRARY_PATH}
 MPLBACKEND=Agg
-export PYTHONPATH LD_LIBRARY_PATH MPLBACKEND srcdir IMPCONTACT
+PYTHONDONTWRITEBYTECODE=1
+export PYTHONPATH LD_LIBRARY_PATH MPLBACKEND PYTHONDONTWRITEBYTECODE srcdir IMPCONTACT
 # -p no:cacheprovider: nothing written into the (possibly read-only) source tree
 (cd "$tmp" && "$PYTHON" -m pytest -p no:cacheprovider -rA -q --tb=short "$srcdir/python/tests") > "$tmp/log" 2>&1
 rc=$?
