@@ -132,11 +132,17 @@ def test_solve_error_carries_the_partial_result_and_estimate():
     assert isinstance(err, ArithmeticError)
 
 
-def released_during(fn):
+def released_during(fn, attempts=20):
     """Whether the main thread runs Python while fn runs on another thread.  Not timed: with
     a switch interval of 1000 s the interpreter hands the GIL over only when its holder lets it
     go, so the main thread, woken once fn's thread is under way, runs before fn returns only
-    if fn released the GIL."""
+    if fn released the GIL.  A released GIL may still go unseen when the loaded machine does
+    not schedule the main thread before fn takes it back (a solve of 3 ms): some attempts, of
+    which a held GIL passes none."""
+    return any(released_once(fn) for _ in range(attempts))
+
+
+def released_once(fn):
     import threading
     started, done = threading.Event(), threading.Event()
 
@@ -159,6 +165,11 @@ def released_during(fn):
 
 
 SLOW = [{"model.alpha0": 0.3 + 1e-4 * i, "model.beta0": 2} for i in range(300)]
+
+
+def test_the_proof_sees_a_held_gil():
+    # the control: Python code holds the GIL throughout, and the main thread never runs
+    assert not released_during(lambda: sum(range(2 * 10 ** 6)), attempts=3)
 
 
 def test_gil_is_released_during_a_batch():
