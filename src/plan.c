@@ -101,6 +101,8 @@ struct ic_plan_cache {
     char *path;
     mg_table table;
     int periodic; /* read as a surface's (one closed period) or a punch's table */
+    double fold;  /* a surface's scan folded into periods of this length (0: not folded) */
+    int detrend;  /* ... with its trend removed */
   } tables[CACHE_TABLES];
   size_t ntables, reads, averagings;
   int have_avg; /* the averages of surface (tables compared by identity) */
@@ -131,12 +133,15 @@ size_t ic_plan_cache_averagings(const ic_plan_cache *c) { return c ? c->averagin
 
 /* The table of key k, read once per cache (a full cache reads again, into a table the
  * plan then owns through the cache as well); periodic: a surface's, else a punch's (any ends). */
-static int load_table(const ic_scene *sc, ic_key k, ic_plan_cache *c, const mg_table **t, int periodic,
-                      char *msg, size_t len) {
+/* A table file through the cache: a punch's (periodic = 0), a surface's one period, or a
+ * surface's scan made one period (fold > 0 or detrend: mg_table_condition). */
+static int load_table_as(const ic_scene *sc, ic_key k, ic_plan_cache *c, const mg_table **t, int periodic,
+                         double fold, int detrend, char *msg, size_t len) {
   char *path = ic_path_join(sc->dir, ic_scene_text(sc, k));
   if (!path) return IC_ENOMEM;
   for (size_t i = 0; i < c->ntables; i++)
-    if (!strcmp(c->tables[i].path, path) && c->tables[i].periodic == periodic) {
+    if (!strcmp(c->tables[i].path, path) && c->tables[i].periodic == periodic && c->tables[i].fold == fold &&
+        c->tables[i].detrend == detrend) {
       free(path);
       *t = &c->tables[i].table;
       return IC_OK;
@@ -147,8 +152,14 @@ static int load_table(const ic_scene *sc, ic_key k, ic_plan_cache *c, const mg_t
   }
   char why[700];
   mg_table tab;
-  int st = periodic ? mg_table_read(path, &tab, why, sizeof why) : mg_table_read_open(path, &tab, why, sizeof why);
+  int scan = periodic && (fold > 0.0 || detrend);
+  int st = periodic && !scan ? mg_table_read(path, &tab, why, sizeof why) : mg_table_read_open(path, &tab, why, sizeof why);
   c->reads++;
+  if (!st && scan) {
+    mg_table raw = tab;
+    st = mg_table_condition(&raw, fold, detrend, &tab, why, sizeof why);
+    mg_table_free(&raw);
+  }
   if (st) {
     free(path);
     return ic_scene_fail(sc, msg, len, k, "%s", why);
@@ -156,8 +167,15 @@ static int load_table(const ic_scene *sc, ic_key k, ic_plan_cache *c, const mg_t
   c->tables[c->ntables].path = path;
   c->tables[c->ntables].table = tab;
   c->tables[c->ntables].periodic = periodic;
+  c->tables[c->ntables].fold = fold;
+  c->tables[c->ntables].detrend = detrend;
   *t = &c->tables[c->ntables++].table;
   return IC_OK;
+}
+
+static int load_table(const ic_scene *sc, ic_key k, ic_plan_cache *c, const mg_table **t, int periodic,
+                      char *msg, size_t len) {
+  return load_table_as(sc, k, c, t, periodic, 0.0, 0, msg, len);
 }
 
 /* ---------------------------------------------------------------- scene -> plan */
@@ -312,6 +330,23 @@ static int asym_keys(const ctx *c, ic_plan *p, char *msg, size_t len) {
   return IC_OK;
 }
 
+/* punch.E and punch.nu: the punch's own half-plane compliance in series with the
+ * half-space's (two elastic bodies, no friction); without them the punch is rigid. */
+static int elastic_punch(const ctx *c, ic_plan *p, char *msg, size_t len) {
+  const ic_scene *sc = c->sc;
+  double Estar = p->E / (1.0 - p->nu * p->nu);
+  p->mu_c = p->mu;
+  p->E_composite = Estar;
+  if (!active(c, IC_K_PUNCH_E)) return IC_OK;
+  if (!active(c, IC_K_PUNCH_NU)) return missing(sc, msg, len, IC_K_PUNCH_NU, "an elastic punch (punch.E) needs its Poisson's ratio");
+  p->elastic_punch = 1;
+  p->E_punch = ic_scene_num(sc, IC_K_PUNCH_E);
+  p->nu_punch = ic_scene_num(sc, IC_K_PUNCH_NU);
+  p->E_composite = 1.0 / (1.0 / Estar + (1.0 - p->nu_punch * p->nu_punch) / p->E_punch);
+  p->mu_c = 0.5 * (1.0 - p->nu) * p->E_composite;
+  return IC_OK;
+}
+
 /* [material], [punch], [load]: the physical problem's solid, cylinder and load. */
 static int material_and_load(const ctx *c, ic_plan *p, char *msg, size_t len) {
   const ic_scene *sc = c->sc;
@@ -336,6 +371,7 @@ static int material_and_load(const ctx *c, ic_plan *p, char *msg, size_t len) {
   p->lambda = 2.0 * p->mu * p->nu / (1.0 - 2.0 * p->nu);
   int st = punch_keys(c, p, msg, len);
   if (st) return st;
+  if ((st = elastic_punch(c, p, msg, len))) return st;
   if (active(c, IC_K_LOAD_A0) && active(c, IC_K_LOAD_P))
     return conflict(sc, msg, len, IC_K_LOAD_P, IC_K_LOAD_A0,
                     "load.a0 prescribes the half-width (simplified problem), load.P the load "
@@ -361,7 +397,7 @@ static int material_and_load(const ctx *c, ic_plan *p, char *msg, size_t len) {
   } else {
     p->problem = IC_PROBLEM_FULL;
     p->P = ic_scene_num(sc, IC_K_LOAD_P);
-    p->a_H = ic_punch_width_from_load(&p->punch, p->mu, p->nu, p->P);
+    p->a_H = ic_punch_width_from_load(&p->punch, p->mu_c, p->nu, p->P);
   }
   if (c->punch_profile == IC_PUNCH_FLAT) {
     /* The rounded corners carry the pressure from the flat's edge b to the contact's edge a:
@@ -430,15 +466,23 @@ static int surface_keys(const ctx *c, ic_plan *p, int prof, char *msg, size_t le
     s->decay_gamma = ic_scene_num(sc, IC_K_SURFACE_DECAY_GAMMA);
   }
   int st;
+  /* measured scans: folded into one period of surface.period, detrended */
+  int fold = active(c, IC_K_SURFACE_FOLD) && ic_scene_num(sc, IC_K_SURFACE_FOLD) != 0;
+  int detrend = active(c, IC_K_SURFACE_DETREND) && ic_scene_num(sc, IC_K_SURFACE_DETREND) != 0;
+  if (fold && !(s->period > 0.0))
+    return missing(sc, msg, len, IC_K_SURFACE_PERIOD, "surface.fold averages the scan's periods of this length");
+  double fold_l = fold ? s->period : 0.0;
   if (prof == IC_PROFILE_TABLE) {
     if (!active(c, IC_K_SURFACE_TABLE))
       return missing(sc, msg, len, IC_K_SURFACE_TABLE, "profile = table needs the table file");
-    if ((st = load_table(sc, IC_K_SURFACE_TABLE, p->cache, &s->profile_table, 1, msg, len))) return st;
+    if ((st = load_table_as(sc, IC_K_SURFACE_TABLE, p->cache, &s->profile_table, 1, fold_l, detrend, msg, len)))
+      return st;
   }
   if (s->shape == MG_SHAPE_TABLE) {
     if (!active(c, IC_K_SURFACE_SHAPE_TABLE))
       return missing(sc, msg, len, IC_K_SURFACE_SHAPE_TABLE, "shape = table needs the table file");
-    if ((st = load_table(sc, IC_K_SURFACE_SHAPE_TABLE, p->cache, &s->shape_table, 1, msg, len))) return st;
+    if ((st = load_table_as(sc, IC_K_SURFACE_SHAPE_TABLE, p->cache, &s->shape_table, 1, fold_l, detrend, msg, len)))
+      return st;
   }
   char why[700];
   if (mg_surface_check(s, why, sizeof why)) return surface_failed(c, why, msg, len);
@@ -507,12 +551,12 @@ static void layer_parameters(ic_plan *p) {
   if (p->model == IC_MODEL_TWO_PARAMETER && !(p->t > 0)) p->model = IC_MODEL_WINKLER;
   if (p->model == IC_MODEL_TWO_PARAMETER) {
     p->ell = sqrt(2.0 * p->t / p->k);
-    double c = p->mu / (4.0 * p->t * (1.0 - p->nu));
+    double c = p->mu_c / (4.0 * p->t * (1.0 - p->nu));
     p->alpha0 = p->ell / p->a_H;
     p->beta0 = p->a_H * c;
     p->scaling = (ic_scaling){.Ahat = p->ell / p->a_H, .Chat = p->a_H * c, .cpow = 1.0};
   } else {
-    double c = p->mu / (2.0 * p->k * (1.0 - p->nu));
+    double c = p->mu_c / (2.0 * p->k * (1.0 - p->nu));
     p->kappa = c / p->a_H;
     p->scaling = (ic_scaling){.Ahat = 0.0, .Chat = c / p->a_H, .cpow = -1.0};
   }
@@ -595,6 +639,11 @@ static void warn_unused(const ic_scene *sc, ic_plan *p) {
       why = "surface.profile is not table";
     else if (p->averaging && k == IC_K_SURFACE_SHAPE_TABLE && p->surface.shape != MG_SHAPE_TABLE)
       why = "surface.shape is not table";
+    else if (p->averaging && (k == IC_K_SURFACE_FOLD || k == IC_K_SURFACE_DETREND) && prof != IC_PROFILE_TABLE &&
+             p->surface.shape != MG_SHAPE_TABLE)
+      why = "neither surface.profile nor surface.shape is a table";
+    else if (p->physical && k == IC_K_PUNCH_NU && !p->elastic_punch)
+      why = "punch.E is not given: the punch is rigid";
     else if (p->averaging && k == IC_K_SURFACE_DECAY_GAMMA && p->surface.decay != MG_DECAY_SINH)
       why = "surface.decay is not sinh";
     else if (k == IC_K_SOLVER_N_MAX && p->n_fixed)

@@ -77,6 +77,10 @@ static const key_info keys[IC_NKEYS] = {
     [IC_K_PUNCH_TILT] = {"punch.tilt", T_REAL, "rad", R_NONE, 0, 0, NULL,
                          "tilt of the punch, g(x) - tilt x; default 0; set (even to 0), the "
                          "contact is solved with both ends unknown"},
+    [IC_K_PUNCH_E] = {"punch.E", T_REAL, "Pa", R_LO | R_LO_OPEN, 0, 0, NULL,
+                      "Young's modulus of an elastic punch (with punch.nu); default: rigid"},
+    [IC_K_PUNCH_NU] = {"punch.nu", T_REAL, "", R_LO | R_HI | R_HI_OPEN, 0, 0.5, NULL,
+                       "Poisson's ratio of an elastic punch, 0 <= nu < 0.5 (with punch.E)"},
     [IC_K_LOAD_A0] = {"load.a0", T_REAL, "m", R_LO | R_LO_OPEN, 0, 0, NULL,
                       "prescribed contact half-width; > 0; selects the simplified problem"},
     [IC_K_LOAD_P] = {"load.P", T_REAL, "N/m", R_LO | R_LO_OPEN, 0, 0, NULL,
@@ -105,6 +109,12 @@ static const key_info keys[IC_NKEYS] = {
                             "profile table file (x1 in m, h0 in m), one period"},
     [IC_K_SURFACE_SHAPE_TABLE] = {"surface.shape_table", T_PATH, "", 0, 0, 0, NULL,
                                   "micro-shape table file (x1 in m, h in m), one period"},
+    [IC_K_SURFACE_FOLD] = {"surface.fold", T_BOOL, "", 0, 0, 0, NULL,
+                           "the tables are scans over several periods: average their whole periods "
+                           "into one (needs surface.period): yes or no (default no)"},
+    [IC_K_SURFACE_DETREND] = {"surface.detrend", T_BOOL, "", 0, 0, 0, NULL,
+                              "remove the tables' straight-line trend (a tilted specimen) first: yes "
+                              "or no (default no)"},
     [IC_K_SOLVER_METHOD] = {"solver.method", T_CHOICE, "", 0, 0, 0, methods,
                             "discretisation: auto (enriched, mapped beyond its range, spectral beyond both), enriched, mapped, spectral, paper"},
     [IC_K_SOLVER_N] = {"solver.n", T_INT, "", R_LO | R_HI, 2, 8191, NULL,
