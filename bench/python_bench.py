@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """bench/python_bench.py — what the Python package costs on top of the library (not a test):
 
-1. the per-call overhead of impcontact.solve() over the same solve through the C API
+1. the per-call overhead (CPU time) of impcontact.solve() over the same solve through the C API
    (bench/solve_loop: a fresh scene, keys set, ic_solve, one value read), for the cheapest
    scene (the nondimensional Hertz problem, closed form: the overhead dominates) and an
    enriched nondimensional cell;
@@ -41,11 +41,11 @@ def per_call_overhead(solve_loop, keys, n, repeats):
     for _ in range(n // 10):
         impcontact.solve(**py).lam
 
-    def run():
-        t0 = time.perf_counter()
+    def run():  # process CPU time, as bench/solve_loop: on shared cores wall time is noise
+        t0 = time.process_time()
         for _ in range(n):
             impcontact.solve(**py).lam
-        return (time.perf_counter() - t0) / n * 1e6
+        return (time.process_time() - t0) / n * 1e6
     p_med = median_of(run, repeats)[0]
     return c_med, p_med
 

@@ -4,7 +4,7 @@
  *
  *   bench/solve_loop N REPEATS SECTION.KEY=VALUE...
  *
- * Prints "median_us MIN_US MAX_US" of the per-call time over REPEATS runs of N calls each
+ * Prints "median_us MIN_US MAX_US" of the per-call CPU time over REPEATS runs of N calls each
  * (after one warm-up run). */
 #define _POSIX_C_SOURCE 200809L
 #include <stdio.h>
@@ -16,7 +16,7 @@
 
 static double now(void) {
   struct timespec t;
-  clock_gettime(CLOCK_MONOTONIC, &t);
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t); /* CPU time: the cores are shared */
   return (double)t.tv_sec + 1e-9 * (double)t.tv_nsec;
 }
 

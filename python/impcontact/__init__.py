@@ -128,11 +128,18 @@ class Result:
     """One solve: every reported quantity as an attribute (SI units; see each one's doc),
     .estimates (the error estimates), .warnings, .method, .n, .pressure(points)."""
 
-    __slots__ = ("_core", "_values")
+    __slots__ = ("_core", "_dict")
 
     def __init__(self, core):
         self._core = core
-        self._values = core.values()
+        self._dict = None
+
+    @property
+    def _values(self):
+        # built on first use: a single attribute reads its value from the C result directly
+        if self._dict is None:
+            self._dict = self._core.values()
+        return self._dict
 
     @property
     def method(self):
@@ -180,10 +187,11 @@ class Result:
 
 def _attr(name, unit):
     def get(self):
-        try:
-            return self._values[name]
-        except KeyError:
-            raise AttributeError("%s: not produced by this scene" % name) from None
+        v = self._core.get(name) if self._dict is None and not self._core.status else \
+            self._values.get(name)
+        if v is None:
+            raise AttributeError("%s: not produced by this scene" % name)
+        return v
     get.__name__ = name.replace(".", "_")
     get.__doc__ = "%s%s (absent where the scene does not produce it)" % (
         name, " [%s]" % unit if unit else " (dimensionless)")

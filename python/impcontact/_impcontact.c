@@ -108,6 +108,17 @@ static PyObject *Result_values(PyObject *obj, PyObject *unused) {
   return d;
 }
 
+/* get(name): one value, or None where the solve did not produce it (a successful solve; a
+ * failed one answers through values()). */
+static PyObject *Result_get(PyObject *obj, PyObject *arg) {
+  ResultObject *self = (ResultObject *)obj;
+  const char *name = PyUnicode_AsUTF8(arg);
+  double v;
+  if (!name) return NULL;
+  if (self->status || ic_result_get(self->r, name, &v) != IC_OK) Py_RETURN_NONE;
+  return PyFloat_FromDouble(v);
+}
+
 static PyObject *Result_warnings(PyObject *obj, PyObject *unused) {
   ResultObject *self = (ResultObject *)obj;
   (void)unused;
@@ -178,6 +189,7 @@ static PyObject *Result_get_message(PyObject *obj, void *unused) {
 
 static PyMethodDef Result_methods[] = {
     {"values", Result_values, METH_NOARGS, "{name: value} of the values the solve produced."},
+    {"get", Result_get, METH_O, "get(name) -> float or None."},
     {"warnings", Result_warnings, METH_NOARGS, "The warnings, a tuple of str."},
     {"pressure", Result_pressure, METH_VARARGS, "pressure(s: buffer of doubles) -> (x, p) bytes."},
     {NULL, NULL, 0, NULL}};
