@@ -47,10 +47,11 @@ static int solve_point(const ic_plan *p, const ic_hint *hint, ic_result **r) {
   return st;
 }
 
-/* Sweep point idx solved from its plan into its record; the hint then starts the next
- * point from it.  prep_s: the time its plan took, part of the point's time_s. */
-static int run_point(const ic_plan *p, double prep_s, const char *where, size_t idx, ic_hint *hint,
-                     int have_hint, ic_record *rec, char *msg, size_t msglen) {
+/* Sweep point idx solved from its plan into *out (the caller frees it); the hint then
+ * starts the next point from it.  prep_s: the time its plan took, part of the point's
+ * time_s. */
+static int solve_sweep_point(const ic_plan *p, double prep_s, const char *where, size_t idx, ic_hint *hint,
+                             int have_hint, ic_result **out, char *msg, size_t msglen) {
   ic_result *r = NULL;
   int st = solve_point(p, have_hint ? hint : NULL, &r);
   if (st) {
@@ -62,6 +63,16 @@ static int run_point(const ic_plan *p, double prep_s, const char *where, size_t 
   hint->rho = r->rho;
   hint->n = r->have_level ? r->n_prev : 0; /* one step below: n may also decrease */
   hint->disc = r->scheme;
+  *out = r;
+  return IC_OK;
+}
+
+/* Sweep point idx solved into its record. */
+static int run_point(const ic_plan *p, double prep_s, const char *where, size_t idx, ic_hint *hint,
+                     int have_hint, ic_record *rec, char *msg, size_t msglen) {
+  ic_result *r = NULL;
+  int st = solve_sweep_point(p, prep_s, where, idx, hint, have_hint, &r, msg, msglen);
+  if (st) return st;
   st = ic_record_make(r, 0, rec);
   ic_result_free(r);
   return st;
@@ -180,5 +191,43 @@ int ic_sweep_write_with(const ic_scene *sc, ic_plan_cache *cache, FILE *f, ic_fo
   free(pts.where);
   free_records(recs, total);
   free(swept);
+  return st;
+}
+
+/* The same points, plans and warm starts as ic_sweep_write_with, each result handed to fn. */
+int ic_sweep_run(const ic_scene *sc, ic_sweep_point_fn fn, void *data, char *msg, size_t msglen) {
+  if (!fn || msglen == 0) return IC_EINVAL;
+  msg[0] = '\0';
+  if (sc->nsweeps == 0) {
+    snprintf(msg, msglen, "no sweep axes: give --sweep section.key=LIST or a [sweep] section");
+    return IC_EINVAL;
+  }
+  size_t total = 1, na = sc->nsweeps;
+  for (size_t a = 0; a < na; a++) total *= sc->sweeps[a].count;
+  ic_plan_cache *cache = NULL;
+  int st = ic_plan_cache_new(&cache);
+  double *swept = calloc(total * na, sizeof *swept);
+  sweep_points pts = {calloc(total, sizeof *pts.plans), calloc(total, sizeof *pts.prep_s),
+                      calloc(total, sizeof *pts.where)};
+  if (st == IC_OK && !(swept && pts.plans && pts.prep_s && pts.where)) st = IC_ENOMEM;
+  if (st == IC_OK) st = prepare_points(sc, cache, total, swept, &pts, msg, msglen);
+  ic_hint hint = {0};
+  for (size_t i = 0; i < total && st == IC_OK; i++) {
+    ic_result *r = NULL;
+    st = solve_sweep_point(pts.plans[i], pts.prep_s[i], pts.where[i], i, &hint, i > 0, &r, msg, msglen);
+    ic_plan_unref(pts.plans[i]); /* the result holds its own reference */
+    pts.plans[i] = NULL;
+    if (st == IC_OK) {
+      st = fn(data, i, total, r);
+      ic_result_free(r);
+    }
+  }
+  if (st && !msg[0]) snprintf(msg, msglen, "%s", ic_strerror(st));
+  for (size_t i = 0; pts.plans && i < total; i++) ic_plan_unref(pts.plans[i]);
+  free(pts.plans);
+  free(pts.prep_s);
+  free(pts.where);
+  free(swept);
+  if (cache) ic_plan_cache_unref(cache);
   return st;
 }
