@@ -86,6 +86,12 @@ sed -n '/^\.BR ic_result_get ()$/,/^\.SS/p' "$man3" | plain > "$tmp/namedoc"
 m=$(missing "$(cat "$tmp/names")" "$tmp/namedoc"); [ "$(wc -l < "$tmp/names")" -ge 30 ] && [ -z "$m" ]
 ok $? "libimpcontact(3) ic_result_get() names every value the reports carry ($(wc -l < "$tmp/names") names)${m:+; not:$m}"
 
+# ---- the README's list of what quickstart.sh installs is the script's own list
+qs=$(sed -n '/^apt-get install -y -qq --no-install-recommends \\$/,/>\/dev\/null$/p' "$srcdir/quickstart.sh" |
+  sed '1d; s/>\/dev\/null//; s/\\//' | tr ' ' '\n' | sed '/^$/d' | sort)
+rd=$(tr '\n' ' ' < "$srcdir/README.md" | sed -n 's/.*`quickstart.sh` installs `\([^`]*\)`.*/\1/p' | tr ' ' '\n' | sed '/^$/d' | sort)
+[ -n "$qs" ] && [ "$qs" = "$rd" ]; ok $? "the README names the packages quickstart.sh installs ($(echo $qs | wc -w) packages)"
+
 # ---- the README reads the pages with a program the quick start installs
 # (mandoc, which quickstart.sh installs; man -l needs man-db, which it does not)
 grep -q 'mandoc -l man/impcontact.1' "$srcdir/README.md" && grep -q ' mandoc' "$srcdir/quickstart.sh"
