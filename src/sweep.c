@@ -67,17 +67,6 @@ static int solve_sweep_point(const ic_plan *p, double prep_s, const char *where,
   return IC_OK;
 }
 
-/* Sweep point idx solved into its record. */
-static int run_point(const ic_plan *p, double prep_s, const char *where, size_t idx, ic_hint *hint,
-                     int have_hint, ic_record *rec, char *msg, size_t msglen) {
-  ic_result *r = NULL;
-  int st = solve_sweep_point(p, prep_s, where, idx, hint, have_hint, &r, msg, msglen);
-  if (st) return st;
-  st = ic_record_make(r, 0, rec);
-  ic_result_free(r);
-  return st;
-}
-
 /* Every point's scene and plan, before any solve: an input that one point makes invalid
  * (2A > H at point 3) is refused at once, naming every such point, rather than after the
  * points before it were solved and then discarded.  The plans take the tables (and, where
@@ -153,27 +142,68 @@ int ic_sweep_write(const ic_scene *sc, FILE *f, ic_format format, ic_progress_fn
   return st;
 }
 
+/* The number of grid points of sc's axes (the product of their counts). */
+static size_t sweep_total(const ic_scene *sc) {
+  size_t total = 1;
+  for (size_t a = 0; a < sc->nsweeps; a++) total *= sc->sweeps[a].count;
+  return total;
+}
+
+/* Every point of the grid, its plan prepared first (prepare_points), then solved in order from
+ * its predecessor's answer and handed to each (the result is freed after); swept (total x
+ * axes) receives the points' swept values.  Stops at the first failure, of a solve or of each. */
+typedef int (*sweep_each_fn)(void *data, size_t i, size_t total, const ic_result *r);
+
+static int sweep_each(const ic_scene *sc, ic_plan_cache *cache, double *swept, sweep_each_fn each, void *data,
+                      char *msg, size_t msglen) {
+  size_t total = sweep_total(sc);
+  sweep_points pts = {calloc(total, sizeof *pts.plans), calloc(total, sizeof *pts.prep_s),
+                      calloc(total, sizeof *pts.where)};
+  int st = pts.plans && pts.prep_s && pts.where ? IC_OK : IC_ENOMEM;
+  if (st == IC_OK) st = prepare_points(sc, cache, total, swept, &pts, msg, msglen);
+  ic_hint hint = {0};
+  for (size_t i = 0; i < total && st == IC_OK; i++) {
+    ic_result *r = NULL;
+    st = solve_sweep_point(pts.plans[i], pts.prep_s[i], pts.where[i], i, &hint, i > 0, &r, msg, msglen);
+    ic_plan_unref(pts.plans[i]); /* the result holds its own reference */
+    pts.plans[i] = NULL;
+    if (st == IC_OK) {
+      st = each(data, i, total, r);
+      ic_result_free(r);
+    }
+  }
+  for (size_t i = 0; pts.plans && i < total; i++) ic_plan_unref(pts.plans[i]);
+  free(pts.plans);
+  free(pts.prep_s);
+  free(pts.where);
+  return st;
+}
+
+/* ic_sweep_write's point: its record, and the progress callback. */
+typedef struct {
+  ic_record *recs;
+  ic_progress_fn progress;
+  void *data;
+} record_points;
+
+static int record_point(void *data, size_t i, size_t total, const ic_result *r) {
+  record_points *rp = data;
+  int st = ic_record_make(r, 0, &rp->recs[i]);
+  if (st == IC_OK && rp->progress) rp->progress(i + 1, total, rp->data);
+  return st;
+}
+
 int ic_sweep_write_with(const ic_scene *sc, ic_plan_cache *cache, FILE *f, ic_format format,
                         ic_progress_fn progress, void *data, char *msg, size_t msglen) {
   if (sc->nsweeps == 0) {
     snprintf(msg, msglen, "no sweep axes: give --sweep section.key=LIST or a [sweep] section");
     return IC_EINVAL;
   }
-  size_t total = 1, na = sc->nsweeps;
-  for (size_t a = 0; a < na; a++) total *= sc->sweeps[a].count;
+  size_t total = sweep_total(sc), na = sc->nsweeps;
   ic_record *recs = calloc(total, sizeof *recs);
   double *swept = calloc(total * na, sizeof *swept);
-  sweep_points pts = {calloc(total, sizeof *pts.plans), calloc(total, sizeof *pts.prep_s),
-                      calloc(total, sizeof *pts.where)};
-  int st = recs && swept && pts.plans && pts.prep_s && pts.where ? IC_OK : IC_ENOMEM;
-  if (st == IC_OK) st = prepare_points(sc, cache, total, swept, &pts, msg, msglen);
-  ic_hint hint = {0};
-  for (size_t i = 0; i < total && st == IC_OK; i++) {
-    st = run_point(pts.plans[i], pts.prep_s[i], pts.where[i], i, &hint, i > 0, &recs[i], msg, msglen);
-    ic_plan_unref(pts.plans[i]); /* the record keeps what it reports */
-    pts.plans[i] = NULL;
-    if (st == IC_OK && progress) progress(i + 1, total, data);
-  }
+  record_points rp = {recs, progress, data};
+  int st = recs && swept ? sweep_each(sc, cache, swept, record_point, &rp, msg, msglen) : IC_ENOMEM;
   if (st == IC_OK) {
     /* columns: every named value present in any point, in report order */
     int used[IC_RECORD_MAX_VALUES] = {0};
@@ -185,13 +215,20 @@ int ic_sweep_write_with(const ic_scene *sc, ic_plan_cache *cache, FILE *f, ic_fo
     summarise_warnings(recs, total, format, msg, msglen);
     st = ferror(f) ? IC_EIO : IC_OK;
   }
-  for (size_t i = 0; pts.plans && i < total; i++) ic_plan_unref(pts.plans[i]);
-  free(pts.plans);
-  free(pts.prep_s);
-  free(pts.where);
   free_records(recs, total);
   free(swept);
   return st;
+}
+
+/* ic_sweep_run's point: the caller's callback. */
+typedef struct {
+  ic_sweep_point_fn fn;
+  void *data;
+} user_points;
+
+static int user_point(void *data, size_t i, size_t total, const ic_result *r) {
+  user_points *up = data;
+  return up->fn(up->data, i, total, r);
 }
 
 /* The same points, plans and warm starts as ic_sweep_write_with, each result handed to fn. */
@@ -202,31 +239,12 @@ int ic_sweep_run(const ic_scene *sc, ic_sweep_point_fn fn, void *data, char *msg
     snprintf(msg, msglen, "no sweep axes: give --sweep section.key=LIST or a [sweep] section");
     return IC_EINVAL;
   }
-  size_t total = 1, na = sc->nsweeps;
-  for (size_t a = 0; a < na; a++) total *= sc->sweeps[a].count;
   ic_plan_cache *cache = NULL;
   int st = ic_plan_cache_new(&cache);
-  double *swept = calloc(total * na, sizeof *swept);
-  sweep_points pts = {calloc(total, sizeof *pts.plans), calloc(total, sizeof *pts.prep_s),
-                      calloc(total, sizeof *pts.where)};
-  if (st == IC_OK && !(swept && pts.plans && pts.prep_s && pts.where)) st = IC_ENOMEM;
-  if (st == IC_OK) st = prepare_points(sc, cache, total, swept, &pts, msg, msglen);
-  ic_hint hint = {0};
-  for (size_t i = 0; i < total && st == IC_OK; i++) {
-    ic_result *r = NULL;
-    st = solve_sweep_point(pts.plans[i], pts.prep_s[i], pts.where[i], i, &hint, i > 0, &r, msg, msglen);
-    ic_plan_unref(pts.plans[i]); /* the result holds its own reference */
-    pts.plans[i] = NULL;
-    if (st == IC_OK) {
-      st = fn(data, i, total, r);
-      ic_result_free(r);
-    }
-  }
+  double *swept = calloc(sweep_total(sc) * sc->nsweeps, sizeof *swept);
+  user_points up = {fn, data};
+  if (st == IC_OK) st = swept ? sweep_each(sc, cache, swept, user_point, &up, msg, msglen) : IC_ENOMEM;
   if (st && !msg[0]) snprintf(msg, msglen, "%s", ic_strerror(st));
-  for (size_t i = 0; pts.plans && i < total; i++) ic_plan_unref(pts.plans[i]);
-  free(pts.plans);
-  free(pts.prep_s);
-  free(pts.where);
   free(swept);
   if (cache) ic_plan_cache_unref(cache);
   return st;
