@@ -15,25 +15,29 @@ pkgconfigdir = $(libdir)/pkgconfig
 pkgconfig_DATA = impcontact.pc
 
 lib_LTLIBRARIES = libimpcontact.la
+# one line per module (src/FOLDER/), from the bottom up (doc/architecture.md; tests/layering.sh)
 libimpcontact_la_SOURCES = \
-	src/scene.c src/scene.h \
-	src/plan.c src/result.h \
-	src/microgeometry.c src/microgeometry.h \
-	src/punch.c src/punch.h src/complete.c src/complete.h \
-	src/discretisation.c src/discretisation.h \
-	src/disc_paper.c src/disc_spectral.c src/disc_winkler.c src/disc_mapped.c \
-	src/mapped_angle.c src/mapped_angle.h \
-	src/kernel_sweeps.c src/kernel_sweeps.h src/mapped_tables.c src/mapped_tables.h \
-	src/linsolve.c src/linsolve.h src/blas_threads.c \
-	src/solver.c src/solver.h \
-	src/pipeline.c src/ladder.c src/ladder.h src/result.c \
-	src/checks.c src/report.c src/convergence.c src/sweep.c \
-	src/record.c src/record.h src/write_text.c src/write_json.c src/write_tsv.c \
-	src/batch.c src/batch.h \
+	src/util/util.c src/util/util.h \
+	src/scene/scene.c src/scene/scene.h \
+	src/micro/microgeometry.c src/micro/microgeometry.h \
+	src/punch/punch.c src/punch/punch.h \
+	src/basis/mapped_angle.c src/basis/mapped_angle.h src/basis/kernel_sweeps.c \
+	src/basis/kernel_sweeps.h src/basis/mapped_tables.c src/basis/mapped_tables.h \
+	src/linalg/linsolve.c src/linalg/linsolve.h src/linalg/blas_threads.c \
+	src/disc/discretisation.c src/disc/discretisation.h \
+	src/plan/plan.c \
+	src/level/solver.c src/level/solver.h src/level/complete.c src/level/complete.h \
+	src/result/result.c src/result/result.h \
+	src/adapt/ladder.c src/adapt/ladder.h \
+	src/scheme/paper.c src/scheme/spectral.c src/scheme/winkler.c src/scheme/mapped.c \
+	src/pipeline/pipeline.c src/pipeline/checks.c \
+	src/output/record.c src/output/record.h src/output/report.c \
+	src/output/text.c src/output/json.c src/output/tsv.c \
+	src/study/sweep.c src/study/convergence.c \
 	src/explicit/explicit.c src/explicit/explicit.h src/explicit/explicit_object.h \
 	src/explicit/cg.c src/explicit/fftconv.c src/explicit/fftconv.h \
 	src/explicit/compare.c src/explicit/write.c \
-	src/util.c src/util.h
+	src/batch/batch.c src/batch/batch.h
 libimpcontact_la_LIBADD = $(SUNDIALS_LIBS) $(UMFPACK_LIBS) $(GSL_LIBS) $(FFTW_LIBS) -lm -lpthread
 # The ABI is the IC_API functions of impcontact.h (-fvisibility=hidden); the regex only keeps
 # a compiler without visibility support from exporting non-ic_ names.
@@ -66,8 +70,8 @@ examples_api_example_SOURCES = examples/api-example.c
 examples_api_example_LDADD = libimpcontact.la
 examples_batch_example_SOURCES = examples/batch-example.c
 examples_batch_example_LDADD = libimpcontact.la
-src_impcontact_SOURCES = src/impcontact.c src/cli.h src/cli_output.c src/cli_output.h \
-	src/cli_progress.c src/cli_progress.h src/cli_batch.c src/cli_batch.h
+src_impcontact_SOURCES = src/cli/impcontact.c src/cli/cli.h src/cli/output.c src/cli/output.h \
+	src/cli/progress.c src/cli/progress.h src/cli/batch.c src/cli/batch.h
 src_impcontact_LDADD = libimpcontact.la
 
 # ---------------------------------------------------------------- tests
@@ -217,12 +221,12 @@ CLEANFILES = $(EXTRA_PROGRAMS) tests/impcontact-uninstalled bench-busy.pid
 
 # The KINSOL clients.  With configure's private KINSOL (--with-sundials-link=static, the default
 # where SUNDIALS is built with MPI: see configure.ac) they are compiled as a convenience
-# library's objects and linked with src/mpi_null.c and the static SUNDIALS archives into one
-# relocatable object whose only global names are ic_* (src/private-sundials.sh).
-IC_KINSOL_CLIENTS = src/kinsol_driver.c src/kinsol_driver.h src/newton.c src/asymmetric.c
+# library's objects and linked with src/nonlinear/mpi_null.c and the static SUNDIALS archives into one
+# relocatable object whose only global names are ic_* (src/nonlinear/private-sundials.sh).
+IC_KINSOL_CLIENTS = src/nonlinear/kinsol_driver.c src/nonlinear/kinsol_driver.h src/level/newton.c src/problem/asymmetric.c
 if PRIVATE_SUNDIALS
 noinst_LTLIBRARIES = libic_kinsol_clients.la
-libic_kinsol_clients_la_SOURCES = $(IC_KINSOL_CLIENTS) src/mpi_null.c
+libic_kinsol_clients_la_SOURCES = $(IC_KINSOL_CLIENTS) src/nonlinear/mpi_null.c
 libic_kinsol_clients_la_CFLAGS = $(AM_CFLAGS)
 libimpcontact_la_LIBADD += src/kinsol_private.lo
 EXTRA_libimpcontact_la_DEPENDENCIES += src/kinsol_private.lo
@@ -236,9 +240,9 @@ else
 libimpcontact_la_SOURCES += $(IC_KINSOL_CLIENTS)
 IC_FUZZ_KINSOL =
 endif
-EXTRA_DIST += src/private-sundials.sh src/mpi_null.c
+EXTRA_DIST += src/nonlinear/private-sundials.sh src/nonlinear/mpi_null.c
 
-# src/mapped_tables.c afresh from the code that computes its tables (after a change to the
+# src/basis/mapped_tables.c afresh from the code that computes its tables (after a change to the
 # mapped scheme's map parameter or to its Cauchy correction; make check compares them).
 mapped-tables: tests/test_mapped_tables$(EXEEXT)
 	tests/test_mapped_tables$(EXEEXT) --write > $(srcdir)/src/mapped_tables.c.tmp

@@ -11,7 +11,7 @@
 #include <gsl/gsl_roots.h>
 
 #include "impcontact.h"
-#include "util.h"
+#include "util/util.h"
 #include "explicit/explicit_object.h"
 
 /* The model's a_moment for the scene with one key changed (NAN where it has no answer). */

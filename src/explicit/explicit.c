@@ -29,10 +29,10 @@
 #include <time.h>
 
 #include "impcontact.h"
-#include "result.h"
-#include "microgeometry.h"
-#include "punch.h"
-#include "scene.h"
+#include "result/result.h"
+#include "micro/microgeometry.h"
+#include "punch/punch.h"
+#include "scene/scene.h"
 #include "explicit/explicit.h"
 #include "explicit/explicit_object.h"
 

@@ -5,7 +5,7 @@
 #include <stddef.h>
 
 #include "impcontact.h"
-#include "result.h"
+#include "result/result.h"
 
 /* The quantities measured on each level, in report order. */
 enum { XQ_A0 = 0, XQ_LEFT, XQ_RIGHT, XQ_SPOTS, XQ_FRACTION, XQ_MOMENT, XQ_PMAX, XQ_PPERIOD, XQ_N };

@@ -9,8 +9,8 @@
 #include <string.h>
 
 #include "impcontact.h"
-#include "record.h"
-#include "util.h"
+#include "output/record.h"
+#include "util/util.h"
 #include "explicit/explicit_object.h"
 
 static void num(FILE *f, double v) { ic_put_number(f, v, 0, "null"); }
