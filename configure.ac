@@ -151,7 +151,7 @@ dnl ---- How KINSOL is linked.  A SUNDIALS 7 built with MPI (Debian 13's) makes 
 dnl that loads libsundials_core.so load Open MPI: 43 libraries, about 170 ms before main, and
 dnl UCX's constructor rewriting the process's mmap.  A serial KINSOL solve never calls MPI,
 dnl so by default the library then takes KINSOL from the same package's static archives into
-dnl one private object, with src/mpi_null.c answering the MPI names (never reached) and every
+dnl one private object, with src/nonlinear/mpi_null.c answering the MPI names (never reached) and every
 dnl SUNDIALS and MPI name made local: no MPI at run time, nothing exported.
 AC_ARG_WITH([sundials-link],
   [AS_HELP_STRING([--with-sundials-link=auto|static|shared],
@@ -181,7 +181,7 @@ AS_IF([test "$with_sundials_link" = static || { test "$with_sundials_link" = aut
     [test "x$OBJCOPY" = xno], [ic_why="no objcopy"],
     [ic_why=])
   AS_IF([test -z "$ic_why"], [
-    dnl The archives must link into a program with src/mpi_null.c and no MPI library.
+    dnl The archives must link into a program with src/nonlinear/mpi_null.c and no MPI library.
     AC_MSG_CHECKING([whether KINSOL links from the archives without MPI])
     ic_save_LIBS=$LIBS
     ic_save_CPPFLAGS2=$CPPFLAGS

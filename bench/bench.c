@@ -335,7 +335,7 @@ int main(int argc, char **argv) {
          1e3 * t10[nr - 1], under1ms, nr);
 
   full_table(reps);
-  /* The asymmetric contact (src/asymmetric.c): the tilted default cylinder to tolerance,
+  /* The asymmetric contact (src/problem/asymmetric.c): the tilted default cylinder to tolerance,
    * against the centred one (the same answer shifted by R tilt), and the moment-loaded flat. */
   const char *tilted = "[material]\nE=210e9\nnu=0.3\n[punch]\nR=0.01\ntilt=%g\n[load]\nP=1e5\n[surface]\n"
                        "profile=sine\namplitude=1e-6\nperiod=1e-5\nH=1e-4\n[solver]\ntol=%g\n";

@@ -1,4 +1,4 @@
-/* tests/test_asymmetric.c — the asymmetric contact (src/asymmetric.c): a tilted punch, or a
+/* tests/test_asymmetric.c — the asymmetric contact (src/problem/asymmetric.c): a tilted punch, or a
  * moment (load.M, load.eccentricity) with the tilt unknown.
  *
  *  - The layer's kernel is a convolution, so a tilted (or eccentrically loaded) cylinder on the
@@ -30,7 +30,7 @@
 #include <gsl/gsl_integration.h>
 
 #include "impcontact.h"
-#include "result.h" /* ic_asym_mapped_block */
+#include "result/result.h" /* ic_asym_mapped_block */
 #include "solve.h"
 #include "tap.h"
 
@@ -397,7 +397,7 @@ static void moment_tilt_case(const char *what, const char *k1, const char *v1, c
   ic_result_free(rt), ic_result_free(rm);
 }
 
-/* The mapped angle's Cauchy image (src/asymmetric.c: cos((j+1) t) + the correction C_j by the
+/* The mapped angle's Cauchy image (src/problem/asymmetric.c: cos((j+1) t) + the correction C_j by the
  * trapezoidal rule) against a brute-force principal value: with e = cos g(tau), g(tau) = tau -
  * (a/2) sin 2tau, s_i = cos g(t_i),
  *   (1/pi) PV int_{-1}^{1} p_j(e)/(s_i - e) de = (1/pi) PV int_0^pi h(tau)/(tau - t_i) dtau,

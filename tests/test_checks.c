@@ -8,7 +8,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "result.h"
+#include "result/result.h"
 #include "tap.h"
 
 /* A hand-made result: spectral level with p* = (2/pi) sqrt(1-s^2) (c_0 = 2/pi) plus c_1 U_2. */
@@ -36,7 +36,7 @@ static void make_leaning(ic_result *r, double c) {
   ic_level_init(&r->level, &ic_disc_paper, 16, ic_punch_cylinder());
   r->have_level = 1;
   for (size_t k = 0; k < 16; k++) {
-    double eta = cos((double)(k + 1) * M_PI / 17.0); /* the scheme's nodes (disc_paper.c) */
+    double eta = cos((double)(k + 1) * M_PI / 17.0); /* the scheme's nodes (scheme/paper.c) */
     r->level.x[k] = 2.0 / M_PI * (1.0 + c * eta);
   }
   r->lam = 1.0;

@@ -1,5 +1,5 @@
 /* tests/test_complete.c — complete contact of a flat with sharp corners (punch.R = 0;
- * src/complete.c): the plane-boundary closed form p = P/(pi sqrt(b^2 - x^2)) to 1e-12; on a
+ * src/level/complete.c): the plane-boundary closed form p = P/(pi sqrt(b^2 - x^2)) to 1e-12; on a
  * layer the ladder converges at the order it is documented to (edge coefficient n^-2, centre
  * pressure about n^-4), two n agree, the estimate is at least the true error (against an
  * extrapolated fine reference); beta0 -> 0 is continuous; the rounded flat tends to it as
@@ -14,7 +14,7 @@
 #include <gsl/gsl_errno.h>
 
 #include "impcontact.h"
-#include "complete.h"
+#include "level/complete.h"
 #include "solve.h"
 #include "tap.h"
 

@@ -10,7 +10,7 @@
 #include <stdio.h>
 
 #include "impcontact.h"
-#include "kinsol_driver.h"
+#include "nonlinear/kinsol_driver.h"
 #include "tap.h"
 
 typedef struct {

@@ -7,8 +7,8 @@
 #include <stdlib.h>
 
 #include "impcontact.h"
-#include "discretisation.h"
-#include "solver.h"
+#include "disc/discretisation.h"
+#include "level/solver.h"
 #include "solve.h"
 #include "tap.h"
 

@@ -14,7 +14,7 @@
 #include <threads.h>
 
 #include "impcontact.h"
-#include "solver.h"
+#include "level/solver.h"
 #include "tap.h"
 
 static double level_lam(const ic_disc_type *t, size_t n, double alpha0, double beta0, ic_level *keep) {

@@ -14,7 +14,7 @@
 #define _POSIX_C_SOURCE 200809L /* mkstemp, fdopen */
 
 #include "impcontact.h"
-#include "microgeometry.h"
+#include "micro/microgeometry.h"
 
 #include <math.h>
 #include <stdarg.h>

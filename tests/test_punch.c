@@ -1,4 +1,4 @@
-/* tests/test_punch.c — the punch table (src/punch.h), the cylinder's: its right-hand side is
+/* tests/test_punch.c — the punch table (src/punch/punch.h), the cylinder's: its right-hand side is
  * the one its shape gives (MATH §7), its lam(rho) and antiderivative are consistent, its
  * plane-boundary law is Hertz's (P = pi a^2 E* / (4R), p = (E* / (2R)) sqrt(a^2 - x^2)), and the
  * schemes refuse a punch they cannot solve for. */
@@ -9,7 +9,7 @@
 #include <string.h>
 
 #include "impcontact.h"
-#include "solver.h"
+#include "level/solver.h"
 #include "tap.h"
 
 int main(void) {

@@ -1,6 +1,6 @@
 /* tests/test_punch_orders.c — the observed order in n of each punch profile's half-width a0
  * (and, where it converges, p_max) on a plane boundary, against the closed forms of
- * src/punch.c, by the spectral scheme at n = 64 and 128: a drop of an order below the one
+ * src/punch/punch.c, by the spectral scheme at n = 64 and 128: a drop of an order below the one
  * doc/theory.md's table reports fails here.  And 0 < exponent < 1 (slope infinite at the
  * apex): a0 meets its closed form within the error estimate at three tolerances. */
 #include "config.h"

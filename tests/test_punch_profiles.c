@@ -1,4 +1,4 @@
-/* tests/test_punch_profiles.c — the general symmetric punches (src/punch.c; MATH §7): power
+/* tests/test_punch_profiles.c — the general symmetric punches (src/punch/punch.c; MATH §7): power
  * law (wedge), flat with rounded corners.  Their tables are consistent (lam f is the shape's
  * right-hand side, derivatives, antiderivatives, the plane law and its pressure); physical
  * scenes on a plane boundary reproduce the closed forms through the discretisation (to 1e-8
@@ -16,7 +16,7 @@
 #include <gsl/gsl_errno.h>
 
 #include "impcontact.h"
-#include "punch.h"
+#include "punch/punch.h"
 #include "solve.h"
 #include "tap.h"
 

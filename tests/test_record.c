@@ -1,4 +1,4 @@
-/* tests/test_record.c — the result record and the writers (src/record.h): the record holds
+/* tests/test_record.c — the result record and the writers (src/output/record.h): the record holds
  * ic_result_get's values with their units; its plane-boundary (Hertz) column is Hertz's law;
  * a warning's control characters and quotes come out escaped the same way in a report, a
  * batch line and a sweep table (one escaper); a batch line is the report in one line; a
@@ -10,8 +10,8 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "batch.h"
-#include "record.h"
+#include "batch/batch.h"
+#include "output/record.h"
 #include "tap.h"
 
 static ic_result *solve(const char *const *kv) {

@@ -10,8 +10,8 @@
 #include <string.h>
 
 #include "impcontact.h"
-#include "discretisation.h"
-#include "solver.h"
+#include "disc/discretisation.h"
+#include "level/solver.h"
 #include "tap.h"
 
 static double lam_at(const ic_disc_type *t, size_t n, double alpha0, double beta0, double *p0) {
@@ -109,7 +109,7 @@ static solved solve_ab(double alpha0, double beta0, const char *solver_lines) {
 }
 
 int main(void) {
-  /* The paper scheme's own Gauss–Chebyshev weights (disc_paper.c, w_k below (28)), through
+  /* The paper scheme's own Gauss–Chebyshev weights (scheme/paper.c, w_k below (28)), through
    * the scheme's interface.  Its pressure interpolates phi by c_j = (2/pi) sum_k w_k phi_k
    * U_j(eta_k); for phi_k = 1 that gives p* = sqrt(1-s^2) exactly only if sum_k w_k
    * U_j(eta_k) = (pi/2) delta_j0 for every j < n, i.e. only if the weights integrate

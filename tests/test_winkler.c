@@ -1,8 +1,8 @@
-/* tests/test_winkler.c — checks of the Winkler-layer discretisation (src/disc_winkler.c).
+/* tests/test_winkler.c — checks of the Winkler-layer discretisation (src/scheme/winkler.c).
  *
  * Standalone: prints "ok N - ..." / "not ok N - ..." and exits nonzero on a
  * failure.  Build:
- *   gcc -std=c11 -Wall -Wextra -Iinclude -Isrc tests/test_winkler.c src/disc_winkler.c \
+ *   gcc -std=c11 -Wall -Wextra -Iinclude -Isrc tests/test_winkler.c src/scheme/winkler.c \
  *       $(pkg-config --cflags --libs gsl) -lm
  *
  * The equation (doc/theory.md §2, Winkler limit):
@@ -41,7 +41,7 @@
 #include <gsl/gsl_integration.h>
 #include <gsl/gsl_linalg.h>
 
-#include "discretisation.h"
+#include "disc/discretisation.h"
 #include "impcontact.h"
 
 static const double PI = 3.14159265358979323846;
@@ -146,7 +146,7 @@ static double logint_qaws(size_t j, double s, gsl_integration_workspace *ws) {
   return total;
 }
 
-/* Collocation point i of the scheme, as documented in src/disc_winkler.c. */
+/* Collocation point i of the scheme, as documented in src/scheme/winkler.c. */
 static double wk_node(size_t n, size_t i) { return cos((double)i * PI / (double)n); }
 
 /* Max |pi M0[i][j] - int T_j log|s_i - e|| over the given rows and columns. */
@@ -179,7 +179,7 @@ static double logint_error(size_t n, const size_t *rows, size_t nr, const size_t
 
 /* Second discretisation of the same integrated equation
  *   (1/pi) int p log|s-e| de - 2 kappa p - (lam/pi) s^2 - g s - C = 0,
- * sharing no code or formula with src/disc_winkler.c: p piecewise linear on
+ * sharing no code or formula with src/scheme/winkler.c: p piecewise linear on
  * the graded nodes t_k = -cos(k pi/M) with p(t_0) = p(t_M) = 0, collocation
  * at all M+1 nodes, trapezoidal int p = 1.  The log integrals of the hat
  * functions are elementary.  Second order in 1/M; Richardson-extrapolated in

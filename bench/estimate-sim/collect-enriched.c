@@ -1,5 +1,5 @@
 /* bench/estimate-sim/collect-enriched.c — the level sequences behind the enriched scheme's
- * estimate (disc_spectral.c: tail_order): lam and p*_max at n = 8..47 and the truth (the mapped
+ * estimate (scheme/spectral.c: tail_order): lam and p*_max at n = 8..47 and the truth (the mapped
  * scheme at K = 192) for the stress matrix's cells in its range, the 24-scene grid, 400
  * log-uniform cells of alpha0 in 0.01..1e3, beta0 in 1e-3..10 and test_honesty's cells in
  * range; read by sim-enriched.py.  Built as collect-mapped.c is (its header). */
@@ -7,7 +7,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include "impcontact.h"
-#include "solver.h"
+#include "level/solver.h"
 static const size_t Ns[] = {8,11,15,19,23,27,31,35,39,43,47};
 #define NN (sizeof Ns/sizeof *Ns)
 static void cell(const char *tag, double a, double b) {

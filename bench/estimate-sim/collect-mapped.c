@@ -1,5 +1,5 @@
 /* bench/estimate-sim/collect-mapped.c — the level sequences behind the mapped scheme's
- * estimate (disc_mapped.c: mapped_estimate, clean_regime): lam and p*_max of the simplified
+ * estimate (scheme/mapped.c: mapped_estimate, clean_regime): lam and p*_max of the simplified
  * problem at K = 4..192 for the stress matrix, the 24-scene grid, test_mapped's seeded grid
  * and 400 log-uniform cells, one TSV line per cell, read by sim-mapped.py.  Not built by
  * make: from a configured build tree,
@@ -11,7 +11,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include "impcontact.h"
-#include "solver.h"
+#include "level/solver.h"
 static const size_t Ks[] = {4,8,12,16,20,24,28,32,40,48,56,64,80,96,112,128,160,192};
 #define NK (sizeof Ks/sizeof *Ks)
 static void cell(const char *tag, double a, double b) {

@@ -2,7 +2,7 @@
 """bench/estimate-sim/sim-enriched.py — replays the enriched scheme's ladder (ladder.c:
 ic_estimate_pair with diff_estimate, start 15, n theta_edge >= 3, guard level, rate 8, cap 2,
 one step) on the level sequences of collect-enriched.c, for the pair rule as the partner's
-error and divided by (n/n_c)^P - 1 (disc_spectral.c: tail_order = 5), and counts the cells
+error and divided by (n/n_c)^P - 1 (scheme/spectral.c: tail_order = 5), and counts the cells
 where the estimate of lam or p_max falls below the true error.
 Usage: sim-enriched.py enriched.tsv"""
 import math, sys

@@ -1,6 +1,6 @@
 #!/usr/bin/env python3
 """bench/estimate-sim/sim-mapped.py — replays the mapped scheme's ladder (ladder.c with
-disc_mapped.c's table: start 16, the K >= 24 floor, pair and guard level, rate 8, cap 1.5, one
+scheme/mapped.c's table: start 16, the K >= 24 floor, pair and guard level, rate 8, cap 1.5, one
 step) on the level sequences of collect-mapped.c, with the estimate rule of mapped_estimate
 (2.5 max(d2, fastest d1), d1 + d2 where the differences grow, divided by (K/K_b)^12 - 1 in the
 clean regime), and counts the cells where the estimate falls below the true error (the truth:
