@@ -230,8 +230,8 @@ libic_kinsol_clients_la_SOURCES = $(IC_KINSOL_CLIENTS) src/nonlinear/mpi_null.c
 libic_kinsol_clients_la_CFLAGS = $(AM_CFLAGS)
 libimpcontact_la_LIBADD += src/kinsol_private.lo
 EXTRA_libimpcontact_la_DEPENDENCIES += src/kinsol_private.lo
-src/kinsol_private.lo: $(libic_kinsol_clients_la_OBJECTS) $(SUNDIALS_ARCHIVES) $(srcdir)/src/private-sundials.sh
-	$(AM_V_GEN)$(SHELL) $(srcdir)/src/private-sundials.sh $@ '$(OBJCOPY)' '$(CC)' -- \
+src/kinsol_private.lo: $(libic_kinsol_clients_la_OBJECTS) $(SUNDIALS_ARCHIVES) $(srcdir)/src/nonlinear/private-sundials.sh
+	$(AM_V_GEN)$(SHELL) $(srcdir)/src/nonlinear/private-sundials.sh $@ '$(OBJCOPY)' '$(CC)' -- \
 	  $(libic_kinsol_clients_la_OBJECTS) -- $(SUNDIALS_ARCHIVES)
 CLEANFILES += src/kinsol_private.lo src/kinsol_private.o src/.libs/kinsol_private.o
 # the fuzz harnesses compile the clients and the MPI names with the library's sources
@@ -245,8 +245,8 @@ EXTRA_DIST += src/nonlinear/private-sundials.sh src/nonlinear/mpi_null.c
 # src/basis/mapped_tables.c afresh from the code that computes its tables (after a change to the
 # mapped scheme's map parameter or to its Cauchy correction; make check compares them).
 mapped-tables: tests/test_mapped_tables$(EXEEXT)
-	tests/test_mapped_tables$(EXEEXT) --write > $(srcdir)/src/mapped_tables.c.tmp
-	mv $(srcdir)/src/mapped_tables.c.tmp $(srcdir)/src/mapped_tables.c
+	tests/test_mapped_tables$(EXEEXT) --write > $(srcdir)/src/basis/mapped_tables.c.tmp
+	mv $(srcdir)/src/basis/mapped_tables.c.tmp $(srcdir)/src/basis/mapped_tables.c
 .PHONY: mapped-tables
 
 # The whole process as a user runs it: the program itself (not libtool's wrapper script) with

@@ -186,7 +186,7 @@ AS_IF([test "$with_sundials_link" = static || { test "$with_sundials_link" = aut
     ic_save_LIBS=$LIBS
     ic_save_CPPFLAGS2=$CPPFLAGS
     CPPFLAGS="$CPPFLAGS $SUNDIALS_CFLAGS"
-    LIBS="$srcdir/src/mpi_null.c $SUNDIALS_ARCHIVES -lm $LIBS"
+    LIBS="$srcdir/src/nonlinear/mpi_null.c $SUNDIALS_ARCHIVES -lm $LIBS"
     AC_LINK_IFELSE([AC_LANG_PROGRAM([[#include <kinsol/kinsol.h>
 #include <nvector/nvector_serial.h>
 #include <sunlinsol/sunlinsol_spgmr.h>]],
