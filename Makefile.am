@@ -30,6 +30,7 @@ libimpcontact_la_SOURCES = \
 	src/result/result.c src/result/result.h \
 	src/adapt/ladder.c src/adapt/ladder.h \
 	src/scheme/paper.c src/scheme/spectral.c src/scheme/winkler.c src/scheme/mapped.c \
+	src/problem/centred.c src/problem/complete.c \
 	src/pipeline/pipeline.c src/pipeline/checks.c \
 	src/output/record.c src/output/record.h src/output/report.c \
 	src/output/text.c src/output/json.c src/output/tsv.c \
@@ -223,7 +224,7 @@ CLEANFILES = $(EXTRA_PROGRAMS) tests/impcontact-uninstalled bench-busy.pid
 # where SUNDIALS is built with MPI: see configure.ac) they are compiled as a convenience
 # library's objects and linked with src/nonlinear/mpi_null.c and the static SUNDIALS archives into one
 # relocatable object whose only global names are ic_* (src/nonlinear/private-sundials.sh).
-IC_KINSOL_CLIENTS = src/nonlinear/kinsol_driver.c src/nonlinear/kinsol_driver.h src/level/newton.c src/problem/asymmetric.c
+IC_KINSOL_CLIENTS = src/nonlinear/kinsol_driver.c src/nonlinear/kinsol_driver.h src/level/newton.c src/problem/asymmetric.c src/problem/kind.h
 if PRIVATE_SUNDIALS
 noinst_LTLIBRARIES = libic_kinsol_clients.la
 libic_kinsol_clients_la_SOURCES = $(IC_KINSOL_CLIENTS) src/nonlinear/mpi_null.c

@@ -4,7 +4,9 @@
 # leaves undefined a function that B's object defines.
 #   1. no call cycle between files;
 #   2. a folder uses only the folders below it in the order of doc/architecture.md
-#      (the list below), never one above it: the pipeline's stages stay layered.
+#      (the list below), never one above it: the pipeline's stages stay layered;
+#   3. no file tests the identity of a punch type, a scheme or a problem kind outside its
+#      own module (src/punch, src/scheme, src/problem): they are asked what they are.
 set -u
 top=${TOP_BUILDDIR:-.}
 # lowest first; the program (src/cli) is not in the library
@@ -41,6 +43,21 @@ nm -A $objs 2> /dev/null | awk -v order="$order" '
     bad2 = up != "" || unknown != ""
     printf "%s 2 - %d folders, each uses only those below it%s%s\n", bad2 ? "not ok" : "ok", nf,
       up != "" ? ": upward:" up : "", unknown != "" ? "; folders not in the order:" unknown : ""
-    print "1..2"
     exit bad || bad2
   }'
+st=$?
+src=${srcdir:-.}/src
+hits=$(grep -rnE '[=!]= *&ic_(punch_type|disc|kind)_[a-z_]+|&ic_(punch_type|disc|kind)_[a-z_]+ *[=!]=' \
+  "$src" --include='*.c' --include='*.h' 2> /dev/null |
+  awk -F: '{ f = $1; sub(/.*\/src\//, "", f); m = f; sub(/\/.*/, "", m)
+             if ($0 ~ /ic_punch_type_/ && m == "punch") next
+             if ($0 ~ /ic_disc_/ && m == "scheme") next
+             if ($0 ~ /ic_kind_/ && m == "problem") next
+             print f ":" $2 }' | tr '\n' ' ')
+if [ -z "$hits" ]; then
+  echo "ok 3 - no identity test of a punch type, scheme or problem kind outside its module"
+else
+  echo "not ok 3 - identity tests outside their module: $hits"; st=1
+fi
+echo "1..3"
+exit $st

@@ -8,6 +8,7 @@
 #include <string.h>
 
 #include "output/record.h"
+#include "problem/kind.h"
 #include "result/result.h"
 #include "util/util.h"
 
@@ -22,7 +23,7 @@ static size_t collect(const ic_result *r, named *out) {
   int tk = phys && p->model != IC_MODEL_HERTZ;
   /* another punch than the cylinder: its plane-boundary reference under the names of the
    * general punch (the a_H names stay, in the same meaning: the plane width of the load) */
-  int plane = phys && p->punch.type && !ic_punch_is_cylinder(&p->punch);
+  int plane = phys && p->punch.type && !ic_punch_plane_closed_form(&p->punch);
   size_t n = 0;
   /* out holds IC_RESULT_NVALUES: a name beyond it is dropped, never written past the end */
 #define PUT(nm, v, pr) ((void)(n < IC_RESULT_NVALUES ? (out[n++] = (named){nm, (double)(v), (pr)}, 0) : 0))
@@ -59,7 +60,7 @@ static size_t collect(const ic_result *r, named *out) {
   /* Listed always, present only for their punches: the batch TSV's columns are those of a
    * blank result (one header for every line), so a flat or power punch's line fills these
    * columns and a cylinder's says NA (its plane references are a_H and p_H_max).  A plane
-   * reference that could not be solved (the asymmetric contact's, ic_asym_plane) is absent. */
+   * reference that could not be solved (the asymmetric contact's, problem/asymmetric.c) is absent. */
   PUT("a_plane", r->a_plane, plane && !isnan(r->a_plane));
   PUT("p_plane_max", r->p_plane_max, plane && !cc && !isnan(r->p_plane_max));
   /* complete contact (a flat with sharp corners): the edge coefficient
@@ -192,9 +193,9 @@ static double plane_pressure(const ic_result *r, double s) {
     return r->plan->physical ? ps * r->P / r->a0 : ps;
   }
   /* asymmetric: the plane boundary's tilted cylinder is Hertz shifted by R tilt; another
-   * punch's tilted plane pressure is the plane-boundary solve's (ic_asym_plane), at the same x */
+   * punch's tilted plane pressure is the plane-boundary solve's (problem/asymmetric.c), at the same x */
   if (r->asym) {
-    if (ic_punch_is_cylinder(pu))
+    if (ic_punch_plane_closed_form(pu))
       return ic_punch_plane_pressure(pu, r->P, r->aH_load, r->centre + s * r->a0 - r->plan->R * r->tilt);
     if (!r->plane_known || !r->plan->physical) return NAN;
     double sp = (r->centre + s * r->a0 - r->plane_centre) / r->plane_a;
@@ -218,7 +219,7 @@ static int sample_pressure(const ic_result *r, ic_pressure_samples *ps) {
     ic_result_pressure(r, s, &pstar);
     ps->s[i] = s;
     ps->pstar[i] = pstar;
-    ps->x[i] = r->plan->physical ? (r->asym ? r->centre + s * r->a0 : s * r->a0) : s;
+    ps->x[i] = r->plan->kind->abscissa(r, s);
     ps->p[i] = r->plan->physical ? pstar * r->P / r->a0 : pstar;
     ps->p_plane[i] = plane_pressure(r, s);
   }
@@ -242,7 +243,7 @@ int ic_record_make(const ic_result *r, int samples, ic_record *rec) {
   rec->model = model_name(p->model);
   snprintf(rec->method, sizeof rec->method, "%s", ic_result_method(r));
   rec->physical = p->physical, rec->averaging = p->averaging;
-  rec->plane_label = !p->punch.type || ic_punch_is_cylinder(&p->punch) ? "Hertz" : "plane";
+  rec->plane_label = ic_punch_plane_label(&p->punch);
   ic_named v[IC_RECORD_MAX_VALUES];
   rec->nvalues = ic_result_collect(r, v, IC_RECORD_MAX_VALUES);
   for (size_t i = 0; i < rec->nvalues; i++)

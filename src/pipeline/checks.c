@@ -252,24 +252,9 @@ void ic_checks_run(const ic_result *r, ic_findings *f) {
   }
   if (p->physical) {
     ic_plan_premises(p, f);
-    /* The half-space and the parabolic punch are expansions in
-     * a0/R: at a0 = R/10 the punch's profile departs from its parabola by
-     * 0.25 % and the surface slope is 0.1; beyond, the model's answer no
-     * longer describes a cylinder. */
-    if (ic_punch_is_cylinder(&p->punch) && r->a0 > p->R / 10.0)
-      find(f, "the contact half-width a0 = %.3g m is not small against the cylinder radius "
-                        "R = %g m (a0 > R/10): the premises of a half-space and of a shallow "
-                        "parabolic punch (a0 << R) are violated",
-                     r->a0, p->R);
-    /* Any other punch by the same measure, the slope of its profile at the contact's ends
-     * (the cylinder's is a0/R): a flat's R is its corners' radius, and (a0 - b)/R counts */
-    if (!ic_punch_is_cylinder(&p->punch) && isfinite(r->a0)) {
-      double c = r->asym ? r->centre : 0.0;
-      double sl = fmax(fabs(ic_punch_slope(&p->punch, c - r->a0)), fabs(ic_punch_slope(&p->punch, c + r->a0)));
-      if (isfinite(sl) && sl > 0.1)
-        find(f, "the punch's slope at the contact's ends, %.3g, is not small (above 0.1): the "
-                "premises of a half-space and of a shallow punch are violated", sl);
-    }
+    char why[sizeof f->text[0]];
+    if (!ic_punch_shallow(&p->punch, p->R, r->asym ? r->centre : 0.0, r->a0, why, sizeof why))
+      find(f, "%s", why);
     /* Linear elasticity is first order in the strain, of order p/E: at 1 %
      * the neglected terms are as large as the model's other simplifications,
      * and metals have yielded long before (yield strains 0.1 to 1 %). */

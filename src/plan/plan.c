@@ -18,6 +18,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "problem/kind.h"
 #include "result/result.h"
 #include "util/util.h"
 
@@ -422,7 +423,7 @@ static int material_and_load(const ctx *c, ic_plan *p, char *msg, size_t len) {
                          "(|x| <= %.6g m): extend punch.table",
                          p->problem == IC_PROBLEM_FULL ? "above" : "", p->problem == IC_PROBLEM_FULL ? X : p->a_H, X);
   /* rho = a0/a_H: what a punch that is not scale-free measures its width in */
-  if (!ic_punch_is_cylinder(&p->punch)) ic_punch_set_reference(&p->punch, p->a_H);
+  ic_punch_set_reference(&p->punch, p->a_H);
   return IC_OK;
 }
 
@@ -541,7 +542,7 @@ static int microgeometry(ic_plan *p, char *msg, size_t len) {
 /* alpha0, beta0 (eq. 23) or kappa of the physical scene, and the full problem's scaling in
  * rho = a0/a_H; a layer without shear stiffness (t = 0) is the Winkler model. */
 static void layer_parameters(ic_plan *p) {
-  if (p->physical && p->model == IC_MODEL_HERTZ && (!ic_punch_is_cylinder(&p->punch) || p->asym)) {
+  if (p->physical && p->model == IC_MODEL_HERTZ && (!ic_punch_plane_closed_form(&p->punch) || p->asym)) {
     /* the plane boundary of another punch is solved, not looked up: coef = 0 (the kernel's
      * alpha0 = 1 is then immaterial) */
     p->scaling = (ic_scaling){.Ahat = 1.0, .Chat = 0.0, .cpow = 1.0};
@@ -730,6 +731,8 @@ int ic_plan_prepare(const ic_scene *sc, ic_plan_cache *cache, int numbers_only, 
       st = ic_plan_cache_new(&p->cache);
   }
   if (!st) st = prepare(sc, p, numbers_only, &ran, msg, len);
+  /* the kind is data the plan names, as the scheme registry is (doc/architecture.md) */
+  if (!st) p->kind = p->complete ? &ic_kind_complete : p->asym ? &ic_kind_asymmetric : &ic_kind_centred;
   if (stages) *stages = ran;
   if (st) {
     ic_plan_unref(p);

@@ -64,7 +64,7 @@
  * 4x to 8x the true error for the cylinder on the Winkler layer (order 4); in the mapped angle,
  * where the error falls faster than any power, 60x to 3300x (the difference to the level below
  * is that level's error): tests/test_asymmetric.c.
- * The plane-boundary reference (ic_asym_plane) is the same solve with the layer off, for the
+ * The plane-boundary reference (asym_plane) is the same solve with the layer off, for the
  * same punch, load and moment or tilt: cheap (no kernel), converged in a few levels for
  * smooth punches.  A tabulated punch (symmetric or not) must keep the contact within its
  * samples.  What the basis cannot resolve within solver.n_max (stiff layers; n_needed) is
@@ -87,6 +87,7 @@
 #include "impcontact.h"
 #include "nonlinear/kinsol_driver.h"
 #include "basis/mapped_angle.h"
+#include "problem/kind.h"
 #include "punch/punch.h"
 #include "result/result.h"
 #include "level/solver.h"
@@ -906,8 +907,7 @@ static int asym_level_keep(const ic_plan *p, const asys *A, const double *u, siz
   /* lam = P_plane(a)/P, the centred plane-boundary load of the half-width a over P; NAN where
    * there is none (a tilted flat in contact over less than its flat's width) */
   L->lam = A->simp ? u[A->irho] /* q = P_H/P */
-           : ic_punch_is_cylinder(&p->punch) ? L->rho * L->rho
-           : ic_punch_rho_ok(&p->punch, L->rho) ? ic_punch_lam(&p->punch, L->rho) : NAN;
+           : ic_punch_centred_lam(&p->punch, L->rho);
   L->rcond = A->rcond;
   ic_level tmp = {.d = {.type = disc_of(A->basis), .n = N, .m = N}, .x = L->c};
   L->pmax = ic_level_pressure_max(&tmp, &L->s_max);
@@ -1035,7 +1035,7 @@ static int asym_table_range(ic_result *r, const ic_plan *p) {
   return IC_EINVAL;
 }
 
-int ic_asym_solve(ic_result *r) {
+static int asym_solve(ic_result *r) {
   const ic_plan *p = r->plan;
   r->stages |= IC_STAGE_DISCRETISATION | IC_STAGE_NEWTON;
   r->scheme = &ic_disc_asymmetric;
@@ -1074,7 +1074,7 @@ int ic_asym_solve(ic_result *r) {
 /* The plane-boundary reference: the plan with the layer off (the model Hertz: no kernel, no
  * Winkler term) and the full problem for the load r->P found, the same moment or tilt.  Cheap
  * (no kernel).  A failure leaves have_plane = 0 (the reference is then not reported). */
-int ic_asym_plane(ic_result *r) {
+static int asym_plane(ic_result *r) {
   const ic_plan *p = r->plan;
   if (p->model == IC_MODEL_HERTZ) { /* the solve is its own reference */
     r->plane_known = 1;
@@ -1091,7 +1091,7 @@ int ic_asym_plane(ic_result *r) {
   ic_result *t = calloc(1, sizeof *t);
   if (!t) return IC_ENOMEM;
   t->plan = &q;
-  int st = ic_asym_solve(t);
+  int st = asym_solve(t);
   if (st == IC_OK) {
     r->have_plane = r->plane_known = 1;
     r->plane_a = t->rho * q.a_H;
@@ -1107,3 +1107,37 @@ int ic_asym_plane(ic_result *r) {
   free(t);
   return st;
 }
+
+static int asym_kind_solve(ic_result *r) {
+  int st = asym_solve(r);
+  ic_kind_rough_remark(r, st);
+  return st;
+}
+
+/* The centred values first; then the plane-boundary reference: for another punch than the
+ * cylinder a_plane and p_plane_max are the tilted (or eccentric) plane contact's, not the
+ * centred one's (the cylinder's are Hertz's, shifted); a_H and p_H_max stay the centred ones. */
+static int asym_kind_finish(ic_result *r) {
+  ic_kind_centred_values(r);
+  if (!r->plan->physical) return IC_OK;
+  int st = asym_plane(r);
+  if (st) return st;
+  if (!ic_punch_plane_closed_form(&r->plan->punch)) {
+    r->a_plane = r->plane_known ? r->plane_a : NAN;
+    r->p_plane_max = r->plane_known ? r->plane_pmax : NAN;
+  }
+  return IC_OK;
+}
+
+static double asym_kind_abscissa(const ic_result *r, double s) {
+  return r->plan->physical ? r->centre + s * r->a0 : s;
+}
+
+const ic_problem_kind ic_kind_asymmetric = {
+    .name = "asymmetric",
+    .solve = asym_kind_solve,
+    .finish = asym_kind_finish,
+    .abscissa = asym_kind_abscissa,
+    .peak = ic_kind_centred_peak,
+    .flat_layer = 0,
+};

@@ -16,6 +16,7 @@
 #include "config.h"
 
 #include <math.h>
+#include <stdio.h>
 #include <stdlib.h>
 
 #include <gsl/gsl_errno.h>
@@ -151,7 +152,6 @@ double ic_punch_plane_pstar_max(const ic_punch *pu, double *s_at) {
 int ic_punch_scale_free(const ic_punch *pu) { return pu->type->scale_free; }
 int ic_punch_smooth(const ic_punch *pu) { return !pu->type->smooth || pu->type->smooth(pu); }
 int ic_punch_pressure_bounded(const ic_punch *pu) { return !pu->type->bounded || pu->type->bounded(pu); }
-int ic_punch_is_cylinder(const ic_punch *pu) { return pu->type == &ic_punch_type_cylinder; }
 
 ic_punch ic_punch_at(const ic_punch *pu, double rho) {
   ic_punch q = *pu;
@@ -168,6 +168,7 @@ ic_punch ic_punch_at_drho(const ic_punch *pu, double rho) {
 }
 
 void ic_punch_set_reference(ic_punch *pu, double a_ref) {
+  if (pu->type == &ic_punch_type_cylinder) return; /* scale-free, and lam = rho^2 needs no width */
   pu->a_ref = a_ref;
   *pu = ic_punch_at(pu, 1.0);
 }
@@ -657,7 +658,7 @@ const ic_punch_type ic_punch_type_table = {
 
 /* The asymmetric table: the same interpolant, solved only by the asymmetric contact (both
  * ends unknown); its centred plane-boundary laws (the symmetric quadratures) do not apply,
- * the plane reference is solved (ic_asym_plane). */
+ * the plane reference is solved (problem/asymmetric.c). */
 const ic_punch_type ic_punch_type_table_asym = {
     .name = "table",
     .param_names = {"Q_ref"},
@@ -686,4 +687,50 @@ int ic_punch_table(const void *samples, ic_punch *out) {
     if (fabs(t->x[i] + t->x[n - 1 - i]) > 1e-9 * span || fabs(t->y[i] - t->y[n - 1 - i]) > 1e-9 * gmax) sym = 0;
   *out = (ic_punch){.type = sym ? &ic_punch_type_table : &ic_punch_type_table_asym, .a_ref = NAN, .rho = 1.0, .data = t};
   return sym ? 1 : 2;
+}
+
+double ic_punch_apex_exponent(const ic_punch *pu) {
+  return pu->type == &ic_punch_type_power ? pu->param[1] : 1.0;
+}
+
+/* The cylinder's plane boundary is Hertz's closed form, reported without a solve (and its
+ * tilted contact is Hertz shifted by R tilt); every other punch's is solved. */
+int ic_punch_plane_closed_form(const ic_punch *pu) { return pu->type == &ic_punch_type_cylinder; }
+
+double ic_punch_centred_lam(const ic_punch *pu, double rho) {
+  if (pu->type == &ic_punch_type_cylinder) return rho * rho;
+  return ic_punch_rho_ok(pu, rho) ? ic_punch_lam(pu, rho) : NAN;
+}
+
+int ic_punch_shallow(const ic_punch *pu, double R, double centre, double a0, char *why, size_t len) {
+  /* The half-space and the parabolic punch are expansions in a0/R: at a0 = R/10 the punch's
+   * profile departs from its parabola by 0.25 % and the surface slope is 0.1; beyond, the
+   * model's answer no longer describes a cylinder. */
+  if (pu->type == &ic_punch_type_cylinder) {
+    if (!(a0 > R / 10.0)) return 1;
+    snprintf(why, len,
+             "the contact half-width a0 = %.3g m is not small against the cylinder radius "
+             "R = %g m (a0 > R/10): the premises of a half-space and of a shallow "
+             "parabolic punch (a0 << R) are violated",
+             a0, R);
+    return 0;
+  }
+  /* Any other punch by the same measure, the slope of its profile at the contact's ends
+   * (the cylinder's is a0/R): a flat's R is its corners' radius, and (a0 - b)/R counts */
+  if (!isfinite(a0)) return 1;
+  double sl = fmax(fabs(ic_punch_slope(pu, centre - a0)), fabs(ic_punch_slope(pu, centre + a0)));
+  if (!(isfinite(sl) && sl > 0.1)) return 1;
+  snprintf(why, len,
+           "the punch's slope at the contact's ends, %.3g, is not small (above 0.1): the "
+           "premises of a half-space and of a shallow punch are violated",
+           sl);
+  return 0;
+}
+
+const char *ic_punch_plane_label(const ic_punch *pu) {
+  return !pu->type || pu->type == &ic_punch_type_cylinder ? "Hertz" : "plane";
+}
+
+int ic_punch_rhs_linear(const ic_punch *pu) {
+  return pu->type == &ic_punch_type_cylinder || (pu->type == &ic_punch_type_power && pu->param[1] == 2.0);
 }

@@ -128,9 +128,24 @@ ic_punch ic_punch_at_drho(const ic_punch *pu, double rho);
 int ic_punch_scale_free(const ic_punch *pu);
 /* May the full problem's rho go there (flat: the contact stays wider than the flat)? */
 int ic_punch_rho_ok(const ic_punch *pu, double rho);
-int ic_punch_is_cylinder(const ic_punch *pu);
+/* The plane-boundary contact is a closed form reported without a solve (the cylinder: Hertz,
+ * and Hertz shifted by R tilt when tilted); else it is solved like the layered one. */
+int ic_punch_plane_closed_form(const ic_punch *pu);
+/* lam = P_plane(rho a_ref)/P of the centred plane contact; NAN where the punch cannot be in
+ * incomplete contact at rho (a flat narrower than its flat, a table beyond its range). */
+double ic_punch_centred_lam(const ic_punch *pu, double rho);
+/* The premise of a shallow punch on a half-space (a0 << R for the cylinder, a small slope at
+ * the contact's ends (centre -+ a0) for the others): 1 if met, else 0 with the finding in why. */
+int ic_punch_shallow(const ic_punch *pu, double R, double centre, double a0, char *why, size_t len);
+/* f(s) = (2/pi) s, the cylinder's (or the power law's of exponent 2, the same equation). */
+int ic_punch_rhs_linear(const ic_punch *pu);
+/* The name of the plane-boundary reference in the reports: "Hertz" (the cylinder) or "plane". */
+const char *ic_punch_plane_label(const ic_punch *pu);
 int ic_punch_smooth(const ic_punch *pu);
 int ic_punch_pressure_bounded(const ic_punch *pu);
+/* An unbounded pressure's apex law |x|^(k-1): k, the power punch's exponent (1, the wedge's
+ * log-singular apex, for the others). */
+double ic_punch_apex_exponent(const ic_punch *pu);
 
 double ic_punch_height(const ic_punch *pu, double x);
 double ic_punch_slope(const ic_punch *pu, double x);

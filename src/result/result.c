@@ -33,7 +33,7 @@ const char *ic_result_message(const ic_result *r) { return r ? r->msg : "out of 
 const char *ic_result_method(const ic_result *r) {
   if (r && r->plan && r->plan->complete) return "complete";
   if (!r || !r->plan || !r->scheme) return "";
-  return !r->asym && r->plan->model == IC_MODEL_HERTZ && ic_punch_is_cylinder(&r->plan->punch) ? "closed-form"
+  return !r->asym && r->plan->model == IC_MODEL_HERTZ && ic_punch_plane_closed_form(&r->plan->punch) ? "closed-form"
                                                                                     : r->scheme->name;
 }
 

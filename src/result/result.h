@@ -57,6 +57,7 @@ int ic_sweep_write_with(const ic_scene *sc, ic_plan_cache *cache, FILE *f, ic_fo
  * result holds a counted reference to its plan. */
 typedef struct ic_plan {
   atomic_int refs;
+  const struct ic_problem_kind *kind; /* centred, asymmetric or complete (problem/kind.h) */
   ic_plan_cache *cache; /* owns the tables surface points to */
   int problem, model, physical;
   int averaging; /* the microgeometry stage ran (or its cached averages were reused) */
@@ -130,7 +131,7 @@ struct ic_result {
    * moment about x = 0, and the estimates of the centre (relative to a0) and the tilt */
   int asym, no_lam; /* no_lam: lam (P_plane/P) undefined for this contact: not reported */
   double centre, tilt, moment, est_centre, est_tilt;
-  /* its plane-boundary reference for the same punch and load (ic_asym_plane): the same
+  /* its plane-boundary reference for the same punch and load (problem/asymmetric.c): the same
    * solver with the layer off, on (plane_centre - plane_a, plane_centre + plane_a) */
   int have_plane, plane_known; /* have_plane: plane_level is owned; plane_known: the values */
   double plane_a, plane_centre, plane_pmax;
@@ -187,12 +188,6 @@ int ic_plan_with_scheme(const ic_plan *p, const ic_disc_type *t, size_t n, ic_pl
 /* Execute a prepared plan from the warm start hint (may be NULL). */
 int ic_plan_execute(const ic_plan *p, const ic_hint *hint, ic_result **out);
 
-/* The asymmetric contact (asymmetric.c): both ends and the centre (and the tilt, for a given
- * moment) as one KINSOL system on the unreduced Chebyshev basis, its own ladder and estimate. */
-int ic_asym_solve(ic_result *r);
-/* Its plane-boundary reference (after the solve, r->P known): the same solver on the plane
- * boundary for the same punch, load and moment (or tilt); have_plane = 0 where it fails. */
-int ic_asym_plane(ic_result *r);
 /* For tests/test_asymmetric.c: the mapped basis' Cauchy block of N modes at its N+1
  * collocation angles t_i = (2i+1) pi/(2(N+1)) (T: (N+1) x N, column-major), m0 and m1 (N);
  * s_i = cos g(t_i) in s (N+1). */

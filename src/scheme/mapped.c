@@ -624,7 +624,7 @@ static double geometric_diff(double qc, double qb, double qa, size_t na, size_t 
 }
 
 /* Where the levels converge cleanly enough for the pair to speak of the finer level: the
- * cylinder on the two-parameter layer with alpha0 >= 0.01 and beta0 <= 100 (at a0 for the
+ * cylinder (f = (2/pi) s) on the two-parameter layer with alpha0 >= 0.01 and beta0 <= 100 (at a0 for the
  * full problem).  There, in the simulation above, the error of K fell from K = 12 on at
  * least as fast as order P_FAST from one level to the next (geometrically, by 10-100 per
  * step of 4, until rounding), crossings aside, which the rules above catch; so the error
@@ -640,7 +640,7 @@ static double geometric_diff(double qc, double qb, double qa, size_t na, size_t 
 #define CLEAN_BETA_MAX 100.0
 static int clean_regime(const ic_ladder *ld, double rho) {
   const ic_plan *p = ld->r->plan;
-  if (p->model != IC_MODEL_TWO_PARAMETER || !ic_punch_is_cylinder(&p->punch)) return 0;
+  if (p->model != IC_MODEL_TWO_PARAMETER || !ic_punch_rhs_linear(&p->punch)) return 0;
   double alpha, beta;
   ic_ladder_layer(ld, rho, &alpha, &beta);
   return alpha >= CLEAN_ALPHA_MIN && beta <= CLEAN_BETA_MAX;

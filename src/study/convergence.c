@@ -95,7 +95,7 @@ int ic_convergence_write(const ic_scene *sc, FILE *f, ic_format format, char *ms
   ic_plan *p;
   int st = ic_plan_prepare(sc, NULL, 0, &p, NULL, msg, msglen);
   if (st) return st;
-  if (p->model == IC_MODEL_HERTZ && ic_punch_is_cylinder(&p->punch)) { /* other punches are solved */
+  if (p->model == IC_MODEL_HERTZ && ic_punch_plane_closed_form(&p->punch)) { /* other punches are solved */
     snprintf(msg, msglen, "the scene is solved in closed form (Hertz); nothing converges");
     st = IC_EUNSUP;
   } else if (p->complete) { /* no scheme solves it: the study's rows would all be complete.c's */

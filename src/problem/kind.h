@@ -1,0 +1,45 @@
+/* src/problem/kind.h — the kinds of contact problem, as tables (in the spirit of FFTW's
+ * problem kinds): what the pipeline asks of a kind without knowing which it is.
+ *
+ *   centred     the contact (-a0, a0) of a symmetric punch: Hertz in closed form, or the
+ *               plan's candidate schemes on their ladders (centred.c)
+ *   asymmetric  a tilt or a moment: both ends and the centre as one system (asymmetric.c)
+ *   complete    a flat with sharp corners: the contact is the flat, a0 = b (complete.c)
+ *
+ * The plan chooses the kind (ic_plan.kind); the pipeline calls solve, then finish, and
+ * samples the pressure at the kind's abscissae. */
+#ifndef IC_PROBLEM_KIND_H
+#define IC_PROBLEM_KIND_H
+
+#include "result/result.h"
+
+typedef struct ic_problem_kind {
+  const char *name;
+  /* The discretised (or closed-form) solve: lam, rho, max p*, the estimates, n; the
+   * message on failure. */
+  int (*solve)(ic_result *r);
+  /* After solve: a0, P, p_max and the plane-boundary references, in physical units where
+   * the scene is physical (the layer's alpha0, beta0, kappa are set before). */
+  int (*finish)(ic_result *r);
+  /* x (m, or s in nondimensional scenes' units of a0) of the contact's s in [-1, 1] */
+  double (*abscissa)(const ic_result *r, double s);
+  /* the value that stands for the peak, which must be finite: max p*, or complete
+   * contact's edge coefficient (its p* is infinite at the corners) */
+  double (*peak)(const ic_result *r);
+  /* output.flat_layer's baseline means something for it (the centred full problem) */
+  int flat_layer;
+} ic_problem_kind;
+
+extern const ic_problem_kind ic_kind_centred, ic_kind_asymmetric, ic_kind_complete;
+
+/* The centred contact's physical values after a solve (a0, P, P_H, p_max, the Hertz
+ * and plane references): the asymmetric kind starts from them too. */
+void ic_kind_centred_values(ic_result *r);
+/* A solve that missed solver.tol (st = IC_ETOL) for a punch whose right-hand side is not
+ * analytic: the message says why the schemes converge only algebraically. */
+void ic_kind_rough_remark(ic_result *r, int st);
+/* max p*, and x = s a0 (physical) or s: the centred kind's peak and abscissa. */
+double ic_kind_centred_peak(const ic_result *r);
+double ic_kind_centred_abscissa(const ic_result *r, double s);
+
+#endif
