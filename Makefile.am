@@ -23,6 +23,7 @@ libimpcontact_la_SOURCES = \
 	src/punch/punch.c src/punch/punch.h \
 	src/basis/mapped_angle.c src/basis/mapped_angle.h src/basis/kernel_sweeps.c \
 	src/basis/kernel_sweeps.h src/basis/mapped_tables.c src/basis/mapped_tables.h \
+	src/basis/table_cache.c src/basis/table_cache.h \
 	src/linalg/linsolve.c src/linalg/linsolve.h src/linalg/blas_threads.c \
 	src/disc/discretisation.c src/disc/discretisation.h \
 	src/plan/plan.c \

@@ -76,7 +76,6 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-#include <threads.h>
 
 #include <gsl/gsl_integration.h>
 #include <kinsol/kinsol.h>
@@ -87,6 +86,7 @@
 #include "impcontact.h"
 #include "nonlinear/kinsol_driver.h"
 #include "basis/mapped_angle.h"
+#include "basis/table_cache.h"
 #include "problem/kind.h"
 #include "punch/punch.h"
 #include "result/result.h"
@@ -333,21 +333,22 @@ static int mapped_cauchy(size_t N, const double *t, double *T, double *m0, doubl
 }
 
 /* The blocks depend on N alone (the map is fixed): for N <= ASYM_CACHE_N made once per N and
- * process under a mutex, as the mapped scheme's geometry (scheme/mapped.c), and copied into the
- * level (the ladder's N, their partners and the plane-boundary reference's recur in every
- * solve; a block costs about as much as the level's Newton iterations on moderate scenes).
- * An entry, once made, never changes and lives until the process ends. */
+ * process (basis/table_cache.h), as the mapped scheme's geometry, and copied into the level
+ * (the ladder's N, their partners and the plane-boundary reference's recur in every solve; a
+ * block costs about as much as the level's Newton iterations on moderate scenes). */
 #define ASYM_CACHE_N 128
 typedef struct {
   double *T, *m0, *m1; /* one allocation */
 } mapped_entry;
-static mapped_entry *block_cache[ASYM_CACHE_N + 1];
-static mtx_t block_lock;
-static once_flag block_once = ONCE_FLAG_INIT;
-static int block_lock_ok;
-static void block_init(void) { block_lock_ok = mtx_init(&block_lock, mtx_plain) == thrd_success; }
+static void block_release(void *p) {
+  mapped_entry *e = p;
+  free(e->T), free(e);
+}
+static void *block_cache_slots[ASYM_CACHE_N + 1];
+static ic_table_cache block_cache = IC_TABLE_CACHE(block_cache_slots, block_release);
 
-static mapped_entry *block_make(size_t N, const double *t) {
+static void *block_make(size_t N, void *angles) {
+  const double *t = angles;
   size_t R = N + 1;
   mapped_entry *e = malloc(sizeof *e);
   double *buf = malloc((R * N + 2 * N) * sizeof(double));
@@ -360,12 +361,9 @@ static mapped_entry *block_make(size_t N, const double *t) {
 
 static int mapped_blocks(size_t N, const double *t, double *T, double *m0, double *m1) {
   size_t R = N + 1;
-  call_once(&block_once, block_init);
-  if (N > ASYM_CACHE_N || !block_lock_ok) return mapped_cauchy(N, t, T, m0, m1);
-  mtx_lock(&block_lock);
-  if (!block_cache[N]) block_cache[N] = block_make(N, t);
-  const mapped_entry *e = block_cache[N];
-  mtx_unlock(&block_lock);
+  int cached;
+  const mapped_entry *e = ic_table_cache_get(&block_cache, N, block_make, (void *)t, &cached);
+  if (!cached) return mapped_cauchy(N, t, T, m0, m1);
   if (!e) return IC_ENOMEM;
   memcpy(T, e->T, R * N * sizeof(double));
   memcpy(m0, e->m0, N * sizeof(double));

@@ -56,6 +56,7 @@
 #include "impcontact.h"
 #include "adapt/ladder.h"
 #include "basis/mapped_angle.h"
+#include "basis/table_cache.h"
 #include "basis/mapped_tables.h"
 
 #define GL_POINTS 12  /* a multiple of 4: panel_add takes nodes four at a time */
@@ -292,13 +293,17 @@ static map_geom *geom_build(const map_state *st) {
   return g;
 }
 
-/* The geometries of K <= CACHE_K_MAX, made once per K and process under a mutex (at K =
- * 96 the Cauchy correction alone costs about as much as the rest of a level; the nodes
- * and the normalisation cost a level 10-110 us at K = 16-64); an entry, once made, never
- * changes, and lives until the process ends.  Larger K build their own per level. */
+/* The geometries of K <= CACHE_K_MAX, made once per K and process (basis/table_cache.h: at K
+ * = 96 the Cauchy correction alone costs about as much as the rest of a level; the nodes and
+ * the normalisation cost a level 10-110 us at K = 16-64).  Larger K build their own per level. */
 #define CACHE_K_MAX 128
-static map_geom *geom_cache[CACHE_K_MAX + 1];
-static mtx_t geom_lock;
+static void *geom_slots[CACHE_K_MAX + 1];
+static void geom_release(void *g) { geom_free(g); }
+static ic_table_cache geom_cache = IC_TABLE_CACHE(geom_slots, geom_release);
+static void *geom_make(size_t K, void *st) {
+  (void)K;
+  return geom_build(st);
+}
 static once_flag tables_once = ONCE_FLAG_INIT;
 static int tables_ok;
 static void tables_init(void) {
@@ -307,18 +312,13 @@ static void tables_init(void) {
   for (size_t q = 0; q < GL_POINTS; q++) gsl_integration_glfixed_point(-1, 1, q, &gl_x[q], &gl_w[q], gl);
   gsl_integration_glfixed_table_free(gl);
   /* map_inverse starts from the tabulated inverse: it must be this map's */
-  tables_ok = ic_mapped_table_a == IC_MAP_A && mtx_init(&geom_lock, mtx_plain) == thrd_success;
+  tables_ok = ic_mapped_table_a == IC_MAP_A;
 }
 
 static int geom_get(map_state *st) {
-  size_t K = st->K;
-  if (K <= CACHE_K_MAX) {
-    mtx_lock(&geom_lock);
-    if (!geom_cache[K]) geom_cache[K] = geom_build(st);
-    st->g = geom_cache[K];
-    mtx_unlock(&geom_lock);
-  } else
-    st->g = st->own = geom_build(st);
+  int cached;
+  st->g = ic_table_cache_get(&geom_cache, st->K, geom_make, st, &cached);
+  if (!cached) st->g = st->own = geom_build(st);
   return st->g ? IC_OK : IC_ENOMEM;
 }
 
