@@ -26,9 +26,9 @@ libimpcontact_la_SOURCES = \
 	src/basis/table_cache.c src/basis/table_cache.h \
 	src/linalg/linsolve.c src/linalg/linsolve.h src/linalg/blas_threads.c \
 	src/disc/discretisation.c src/disc/discretisation.h \
-	src/plan/plan.c \
+	src/plan/plan.c src/plan/plan.h \
 	src/level/solver.c src/level/solver.h src/level/complete.c src/level/complete.h \
-	src/result/result.c src/result/result.h \
+	src/result/result.c src/result/result.h src/result/kind.h \
 	src/adapt/ladder.c src/adapt/ladder.h \
 	src/scheme/paper.c src/scheme/spectral.c src/scheme/winkler.c src/scheme/mapped.c \
 	src/problem/centred.c src/problem/complete.c \
@@ -225,7 +225,7 @@ CLEANFILES = $(EXTRA_PROGRAMS) tests/impcontact-uninstalled bench-busy.pid
 # where SUNDIALS is built with MPI: see configure.ac) they are compiled as a convenience
 # library's objects and linked with src/nonlinear/mpi_null.c and the static SUNDIALS archives into one
 # relocatable object whose only global names are ic_* (src/nonlinear/private-sundials.sh).
-IC_KINSOL_CLIENTS = src/nonlinear/kinsol_driver.c src/nonlinear/kinsol_driver.h src/level/newton.c src/problem/asymmetric.c src/problem/kind.h
+IC_KINSOL_CLIENTS = src/nonlinear/kinsol_driver.c src/nonlinear/kinsol_driver.h src/nonlinear/nonlinear.h src/level/newton.c src/problem/asymmetric.c src/problem/kind.h
 if PRIVATE_SUNDIALS
 noinst_LTLIBRARIES = libic_kinsol_clients.la
 libic_kinsol_clients_la_SOURCES = $(IC_KINSOL_CLIENTS) src/nonlinear/mpi_null.c

@@ -5,7 +5,8 @@
 #   1. no call cycle between files;
 #   2. a folder uses only the folders below it in the order of doc/architecture.md
 #      (the list below), never one above it: the pipeline's stages stay layered;
-#   3. no file tests the identity of a punch type, a scheme or a problem kind outside its
+#   3. a folder's sources include the headers of their own folder and of those below it only;
+#   4. no file tests the identity of a punch type, a scheme or a problem kind outside its
 #      own module (src/punch, src/scheme, src/problem): they are asked what they are.
 set -u
 top=${TOP_BUILDDIR:-.}
@@ -47,6 +48,17 @@ nm -A $objs 2> /dev/null | awk -v order="$order" '
   }'
 st=$?
 src=${srcdir:-.}/src
+incs=$(grep -rnE '^#include "[a-z_]+/[a-z_]+\.h"' "$src" --include='*.c' --include='*.h' 2> /dev/null |
+  awk -v order="$order cli" -F: '
+    BEGIN { nf = split(order, o, /[ \n]+/); for (i = 1; i <= nf; i++) rank[o[i]] = i }
+    { f = $1; sub(/.*\/src\//, "", f); m = f; sub(/\/.*/, "", m)
+      h = $3; sub(/^#include "/, "", h); sub(/"$/, "", h); hm = h; sub(/\/.*/, "", hm)
+      if ((m in rank) && (hm in rank) && rank[hm] > rank[m]) printf "%s:%s includes %s; ", f, $2, h }')
+if [ -z "$incs" ]; then
+  echo "ok 3 - each folder includes only its own headers and those of the folders below it"
+else
+  echo "not ok 3 - upward includes: $incs"; st=1
+fi
 hits=$(grep -rnE '[=!]= *&ic_(punch_type|disc|kind)_[a-z_]+|&ic_(punch_type|disc|kind)_[a-z_]+ *[=!]=' \
   "$src" --include='*.c' --include='*.h' 2> /dev/null |
   awk -F: '{ f = $1; sub(/.*\/src\//, "", f); m = f; sub(/\/.*/, "", m)
@@ -55,9 +67,9 @@ hits=$(grep -rnE '[=!]= *&ic_(punch_type|disc|kind)_[a-z_]+|&ic_(punch_type|disc
              if ($0 ~ /ic_kind_/ && m == "problem") next
              print f ":" $2 }' | tr '\n' ' ')
 if [ -z "$hits" ]; then
-  echo "ok 3 - no identity test of a punch type, scheme or problem kind outside its module"
+  echo "ok 4 - no identity test of a punch type, scheme or problem kind outside its module"
 else
-  echo "not ok 3 - identity tests outside their module: $hits"; st=1
+  echo "not ok 4 - identity tests outside their module: $hits"; st=1
 fi
-echo "1..3"
+echo "1..4"
 exit $st

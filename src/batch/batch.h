@@ -6,10 +6,6 @@
 
 #include "impcontact.h"
 
-/* The --format=json report of a successful solve as one line: "{", lead (the
- * caller's first members, e.g. "\"id\": 7"), the report's members, "}\n". */
-int ic_report_json_line(const ic_result *r, FILE *f, const char *lead, const char *tail);
-
 /* The cores the calling thread may run on (its affinity mask), what jobs = 0 takes. */
 long ic_batch_cores(void);
 

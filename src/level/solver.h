@@ -11,6 +11,8 @@
 #include <stddef.h>
 
 #include "disc/discretisation.h"
+#include "nonlinear/nonlinear.h"
+#include "plan/plan.h"
 #include "linalg/linsolve.h"
 
 typedef struct {
@@ -57,42 +59,8 @@ void ic_level_pressure_many(const ic_level *L, const double *s, double *p, size_
 /* max of p* over [-1, 1] and where it is. */
 double ic_level_pressure_max(const ic_level *L, double *s_at);
 
-/* How the layer enters, in the problem's own variable rho = a0/a_H:
- * alpha0 = Ahat/rho, coef = Chat * rho^cpow (two-parameter: beta0 = Bhat rho,
- * cpow = 1; Winkler: kappa = Khat/rho, cpow = -1). */
-typedef struct {
-  double Ahat, Chat, cpow;
-} ic_scaling;
-
-typedef struct {
-  long nni, nli, npe, nfe, nje; /* KINSOL counters */
-  double fnorm;
-  int flag;
-  int continuation_steps;  /* > 0 when Newton needed continuation in load */
-  int bracket_iterations;
-  int polished;            /* Newton stalled at rounding level; Brent finished it */
-} ic_nonlinear_stats;
-
 /* Full problem at one level: find rho and x with F = 0.  rho_io holds the
  * start value on entry.  use_bracket selects the Brent path. */
-/* KINSOL glue shared by the full problem (newton.c) and the asymmetric contact
- * (asymmetric.c).  SUNDIALS 6 and 7 differ in a few names: */
-#if defined(SUNDIALS_VERSION_MAJOR) && SUNDIALS_VERSION_MAJOR >= 7
-#define IC_SUN_COMM_NULL SUN_COMM_NULL
-typedef sunbooleantype ic_sunbool;
-#elif defined(SUNDIALS_VERSION_MAJOR)
-#define IC_SUN_COMM_NULL NULL
-typedef booleantype ic_sunbool;
-#endif
-enum { IC_KINSOL_MSG_LEN = 512 };
-/* KINSOL's error messages go to msg (IC_KINSOL_MSG_LEN chars, emptied here), not stderr:
- * the library never prints.  Call once per KINSOL instance, after KINCreate. */
-void ic_kinsol_quiet(void *kmem, void *ctx, char *msg); /* ctx: the SUNContext */
-/* After KINSol: add the run's counters to stats (fnorm and flag replaced); 1 if the flag
- * and the final residual count as convergence (a stalled step or line search at a scaled
- * residual below 1e-11 does). */
-int ic_kinsol_finish(void *kmem, int flag, ic_nonlinear_stats *stats);
-
 int ic_level_solve_full(ic_level *L, const ic_scaling *sc, int use_bracket, double *rho_io,
                         ic_nonlinear_stats *stats, char *msg, size_t msglen);
 

@@ -13,7 +13,6 @@
 
 #include "impcontact.h"
 #include "nonlinear/kinsol_driver.h"
-#include "level/solver.h"
 
 /* KINSOL's messages into the caller's buffer (IC_KINSOL_MSG_LEN chars) instead of stderr. */
 #if SUNDIALS_VERSION_MAJOR < 7

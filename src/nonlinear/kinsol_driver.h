@@ -8,7 +8,26 @@
 #include <kinsol/kinsol.h>
 #include <sundials/sundials_context.h>
 
-#include "level/solver.h"
+#include "nonlinear/nonlinear.h"
+
+/* KINSOL glue shared by the full problem (newton.c) and the asymmetric contact
+ * (asymmetric.c).  SUNDIALS 6 and 7 differ in a few names: */
+#if defined(SUNDIALS_VERSION_MAJOR) && SUNDIALS_VERSION_MAJOR >= 7
+#define IC_SUN_COMM_NULL SUN_COMM_NULL
+typedef sunbooleantype ic_sunbool;
+#elif defined(SUNDIALS_VERSION_MAJOR)
+#define IC_SUN_COMM_NULL NULL
+typedef booleantype ic_sunbool;
+#endif
+enum { IC_KINSOL_MSG_LEN = 512 };
+/* KINSOL's error messages go to msg (IC_KINSOL_MSG_LEN chars, emptied here), not stderr:
+ * the library never prints.  Call once per KINSOL instance, after KINCreate. */
+void ic_kinsol_quiet(void *kmem, void *ctx, char *msg); /* ctx: the SUNContext */
+/* After KINSol: add the run's counters to stats (fnorm and flag replaced); 1 if the flag
+ * and the final residual count as convergence (a stalled step or line search at a scaled
+ * residual below 1e-11 does). */
+int ic_kinsol_finish(void *kmem, int flag, ic_nonlinear_stats *stats);
+
 
 /* A system F(u) = 0 of n unknowns: KINSOL's callbacks on the caller's data, the equations'
  * scales (1 / the size of their terms at the start: with large beta0 the kernel's terms are

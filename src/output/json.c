@@ -39,35 +39,23 @@ static void put_values(FILE *f, const ic_record *rec, const char *sep) {
     num(f, v->value);
   }
   if (!rec->have_level) fprintf(f, "%s\"n\": null", sep);
-  if (rec->complete) fprintf(f, "%s\"contact\": \"complete\"", sep);
+  if (rec->contact) fprintf(f, "%s\"contact\": \"%s\"", sep, rec->contact);
   fprintf(f, "%s\"error_estimate\": ", sep);
-  if (rec->have_estimate) {
-    fputs("{\"lam\": ", f);
-    num(f, ic_record_value(rec, "error_estimate.lam"));
-    if (rec->full) {
-      fputs(", \"a0\": ", f);
-      num(f, ic_record_value(rec, "error_estimate.a0"));
-    }
-    if (rec->complete) {
-      fputs(", \"edge_coefficient\": ", f);
-      num(f, ic_record_value(rec, "error_estimate.edge_coefficient"));
-      fputs(", \"p_centre\": ", f);
-      num(f, ic_record_value(rec, "error_estimate.p_centre"));
-    } else {
-      fputs(", \"p_max\": ", f);
-      num(f, ic_record_value(rec, "error_estimate.p_max"));
-    }
-    /* the asymmetric contact's centre and solved tilt */
-    for (size_t i = 0; i < rec->nvalues; i++) {
-      const ic_field *v = &rec->values[i];
-      if (v->present && (!strcmp(v->name, "error_estimate.centre") || !strcmp(v->name, "error_estimate.tilt"))) {
-        fprintf(f, ", \"%s\": ", v->name + strlen("error_estimate."));
-        num(f, v->value);
-      }
-    }
-    fputs("}", f);
-  } else
+  if (!rec->have_estimate) {
     fputs("null", f);
+    return;
+  }
+  /* the estimates the kind reports, in the record's order: lam, a0 (full problem), p_max or
+   * complete contact's edge coefficient and p_centre, the asymmetric contact's centre and tilt */
+  const char *pre = "error_estimate.", *open = "{";
+  for (size_t i = 0; i < rec->nvalues; i++) {
+    const ic_field *v = &rec->values[i];
+    if (!v->present || strncmp(v->name, pre, strlen(pre))) continue;
+    fprintf(f, "%s\"%s\": ", open, v->name + strlen(pre));
+    num(f, v->value);
+    open = ", ";
+  }
+  fputs(*open == '{' ? "{}" : "}", f);
 }
 
 static void put_solver(FILE *f, const ic_record *rec, const char *sep) {

@@ -8,7 +8,7 @@
 #include <string.h>
 
 #include "output/record.h"
-#include "problem/kind.h"
+#include "result/kind.h"
 #include "result/result.h"
 #include "util/util.h"
 
@@ -19,7 +19,10 @@ static size_t collect(const ic_result *r, named *out) {
   static const ic_plan unplanned; /* a blank result (the names alone): nothing present */
   const ic_plan *p = r->plan ? r->plan : &unplanned;
   int phys = p->physical, full = p->problem == IC_PROBLEM_FULL;
-  int cc = p->complete, disc = r->have_level || r->have_complete, layer2 = p->model == IC_MODEL_TWO_PARAMETER;
+  /* a blank result reports as the centred kind would */
+  unsigned kind = r->kind ? r->kind->reports : IC_REPORTS_PEAK;
+  int peak = !!(kind & IC_REPORTS_PEAK), edge = !!(kind & IC_REPORTS_EDGE), as = !!(kind & IC_REPORTS_ENDS);
+  int disc = r->have_level || r->have_complete, layer2 = p->model == IC_MODEL_TWO_PARAMETER;
   int tk = phys && p->model != IC_MODEL_HERTZ;
   /* another punch than the cylinder: its plane-boundary reference under the names of the
    * general punch (the a_H names stay, in the same meaning: the plane width of the load) */
@@ -33,7 +36,7 @@ static size_t collect(const ic_result *r, named *out) {
   PUT("lam", r->lam, !r->no_lam);
   PUT("P_over_PH", 1.0 / r->lam, !r->no_lam);
   PUT("a0_over_aH", r->rho, 1);
-  PUT("pstar_max", r->pstar_max, !cc);
+  PUT("pstar_max", r->pstar_max, peak);
   PUT("n", r->n, disc);
   PUT("time_s", r->time_s, 1);
   PUT("rcond", r->rcond, r->have_level);
@@ -41,8 +44,8 @@ static size_t collect(const ic_result *r, named *out) {
   PUT("a_H", r->a_H, phys);
   PUT("P", r->P, phys);
   PUT("P_H", r->P_H, phys && !isnan(r->P_H));
-  PUT("p_max", r->p_max, phys && !cc);
-  PUT("p_H_max", r->p_H_max, phys && !cc);
+  PUT("p_max", r->p_max, phys && peak);
+  PUT("p_H_max", r->p_H_max, phys && peak);
   PUT("t", p->t, tk);
   PUT("k", p->k, tk);
   PUT("ell", r->ell, tk && layer2);
@@ -54,7 +57,7 @@ static size_t collect(const ic_result *r, named *out) {
   PUT("time_microgeometry_s", r->time_microgeometry_s, p->averaging);
   PUT("error_estimate.lam", r->est_lam, r->have_estimate);
   PUT("error_estimate.a0", r->est_a0, r->have_estimate && full);
-  PUT("error_estimate.p_max", r->est_pmax, r->have_estimate && !cc);
+  PUT("error_estimate.p_max", r->est_pmax, r->have_estimate && peak);
   PUT("a0_flat_layer", r->a0_flat, r->have_flat);
   PUT("a_moment", r->a_moment, r->have_a_moment);
   /* Listed always, present only for their punches: the batch TSV's columns are those of a
@@ -62,20 +65,19 @@ static size_t collect(const ic_result *r, named *out) {
    * columns and a cylinder's says NA (its plane references are a_H and p_H_max).  A plane
    * reference that could not be solved (the asymmetric contact's, problem/asymmetric.c) is absent. */
   PUT("a_plane", r->a_plane, plane && !isnan(r->a_plane));
-  PUT("p_plane_max", r->p_plane_max, plane && !cc && !isnan(r->p_plane_max));
+  PUT("p_plane_max", r->p_plane_max, plane && peak && !isnan(r->p_plane_max));
   /* complete contact (a flat with sharp corners): the edge coefficient
    * C = lim sqrt(b^2 - x^2) p(x) (C/P = 1/pi on a plane boundary) and the centre pressure */
   const ic_complete *k = &r->complete;
-  PUT("edge_coefficient", k->edge * r->P, cc);
-  PUT("edge_coefficient_star", k->edge, cc);
-  PUT("p_centre", cc ? k->centre * r->P / r->a0 : NAN, cc);
-  PUT("pstar_centre", k->centre, cc);
-  PUT("error_estimate.edge_coefficient", k->est_edge, cc && k->have_estimate);
-  PUT("error_estimate.p_centre", k->est_centre, cc && k->have_estimate);
+  PUT("edge_coefficient", k->edge * r->P, edge);
+  PUT("edge_coefficient_star", k->edge, edge);
+  PUT("p_centre", edge ? k->centre * r->P / r->a0 : NAN, edge);
+  PUT("pstar_centre", k->centre, edge);
+  PUT("error_estimate.edge_coefficient", k->est_edge, edge && k->have_estimate);
+  PUT("error_estimate.p_centre", k->est_centre, edge && k->have_estimate);
   /* the asymmetric contact (punch.tilt, load.M or load.eccentricity, an asymmetric table): its
    * ends, centre, the tilt (given or solved) and the moment about x = 0; listed always, like
    * the plane references above, so batch lines of mixed scenes share one header */
-  int as = p->asym;
   PUT("contact_left", r->centre - r->a0, as);
   PUT("contact_right", r->centre + r->a0, as);
   PUT("centre", r->centre, as);
@@ -183,30 +185,6 @@ static const char *model_name(int model) {
   }
 }
 
-/* The plane-boundary pressure for the load of r at s, in the tables' units: Hertz's
- * elliptic law p_H_max sqrt(1 - (x/a_H)^2) over its own half-width a_H for that load
- * (physical), or (2/pi) sqrt(1 - s^2) in the nondimensional variables. */
-static double plane_pressure(const ic_result *r, double s) {
-  const ic_punch *pu = &r->plan->punch;
-  if (r->plan->complete) { /* p = P/(pi sqrt(b^2 - x^2)), p* = 1/(pi sqrt(1 - s^2)) */
-    double ps = fabs(s) < 1.0 ? 1.0 / (M_PI * sqrt(1.0 - s * s)) : fabs(s) == 1.0 ? INFINITY : 0.0;
-    return r->plan->physical ? ps * r->P / r->a0 : ps;
-  }
-  /* asymmetric: the plane boundary's tilted cylinder is Hertz shifted by R tilt; another
-   * punch's tilted plane pressure is the plane-boundary solve's (problem/asymmetric.c), at the same x */
-  if (r->asym) {
-    if (ic_punch_plane_closed_form(pu))
-      return ic_punch_plane_pressure(pu, r->P, r->aH_load, r->centre + s * r->a0 - r->plan->R * r->tilt);
-    if (!r->plane_known || !r->plan->physical) return NAN;
-    double sp = (r->centre + s * r->a0 - r->plane_centre) / r->plane_a;
-    if (!(fabs(sp) < 1.0)) return 0.0;
-    const ic_level *L = r->have_plane ? &r->plane_level : &r->level;
-    return ic_level_pressure(L, sp) * r->P / r->plane_a;
-  }
-  if (r->plan->physical) return ic_punch_plane_pressure(pu, r->P, r->aH_load, s * r->a0);
-  return ic_punch_plane_pstar(pu, s);
-}
-
 static int sample_pressure(const ic_result *r, ic_pressure_samples *ps) {
   size_t np = r->plan->points;
   double *buf = malloc(5 * np * sizeof(double));
@@ -219,9 +197,9 @@ static int sample_pressure(const ic_result *r, ic_pressure_samples *ps) {
     ic_result_pressure(r, s, &pstar);
     ps->s[i] = s;
     ps->pstar[i] = pstar;
-    ps->x[i] = r->plan->kind->abscissa(r, s);
+    ps->x[i] = r->kind->abscissa(r, s);
     ps->p[i] = r->plan->physical ? pstar * r->P / r->a0 : pstar;
-    ps->p_plane[i] = plane_pressure(r, s);
+    ps->p_plane[i] = r->kind->plane_pressure(r, s);
   }
   return IC_OK;
 }
@@ -249,7 +227,7 @@ int ic_record_make(const ic_result *r, int samples, ic_record *rec) {
   for (size_t i = 0; i < rec->nvalues; i++)
     rec->values[i] = (ic_field){v[i].name, ic_value_unit(v[i].name), v[i].value, v[i].present};
   rec->have_level = r->have_level || r->have_complete, rec->have_estimate = r->have_estimate;
-  rec->complete = p->complete;
+  rec->contact = r->kind ? r->kind->contact : NULL;
   rec->n = r->n;
   rec->s_max = r->s_max, rec->tol = p->tol;
   rec->stages = r->stages;

@@ -39,7 +39,7 @@ typedef struct {
   char method[16];             /* the scheme that ran (ic_result_method) */
   int model_id;                /* IC_MODEL_* */
   int full, physical, averaging;
-  int complete; /* a flat with sharp corners in complete contact (edge_coefficient, p_centre) */
+  const char *contact; /* NULL, or the kind of contact the reports name ("complete") */
   const char *plane_label; /* "Hertz" for the cylinder, "plane" for another punch (a_H's meaning) */
   ic_field values[IC_RECORD_MAX_VALUES];
   size_t nvalues;
@@ -126,5 +126,9 @@ void ic_json_report(FILE *f, const ic_record *rec, const ic_json_layout *layout)
 void ic_tsv_batch_header(FILE *f);
 void ic_tsv_batch_values(FILE *f, const ic_record *rec);
 size_t ic_tsv_batch_columns(void);
+
+/* The --format=json report of a successful solve as one line: "{", lead (the
+ * caller's first members, e.g. "\"id\": 7"), the report's members, "}\n". */
+int ic_report_json_line(const ic_result *r, FILE *f, const char *lead, const char *tail);
 
 #endif

@@ -7,7 +7,6 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "batch/batch.h"
 #include "output/record.h"
 #include "result/result.h"
 

@@ -31,9 +31,15 @@ static void put_parameters(FILE *f, const ic_record *rec) {
 
 static const char *plane_label(const ic_record *rec) { return rec->plane_label ? rec->plane_label : "Hertz"; }
 
+static int rec_present(const ic_record *rec, const char *name) {
+  for (size_t i = 0; i < rec->nvalues; i++)
+    if (!strcmp(rec->values[i].name, name)) return rec->values[i].present;
+  return 0;
+}
+
 /* The answer: load, half-width and peak pressure beside Hertz's, or the nondimensional lam. */
 static void put_answer(FILE *f, const ic_record *rec) {
-  if (rec->complete) {
+  if (rec_present(rec, "edge_coefficient")) { /* complete contact */
     fprintf(f, "  load             P = %.6g N/m\n", V("P"));
     fprintf(f, "  contact          complete: the whole flat, half-width a0 = b = %.10g m, with "
                "square-root singular edges\n", V("a0"));
@@ -87,27 +93,23 @@ static void put_answer(FILE *f, const ic_record *rec) {
   }
 }
 
-static int rec_present(const ic_record *rec, const char *name) {
-  for (size_t i = 0; i < rec->nvalues; i++)
-    if (!strcmp(rec->values[i].name, name)) return rec->values[i].present;
-  return 0;
-}
-
 /* How the answer was found: its error estimate, the iterations, the time. */
 static void put_solve(FILE *f, const ic_record *rec) {
-  if (rec->complete && rec->have_estimate)
-    fprintf(f, "  error estimate   %.2g (edge coefficient), %.2g (p(0)), relative; tolerance %g\n",
-            V("error_estimate.edge_coefficient"), V("error_estimate.p_centre"), rec->tol);
-  else if (rec->complete)
-    ;
-  else if (rec->have_estimate && rec->have_level) {
-    fprintf(f, "  error estimate   %.2g (lam)", V("error_estimate.lam"));
-    if (rec->full) fprintf(f, ", %.2g (a0)", V("error_estimate.a0"));
-    fprintf(f, ", %.2g (p_max)", V("error_estimate.p_max"));
-    if (!isnan(V("error_estimate.centre"))) fprintf(f, ", %.2g (centre)", V("error_estimate.centre"));
-    if (!isnan(V("error_estimate.tilt")) && rec_present(rec, "error_estimate.tilt"))
-      fprintf(f, ", %.2g (tilt)", V("error_estimate.tilt"));
-    fprintf(f, ", relative; tolerance %g\n", rec->tol);
+  if (rec->have_estimate && rec->have_level) {
+    /* the estimates the kind reports, in the record's order; one of exactly 0 is of a value
+     * the kind knows exactly (complete contact's width and load), not listed here */
+    static const char *const label[][2] = {{"edge_coefficient", "edge coefficient"}, {"p_centre", "p(0)"}};
+    const char *pre = "error_estimate.", *sep = "  error estimate   ";
+    for (size_t i = 0; i < rec->nvalues; i++) {
+      const ic_field *v = &rec->values[i];
+      if (!v->present || v->value == 0.0 || strncmp(v->name, pre, strlen(pre))) continue;
+      const char *name = v->name + strlen(pre);
+      for (size_t j = 0; j < sizeof label / sizeof *label; j++)
+        if (!strcmp(name, label[j][0])) name = label[j][1];
+      fprintf(f, "%s%.2g (%s)", sep, v->value, name);
+      sep = ", ";
+    }
+    if (*sep == ',') fprintf(f, ", relative; tolerance %g\n", rec->tol);
   } else if (!rec->have_level)
     fprintf(f, "  exact            closed-form Hertz solution\n");
   if (rec->kinsol)

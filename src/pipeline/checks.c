@@ -119,7 +119,7 @@ static double gap_min(const ic_result *r, double *s_at) {
   /* A scheme whose p* is even by construction has the side s < -1 as the mirror image of
    * s > 1 (up to rounding), which it reports, as it did before the left side was checked
    * too: only a basis that can lean needs the left side computed. */
-  int mirrored = !p->asym && L->d.type->even;
+  int mirrored = L->d.type->even; /* the asymmetric contact's bases never are */
   if (gap_side(&g, +1.0, ws, g4, &right, &s_right) || (!mirrored && gap_side(&g, -1.0, ws, g4, &left, &s_left)))
     goto done;
   int use_left = left < right - 1e-9;
@@ -253,7 +253,7 @@ void ic_checks_run(const ic_result *r, ic_findings *f) {
   if (p->physical) {
     ic_plan_premises(p, f);
     char why[sizeof f->text[0]];
-    if (!ic_punch_shallow(&p->punch, p->R, r->asym ? r->centre : 0.0, r->a0, why, sizeof why))
+    if (!ic_punch_shallow(&p->punch, p->R, r->centre, r->a0, why, sizeof why))
       find(f, "%s", why);
     /* Linear elasticity is first order in the strain, of order p/E: at 1 %
      * the neglected terms are as large as the model's other simplifications,

@@ -47,14 +47,14 @@ static void unbounded_warning(ic_result *r) {
 
 static int finish(ic_result *r) {
   layer_values(r);
-  int st = r->plan->kind->finish(r);
+  int st = r->kind->finish(r);
   if (st) return st;
   if (r->have_level && !ic_punch_pressure_bounded(&r->plan->punch)) unbounded_warning(r);
   ic_findings f = {.n = 0};
   ic_checks_run(r, &f);
   r->stages |= IC_STAGE_CHECKS;
   for (size_t i = 0; i < f.n; i++) ic_result_warn(r, "%s", f.text[i]);
-  double vals[] = {r->lam, r->rho, r->plan->kind->peak(r), r->alpha0, r->beta0, r->kappa};
+  double vals[] = {r->lam, r->rho, r->kind->peak(r), r->alpha0, r->beta0, r->kappa};
   for (size_t i = 0; i < sizeof vals / sizeof *vals; i++)
     if (!isfinite(vals[i])) {
       snprintf(r->msg, sizeof r->msg, "a computed value is not finite (NaN or Inf)");
@@ -62,6 +62,11 @@ static int finish(ic_result *r) {
     }
   r->stages |= IC_STAGE_REPORT;
   return IC_OK;
+}
+
+/* The kind of contact the plan's scene poses (the plan marks it: ic_plan.complete, .asym). */
+const ic_problem_kind *ic_plan_kind(const ic_plan *p) {
+  return p->complete ? &ic_kind_complete : p->asym ? &ic_kind_asymmetric : &ic_kind_centred;
 }
 
 static ic_result *result_new(const ic_hint *hint) {
@@ -85,7 +90,7 @@ static double moment_integrand(double th, void *data) {
   const ic_result *r = data;
   double s = sin(th), ps = 0.0;
   ic_result_pressure(r, s, &ps);
-  double x = r->plan->kind->abscissa(r, s);
+  double x = r->kind->abscissa(r, s);
   return x * x * ps * cos(th);
 }
 
@@ -115,7 +120,8 @@ int ic_plan_execute(const ic_plan *p, const ic_hint *hint, ic_result **out) {
   r->ell = p->ell;
   r->time_microgeometry_s = p->time_microgeometry_s;
   r->scheme = p->ncandidates ? p->candidates[0] : NULL;
-  int st = p->kind->solve(r);
+  r->kind = ic_plan_kind(p);
+  int st = r->kind->solve(r);
   if (!st) st = finish(r);
   if (st) return failed(r, st, t0);
   model_moment(r);
@@ -132,7 +138,7 @@ int ic_plan_execute(const ic_plan *p, const ic_hint *hint, ic_result **out) {
  * violated, and it holds for most scenes of the paper's model, the default one included). */
 void ic_solve_flat_layer(const ic_scene *sc, ic_result *r) {
   const ic_plan *p = r->plan;
-  if (!p->flat_layer || !p->physical || !p->averaging || p->problem != IC_PROBLEM_FULL || !p->kind->flat_layer)
+  if (!p->flat_layer || !p->physical || !p->averaging || p->problem != IC_PROBLEM_FULL || !r->kind->flat_layer)
     return;
   ic_scene *c = NULL;
   ic_result *f = NULL;

@@ -18,8 +18,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "problem/kind.h"
-#include "result/result.h"
+#include "plan/plan.h"
 #include "util/util.h"
 
 /* The smallest relative width (a - b)/a of the rounded corners' band that the flat punch's
@@ -731,8 +730,6 @@ int ic_plan_prepare(const ic_scene *sc, ic_plan_cache *cache, int numbers_only, 
       st = ic_plan_cache_new(&p->cache);
   }
   if (!st) st = prepare(sc, p, numbers_only, &ran, msg, len);
-  /* the kind is data the plan names, as the scheme registry is (doc/architecture.md) */
-  if (!st) p->kind = p->complete ? &ic_kind_complete : p->asym ? &ic_kind_asymmetric : &ic_kind_centred;
   if (stages) *stages = ran;
   if (st) {
     ic_plan_unref(p);

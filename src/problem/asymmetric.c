@@ -1127,15 +1127,33 @@ static int asym_kind_finish(ic_result *r) {
   return IC_OK;
 }
 
+/* The plane boundary's tilted cylinder is Hertz shifted by R tilt; another punch's tilted
+ * plane pressure is the plane-boundary solve's (asym_plane), at the same x. */
+static double asym_kind_plane_pressure(const ic_result *r, double s) {
+  const ic_punch *pu = &r->plan->punch;
+  if (ic_punch_plane_closed_form(pu))
+    return ic_punch_plane_pressure(pu, r->P, r->aH_load, r->centre + s * r->a0 - r->plan->R * r->tilt);
+  if (!r->plane_known || !r->plan->physical) return NAN;
+  double sp = (r->centre + s * r->a0 - r->plane_centre) / r->plane_a;
+  if (!(fabs(sp) < 1.0)) return 0.0;
+  const ic_level *L = r->have_plane ? &r->plane_level : &r->level;
+  return ic_level_pressure(L, sp) * r->P / r->plane_a;
+}
+
 static double asym_kind_abscissa(const ic_result *r, double s) {
   return r->plan->physical ? r->centre + s * r->a0 : s;
 }
 
 const ic_problem_kind ic_kind_asymmetric = {
     .name = "asymmetric",
+    .reports = IC_REPORTS_PEAK | IC_REPORTS_ENDS,
     .solve = asym_kind_solve,
     .finish = asym_kind_finish,
     .abscissa = asym_kind_abscissa,
+    .plane_pressure = asym_kind_plane_pressure,
+    .no_study = "the asymmetric contact (punch.tilt, load.M or load.eccentricity) is solved by one scheme "
+                "only; the convergence study compares the symmetric ones (use solver.n for a level)",
+    .method = ic_kind_scheme_method,
     .peak = ic_kind_centred_peak,
     .flat_layer = 0,
 };

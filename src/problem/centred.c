@@ -113,6 +113,22 @@ static int centred_finish(ic_result *r) {
   return IC_OK;
 }
 
+/* Hertz's elliptic law p_H_max sqrt(1 - (x/a_H)^2) over its own half-width for the load (the
+ * punch's plane law for another punch), or its p*(s) in the nondimensional variables. */
+double ic_kind_centred_plane_pressure(const ic_result *r, double s) {
+  const ic_punch *pu = &r->plan->punch;
+  if (r->plan->physical) return ic_punch_plane_pressure(pu, r->P, r->aH_load, s * r->a0);
+  return ic_punch_plane_pstar(pu, s);
+}
+
+const char *ic_kind_scheme_method(const ic_result *r) { return r->scheme ? r->scheme->name : ""; }
+
+static const char *centred_method(const ic_result *r) {
+  if (!r->scheme) return "";
+  return r->plan->model == IC_MODEL_HERTZ && ic_punch_plane_closed_form(&r->plan->punch) ? "closed-form"
+                                                                                         : r->scheme->name;
+}
+
 double ic_kind_centred_peak(const ic_result *r) { return r->pstar_max; }
 
 double ic_kind_centred_abscissa(const ic_result *r, double s) {
@@ -121,9 +137,12 @@ double ic_kind_centred_abscissa(const ic_result *r, double s) {
 
 const ic_problem_kind ic_kind_centred = {
     .name = "centred",
+    .reports = IC_REPORTS_PEAK,
     .solve = centred_solve,
     .finish = centred_finish,
     .abscissa = ic_kind_centred_abscissa,
+    .plane_pressure = ic_kind_centred_plane_pressure,
+    .method = centred_method,
     .peak = ic_kind_centred_peak,
     .flat_layer = 1,
 };

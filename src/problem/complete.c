@@ -64,13 +64,31 @@ static int complete_finish(ic_result *r) {
   return IC_OK;
 }
 
+/* p = P/(pi sqrt(b^2 - x^2)), p* = 1/(pi sqrt(1 - s^2)) */
+static double complete_plane_pressure(const ic_result *r, double s) {
+  double ps = fabs(s) < 1.0 ? 1.0 / (M_PI * sqrt(1.0 - s * s)) : fabs(s) == 1.0 ? INFINITY : 0.0;
+  return r->plan->physical ? ps * r->P / r->a0 : ps;
+}
+
+static const char *complete_method(const ic_result *r) {
+  (void)r;
+  return "complete";
+}
+
 static double complete_peak(const ic_result *r) { return r->complete.edge; }
 
 const ic_problem_kind ic_kind_complete = {
     .name = "complete",
+    .reports = IC_REPORTS_EDGE,
     .solve = complete_solve,
     .finish = complete_finish,
     .abscissa = ic_kind_centred_abscissa,
+    .plane_pressure = complete_plane_pressure,
     .peak = complete_peak,
     .flat_layer = 0,
+    .contact = "complete",
+    .no_study = "a flat with sharp corners (punch.R = 0) is in complete contact, solved by its own "
+                "expansion, not by the schemes this study compares: its estimate is in the report "
+                "(edge coefficient like n^-2, centre pressure like n^-4)",
+    .method = complete_method,
 };

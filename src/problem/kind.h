@@ -1,5 +1,4 @@
-/* src/problem/kind.h — the kinds of contact problem, as tables (in the spirit of FFTW's
- * problem kinds): what the pipeline asks of a kind without knowing which it is.
+/* src/problem/kind.h — the kinds of contact problem (their interface: result/kind.h).
  *
  *   centred     the contact (-a0, a0) of a symmetric punch: Hertz in closed form, or the
  *               plan's candidate schemes on their ladders (centred.c)
@@ -11,24 +10,7 @@
 #ifndef IC_PROBLEM_KIND_H
 #define IC_PROBLEM_KIND_H
 
-#include "result/result.h"
-
-typedef struct ic_problem_kind {
-  const char *name;
-  /* The discretised (or closed-form) solve: lam, rho, max p*, the estimates, n; the
-   * message on failure. */
-  int (*solve)(ic_result *r);
-  /* After solve: a0, P, p_max and the plane-boundary references, in physical units where
-   * the scene is physical (the layer's alpha0, beta0, kappa are set before). */
-  int (*finish)(ic_result *r);
-  /* x (m, or s in nondimensional scenes' units of a0) of the contact's s in [-1, 1] */
-  double (*abscissa)(const ic_result *r, double s);
-  /* the value that stands for the peak, which must be finite: max p*, or complete
-   * contact's edge coefficient (its p* is infinite at the corners) */
-  double (*peak)(const ic_result *r);
-  /* output.flat_layer's baseline means something for it (the centred full problem) */
-  int flat_layer;
-} ic_problem_kind;
+#include "result/kind.h"
 
 extern const ic_problem_kind ic_kind_centred, ic_kind_asymmetric, ic_kind_complete;
 
@@ -40,6 +22,9 @@ void ic_kind_centred_values(ic_result *r);
 void ic_kind_rough_remark(ic_result *r, int st);
 /* max p*, and x = s a0 (physical) or s: the centred kind's peak and abscissa. */
 double ic_kind_centred_peak(const ic_result *r);
+/* the scheme that ran, by name ("" before one ran) */
+const char *ic_kind_scheme_method(const ic_result *r);
+double ic_kind_centred_plane_pressure(const ic_result *r, double s);
 double ic_kind_centred_abscissa(const ic_result *r, double s);
 
 #endif

@@ -6,6 +6,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 
+#include "result/kind.h"
 #include "result/result.h"
 #include "util/util.h"
 
@@ -31,10 +32,8 @@ void ic_result_free(ic_result *r) {
 const char *ic_result_message(const ic_result *r) { return r ? r->msg : "out of memory"; }
 
 const char *ic_result_method(const ic_result *r) {
-  if (r && r->plan && r->plan->complete) return "complete";
-  if (!r || !r->plan || !r->scheme) return "";
-  return !r->asym && r->plan->model == IC_MODEL_HERTZ && ic_punch_plane_closed_form(&r->plan->punch) ? "closed-form"
-                                                                                    : r->scheme->name;
+  if (!r || !r->kind) return "";
+  return r->kind->method(r);
 }
 
 size_t ic_result_warning_count(const ic_result *r) { return r->nwarnings; }

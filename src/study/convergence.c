@@ -14,6 +14,7 @@
 #include <string.h>
 
 #include "output/record.h"
+#include "result/kind.h"
 #include "result/result.h"
 
 /* One solve of the study: the prepared plan executed. */
@@ -98,16 +99,8 @@ int ic_convergence_write(const ic_scene *sc, FILE *f, ic_format format, char *ms
   if (p->model == IC_MODEL_HERTZ && ic_punch_plane_closed_form(&p->punch)) { /* other punches are solved */
     snprintf(msg, msglen, "the scene is solved in closed form (Hertz); nothing converges");
     st = IC_EUNSUP;
-  } else if (p->complete) { /* no scheme solves it: the study's rows would all be complete.c's */
-    snprintf(msg, msglen, "a flat with sharp corners (punch.R = 0) is in complete contact, solved by its own "
-                          "expansion, not by the schemes this study compares: its estimate is in the report "
-                          "(edge coefficient like n^-2, centre pressure like n^-4)");
-    st = IC_EUNSUP;
-  }
-  if (!st && p->asym) { /* the study compares the symmetric schemes, which do not solve it */
-    snprintf(msg, msglen,
-             "the asymmetric contact (punch.tilt, load.M or load.eccentricity) is solved by one scheme "
-             "only; the convergence study compares the symmetric ones (use solver.n for a level)");
+  } else if (ic_plan_kind(p)->no_study) { /* the study compares the schemes, which do not solve it */
+    snprintf(msg, msglen, "%s", ic_plan_kind(p)->no_study);
     st = IC_EUNSUP;
   }
   if (!st) st = solve_reference(p, &t.reference, msg, msglen);
