@@ -155,6 +155,11 @@ IC_API const char *ic_result_unit(const char *name);
 
 typedef enum { IC_FORMAT_TEXT = 0, IC_FORMAT_JSON = 1, IC_FORMAT_TSV = 2 } ic_format;
 
+/* The format of a name ("text", "json", "tsv": the writers' names); IC_EINVAL for another.
+ * ic_format_name gives a format's name, NULL past the last: format 0, 1, ... lists them. */
+IC_API int ic_format_from_name(const char *name, ic_format *format);
+IC_API const char *ic_format_name(ic_format format);
+
 /* Write the report of a successful solve to the stream the caller owns. */
 IC_API int ic_result_write(const ic_result *r, FILE *f, ic_format format);
 

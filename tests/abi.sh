@@ -68,16 +68,26 @@ fi
 
 # ---- the programs built on the library use only its public functions
 submake() { env -u MAKEFLAGS -u MFLAGS -u MAKELEVEL "$MAKE" -C "$TOP_BUILDDIR" "$@"; }
-for obj in src/impcontact.o examples/api-example.o bench/bench.o; do
-  [ -f "$TOP_BUILDDIR/$obj" ] || submake "$obj" > "$tmp/make.log" 2>&1 || diag < "$tmp/make.log"
-  if [ -f "$TOP_BUILDDIR/$obj" ] && command -v nm > /dev/null 2>&1; then
-    nm -u "$TOP_BUILDDIR/$obj" | awk '{ print $NF }' | grep '^ic_' | LC_ALL=C sort -u > "$tmp/used"
+# the program is the objects of src/cli/ together (names one of them defines for another are
+# its own); the example and the benchmark are one object each
+cli=$(cd "$srcdir" && ls src/cli/*.c | sed 's/\.c$/.o/' | tr '\n' ' ')
+for prog in "$cli" examples/api-example.o bench/bench.o; do
+  have=1
+  for obj in $prog; do
+    [ -f "$TOP_BUILDDIR/$obj" ] || submake "$obj" > "$tmp/make.log" 2>&1 || diag < "$tmp/make.log"
+    [ -f "$TOP_BUILDDIR/$obj" ] || have=0
+  done
+  label=$prog; [ "$prog" = "$cli" ] && label="the program (src/cli/*.o)"
+  if [ "$have" = 1 ] && command -v nm > /dev/null 2>&1; then
+    objs=$(for obj in $prog; do printf '%s ' "$TOP_BUILDDIR/$obj"; done)
+    nm $objs | awk '$1 ~ /^[TDRB]$/ || $2 ~ /^[TDRB]$/ { print $NF }' | LC_ALL=C sort -u > "$tmp/own"
+    nm -u $objs | awk '{ print $NF }' | grep '^ic_' | LC_ALL=C sort -u | comm -23 - "$tmp/own" > "$tmp/used"
     comm -23 "$tmp/used" "$tmp/public" > "$tmp/internal"
     [ -s "$tmp/used" ] && [ ! -s "$tmp/internal" ]
-    ok $? "$obj calls only public functions ($(wc -l < "$tmp/used") of them)"
+    ok $? "$label calls only public functions ($(wc -l < "$tmp/used") of them)"
     sed 's/^/internal: /' "$tmp/internal" | diag
   else
-    skip "$obj calls only public functions" "no $obj or no nm"
+    skip "$label calls only public functions" "no objects or no nm"
   fi
 done
 

@@ -69,12 +69,16 @@ typedef struct {
   size_t n;
 } strlist;
 
-static int parse_format(const char *s, ic_format *fmt) {
-  if (!strcmp(s, "text")) *fmt = IC_FORMAT_TEXT;
-  else if (!strcmp(s, "json")) *fmt = IC_FORMAT_JSON;
-  else if (!strcmp(s, "tsv")) *fmt = IC_FORMAT_TSV;
-  else return -1;
-  return 0;
+static int parse_format(const char *s, ic_format *fmt) { return ic_format_from_name(s, fmt) ? -1 : 0; }
+
+/* "text, json or tsv": the library's formats, as the message of an unknown one lists them */
+static void format_names(char *buf, size_t len) {
+  size_t n = 0, l = 0;
+  while (ic_format_name((ic_format)n)) n++;
+  buf[0] = '\0';
+  for (size_t i = 0; i < n && l < len; i++)
+    l += (size_t)snprintf(buf + l, len - l, "%s%s", i == 0 ? "" : i + 1 == n ? " or " : ", ",
+                          ic_format_name((ic_format)i));
 }
 
 /* Apply "SECTION.KEY=X" items with fn; a malformed item sets *bad (usage error). */
@@ -203,7 +207,9 @@ static int parse_options(int argc, char **argv, cli_options *o) {
     case 's': o->sets.items[o->sets.n++] = optarg; break;
     case 'f':
       if (parse_format(optarg, &o->fmt)) {
-        fprintf(stderr, "%s: --format=%s: unknown format (expected text, json or tsv)\n", prog, optarg);
+        char names[64];
+        format_names(names, sizeof names);
+        fprintf(stderr, "%s: --format=%s: unknown format (expected %s)\n", prog, optarg, names);
         return EXIT_USAGE;
       }
       o->have_format = 1;

@@ -237,4 +237,4 @@ static void write_report(FILE *f, const ic_record *rec) {
   ic_json_report(f, rec, &(ic_json_layout){"{\n  ", ",\n  ", "\n}\n"});
 }
 
-const ic_writer ic_writer_json = {0, write_report, write_sweep, write_convergence};
+const ic_writer ic_writer_json = {"json", IC_FORMAT_JSON, 0, write_report, write_sweep, write_convergence};

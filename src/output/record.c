@@ -299,10 +299,25 @@ const char *ic_swept_text(const ic_sweep_axis *ax, double v, char *buf, size_t l
   return buf;
 }
 
+const ic_writer *const ic_writers[] = {&ic_writer_text, &ic_writer_json, &ic_writer_tsv, NULL};
+
 const ic_writer *ic_writer_for(ic_format format) {
-  switch (format) {
-  case IC_FORMAT_JSON: return &ic_writer_json;
-  case IC_FORMAT_TSV: return &ic_writer_tsv;
-  default: return &ic_writer_text;
-  }
+  for (size_t i = 0; ic_writers[i]; i++)
+    if (ic_writers[i]->format == format) return ic_writers[i];
+  return &ic_writer_text;
+}
+
+int ic_format_from_name(const char *name, ic_format *format) {
+  for (size_t i = 0; name && ic_writers[i]; i++)
+    if (!strcmp(ic_writers[i]->name, name)) {
+      *format = ic_writers[i]->format;
+      return IC_OK;
+    }
+  return IC_EINVAL;
+}
+
+const char *ic_format_name(ic_format format) {
+  for (size_t i = 0; ic_writers[i]; i++)
+    if (ic_writers[i]->format == format) return ic_writers[i]->name;
+  return NULL;
 }

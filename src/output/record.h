@@ -104,15 +104,19 @@ typedef struct {
 
 /* ------------------------------------------------------------------ the writers */
 
-/* One writer per format, GSL-style: adding a format is adding a write_<format>.c with its
- * table and a line in ic_writer_for. */
+/* One writer per format, GSL-style: adding a format is adding an output/<format>.c with its
+ * table and a line in ic_writers (record.c). */
 typedef struct {
+  const char *name; /* the format's name (--format's word, ic_format_from_name) */
+  ic_format format;
   int samples; /* its report lists the pressure samples even without output.pressure */
   void (*report)(FILE *f, const ic_record *rec);
   void (*sweep)(FILE *f, const ic_sweep_table *t);
   void (*convergence)(FILE *f, const ic_convergence_table *t);
 } ic_writer;
 extern const ic_writer ic_writer_text, ic_writer_json, ic_writer_tsv;
+/* Every writer, NULL-terminated; the writer of a format (the text writer for an unknown one). */
+extern const ic_writer *const ic_writers[];
 const ic_writer *ic_writer_for(ic_format format);
 
 /* JSON: the layout of a report: "{\n  ", ",\n  ", "\n}\n" for --format=json, and for a batch

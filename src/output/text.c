@@ -223,4 +223,4 @@ static void write_convergence(FILE *f, const ic_convergence_table *t) {
   }
 }
 
-const ic_writer ic_writer_text = {0, write_report, write_sweep, write_convergence};
+const ic_writer ic_writer_text = {"text", IC_FORMAT_TEXT, 0, write_report, write_sweep, write_convergence};

@@ -105,7 +105,7 @@ static void write_convergence(FILE *f, const ic_convergence_table *t) {
 }
 
 /* The report is the pressure table, sampled whether or not output.pressure lists it. */
-const ic_writer ic_writer_tsv = {1, write_report, write_sweep, write_convergence};
+const ic_writer ic_writer_tsv = {"tsv", IC_FORMAT_TSV, 1, write_report, write_sweep, write_convergence};
 
 /* ------------------------------------------------------------------ batch lines */
 
