@@ -80,11 +80,14 @@ src_impcontact_LDADD = libimpcontact.la
 # Unit tests link the library's objects directly (internal headers);
 # CLI tests drive the installed-style binary.
 TEST_LIBS = libimpcontact.la $(SUNDIALS_LIBS) $(UMFPACK_LIBS) $(GSL_LIBS) $(FFTW_LIBS) -lm
-check_PROGRAMS = tests/test_microgeometry tests/test_winkler tests/test_schemes tests/test_full \
+# the longest first (test_honesty, test_complete, test_punch_orders, test_punch_profiles): under
+# make check -j2 a long test started last runs alone at the end
+check_PROGRAMS = tests/test_honesty tests/test_complete tests/test_punch_orders tests/test_punch_profiles \
+	tests/test_schemes tests/test_microgeometry tests/test_winkler tests/test_full \
 	tests/test_checks tests/test_stress \
-	tests/test_threads tests/test_honesty tests/test_messages tests/test_batch tests/test_record \
-	tests/test_punch tests/test_plan tests/test_roundtrip tests/test_punch_profiles tests/test_mapped \
-	tests/test_complete tests/test_punch_orders tests/test_asymmetric tests/test_mapped_tables \
+	tests/test_threads tests/test_messages tests/test_batch tests/test_record \
+	tests/test_punch tests/test_plan tests/test_roundtrip tests/test_mapped \
+	tests/test_asymmetric tests/test_mapped_tables \
 	tests/test_idle tests/test_continuation tests/test_explicit
 tests_test_explicit_SOURCES = tests/test_explicit.c tests/tap.h
 tests_test_explicit_LDFLAGS = -static
@@ -157,10 +160,12 @@ tests_test_record_LDADD = $(TEST_LIBS)
 tests_test_roundtrip_SOURCES = tests/test_roundtrip.c tests/tap.h
 tests_test_roundtrip_LDADD = libimpcontact.la
 
-TESTS = $(check_PROGRAMS) tests/cli.sh tests/man.sh tests/bad-inputs.sh tests/install.sh tests/sweep.sh \
+# python.sh (about 20 s) and corpus.sh (about 15 s) first, for the same reason
+TESTS = tests/python.sh tests/corpus.sh $(check_PROGRAMS) tests/bad-inputs.sh tests/docs-lists.sh \
+	tests/cli.sh tests/man.sh tests/install.sh tests/sweep.sh \
 	tests/fuzz-replay.sh tests/output.sh tests/premises.sh tests/terminal.sh \
-	tests/ux.sh tests/completion.sh tests/docs-check.sh tests/docs-lists.sh tests/install-docs.sh tests/batch.sh \
-	tests/abi.sh tests/version.sh tests/corpus.sh tests/layering.sh tests/tables.sh tests/elastic.sh \
+	tests/ux.sh tests/completion.sh tests/docs-check.sh tests/install-docs.sh tests/batch.sh \
+	tests/abi.sh tests/version.sh tests/layering.sh tests/tables.sh tests/elastic.sh \
 	tests/explicit.sh
 LOG_DRIVER = env AM_TAP_AWK='$(AWK)' $(SHELL) $(top_srcdir)/build-aux/tap-driver.sh
 # The shell tests run the program some thousand times.  libtool's wrapper script costs about
@@ -413,7 +418,6 @@ PY_TESTS = python/tests/conftest.py python/tests/test_solve.py python/tests/test
 	python/tests/test_memory.py python/tests/test_example.py
 EXTRA_DIST += $(PY_FILES) $(PY_TESTS) python/impcontact/_impcontact.c python/setup.py python/pyproject.toml \
 	python/README.md tests/python.sh examples/python/load_width.py bench/python_bench.py bench/solve_loop.c
-TESTS += tests/python.sh
 if HAVE_PYTHON
 pyimpcontactdir = $(PYTHON_DIR)/impcontact
 pyimpcontact_LTLIBRARIES = python/impcontact/_impcontact.la
