@@ -34,6 +34,7 @@
 #include <stdio.h>
 #include <string.h>
 
+#include "adapt/estimate.h"
 #include "adapt/ladder.h"
 #include "util/util.h"
 
@@ -58,17 +59,12 @@ static double estimate(double fine, double coarse, double coarser, double r, dou
     double predicted = pow(r_prev, -ps) * (1.0 - pow(r, -ps)) / (1.0 - pow(r_prev, -ps));
     if (d / dp > predicted) est = d;
   }
-  double floor_ = 1e-15 * (double)m; /* rounding in assembly and LU */
+  double floor_ = ic_rounding_floor(m);
   return est > floor_ ? est : floor_;
 }
 
 static double richardson(double fine, double coarse, double r, double p) {
   return fine + (fine - coarse) / (pow(r, p) - 1.0);
-}
-
-static double rel_diff(double a, double b, size_t m) {
-  double d = fabs(a - b) / fabs(a), floor_ = 1e-15 * (double)m;
-  return d > floor_ ? d : floor_;
 }
 
 /* The difference estimate of a pair (levels nb < nc), with the level na < nb
@@ -84,9 +80,9 @@ static double rel_diff(double a, double b, size_t m) {
 #define P_FAST 12.0 /* well above the enriched scheme's fastest observed rate, about n^-9 */
 static double diff_estimate(double qc, double qb, double qa, size_t na, size_t nb, size_t nc,
                             double p, double f, double tail_p, size_t m) {
-  double d2 = rel_diff(qc, qb, m);
+  double d2 = ic_rel_diff(qc, qb, m);
   if (!na) return f * d2;
-  double d1 = rel_diff(qb, qa, m), a = (double)na, b = (double)nb, c = (double)nc;
+  double d1 = ic_rel_diff(qb, qa, m), a = (double)na, b = (double)nb, c = (double)nc;
   double predicted = (pow(b, -p) - pow(c, -p)) / (pow(a, -p) - pow(b, -p));
   if ((qc - qb) * (qb - qa) < 0) return f * fmax(d2, predicted * d1);
   double ratio = d2 / d1;
@@ -223,9 +219,9 @@ static int rough_estimate(ic_ladder *ld, size_t n, size_t nc, size_t ncc, const 
     if (ld->rec[i].n < ncc && ld->rec[i].n > nprev) nprev = ld->rec[i].n, prev = &ld->rec[i].v;
   if (prev) {
     double w = f / (pow((double)n / (double)nprev, q) - 1.0);
-    r->est_lam = fmax(r->est_lam, w * rel_diff(c->lam, prev->lam, m));
-    r->est_a0 = fmax(r->est_a0, w * rel_diff(c->rho, prev->rho, m));
-    r->est_pmax = fmax(r->est_pmax, w * rel_diff(c->pmax / c->rho, prev->pmax / prev->rho, m));
+    r->est_lam = fmax(r->est_lam, w * ic_rel_diff(c->lam, prev->lam, m));
+    r->est_a0 = fmax(r->est_a0, w * ic_rel_diff(c->rho, prev->rho, m));
+    r->est_pmax = fmax(r->est_pmax, w * ic_rel_diff(c->pmax / c->rho, prev->pmax / prev->rho, m));
   }
   return 1;
 }
@@ -276,9 +272,9 @@ int ic_estimate_richardson(ic_ladder *ld, size_t n, size_t nc, size_t ncc, ic_le
    * large beta0) by less: the factor 3 keeps the estimate above the true
    * error there (tests/test_stress.c) at the price of ~20x pessimism in
    * the asymptotic regime (tests/test_schemes.c checks <= 100x). */
-  r->est_lam = 3.0 * rel_diff(ex.lam, lam2, m);
-  r->est_a0 = 3.0 * rel_diff(ex.rho, rho2, m);
-  r->est_pmax = 3.0 * rel_diff(ex.pmax / ex.rho, pmax2 / rho2, m);
+  r->est_lam = 3.0 * ic_rel_diff(ex.lam, lam2, m);
+  r->est_a0 = 3.0 * ic_rel_diff(ex.rho, rho2, m);
+  r->est_pmax = 3.0 * ic_rel_diff(ex.pmax / ex.rho, pmax2 / rho2, m);
   *reported = ex;
   return IC_OK;
 }
@@ -459,8 +455,8 @@ static int run_fixed(ic_ladder *ld, size_t n_resolve, size_t n_max) {
   if ((st = ladder_step(ld, n))) return st;
   if (!have) return IC_OK;
   size_t m = r->level.m;
-  double d_lam = rel_diff(lam, r->lam, m) + e_lam, d_a0 = rel_diff(rho, r->rho, m) + e_a0;
-  double d_pm = rel_diff(pm, r->pstar_max / r->rho, m) + e_pm;
+  double d_lam = ic_rel_diff(lam, r->lam, m) + e_lam, d_a0 = ic_rel_diff(rho, r->rho, m) + e_a0;
+  double d_pm = ic_rel_diff(pm, r->pstar_max / r->rho, m) + e_pm;
   if (!r->have_estimate) r->est_lam = r->est_a0 = r->est_pmax = 0.0;
   r->est_lam = fmax(r->est_lam, d_lam);
   r->est_pmax = fmax(r->est_pmax, d_pm);

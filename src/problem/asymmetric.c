@@ -85,6 +85,7 @@
 
 #include "impcontact.h"
 #include "nonlinear/kinsol_driver.h"
+#include "adapt/estimate.h"
 #include "basis/mapped_angle.h"
 #include "basis/table_cache.h"
 #include "problem/kind.h"
@@ -800,13 +801,11 @@ static double lowest_point(const ic_punch *pu, double tilt, double scale) {
   return 0.5 * (lo + hi);
 }
 
-static size_t grow(size_t n) { return (3 * n + 1) / 2; }
-
-/* the estimates' floor, relative: the rounding of a level of N coefficients, 1e-15 N (the
- * mapped scheme's, scheme/mapped.c); measured: at (alpha0, beta0) = (6e-4, 2.2e4) a0 of the
- * levels N = 93, 140, 210, 315 scatters by 1.5e-13 about its mean, while consecutive levels
- * may agree to 1e-15 */
-#define ASYM_ROUNDING(N) (1e-15 * (double)(N))
+/* The levels grow as the schemes' (ic_seq_growth_next: 2, 3, 5, 8, 12, 18, ..., from N = 8 on).  The
+ * estimates' floor is the ladders' ic_rounding_floor(N) (adapt/estimate.h); measured: at
+ * (alpha0, beta0) = (6e-4, 2.2e4) a0 of the levels N = 93, 140, 210, 315 scatters by 1.5e-13
+ * about its mean, while consecutive levels may agree to 1e-15. */
+#define grow ic_seq_growth_next
 
 /* Resolution the basis needs for the layer, at the widest and narrowest contact the solve may
  * reach.  The plain angle: the edge layer about beta0^(-1/2) wide in th, the kernel's scale
@@ -953,22 +952,16 @@ static double asym_estimate(ic_result *r, const ic_plan *p, const asym_level *L,
                  p->moment_given ? rel(L->tilt, b->tilt, fmax(fabs(L->tilt), 1.0 / Q)) : 0.0};
   double d = fmax(fmax(e[0], e[1]), fmax(e[3], e[4]));
   if (ic_punch_pressure_bounded(&p->punch)) d = fmax(d, e[2]);
-  /* The difference to the level below, times a factor: where the last two differences fall
-   * at an observed order p, 2/(r^p - 1) (at least 1: the finer level's error is d/(r^p - 1)
-   * if the order holds, so the margin is 2); where they do not fall (the first pair, or
-   * oscillating convergence: the flat punch's log terms), 2. */
-  double r_n = (double)L->N / (double)b->N, factor = 2.0;
-  if (isfinite(*d_prev) && d < *d_prev && d > 0) {
-    double pobs = log(*d_prev / d) / log(r_n);
-    factor = fmax(1.0, 2.0 / (pow(r_n, pobs) - 1.0));
-  }
+  /* The difference to the level below, times the observed order's factor (2 where the
+   * differences do not fall: the first pair, or the flat punch's log terms oscillating). */
+  double factor = ic_observed_factor(d, *d_prev, (double)L->N / (double)b->N);
   /* not below rounding: where two levels agree to the last bits (the mapped basis from
    * n = 62 on the default cylinder) the error is still at rounding (tests/test_asymmetric.c) */
-  r->est_a0 = fmax(factor * e[0], ASYM_ROUNDING(L->N));
-  r->est_lam = fmax(factor * e[1], ASYM_ROUNDING(L->N));
-  r->est_pmax = fmax(factor * e[2], ASYM_ROUNDING(L->N));
-  r->est_centre = fmax(factor * e[3], ASYM_ROUNDING(L->N));
-  r->est_tilt = p->moment_given ? fmax(factor * e[4], ASYM_ROUNDING(L->N)) : 0.0;
+  r->est_a0 = fmax(factor * e[0], ic_rounding_floor(L->N));
+  r->est_lam = fmax(factor * e[1], ic_rounding_floor(L->N));
+  r->est_pmax = fmax(factor * e[2], ic_rounding_floor(L->N));
+  r->est_centre = fmax(factor * e[3], ic_rounding_floor(L->N));
+  r->est_tilt = p->moment_given ? fmax(factor * e[4], ic_rounding_floor(L->N)) : 0.0;
   r->have_estimate = 1;
   r->n_prev = b->N;
   *d_prev = d;

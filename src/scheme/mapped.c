@@ -55,6 +55,7 @@
 #include "basis/kernel_sweeps.h"
 #include "impcontact.h"
 #include "adapt/ladder.h"
+#include "adapt/estimate.h"
 #include "basis/mapped_angle.h"
 #include "basis/table_cache.h"
 #include "basis/mapped_tables.h"
@@ -564,7 +565,7 @@ static size_t mapped_coarse(size_t n) {
  * at 1e-15 K): the ladder's 1e-15 m floor of a difference suffices. */
 static double mapped_rounding(size_t n, double beta0) {
   (void)beta0;
-  return 1e-15 * (double)n;
+  return ic_rounding_floor(n);
 }
 
 /* The same at many points: the mode sums four at a time (independent recurrences). */
@@ -608,15 +609,11 @@ static void map_pressure_many(const ic_disc *d, const double *x, const double *s
  * est_factor 2.5 is the least that a simulation on 488 cells never found below the true
  * error (doc/validation.md, "The mapped scheme's estimate"). */
 #define P_FAST 12.0
-static double rel_diff(double a, double b, size_t m) {
-  double d = fabs(a - b) / fabs(a), floor_ = 1e-15 * (double)m;
-  return d > floor_ ? d : floor_;
-}
 static double geometric_diff(double qc, double qb, double qa, size_t na, size_t nb, size_t nc, double f,
                              double tail, size_t m) {
-  double d2 = rel_diff(qc, qb, m);
+  double d2 = ic_rel_diff(qc, qb, m);
   if (na >= nb) return f * d2; /* no level below the pair */
-  double d1 = rel_diff(qb, qa, m), floor_ = 1e-15 * (double)m;
+  double d1 = ic_rel_diff(qb, qa, m), floor_ = ic_rounding_floor(m);
   if (d2 >= d1) return d1 > floor_ ? f * (d1 + d2) : f * d2; /* both at rounding: d2 */
   double a = (double)na, b = (double)nb, c = (double)nc;
   double fastest = (pow(b, -P_FAST) - pow(c, -P_FAST)) / (pow(a, -P_FAST) - pow(b, -P_FAST));
