@@ -30,6 +30,7 @@ libimpcontact_la_SOURCES = \
 	src/level/solver.c src/level/solver.h src/level/complete.c src/level/complete.h \
 	src/result/result.c src/result/result.h src/result/kind.h \
 	src/adapt/ladder.c src/adapt/ladder.h src/adapt/estimate.c src/adapt/estimate.h \
+	src/adapt/climb.c src/adapt/climb.h \
 	src/scheme/paper.c src/scheme/spectral.c src/scheme/winkler.c src/scheme/mapped.c \
 	src/problem/centred.c src/problem/complete.c \
 	src/pipeline/pipeline.c src/pipeline/checks.c \

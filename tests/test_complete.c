@@ -15,6 +15,7 @@
 
 #include "impcontact.h"
 #include "level/complete.h"
+#include "problem/kind.h"
 #include "solve.h"
 #include "tap.h"
 

@@ -18,4 +18,10 @@ double ic_rel_diff(double a, double b, size_t m);
  * they do not fall (the first pair, or oscillating convergence), 2. */
 double ic_observed_factor(double d, double d_prev, double r_n);
 
+/* The relative error of the last of three values v0, v1, v2: its difference from v1, scaled
+ * by the observed ratio of successive differences (the error of v2 about d2 / (ratio - 1) for
+ * a rate that holds from level to level; 2 d2 + d1 while the ratio is below 1.5, not yet in
+ * its rate), at least d2, not below floor. */
+double ic_estimate_ratio3(double v0, double v1, double v2, double floor);
+
 #endif

@@ -20,10 +20,6 @@ int ic_complete_coefficients(double alpha0, double beta0, size_t m, double *c);
 double ic_complete_edge(const double *c, size_t m);
 /* p*(s): 0 outside the contact, INFINITY at its corners. */
 double ic_complete_pstar(const double *c, size_t m, double s);
-/* The ladder m = 8, 12, 16, 24, ... up to n_max until both relative estimates (edge
- * coefficient and centre pressure) meet tol; or the fixed n_fixed (no estimate). */
-int ic_complete_solve(double alpha0, double beta0, size_t n_fixed, size_t n_max, double tol,
-                      ic_complete *out, char *msg, size_t len);
 void ic_complete_free(ic_complete *cc);
 
 #endif

@@ -19,8 +19,7 @@ static size_t collect(const ic_result *r, named *out) {
   static const ic_plan unplanned; /* a blank result (the names alone): nothing present */
   const ic_plan *p = r->plan ? r->plan : &unplanned;
   int phys = p->physical, full = p->problem == IC_PROBLEM_FULL;
-  /* a blank result reports as the centred kind would */
-  unsigned kind = r->kind ? r->kind->reports : IC_REPORTS_PEAK;
+  unsigned kind = r->kind ? r->kind->reports : IC_REPORTS_PEAK; /* a blank result: centred's */
   int peak = !!(kind & IC_REPORTS_PEAK), edge = !!(kind & IC_REPORTS_EDGE), as = !!(kind & IC_REPORTS_ENDS);
   int disc = r->have_level || r->have_complete, layer2 = p->model == IC_MODEL_TWO_PARAMETER;
   int tk = phys && p->model != IC_MODEL_HERTZ;

@@ -85,6 +85,7 @@
 
 #include "impcontact.h"
 #include "nonlinear/kinsol_driver.h"
+#include "adapt/climb.h"
 #include "adapt/estimate.h"
 #include "basis/mapped_angle.h"
 #include "basis/table_cache.h"
@@ -1026,35 +1027,64 @@ static int asym_table_range(ic_result *r, const ic_plan *p) {
   return IC_EINVAL;
 }
 
+/* The climb (adapt/climb.h) over the sequence of asym_sequence: each level solved from the
+ * one before, the estimate from the second level on (asym_estimate). */
+typedef struct {
+  ic_result *r;
+  const ic_plan *p;
+  const size_t *seq;
+  size_t nseq, nl;
+  asym_level lv[32];
+  asym_start s0;
+  SUNContext ctx;
+  double d_prev;
+} asym_climb;
+
+static int asym_climb_solve(void *data, size_t n) {
+  asym_climb *cl = data;
+  int st = asym_level_solve(cl->r, cl->p, n, cl->nl ? &cl->lv[cl->nl - 1] : NULL, &cl->s0, cl->ctx, &cl->lv[cl->nl]);
+  if (!st) cl->nl++;
+  return st;
+}
+
+static double asym_climb_estimate(void *data, size_t k) {
+  asym_climb *cl = data;
+  (void)k;
+  if (cl->nl < 2) return INFINITY;
+  return asym_estimate(cl->r, cl->p, &cl->lv[cl->nl - 1], &cl->lv[cl->nl - 2], &cl->d_prev);
+}
+
+static size_t asym_climb_next(void *data, size_t n) {
+  const asym_climb *cl = data;
+  for (size_t k = 0; k + 1 < cl->nseq; k++)
+    if (cl->seq[k] == n) return cl->seq[k + 1];
+  return 0;
+}
+
 static int asym_solve(ic_result *r) {
   const ic_plan *p = r->plan;
   r->stages |= IC_STAGE_DISCRETISATION | IC_STAGE_NEWTON;
   r->scheme = &ic_disc_asymmetric;
   r->asym = 1;
   size_t cap = p->n_max < ASYM_N_CAP ? p->n_max : ASYM_N_CAP, seq[32];
-  double need = 0.0, d_prev = INFINITY;
+  double need = 0.0;
   int st = asym_refusals(r, p, cap, &need);
   if (st) return st;
-  size_t nseq = asym_sequence(p, cap, need, seq), nl = 0;
-  SUNContext ctx = NULL;
-  if (SUNContext_Create(IC_SUN_COMM_NULL, &ctx) != 0) return IC_ENOMEM;
-  asym_level lv[32];
-  memset(lv, 0, sizeof lv);
-  asym_start s0 = asym_first_start(r, p);
-  int met = 0;
+  asym_climb cl = {.r = r, .p = p, .seq = seq, .d_prev = INFINITY};
+  cl.nseq = asym_sequence(p, cap, need, seq);
+  if (!cl.nseq) return IC_ENOCONV;
+  if (SUNContext_Create(IC_SUN_COMM_NULL, &cl.ctx) != 0) return IC_ENOMEM;
+  cl.s0 = asym_first_start(r, p);
   r->have_nonlinear = 1;
-  for (size_t k = 0; k < nseq && !met; k++) {
-    if ((st = asym_level_solve(r, p, seq[k], nl ? &lv[nl - 1] : NULL, &s0, ctx, &lv[nl]))) break;
-    nl++;
-    if (nl >= 2) met = asym_estimate(r, p, &lv[nl - 1], &lv[nl - 2], &d_prev) <= p->tol && !p->n_fixed && nl >= 3;
+  static const ic_climb climb = {asym_climb_solve, asym_climb_estimate, asym_climb_next, 3};
+  size_t levels;
+  st = ic_climb_run(&climb, &cl, seq[0], p->tol, !p->n_fixed, &levels);
+  SUNContext_Free(&cl.ctx);
+  if (!st || st == IC_ETOL) {
+    asym_result(r, p, &cl.lv[cl.nl - 1]);
+    if (st) st = asym_not_met(r, p, cap);
   }
-  SUNContext_Free(&ctx);
-  if (!st && nl) {
-    asym_result(r, p, &lv[nl - 1]);
-    if (!p->n_fixed && !met) st = asym_not_met(r, p, cap);
-  } else if (!st)
-    st = IC_ENOCONV;
-  for (size_t k = 0; k < nl; k++) free(lv[k].c);
+  for (size_t k = 0; k < cl.nl; k++) free(cl.lv[k].c);
   if (!st || st == IC_ETOL) {
     int t = asym_table_range(r, p);
     if (t) st = t;

@@ -6,13 +6,94 @@
 
 #include <math.h>
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 
+#include "adapt/climb.h"
+#include "adapt/estimate.h"
 #include "problem/kind.h"
 #include "util/util.h"
 
 /* its own ceiling: the dense collocation costs m^2 quadratures and an m^3 solve */
 #define COMPLETE_N_MAX 384
+
+/* The climb (adapt/climb.h) over m = 8, 12, 16, 24, 36, ...: the levels' coefficients, and
+ * the last three values of the edge coefficient and the centre pressure. */
+typedef struct {
+  double alpha0, beta0;
+  size_t n_fixed, n_max;
+  double edge[3], centre[3];
+  ic_complete *out;
+  char *msg;
+  size_t len;
+} complete_climb;
+
+static size_t next_m(void *ctx, size_t m) {
+  const complete_climb *cl = ctx;
+  size_t next = m < 16 ? m + 4 : m + m / 2;
+  return cl->n_fixed || next > cl->n_max ? 0 : next;
+}
+
+static int level_m(void *ctx, size_t m) {
+  complete_climb *cl = ctx;
+  double *c = malloc(m * sizeof *c);
+  if (!c) return IC_ENOMEM;
+  int st = ic_complete_coefficients(cl->alpha0, cl->beta0, m, c);
+  if (st) {
+    free(c);
+    snprintf(cl->msg, cl->len, "complete contact: the collocation system at n = %zu %s", m,
+             st == IC_ESING ? "is singular" : "could not be assembled (the layer's integrals did not converge)");
+    return st;
+  }
+  free(cl->out->c);
+  cl->out->c = c;
+  cl->out->m = m;
+  cl->edge[0] = cl->edge[1], cl->edge[1] = cl->edge[2], cl->edge[2] = ic_complete_edge(c, m);
+  cl->centre[0] = cl->centre[1], cl->centre[1] = cl->centre[2], cl->centre[2] = ic_complete_pstar(c, m, 0.0);
+  return IC_OK;
+}
+
+/* From the third level on: both values' ratio estimates, with a floor at rounding (the
+ * quadrature's 1e-12 relative and the solve's growth, 1e-13 sqrt(m)). */
+static double estimate_m(void *ctx, size_t k) {
+  complete_climb *cl = ctx;
+  ic_complete *out = cl->out;
+  if (k < 3 || cl->n_fixed) return INFINITY;
+  double floor = 1e-13 * sqrt((double)out->m);
+  out->est_edge = ic_estimate_ratio3(cl->edge[0], cl->edge[1], cl->edge[2], floor);
+  out->est_centre = ic_estimate_ratio3(cl->centre[0], cl->centre[1], cl->centre[2], floor);
+  out->have_estimate = 1;
+  return fmax(out->est_edge, out->est_centre);
+}
+
+int ic_complete_solve(double alpha0, double beta0, size_t n_fixed, size_t n_max, double tol,
+                      ic_complete *out, char *msg, size_t len) {
+  memset(out, 0, sizeof *out);
+  if (beta0 == 0.0 || alpha0 == 0.0 || n_fixed == 1) {
+    /* the plane boundary (or the layer's term vanishing): c_0 = 1/pi exactly */
+    size_t m = n_fixed ? n_fixed : 1;
+    if (!(out->c = calloc(m, sizeof *out->c))) return IC_ENOMEM;
+    out->c[0] = 1.0 / M_PI;
+    out->m = m;
+    out->edge = 1.0 / M_PI;
+    out->centre = 1.0 / M_PI;
+    out->est_edge = out->est_centre = 0.0;
+    out->have_estimate = 1;
+    return IC_OK;
+  }
+  complete_climb cl = {alpha0, beta0, n_fixed, n_max, {0}, {0}, out, msg, len};
+  static const ic_climb climb = {level_m, estimate_m, next_m, 3};
+  size_t levels;
+  int st = ic_climb_run(&climb, &cl, n_fixed ? n_fixed : 8, tol, !n_fixed, &levels);
+  if (st == IC_ETOL)
+    snprintf(msg, len,
+             "complete contact: the tolerance %g is not met by n = %zu, the last level within n = %zu "
+             "(estimate %.3g)",
+             tol, out->m, n_max, out->have_estimate ? fmax(out->est_edge, out->est_centre) : NAN);
+  out->edge = cl.edge[2];
+  out->centre = cl.centre[2];
+  return st;
+}
 
 static void tolerance_missed(ic_result *r, size_t n_max) {
   size_t l = strlen(r->msg);

@@ -27,4 +27,10 @@ const char *ic_kind_scheme_method(const ic_result *r);
 double ic_kind_centred_plane_pressure(const ic_result *r, double s);
 double ic_kind_centred_abscissa(const ic_result *r, double s);
 
+/* Complete contact's expansion (level/complete.h) on its climb: m = 8, 12, 16, 24, ... up to
+ * n_max until both relative estimates (edge coefficient and centre pressure) meet tol; or the
+ * fixed n_fixed (no estimate). */
+int ic_complete_solve(double alpha0, double beta0, size_t n_fixed, size_t n_max, double tol,
+                      ic_complete *out, char *msg, size_t len);
+
 #endif
