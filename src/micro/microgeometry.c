@@ -69,8 +69,7 @@
 
 /* ------------------------------------------------------------------ messages, GSL setup */
 
-static int mg_fail(char *msg, size_t msglen, int status, const char *fmt, ...)
-{
+static int mg_fail(char *msg, size_t msglen, int status, const char *fmt, ...) {
   if (msg && msglen > 0) {
     va_list ap;
     va_start(ap, fmt);
@@ -80,8 +79,7 @@ static int mg_fail(char *msg, size_t msglen, int status, const char *fmt, ...)
   return status;
 }
 
-static void mg_clear(char *msg, size_t msglen)
-{
+static void mg_clear(char *msg, size_t msglen) {
   if (msg && msglen > 0)
     msg[0] = '\0';
 }
@@ -102,8 +100,7 @@ static void mg_gsl_init(void) { call_once(&mg_gsl_once, mg_gsl_init_once); }
 static void mg_gsl_init(void) { mg_gsl_init_once(); }
 #endif
 
-static int mg_status_from_gsl(int gsl_status)
-{
+static int mg_status_from_gsl(int gsl_status) {
   switch (gsl_status) {
   case GSL_SUCCESS:
     return IC_OK;
@@ -123,13 +120,11 @@ static int mg_status_from_gsl(int gsl_status)
 
 /* --------------------------------------------------------------------------- tables */
 
-static int mg_is_space(char c)
-{
+static int mg_is_space(char c) {
   return c == ' ' || c == '\t' || c == '\r' || c == '\n' || c == '\v' || c == '\f';
 }
 
-static char *mg_skip_space(char *p)
-{
+static char *mg_skip_space(char *p) {
   while (*p && mg_is_space(*p))
     p++;
   return p;
@@ -138,8 +133,7 @@ static char *mg_skip_space(char *p)
 /* One number of a table row; 0 on success, else the message is written.  strtod follows
  * LC_NUMERIC; a program that never calls setlocale (the usual case) reads '.' decimals. */
 static int mg_parse_number(char **pp, double *v, const char *path, size_t line,
-                           const char *what, char *msg, size_t msglen)
-{
+                           const char *what, char *msg, size_t msglen) {
   char *p = mg_skip_space(*pp), *end;
   if (*p == '\0')
     return mg_fail(msg, msglen, IC_EINVAL, "%s:%zu: missing %s (two columns expected: x1 value, in metres)",
@@ -159,8 +153,7 @@ static int mg_parse_number(char **pp, double *v, const char *path, size_t line,
   return IC_OK;
 }
 
-static int mg_push(mg_table *t, size_t *cap, double x, double y)
-{
+static int mg_push(mg_table *t, size_t *cap, double x, double y) {
   if (t->n == *cap) {
     size_t nc = *cap ? 2 * *cap : 64;
     double *nx = realloc(t->x, nc * sizeof *nx);
@@ -180,8 +173,7 @@ static int mg_push(mg_table *t, size_t *cap, double x, double y)
 }
 
 /* The closure of a table whose period is not known: max|y| relative, or absolute */
-static double mg_close_tol_strict(const double *y, size_t n)
-{
+static double mg_close_tol_strict(const double *y, size_t n) {
   double m = 0.0;
   for (size_t i = 0; i < n; i++)
     m = fmax(m, fabs(y[i]));
@@ -189,22 +181,19 @@ static double mg_close_tol_strict(const double *y, size_t n)
 }
 
 /* The closure of a table whose period is known: that, or MG_CLOSE_RANGE of the range */
-static double mg_close_tol(const double *y, size_t n)
-{
+static double mg_close_tol(const double *y, size_t n) {
   double lo = n ? y[0] : 0.0, hi = lo;
   for (size_t i = 0; i < n; i++)
     lo = fmin(lo, y[i]), hi = fmax(hi, y[i]);
   return fmax(mg_close_tol_strict(y, n), MG_CLOSE_RANGE * (hi - lo));
 }
 
-static int mg_rel_differ(double a, double b, double rtol)
-{
+static int mg_rel_differ(double a, double b, double rtol) {
   return !(fabs(a - b) <= rtol * fmax(fabs(a), fabs(b)));
 }
 
 /* The samples' spacing when they are evenly spaced (MG_EVEN_RTOL), else 0. */
-static double mg_even_spacing(const mg_table *t)
-{
+static double mg_even_spacing(const mg_table *t) {
   if (t->n < 2)
     return 0.0;
   double dx = (t->x[t->n - 1] - t->x[0]) / (double)(t->n - 1);
@@ -222,8 +211,7 @@ static double mg_even_spacing(const mg_table *t)
 /* Read one line into buf[MG_LINE_MAX] without its newline.  Returns its length, or -1 at end
  * of file (or on a read error: see ferror), -2 when it is longer than MG_LINE_MAX - 1 bytes
  * (reading stops there), -3 when it holds a NUL byte. */
-static long mg_read_line(FILE *f, char *buf)
-{
+static long mg_read_line(FILE *f, char *buf) {
   size_t n = 0;
   int c, nul = 0;
   while ((c = getc(f)) != EOF && c != '\n') {
@@ -241,8 +229,7 @@ static long mg_read_line(FILE *f, char *buf)
 /* For a length that is off by a power of ten from what it should be (ratio = given /
  * expected): " (in micrometres? multiply by 1e-6)" and the like, else "". Tables are in
  * metres, and a table copied from a profilometer is usually in micrometres. */
-static const char *mg_scale_hint(double ratio)
-{
+static const char *mg_scale_hint(double ratio) {
   static const struct {
     double f;
     const char *text;
@@ -257,8 +244,7 @@ static const char *mg_scale_hint(double ratio)
 
 /* A profile maximum above H: the scale (micrometres first, the usual unit of a
  * profilometer) that would put it between 1e-4 H and H. */
-static const char *mg_depth_hint(double hmax, double H)
-{
+static const char *mg_depth_hint(double hmax, double H) {
   static const double f[] = {1e-6, 1e-3, 1e-9};
   for (size_t i = 0; i < sizeof f / sizeof *f; i++)
     if (hmax * f[i] < H && hmax * f[i] > 1e-4 * H)
@@ -274,8 +260,7 @@ typedef struct {
 
 /* One line of a table: blank, comment, one header before the data, or a row
  * "x1 value" (or "x1,value") appended to out. */
-static int mg_table_row(mg_table_reader *rd, char *line, mg_table *out, char *msg, size_t msglen)
-{
+static int mg_table_row(mg_table_reader *rd, char *line, mg_table *out, char *msg, size_t msglen) {
   const char *path = rd->path;
   size_t lineno = rd->lineno;
   int st;
@@ -325,8 +310,7 @@ static int mg_table_row(mg_table_reader *rd, char *line, mg_table *out, char *ms
  * MG_CLOSE_RANGE of the range), or evenly spaced samples, which may also be one period without
  * the repeated end (what profilometers and FFT scripts write; mg_tab_prepare decides by
  * surface.period). */
-static int mg_table_check(const mg_table_reader *rd, const mg_table *out, char *msg, size_t msglen)
-{
+static int mg_table_check(const mg_table_reader *rd, const mg_table *out, char *msg, size_t msglen) {
   double dx = mg_even_spacing(out);
   if (out->n < MG_TABLE_MIN_POINTS - (dx > 0))
     return mg_fail(msg, msglen, IC_EINVAL,
@@ -346,8 +330,7 @@ static int mg_table_check(const mg_table_reader *rd, const mg_table *out, char *
 }
 
 /* periodic: the surface's tables (one period, closed); else a punch's (any ends). */
-static int mg_table_read_any(const char *path, mg_table *out, char *msg, size_t msglen, int periodic)
-{
+static int mg_table_read_any(const char *path, mg_table *out, char *msg, size_t msglen, int periodic) {
   if (!out)
     return mg_fail(msg, msglen, IC_EINVAL, "mg_table_read: no output table");
   out->n = 0;
@@ -407,13 +390,11 @@ static int mg_table_read_any(const char *path, mg_table *out, char *msg, size_t 
   return st;
 }
 
-int mg_table_read(const char *path, mg_table *out, char *msg, size_t msglen)
-{
+int mg_table_read(const char *path, mg_table *out, char *msg, size_t msglen) {
   return mg_table_read_any(path, out, msg, msglen, 1);
 }
 
-int mg_table_read_open(const char *path, mg_table *out, char *msg, size_t msglen)
-{
+int mg_table_read_open(const char *path, mg_table *out, char *msg, size_t msglen) {
   return mg_table_read_any(path, out, msg, msglen, 0);
 }
 
@@ -434,8 +415,7 @@ typedef struct {
 
 /* The trend's slope from the means of the scan's whole periods, on which the periodic part has
  * no say (one period: the line through its ends). */
-static int mg_scan_slope(const mg_scan *S, size_t periods, double l, double *c1)
-{
+static int mg_scan_slope(const mg_scan *S, size_t periods, double l, double *c1) {
   double x0 = S->x[0], xl = S->x[S->n - 1], c0, c00, c01, c11, ss;
   *c1 = 0.0;
   if (periods < 2) {
@@ -462,8 +442,7 @@ static int mg_scan_slope(const mg_scan *S, size_t periods, double l, double *c1)
 /* The folded period's M samples into out (trend c1 removed), and *jump: how far the periods'
  * next starts (j = M) land from its first value, against *range, its peak-to-valley. */
 static int mg_scan_fold(const mg_scan *S, size_t periods, size_t M, double l, double c1, mg_table *out,
-                        double *jump, double *range)
-{
+                        double *jump, double *range) {
   double x0 = S->x[0], xl = S->x[S->n - 1], h = l / (double)M, lo = INFINITY, hi = -INFINITY;
   int gs = GSL_SUCCESS;
   for (size_t j = 0; j <= M && gs == GSL_SUCCESS; j++) {
@@ -488,8 +467,7 @@ static int mg_scan_fold(const mg_scan *S, size_t periods, size_t M, double l, do
 /* Fold the scan (values y) into periods of l: M samples per period (about the scan's own
  * spacing), the whole periods averaged. */
 static int mg_fold(const mg_table *scan, const double *y, double l, int detrend, mg_table *out, char *msg,
-                   size_t msglen)
-{
+                   size_t msglen) {
   size_t n = scan->n;
   double span = scan->x[n - 1] - scan->x[0];
   size_t periods = (size_t)floor(span / l * (1.0 + MG_PERIOD_RTOL));
@@ -525,8 +503,7 @@ static int mg_fold(const mg_table *scan, const double *y, double l, int detrend,
 }
 
 int mg_table_condition(const mg_table *scan, double fold_period, int detrend, mg_table *out, char *msg,
-                       size_t msglen)
-{
+                       size_t msglen) {
   memset(out, 0, sizeof *out);
   size_t n = scan->n;
   double *y = malloc(n * sizeof *y);
@@ -556,8 +533,7 @@ int mg_table_condition(const mg_table *scan, double fold_period, int detrend, mg
   return st;
 }
 
-void mg_table_free(mg_table *t)
-{
+void mg_table_free(mg_table *t) {
   if (!t)
     return;
   free(t->x);
@@ -575,8 +551,7 @@ typedef struct {
   size_t n;
 } mg_tab;
 
-static void mg_tab_free(mg_tab *t)
-{
+static void mg_tab_free(mg_tab *t) {
   if (t->acc)
     gsl_interp_accel_free(t->acc);
   if (t->sp)
@@ -606,8 +581,7 @@ static void mg_tab_free(mg_tab *t)
  * h' enters eq. (15), and h' does not see a constant, so this merely makes the stored h match
  * the convention. */
 /* A table's points: finite, x1 strictly increasing. */
-static int mg_tab_points(const mg_table *t, const char *key, char *msg, size_t msglen)
-{
+static int mg_tab_points(const mg_table *t, const char *key, char *msg, size_t msglen) {
   if (!t->x || !t->y)
     return mg_fail(msg, msglen, IC_EINVAL, "%s: table has no data arrays", key);
   for (size_t i = 0; i < t->n; i++) {
@@ -625,8 +599,7 @@ static int mg_tab_points(const mg_table *t, const char *key, char *msg, size_t m
 }
 
 static int mg_tab_prepare(const mg_table *t, const char *key, int is_shape, double period, mg_tab *out,
-                          char *msg, size_t msglen)
-{
+                          char *msg, size_t msglen) {
   memset(out, 0, sizeof *out);
   if (!t)
     return mg_fail(msg, msglen, IC_EINVAL, "%s: no table given (%s = table needs one)", key,
@@ -701,8 +674,7 @@ static int mg_tab_prepare(const mg_table *t, const char *key, int is_shape, doub
 /* Abscissa of table T at integration phase u (x1 = X0 + u l).  Each table is evaluated on its
  * own span, so a table whose span differs from surface.period by the allowed 1e-9 is still used
  * over exactly its own period. */
-static double mg_tab_x(const mg_tab *t, double u)
-{
+static double mg_tab_x(const mg_tab *t, double u) {
   double phi = t->offset + u;
   phi -= floor(phi);
   double x = t->x0 + phi * t->span;
@@ -712,8 +684,7 @@ static double mg_tab_x(const mg_tab *t, double u)
 
 /* Largest value of the spline: on each segment it is the cubic Hermite polynomial of the knot
  * values and slopes, whose interior extrema are the roots of a quadratic. */
-static int mg_tab_max(const mg_tab *t, double *max)
-{
+static int mg_tab_max(const mg_tab *t, double *max) {
   const double *x = t->sp->x, *y = t->sp->y;
   double m = y[0];
   for (size_t i = 0; i + 1 < t->n; i++) {
@@ -774,8 +745,7 @@ typedef struct {
   mg_tab prof, shp;
 } mg_geom;
 
-static void mg_geom_free(mg_geom *G)
-{
+static void mg_geom_free(mg_geom *G) {
   if (G->has_prof)
     mg_tab_free(&G->prof);
   if (G->has_shape)
@@ -784,8 +754,7 @@ static void mg_geom_free(mg_geom *G)
 }
 
 /* The kinds of S and the scalars the chosen kinds use, into G. */
-static int mg_geom_scalars(const mg_surface *s, mg_geom *G, char *msg, size_t msglen)
-{
+static int mg_geom_scalars(const mg_surface *s, mg_geom *G, char *msg, size_t msglen) {
   memset(G, 0, sizeof *G);
   if (!s)
     return mg_fail(msg, msglen, IC_EINVAL, "surface: no surface description given");
@@ -834,8 +803,7 @@ static int mg_geom_scalars(const mg_surface *s, mg_geom *G, char *msg, size_t ms
 }
 
 /* The period l and the integration origin X0 (the tables' phases relative to it). */
-static int mg_geom_period(const mg_surface *s, mg_geom *G, char *msg, size_t msglen)
-{
+static int mg_geom_period(const mg_surface *s, mg_geom *G, char *msg, size_t msglen) {
   double X0 = 0.0;
   if (s->period > 0.0)
     G->l = s->period;
@@ -871,8 +839,7 @@ static int mg_geom_period(const mg_surface *s, mg_geom *G, char *msg, size_t msg
 }
 
 /* The maximum of h0 over the period: the layer must not vanish anywhere, H > max h0. */
-static int mg_geom_depth(const mg_surface *s, mg_geom *G, char *msg, size_t msglen)
-{
+static int mg_geom_depth(const mg_surface *s, mg_geom *G, char *msg, size_t msglen) {
   switch (s->profile) {
   case MG_PROFILE_NONE:
     G->hmax = 0.0;
@@ -912,8 +879,7 @@ static int mg_geom_depth(const mg_surface *s, mg_geom *G, char *msg, size_t msgl
  * not rejected.  surface.period: > 0 for the analytic profiles; for tables 0 means "the table's
  * span"; for profile = none with an analytic shape it may be 0 (unused: the averages of a plane
  * layer do not depend on l, and l = 1 is taken as a nominal value). */
-static int mg_geom_build(const mg_surface *s, mg_geom *G, char *msg, size_t msglen)
-{
+static int mg_geom_build(const mg_surface *s, mg_geom *G, char *msg, size_t msglen) {
   int st = mg_geom_scalars(s, G, msg, msglen);
   if (st)
     return st;
@@ -936,8 +902,7 @@ static int mg_geom_build(const mg_surface *s, mg_geom *G, char *msg, size_t msgl
   return st;
 }
 
-int mg_surface_check(const mg_surface *s, char *msg, size_t msglen)
-{
+int mg_surface_check(const mg_surface *s, char *msg, size_t msglen) {
   mg_gsl_init();
   mg_geom G;
   int st = mg_geom_build(s, &G, msg, msglen);
@@ -952,8 +917,7 @@ int mg_surface_check(const mg_surface *s, char *msg, size_t msglen)
 
 /* T(x) = (sinh x - x) / x^3 = sum_{j>=0} x^{2j} / (2j+3)!, for 0 <= x < 4 (where the direct
  * difference would cancel). */
-static double mg_sinh_minus_x_over_x3(double x)
-{
+static double mg_sinh_minus_x_over_x3(double x) {
   double x2 = x * x, term = 1.0 / 6.0, sum = term;
   for (int j = 0; j < 60; j++) {
     term *= x2 / ((2.0 * j + 4.0) * (2.0 * j + 5.0));
@@ -984,8 +948,7 @@ typedef struct {
 } mg_decay_consts;
 
 static void mg_decay_integrals(mg_decay_kind kind, const mg_decay_consts *c, double h0, double D,
-                               double *a, double *a33)
-{
+                               double *a, double *a33) {
   double H = c->H, r = D / H;
   switch (kind) {
   case MG_DECAY_LINEAR:
@@ -1028,16 +991,14 @@ typedef struct {
   double bad_u; /* first phase where it happened */
 } mg_ctx;
 
-static void mg_flag(mg_ctx *c, int what, double u)
-{
+static void mg_flag(mg_ctx *c, int what, double u) {
   if (!c->bad) {
     c->bad = what;
     c->bad_u = u;
   }
 }
 
-static double mg_profile_at(mg_ctx *c, double u)
-{
+static double mg_profile_at(mg_ctx *c, double u) {
   const mg_geom *G = c->G;
   double phi;
   switch (G->profile) {
@@ -1067,8 +1028,7 @@ static double mg_profile_at(mg_ctx *c, double u)
   return NAN;
 }
 
-static double mg_slope_at(mg_ctx *c, double u)
-{
+static double mg_slope_at(mg_ctx *c, double u) {
   const mg_geom *G = c->G;
   double phi = G->phase0 + u;
   phi -= floor(phi);
@@ -1092,8 +1052,7 @@ static double mg_slope_at(mg_ctx *c, double u)
   return NAN;
 }
 
-static double mg_integrand(double u, void *p)
-{
+static double mg_integrand(double u, void *p) {
   mg_ctx *c = p;
   double h0 = mg_profile_at(c, u);
   double D = c->G->H - h0;
@@ -1126,8 +1085,7 @@ static double mg_integrand(double u, void *p)
   return v;
 }
 
-static int mg_cmp_double(const void *pa, const void *pb)
-{
+static int mg_cmp_double(const void *pa, const void *pb) {
   double a = *(const double *)pa, b = *(const double *)pb;
   return (a > b) - (a < b);
 }
@@ -1135,8 +1093,7 @@ static int mg_cmp_double(const void *pa, const void *pb)
 /* Break points in the phase u in [0, 1]: kinks of h0 and jumps of h' (and, for tables, every
  * knot, where the piecewise-cubic integrand changes polynomial).  Returns the count, with 0 and
  * 1 always first and last. */
-static size_t mg_breaks(const mg_geom *G, double *pts)
-{
+static size_t mg_breaks(const mg_geom *G, double *pts) {
   size_t n = 0;
   pts[n++] = 0.0;
   pts[n++] = 1.0;
@@ -1174,16 +1131,14 @@ static size_t mg_breaks(const mg_geom *G, double *pts)
   return m;
 }
 
-static const char *mg_which_name(int which)
-{
+static const char *mg_which_name(int which) {
   static const char *names[] = {"<a>", "<a h'>", "<a h'^2>", "<a33>"};
   return names[which];
 }
 
 static int mg_integrate(mg_ctx *c, int which, double epsabs, const double *pts, size_t npts,
                         gsl_integration_workspace *w, size_t limit, double *res, char *msg,
-                        size_t msglen)
-{
+                        size_t msglen) {
   gsl_function F = {mg_integrand, c};
   double abserr = 0.0;
   int gs;
@@ -1224,8 +1179,7 @@ static int mg_integrate(mg_ctx *c, int which, double epsabs, const double *pts, 
   return IC_OK;
 }
 
-int mg_averages_compute(const mg_surface *s, mg_averages *out, char *msg, size_t msglen)
-{
+int mg_averages_compute(const mg_surface *s, mg_averages *out, char *msg, size_t msglen) {
   mg_gsl_init();
   if (!out)
     return mg_fail(msg, msglen, IC_EINVAL, "mg_averages_compute: no output");
@@ -1288,8 +1242,7 @@ int mg_averages_compute(const mg_surface *s, mg_averages *out, char *msg, size_t
 /* ------------------------------------------------------------------------ eq. (15) */
 
 int mg_parameters(const mg_averages *avg, double mu, double lambda, double *t, double *k,
-                  char *msg, size_t msglen)
-{
+                  char *msg, size_t msglen) {
   if (!avg || !t || !k)
     return mg_fail(msg, msglen, IC_EINVAL, "mg_parameters: null argument");
   if (!isfinite(mu) || !(mu > 0.0))
@@ -1348,8 +1301,7 @@ int mg_parameters(const mg_averages *avg, double mu, double lambda, double *t, d
 /* ------------------------------------------------------------ sampling h0 (explicit solver) */
 
 int mg_profile_sample(const mg_surface *s, double x0, double dx, size_t n, double *h0,
-                      double *period, double *hmax, char *msg, size_t msglen)
-{
+                      double *period, double *hmax, char *msg, size_t msglen) {
   mg_gsl_init();
   mg_geom G;
   int st = mg_geom_build(s, &G, msg, msglen);
