@@ -8,6 +8,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "problem/kind.h"
 #include "result/result.h"
 #include "tap.h"
 
@@ -17,6 +18,7 @@ static ic_findings found;
 static void make(ic_result *r, double lam, double c1) {
   memset(r, 0, sizeof *r);
   r->plan = &hertz_plan;
+  r->kind = &ic_kind_centred;
   ic_level_init(&r->level, &ic_disc_spectral, 8, ic_punch_cylinder());
   r->have_level = 1;
   r->level.x[0] = 2.0 / M_PI;
@@ -33,6 +35,7 @@ static void make(ic_result *r, double lam, double c1) {
 static void make_leaning(ic_result *r, double c) {
   memset(r, 0, sizeof *r);
   r->plan = &hertz_plan;
+  r->kind = &ic_kind_centred;
   ic_level_init(&r->level, &ic_disc_paper, 16, ic_punch_cylinder());
   r->have_level = 1;
   for (size_t k = 0; k < 16; k++) {

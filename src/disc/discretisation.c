@@ -114,3 +114,19 @@ double ic_disc_polish_max(double (*f)(double x, void *data), void *data, double 
   if (mz) gsl_min_fminimizer_free(mz);
   return best;
 }
+
+double ic_disc_sampled_max(void (*many)(const double *s, double *p, size_t count, void *data),
+                           double (*one)(double s, void *data), void *data, double *s_at) {
+  /* Sample, then polish the best sample with Brent's minimiser (GSL). */
+  enum { SAMPLES = 200 };
+  double best = -INFINITY, sb = 0.0, ss[SAMPLES + 1], ps[SAMPLES + 1];
+  size_t ib = 0;
+  for (size_t i = 0; i <= SAMPLES; i++) ss[i] = -1.0 + 2.0 * (double)i / SAMPLES;
+  many(ss, ps, SAMPLES + 1, data);
+  for (size_t i = 0; i <= SAMPLES; i++)
+    if (ps[i] > best) best = ps[i], sb = ss[i], ib = i;
+  if (ib > 0 && ib < SAMPLES)
+    best = ic_disc_polish_max(one, data, &sb, best, sb - 2.0 / SAMPLES, sb + 2.0 / SAMPLES, 1e-10);
+  if (s_at) *s_at = sb;
+  return best;
+}

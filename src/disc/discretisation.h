@@ -147,6 +147,11 @@ double ic_disc_cost_from(const double (*rows)[2], double tol);
 double ic_disc_polish_max(double (*f)(double x, void *data), void *data, double *x, double fx, double lo,
                           double hi, double tol);
 
+/* The maximum of p* over [-1, 1] (where: *s_at) by sampling 201 points (many: all at once)
+ * and polishing the best inner one (ic_disc_polish_max on one). */
+double ic_disc_sampled_max(void (*many)(const double *s, double *p, size_t count, void *data),
+                           double (*one)(double s, void *data), void *data, double *s_at);
+
 /* Every scheme, NULL-terminated, in the order solver.method = auto tries its candidates
  * and the convergence study lists them.  Adding a scheme: its file, and a line here. */
 extern const ic_disc_type *const ic_schemes[];

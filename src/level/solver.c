@@ -154,19 +154,11 @@ void ic_level_pressure_many(const ic_level *L, const double *s, double *p, size_
 }
 
 static double pressure_at(double s, void *p) { return ic_level_pressure(p, s); }
+static void pressure_at_many(const double *s, double *p, size_t count, void *L) {
+  ic_level_pressure_many(L, s, p, count);
+}
 
 double ic_level_pressure_max(const ic_level *L, double *s_at) {
   if (L->d.type->pressure_max) return L->d.type->pressure_max(&L->d, L->x, s_at);
-  /* Sample, then polish the best sample with Brent's minimiser (GSL). */
-  enum { SAMPLES = 200 };
-  double best = -INFINITY, sb = 0.0, ss[SAMPLES + 1], ps[SAMPLES + 1];
-  size_t ib = 0;
-  for (size_t i = 0; i <= SAMPLES; i++) ss[i] = -1.0 + 2.0 * (double)i / SAMPLES;
-  ic_level_pressure_many(L, ss, ps, SAMPLES + 1);
-  for (size_t i = 0; i <= SAMPLES; i++)
-    if (ps[i] > best) best = ps[i], sb = ss[i], ib = i;
-  if (ib > 0 && ib < SAMPLES)
-    best = ic_disc_polish_max(pressure_at, (void *)L, &sb, best, sb - 2.0 / SAMPLES, sb + 2.0 / SAMPLES, 1e-10);
-  if (s_at) *s_at = sb;
-  return best;
+  return ic_disc_sampled_max(pressure_at_many, pressure_at, (void *)L, s_at);
 }

@@ -24,12 +24,13 @@
 
 #include <gsl/gsl_integration.h>
 
+#include "result/kind.h"
 #include "result/result.h"
 
 enum { GAP_THETA = 256, GAP_PANELS = 20, GAP_GL = 4 }; /* 256: a table GSL has precomputed */
 
 typedef struct {
-  const ic_level *L;
+  const ic_result *r;
   double alpha, side;
 } kernel_ctx;
 
@@ -38,16 +39,16 @@ typedef struct {
 static double edge_weight(double th, void *data) {
   const kernel_ctx *k = data;
   double e = cos(th);
-  return ic_level_pressure(k->L, e) * exp(-(1.0 - k->side * e) / k->alpha) * sin(th);
+  return k->r->kind->pstar(k->r, e) * exp(-(1.0 - k->side * e) / k->alpha) * sin(th);
 }
 
 /* What the gap on one side needs of the solution: p* sin(th) w_q / pi at Gauss
  * nodes e_q = cos(th_q) (for the Cauchy term), the layer's coefficient and
- * alpha0 (coef = 0 without the exponential kernel), lam and the punch's f. */
+ * alpha0 (coef = 0 without the exponential kernel), and the kind's lam f. */
 typedef struct {
-  const ic_level *L;
+  const ic_result *r;
   const double *e, *w;
-  double coef, alpha, lam;
+  double coef, alpha;
 } gap_ctx;
 
 /* Smallest gap beyond the edge s = side on 1 < |s| <= 2, relative to its largest
@@ -59,13 +60,12 @@ static int gap_side(const gap_ctx *g, double side, gsl_integration_workspace *ws
                     const gsl_integration_glfixed_table *g4, double *rel, double *s_at) {
   double C = 0.0;
   if (g->coef != 0.0 && g->alpha > 0) {
-    kernel_ctx kc = {g->L, g->alpha, side};
+    kernel_ctx kc = {g->r, g->alpha, side};
     gsl_function F = {edge_weight, &kc};
     double err;
     if (gsl_integration_qag(&F, 0.0, M_PI, 1e-12, 1e-8, 200, GSL_INTEG_GAUSS21, ws, &C, &err))
       return 1;
   }
-  const ic_punch *pu = &g->L->d.punch;
   double gap = 0.0, gmax = 0.0, gmin = 0.0, umin = 0.0;
   for (int k = 0; k < GAP_PANELS; k++) {
     double a = 1.0 + (double)k / GAP_PANELS, b = a + 1.0 / GAP_PANELS;
@@ -78,7 +78,7 @@ static int gap_side(const gap_ctx *g, double side, gsl_integration_workspace *ws
     for (size_t i = 0; i < GAP_THETA; i++)
       for (size_t q = 0; q < GAP_GL; q++) cauchy[q] += g->w[i] / (t[q] - g->e[i]);
     for (size_t q = 0; q < GAP_GL; q++) {
-      double D = side * (g->lam * ic_punch_rhs(pu, t[q]) - cauchy[q]) -
+      double D = side * (g->r->kind->gap_rhs(g->r, t[q]) - cauchy[q]) -
                  g->coef * C * exp(-(u[q] - 1.0) / g->alpha);
       gap += wt[q] * D;
     }
@@ -96,7 +96,6 @@ static int gap_side(const gap_ctx *g, double side, gsl_integration_workspace *ws
  * gap'(s) = lam f(s) - LHS[p*](s), gap(+-1) = 0. */
 static double gap_min(const ic_result *r, double *s_at) {
   const ic_plan *p = r->plan;
-  const ic_level *L = &r->level;
   gsl_integration_glfixed_table *gl = gsl_integration_glfixed_table_alloc(GAP_THETA);
   gsl_integration_glfixed_table *g4 = gsl_integration_glfixed_table_alloc(GAP_GL);
   gsl_integration_workspace *ws = gsl_integration_workspace_alloc(200);
@@ -111,15 +110,15 @@ static double gap_min(const ic_result *r, double *s_at) {
     w[q] = wq * sin(x) / M_PI;
   }
   double pq[GAP_THETA];
-  ic_level_pressure_many(L, e, pq, GAP_THETA);
+  r->kind->pstar_many(r, e, pq, GAP_THETA);
   for (size_t q = 0; q < GAP_THETA; q++) w[q] *= pq[q];
   int two = p->model == IC_MODEL_TWO_PARAMETER;
-  gap_ctx g = {L, e, w, two ? r->beta0 : 0.0, r->alpha0, r->lam};
+  gap_ctx g = {r, e, w, two ? r->beta0 : 0.0, r->alpha0};
   double right, left = INFINITY, s_right, s_left = 0.0;
   /* A scheme whose p* is even by construction has the side s < -1 as the mirror image of
    * s > 1 (up to rounding), which it reports, as it did before the left side was checked
    * too: only a basis that can lean needs the left side computed. */
-  int mirrored = L->d.type->even; /* the asymmetric contact's bases never are */
+  int mirrored = r->kind->mirrored(r);
   if (gap_side(&g, +1.0, ws, g4, &right, &s_right) || (!mirrored && gap_side(&g, -1.0, ws, g4, &left, &s_left)))
     goto done;
   int use_left = left < right - 1e-9;
@@ -216,11 +215,11 @@ static void contact_checks(const ic_result *r, ic_findings *f) {
    * expansion (between 200 and 999): they resolve its finest features,
    * which crowd towards the edges as the Chebyshev nodes do. */
   enum { SIGN_MAX = 999 };
-  size_t ns = 8 * r->level.d.n + 1;
+  size_t ns = 8 * r->kind->modes(r) + 1;
   ns = ns < 200 ? 200 : ns > SIGN_MAX ? SIGN_MAX : ns;
   double worst = 0.0, s_at = 0.0, ss[SIGN_MAX], ps[SIGN_MAX];
   for (size_t i = 0; i < ns; i++) ss[i] = cos(M_PI * (double)(i + 1) / (double)(ns + 1));
-  ic_level_pressure_many(&r->level, ss, ps, ns);
+  r->kind->pstar_many(r, ss, ps, ns);
   for (size_t i = 0; i < ns; i++)
     if (ps[i] < worst) worst = ps[i], s_at = ss[i];
   if (worst < -10.0 * fmax(r->est_pmax, 1e-12) * r->pstar_max)

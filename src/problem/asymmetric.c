@@ -98,24 +98,18 @@
 
 enum { ASYM_N_FIRST = 8, ASYM_N_MIN = 4, ASYM_N_CAP = 400, ASYM_GL = 12, ASYM_N_STIFF = 41 };
 
-/* ---------------------------------------------------------------- the basis as a scheme table
- * so that the level, the checks and the record read the solution as any other scheme's:
- * x[j] = c_j, j < N. */
-static int gen_init(ic_disc *d) {
-  d->m = d->n;
-  d->state = NULL;
-  return IC_OK;
-}
-static void gen_release(ic_disc *d) { (void)d; }
+/* ---------------------------------------------------------------- the bases' pressure
+ * p*(s) from the N coefficients c of the basis (basis_of below). */
 
 /* The mapped angle: mapped_angle.h, the symmetric scheme's map.  Two Newton steps after the
  * tabulated start (one leaves 1.3e-15). */
 #define MAP_NEWTON 2
 
-static double gen_pressure(const ic_disc *d, const double *x, double s) {
+/* The plain angle: p* = sqrt(1-s^2) sum c_j U_j(s), by Clenshaw. */
+static double pressure_plain(size_t N, const double *x, double s) {
   if (!(fabs(s) < 1.0)) return 0.0;
-  double b1 = 0.0, b2 = 0.0; /* Clenshaw for sum c_j U_j(s) */
-  for (size_t k = d->n; k-- > 0;) {
+  double b1 = 0.0, b2 = 0.0;
+  for (size_t k = N; k-- > 0;) {
     double b0 = x[k] + 2.0 * s * b1 - b2;
     b2 = b1, b1 = b0;
   }
@@ -123,11 +117,11 @@ static double gen_pressure(const ic_disc *d, const double *x, double s) {
 }
 
 /* The mapped basis: p*(cos g(t)) = sum c_j sin((j+1) t) = sin t sum c_j U_j(cos t). */
-static double gen_pressure_m(const ic_disc *d, const double *x, double s) {
+static double pressure_mapped(size_t N, const double *x, double s) {
   if (!(fabs(s) < 1.0)) return 0.0;
   double t = ic_map_inverse(ic_map_acos(s), MAP_NEWTON), ct = cos(t);
   double b1 = 0.0, b2 = 0.0;
-  for (size_t k = d->n; k-- > 0;) {
+  for (size_t k = N; k-- > 0;) {
     double b0 = x[k] + 2.0 * ct * b1 - b2;
     b2 = b1, b1 = b0;
   }
@@ -135,45 +129,15 @@ static double gen_pressure_m(const ic_disc *d, const double *x, double s) {
 }
 
 /* The Winkler basis: p* = (1-s^2) sum c_j U_j(s). */
-static double gen_pressure_w(const ic_disc *d, const double *x, double s) {
+static double pressure_winkler(size_t N, const double *x, double s) {
   if (!(fabs(s) < 1.0)) return 0.0;
   double b1 = 0.0, b2 = 0.0;
-  for (size_t k = d->n; k-- > 0;) {
+  for (size_t k = N; k-- > 0;) {
     double b0 = x[k] + 2.0 * s * b1 - b2;
     b2 = b1, b1 = b0;
   }
   return (1.0 - s) * (1.0 + s) * b1;
 }
-
-static const ic_disc_type disc_asymmetric_w = {
-    .name = "asymmetric",
-    .init = gen_init,
-    .release = gen_release,
-    .pressure = gen_pressure_w,
-    .models = IC_DISC_WINKLER,
-    .n_min = ASYM_N_MIN,
-    .n_max = ASYM_N_CAP,
-};
-
-static const ic_disc_type disc_asymmetric_m = {
-    .name = "asymmetric",
-    .init = gen_init,
-    .release = gen_release,
-    .pressure = gen_pressure_m,
-    .models = IC_DISC_KERNEL,
-    .n_min = ASYM_N_MIN,
-    .n_max = ASYM_N_CAP,
-};
-
-const ic_disc_type ic_disc_asymmetric = {
-    .name = "asymmetric",
-    .init = gen_init,
-    .release = gen_release,
-    .pressure = gen_pressure,
-    .models = IC_DISC_KERNEL | IC_DISC_WINKLER,
-    .n_min = ASYM_N_MIN,
-    .n_max = ASYM_N_CAP,
-};
 
 /* Which basis: the Winkler basis for the Winkler layer; the mapped angle for a smooth punch
  * (on the two-parameter layer its edge layer needs it; on the plane boundary, the layer's
@@ -188,17 +152,41 @@ static int basis_of(const ic_plan *p) {
   if (p->model == IC_MODEL_WINKLER) return ASYM_WINKLER;
   return ic_punch_smooth(&p->punch) ? ASYM_MAPPED : ASYM_PLAIN;
 }
-static const ic_disc_type *disc_of(int basis) {
-  return basis == ASYM_WINKLER ? &disc_asymmetric_w : basis == ASYM_MAPPED ? &disc_asymmetric_m : &ic_disc_asymmetric;
+static double basis_pressure(int basis, size_t N, const double *c, double s) {
+  return basis == ASYM_WINKLER ? pressure_winkler(N, c, s)
+         : basis == ASYM_MAPPED ? pressure_mapped(N, c, s)
+                                : pressure_plain(N, c, s);
 }
 
-/* The punch as the checks see the asymmetric level: f(s) = scale (g'(c + a s) - tilt) with
- * lam = 1 folded into scale (param: a, c, tilt, scale; data: the plan's punch). */
-static double view_rhs(const ic_punch *pu, double s) {
-  const ic_punch *base = pu->data;
-  return pu->param[3] * (ic_punch_slope(base, pu->param[1] + pu->param[0] * s) - pu->param[2]);
+/* The kind's solution (ic_result.kind_solution): the basis and its coefficients, and the
+ * right-hand side the checks' gap integrates, f(s) = scale (g'(centre + a s) - tilt) (lam
+ * folded into scale); the plane-boundary reference's solution, where it was solved. */
+typedef struct asym_solution {
+  int basis;
+  size_t N;
+  double *c;
+  double a, centre, tilt, scale;
+  struct asym_solution *plane;
+} asym_solution;
+
+static void solution_free(asym_solution *sol) {
+  if (!sol) return;
+  solution_free(sol->plane);
+  free(sol->c), free(sol);
 }
-static const ic_punch_type view_type = {.name = "asymmetric", .symmetric = 0, .scale_free = 1, .rhs = view_rhs};
+
+typedef struct {
+  int basis;
+  size_t N;
+  const double *c;
+} pressure_view;
+static double view_pressure(double s, void *data) {
+  const pressure_view *v = data;
+  return basis_pressure(v->basis, v->N, v->c, s);
+}
+static void view_pressure_many(const double *s, double *p, size_t count, void *data) {
+  for (size_t i = 0; i < count; i++) p[i] = view_pressure(s[i], data);
+}
 
 /* ---------------------------------------------------------------- the system */
 
@@ -907,8 +895,8 @@ static int asym_level_keep(const ic_plan *p, const asys *A, const double *u, siz
   L->lam = A->simp ? u[A->irho] /* q = P_H/P */
            : ic_punch_centred_lam(&p->punch, L->rho);
   L->rcond = A->rcond;
-  ic_level tmp = {.d = {.type = disc_of(A->basis), .n = N, .m = N}, .x = L->c};
-  L->pmax = ic_level_pressure_max(&tmp, &L->s_max);
+  pressure_view v = {A->basis, N, L->c};
+  L->pmax = ic_disc_sampled_max(view_pressure_many, view_pressure, &v, &L->s_max);
   return IC_OK;
 }
 
@@ -969,8 +957,8 @@ static double asym_estimate(ic_result *r, const ic_plan *p, const asym_level *L,
   return factor * d;
 }
 
-/* The finest level's answer into r, its coefficients into r's level (taken from L). */
-static void asym_result(ic_result *r, const ic_plan *p, asym_level *L) {
+/* The finest level's answer into r, its coefficients into r's solution (taken from L). */
+static int asym_result(ic_result *r, const ic_plan *p, asym_level *L) {
   r->n = L->N;
   r->rho = L->rho;
   r->no_lam = !isfinite(L->lam);
@@ -985,19 +973,17 @@ static void asym_result(ic_result *r, const ic_plan *p, asym_level *L) {
   /* a given moment is reported as given (the solve meets it to its tolerance); a given
    * tilt's moment is the solution's */
   r->moment = p->moment_given ? p->M : P * (r->centre + L->rho * p->a_H * L->m1);
-  /* the level the pressure, the checks and the record read */
-  ic_level *R = &r->level;
-  memset(R, 0, sizeof *R);
-  R->d = (ic_disc){.type = disc_of(basis_of(p)), .n = L->N, .m = L->N};
-  R->m = L->N;
-  R->block = R->x = L->c; /* the level owns x through its block (ic_level_free) */
-  R->rcond = L->rcond;
+  /* the solution the pressure, the checks and the record read (the kind's) */
+  asym_solution *sol = calloc(1, sizeof *sol);
+  if (!sol) return IC_ENOMEM;
+  sol->basis = basis_of(p), sol->N = L->N, sol->c = L->c;
   L->c = NULL;
-  ic_punch view = {.type = &view_type, .data = &p->punch};
-  view.param[0] = L->rho * p->a_H, view.param[1] = r->centre, view.param[2] = r->tilt;
-  view.param[3] = p->mu_c * L->rho * p->a_H / ((1.0 - p->nu) * P) / r->lam;
-  R->d.punch = view;
+  sol->a = L->rho * p->a_H, sol->centre = r->centre, sol->tilt = r->tilt;
+  sol->scale = p->mu_c * L->rho * p->a_H / ((1.0 - p->nu) * P) / r->lam;
+  solution_free(r->kind_solution);
+  r->kind_solution = sol;
   r->have_level = 1;
+  return IC_OK;
 }
 
 /* The ladder's refusal: solver.tol not met within cap. */
@@ -1064,7 +1050,7 @@ static size_t asym_climb_next(void *data, size_t n) {
 static int asym_solve(ic_result *r) {
   const ic_plan *p = r->plan;
   r->stages |= IC_STAGE_DISCRETISATION | IC_STAGE_NEWTON;
-  r->scheme = &ic_disc_asymmetric;
+  r->scheme = NULL; /* no scheme of the registry: the kind's own bases */
   r->asym = 1;
   size_t cap = p->n_max < ASYM_N_CAP ? p->n_max : ASYM_N_CAP, seq[32];
   double need = 0.0;
@@ -1081,8 +1067,8 @@ static int asym_solve(ic_result *r) {
   st = ic_climb_run(&climb, &cl, seq[0], p->tol, !p->n_fixed, &levels);
   SUNContext_Free(&cl.ctx);
   if (!st || st == IC_ETOL) {
-    asym_result(r, p, &cl.lv[cl.nl - 1]);
-    if (st) st = asym_not_met(r, p, cap);
+    int sr = asym_result(r, p, &cl.lv[cl.nl - 1]);
+    st = sr ? sr : st ? asym_not_met(r, p, cap) : IC_OK;
   }
   for (size_t k = 0; k < cl.nl; k++) free(cl.lv[k].c);
   if (!st || st == IC_ETOL) {
@@ -1094,7 +1080,7 @@ static int asym_solve(ic_result *r) {
 
 /* The plane-boundary reference: the plan with the layer off (the model Hertz: no kernel, no
  * Winkler term) and the full problem for the load r->P found, the same moment or tilt.  Cheap
- * (no kernel).  A failure leaves have_plane = 0 (the reference is then not reported). */
+ * (no kernel).  A failure leaves plane_known = 0 (the reference is then not reported). */
 static int asym_plane(ic_result *r) {
   const ic_plan *p = r->plan;
   if (p->model == IC_MODEL_HERTZ) { /* the solve is its own reference */
@@ -1113,18 +1099,19 @@ static int asym_plane(ic_result *r) {
   if (!t) return IC_ENOMEM;
   t->plan = &q;
   int st = asym_solve(t);
+  asym_solution *sol = r->kind_solution;
   if (st == IC_OK) {
-    r->have_plane = r->plane_known = 1;
+    r->plane_known = 1;
     r->plane_a = t->rho * q.a_H;
     r->plane_centre = t->centre;
     r->plane_pmax = t->pstar_max * r->P / r->plane_a;
-    r->plane_level = t->level;
-    r->plane_level.d.punch.data = &p->punch; /* the view's punch: p's, not the copy's */
+    sol->plane = t->kind_solution;
+    t->kind_solution = NULL;
   } else {
-    if (t->have_level) ic_level_free(&t->level);
     ic_result_warn(r, "the plane-boundary reference of the asymmetric contact was not found: %s", t->msg);
     st = st == IC_ENOMEM ? st : IC_OK;
   }
+  solution_free(t->kind_solution);
   free(t);
   return st;
 }
@@ -1159,8 +1146,36 @@ static double asym_kind_plane_pressure(const ic_result *r, double s) {
   if (!r->plane_known || !r->plan->physical) return NAN;
   double sp = (r->centre + s * r->a0 - r->plane_centre) / r->plane_a;
   if (!(fabs(sp) < 1.0)) return 0.0;
-  const ic_level *L = r->have_plane ? &r->plane_level : &r->level;
-  return ic_level_pressure(L, sp) * r->P / r->plane_a;
+  const asym_solution *sol = r->kind_solution, *L = sol->plane ? sol->plane : sol;
+  return basis_pressure(L->basis, L->N, L->c, sp) * r->P / r->plane_a;
+}
+
+static const char *asym_kind_method(const ic_result *r) {
+  (void)r;
+  return "asymmetric";
+}
+
+/* The solution as the checks and the record read it. */
+static double asym_kind_pstar(const ic_result *r, double s) {
+  const asym_solution *sol = r->kind_solution;
+  if (fabs(s) >= 1.0 || !sol) return 0.0;
+  return basis_pressure(sol->basis, sol->N, sol->c, s);
+}
+static void asym_kind_pstar_many(const ic_result *r, const double *s, double *p, size_t count) {
+  for (size_t i = 0; i < count; i++) p[i] = asym_kind_pstar(r, s[i]);
+}
+static double asym_kind_gap_rhs(const ic_result *r, double s) {
+  const asym_solution *sol = r->kind_solution;
+  return r->lam * (sol->scale * (ic_punch_slope(&r->plan->punch, sol->centre + sol->a * s) - sol->tilt));
+}
+static size_t asym_kind_modes(const ic_result *r) { return ((const asym_solution *)r->kind_solution)->N; }
+static int asym_kind_mirrored(const ic_result *r) {
+  (void)r;
+  return 0; /* the bases lean */
+}
+static void asym_kind_release(ic_result *r) {
+  solution_free(r->kind_solution);
+  r->kind_solution = NULL;
 }
 
 static double asym_kind_abscissa(const ic_result *r, double s) {
@@ -1174,9 +1189,15 @@ const ic_problem_kind ic_kind_asymmetric = {
     .finish = asym_kind_finish,
     .abscissa = asym_kind_abscissa,
     .plane_pressure = asym_kind_plane_pressure,
+    .pstar = asym_kind_pstar,
+    .pstar_many = asym_kind_pstar_many,
+    .gap_rhs = asym_kind_gap_rhs,
+    .modes = asym_kind_modes,
+    .mirrored = asym_kind_mirrored,
+    .release = asym_kind_release,
     .no_study = "the asymmetric contact (punch.tilt, load.M or load.eccentricity) is solved by one scheme "
                 "only; the convergence study compares the symmetric ones (use solver.n for a level)",
-    .method = ic_kind_scheme_method,
+    .method = asym_kind_method,
     .peak = ic_kind_centred_peak,
     .flat_layer = 0,
 };

@@ -121,8 +121,6 @@ double ic_kind_centred_plane_pressure(const ic_result *r, double s) {
   return ic_punch_plane_pstar(pu, s);
 }
 
-const char *ic_kind_scheme_method(const ic_result *r) { return r->scheme ? r->scheme->name : ""; }
-
 static const char *centred_method(const ic_result *r) {
   if (!r->scheme) return "";
   return r->plan->model == IC_MODEL_HERTZ && ic_punch_plane_closed_form(&r->plan->punch) ? "closed-form"
@@ -130,6 +128,18 @@ static const char *centred_method(const ic_result *r) {
 }
 
 double ic_kind_centred_peak(const ic_result *r) { return r->pstar_max; }
+
+static double centred_pstar(const ic_result *r, double s) {
+  if (fabs(s) >= 1.0) return 0.0;
+  return r->have_level ? ic_level_pressure(&r->level, s) : ic_punch_plane_pstar(&r->plan->punch, s);
+}
+static void centred_pstar_many(const ic_result *r, const double *s, double *p, size_t count) {
+  ic_level_pressure_many(&r->level, s, p, count);
+}
+/* the level's punch: a punch that is not scale-free follows rho there */
+static double centred_gap_rhs(const ic_result *r, double s) { return r->lam * ic_punch_rhs(&r->level.d.punch, s); }
+static size_t centred_modes(const ic_result *r) { return r->level.d.n; }
+static int centred_mirrored(const ic_result *r) { return r->level.d.type->even; }
 
 double ic_kind_centred_abscissa(const ic_result *r, double s) {
   return r->plan->physical ? s * r->a0 : s;
@@ -142,6 +152,11 @@ const ic_problem_kind ic_kind_centred = {
     .finish = centred_finish,
     .abscissa = ic_kind_centred_abscissa,
     .plane_pressure = ic_kind_centred_plane_pressure,
+    .pstar = centred_pstar,
+    .pstar_many = centred_pstar_many,
+    .gap_rhs = centred_gap_rhs,
+    .modes = centred_modes,
+    .mirrored = centred_mirrored,
     .method = centred_method,
     .peak = ic_kind_centred_peak,
     .flat_layer = 1,

@@ -156,6 +156,10 @@ static const char *complete_method(const ic_result *r) {
   return "complete";
 }
 
+static double complete_pstar(const ic_result *r, double s) {
+  return ic_complete_pstar(r->complete.c, r->complete.m, s);
+}
+
 static double complete_peak(const ic_result *r) { return r->complete.edge; }
 
 const ic_problem_kind ic_kind_complete = {
@@ -165,6 +169,7 @@ const ic_problem_kind ic_kind_complete = {
     .finish = complete_finish,
     .abscissa = ic_kind_centred_abscissa,
     .plane_pressure = complete_plane_pressure,
+    .pstar = complete_pstar, /* no level: the checks of a discretised solution do not run */
     .peak = complete_peak,
     .flat_layer = 0,
     .contact = "complete",

@@ -22,8 +22,6 @@ void ic_kind_centred_values(ic_result *r);
 void ic_kind_rough_remark(ic_result *r, int st);
 /* max p*, and x = s a0 (physical) or s: the centred kind's peak and abscissa. */
 double ic_kind_centred_peak(const ic_result *r);
-/* the scheme that ran, by name ("" before one ran) */
-const char *ic_kind_scheme_method(const ic_result *r);
 double ic_kind_centred_plane_pressure(const ic_result *r, double s);
 double ic_kind_centred_abscissa(const ic_result *r, double s);
 

@@ -28,6 +28,18 @@ typedef struct ic_problem_kind {
   /* the plane-boundary reference's pressure for the same load at the contact's s, in the
    * tables' units (Pa at the same x, or p* for nondimensional scenes) */
   double (*plane_pressure)(const ic_result *r, double s);
+  /* The solution for the checks and the reports: p*(s) (0 outside the contact), at many s,
+   * the right-hand side lam f(s) of the equation at any s (the gap beyond the contact), the
+   * modes of the expansion (the density of the sign check's samples), and whether p* is even
+   * by construction (the gap's side s < -1 is then the mirror of s > 1's).  The last four are
+   * asked only of a discretised solution (ic_result.have_level). */
+  double (*pstar)(const ic_result *r, double s);
+  void (*pstar_many)(const ic_result *r, const double *s, double *p, size_t count);
+  double (*gap_rhs)(const ic_result *r, double s);
+  size_t (*modes)(const ic_result *r);
+  int (*mirrored)(const ic_result *r);
+  /* NULL, or frees the kind's own solution (ic_result.kind_solution) */
+  void (*release)(ic_result *r);
   /* the value that stands for the peak, which must be finite: max p*, or complete
    * contact's edge coefficient (its p* is infinite at the corners) */
   double (*peak)(const ic_result *r);

@@ -23,7 +23,7 @@ void ic_result_free(ic_result *r) {
   if (!r) return;
   if (r->have_level) ic_level_free(&r->level);
   if (r->have_complete) ic_complete_free(&r->complete);
-  if (r->have_plane) ic_level_free(&r->plane_level);
+  if (r->kind && r->kind->release) r->kind->release(r);
   ic_plan_unref(r->plan);
   for (size_t i = 0; i < r->nwarnings; i++) free(r->warnings[i]);
   free(r);
@@ -44,15 +44,7 @@ const char *ic_result_warning(const ic_result *r, size_t i) {
 
 int ic_result_pressure(const ic_result *r, double s, double *p) {
   if (r->status) return r->status;
-  if (r->have_complete) {
-    *p = ic_complete_pstar(r->complete.c, r->complete.m, s);
-    return IC_OK;
-  }
-  if (fabs(s) >= 1.0) {
-    *p = 0.0;
-    return IC_OK;
-  }
-  *p = r->have_level ? ic_level_pressure(&r->level, s) : ic_punch_plane_pstar(&r->plan->punch, s);
+  *p = r->kind->pstar(r, s);
   return IC_OK;
 }
 

@@ -46,9 +46,9 @@ struct ic_result {
   double centre, tilt, moment, est_centre, est_tilt;
   /* its plane-boundary reference for the same punch and load (problem/asymmetric.c): the same
    * solver with the layer off, on (plane_centre - plane_a, plane_centre + plane_a) */
-  int have_plane, plane_known; /* have_plane: plane_level is owned; plane_known: the values */
+  int plane_known; /* the values below */
   double plane_a, plane_centre, plane_pmax;
-  ic_level plane_level;
+  void *kind_solution; /* the kind's own solution (the asymmetric contact's), its release frees */
   size_t n, n_prev;
   int have_estimate;
   double est_lam, est_a0, est_pmax;
@@ -95,7 +95,6 @@ int ic_plan_execute(const ic_plan *p, const ic_hint *hint, ic_result **out);
  * collocation angles t_i = (2i+1) pi/(2(N+1)) (T: (N+1) x N, column-major), m0 and m1 (N);
  * s_i = cos g(t_i) in s (N+1). */
 int ic_asym_mapped_block(size_t N, double *T, double *m0, double *m1, double *s);
-extern const ic_disc_type ic_disc_asymmetric;
 
 /* Findings of the checks after a solve (checks.c): warnings, in order. */
 typedef struct {
