@@ -48,6 +48,14 @@ dnl ---- FFTW 3 (pkg-config): the explicit solver's convolutions (src/explicit/)
 PKG_CHECK_MODULES([FFTW], [fftw3 >= 3.3], [],
   [AC_MSG_ERROR([FFTW >= 3.3 not found by pkg-config ($FFTW_PKG_ERRORS): install libfftw3-dev (Debian 12 and 13: apt-get install libfftw3-dev)])])
 ic_fftw_version=`$PKG_CONFIG --modversion fftw3`
+dnl FFTW's threads (libfftw3_threads, in Debian's libfftw3-dev): the explicit solver's
+dnl transforms on more than one core when asked (ic_explicit_options.jobs); without it, one
+ic_save_LIBS=$LIBS
+AC_CHECK_LIB([fftw3_threads], [fftw_init_threads],
+  [FFTW_LIBS="-lfftw3_threads $FFTW_LIBS"; ic_fftw_threads=yes
+   AC_DEFINE([HAVE_FFTW3_THREADS], [1], [Define to 1 if libfftw3_threads is linked])],
+  [ic_fftw_threads=no], [$FFTW_LIBS -lpthread])
+LIBS=$ic_save_LIBS
 
 dnl ---- SUNDIALS: no pkg-config file (Debian 12: 6.4, Debian 13: 7.1).  The version and
 dnl whether it was built with MPI come from sundials/sundials_config.h.
@@ -389,7 +397,7 @@ AS_IF([test "$ic_sundials_link" = static],
 cat <<_IC_EOF
 impcontact $PACKAGE_VERSION (libtool $IC_LT_VERSION), prefix $prefix
   GSL       $ic_gsl_version (pkg-config gsl)
-  FFTW      $ic_fftw_version (pkg-config fftw3)
+  FFTW      $ic_fftw_version (pkg-config fftw3), threads: $ic_fftw_threads
   SUNDIALS  $ic_sundials_version, sundials_core: ${ic_sundials_core:-no (SUNDIALS 6)}, built with MPI: $ic_sundials_mpi
   KINSOL    $ic_kinsol_link
   MPI       $ic_mpi_use

@@ -298,6 +298,25 @@ typedef struct ic_explicit ic_explicit;
 
 /* *out is allocated even on failure (except IC_ENOMEM), carrying the message. */
 IC_API int ic_explicit_solve(const ic_scene *sc, ic_explicit **out);
+/* Where a running explicit solve is: the grid level being solved (1 .. levels, the coarsest
+ * first; a window that grows starts the count again with window > 1), its cells, the
+ * conjugate gradient's iteration on it and its last relative change of the pressure (the
+ * stop is explicit.tol), and done, the fraction of the window's work in [0, 1] (the levels
+ * weighted by their cells, the current one's share by log(change) / log(tol)). */
+typedef struct {
+  size_t window, level, levels, cells, iteration;
+  double change, done;
+} ic_explicit_progress;
+/* Called from the solving thread, after every iteration; it must return quickly. */
+typedef void (*ic_explicit_progress_fn)(const ic_explicit_progress *pg, void *data);
+typedef struct {
+  int jobs;                         /* FFTW threads per transform: 1 (and the default: opt NULL)
+                                       none; 0: one per available core */
+  ic_explicit_progress_fn progress; /* NULL: none */
+  void *data;
+} ic_explicit_options;
+/* ic_explicit_solve with options (opt may be NULL: ic_explicit_solve's defaults). */
+IC_API int ic_explicit_solve_with(const ic_scene *sc, const ic_explicit_options *opt, ic_explicit **out);
 IC_API void ic_explicit_free(ic_explicit *e);
 IC_API const char *ic_explicit_message(const ic_explicit *e);
 /* Named values: "a0" (half the distance of the outermost contact ends, m), "contact_left",

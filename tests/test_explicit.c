@@ -70,7 +70,7 @@ static void hertz(void) {
 
 /* Westergaard (1939): h0 = A (1 - cos 2 pi x / l) under a flat at mean pressure pm, one
  * period solved with the periodic kernel: pm = p* sin^2(pi a / l), p* = pi E* A / l. */
-static double westergaard(size_t n, double ratio, double *pmax) {
+static double westergaard(size_t n, double ratio, double *pmax, int precond, size_t *iterations) {
   double l = 1e-5, A = 1e-7, Es = 2.3e11, ps = M_PI * Es * A / l, dx = l / (double)n;
   double *shape = malloc(n * sizeof *shape), *p = calloc(n, sizeof *p), *g = malloc(n * sizeof *g);
   double x0 = -0.5 * l;
@@ -78,9 +78,10 @@ static double westergaard(size_t n, double ratio, double *pmax) {
     double x = x0 + ((double)i + 0.5) * dx;
     shape[i] = A * (1 - cos(2 * M_PI * x / l));
   }
-  xp_problem pr = {n, dx, 1, shape, ratio * ps * l, Es, 1e-12, 100000};
+  xp_problem pr = {n, dx, 1, shape, ratio * ps * l, Es, 1e-12, 100000, precond, 1, NULL, NULL};
   xp_stats xs;
   int st = xp_solve(&pr, p, g, &xs);
+  if (iterations) *iterations = xs.iterations;
   double a = NAN;
   *pmax = 0;
   for (size_t i = 0; i < n; i++)
@@ -109,7 +110,7 @@ static void westergaard_tests(void) {
     double want = asin(sqrt(ratios[r])) / M_PI, worst = 0, prev = NAN, a = NAN;
     for (size_t n = 256; n <= 4096; n *= 2) {
       prev = a;
-      a = westergaard(n, ratios[r], &pm);
+      a = westergaard(n, ratios[r], &pm, 1, NULL);
       double cells = fabs(a - want) * (double)n; /* the end's error in cells */
       if (cells > worst) worst = cells;
     }
@@ -123,9 +124,21 @@ static void westergaard_tests(void) {
            ratios[r], worst);
   }
   /* full contact: p = pm + p* cos(2 pi x / l), peak pm + p* */
-  double a = westergaard(256, 2.0, &pm);
+  double a = westergaard(256, 2.0, &pm, 1, NULL);
   tap_ok(a == 0.5, "Westergaard: full contact at pm = 2 p*");
   tap_rel(pm, 3.0, 1e-4, "Westergaard: full contact's peak pm + p*");
+  /* the preconditioner changes the path, not the answer, and on one wide spot its iterations
+   * stay nearly flat as the grid refines (without it they grow with the cells) */
+  size_t it[2][2];
+  double w[2];
+  for (int pc = 0; pc < 2; pc++) {
+    w[pc] = westergaard(4096, 0.75, &pm, pc, &it[pc][1]);
+    westergaard(1024, 0.75, &pm, pc, &it[pc][0]);
+  }
+  tap_rel(w[1], w[0], 1e-9, "Westergaard pm = 3/4 p*: the same width with and without the preconditioner");
+  tap_ok(it[1][1] < it[0][1] && it[1][1] <= it[1][0] + it[1][0] / 2,
+         "Westergaard: preconditioned CG iterations %zu (1024 cells), %zu (4096); unpreconditioned %zu, %zu",
+         it[1][0], it[1][1], it[0][0], it[0][1]);
 }
 
 static void refusals(void) {
@@ -172,10 +185,47 @@ static void steel(void) {
   ic_scene_free(sc);
 }
 
+typedef struct {
+  size_t calls, last_level, back;
+  double last_done;
+} progress_log;
+
+static void on_progress(const ic_explicit_progress *pg, void *data) {
+  progress_log *g = data;
+  if (pg->done + 1e-12 < g->last_done && pg->level == g->last_level) g->back++;
+  g->calls++, g->last_level = pg->level, g->last_done = pg->done;
+  if (!(pg->done >= 0.0 && pg->done <= 1.0) || pg->level < 1 || pg->level > pg->levels || pg->window < 1) g->back++;
+}
+
+/* The progress callback: called on every iteration, in order, inside [0, 1]; FFTW's threads
+ * (jobs 2) give the same answer. */
+static void progress_and_threads(void) {
+  static const char *const kv[] = {"surface.amplitude", "0", "explicit.cells_per_width", "32768", NULL};
+  ic_scene *sc = scene(kv);
+  progress_log g = {0};
+  ic_explicit_options opt = {1, on_progress, &g};
+  ic_explicit *e1 = NULL, *e2 = NULL;
+  int st = ic_explicit_solve_with(sc, &opt, &e1);
+  tap_ok(st == IC_OK && g.calls == (size_t)get(e1, "iterations") && g.back == 0 && g.last_done > 0.99,
+         "progress: %zu calls for %g iterations, in order, last at %.3f of the work", g.calls, get(e1, "iterations"),
+         g.last_done);
+  opt = (ic_explicit_options){2, NULL, NULL};
+  st = ic_explicit_solve_with(sc, &opt, &e2);
+  tap_ok(st == IC_OK, "jobs 2: solves (%s)", ic_explicit_message(e2));
+  char what[96];
+  snprintf(what, sizeof what, "jobs 2 (FFTW threads, %g cells): a0 as with one", get(e1, "grid_points"));
+  tap_rel(get(e2, "a0"), get(e1, "a0"), 1e-9, what);
+  tap_rel(get(e2, "p_max"), get(e1, "p_max"), 1e-9, "jobs 2: p_max as with one");
+  ic_explicit_free(e1);
+  ic_explicit_free(e2);
+  ic_scene_free(sc);
+}
+
 int main(void) {
   hertz();
   westergaard_tests();
   refusals();
   steel();
+  progress_and_threads();
   return tap_done();
 }

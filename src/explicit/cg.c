@@ -56,12 +56,29 @@ static void pk_step(size_t n, double tau, const double *t, const double *g, doub
   }
 }
 
+/* The preconditioned residual z = Pi M Pi g on the contact set (Pi: restriction to it with
+ * the mean removed, which keeps the load; M: fftconv's approximate inverse of K) into z;
+ * returns sum g z there, the quantity whose ratio gives the conjugate direction's weight. */
+static double pk_precondition(xp_conv *c, size_t n, const double *p, const double *g, double *z, size_t nc) {
+  for (size_t i = 0; i < n; i++) z[i] = p[i] > 0.0 ? g[i] : 0.0;
+  xp_conv_precond(c, z, z);
+  double zbar = 0.0, gz = 0.0;
+  for (size_t i = 0; i < n; i++)
+    if (p[i] > 0.0) zbar += z[i];
+  zbar /= (double)nc;
+  for (size_t i = 0; i < n; i++) {
+    z[i] = p[i] > 0.0 ? z[i] - zbar : 0.0;
+    gz += g[i] * z[i];
+  }
+  return gz;
+}
+
 int xp_solve(const xp_problem *pr, double *p, double *gap, xp_stats *st) {
   size_t n = pr->n;
   double dx = pr->dx;
   double *g = malloc(n * sizeof *g), *t = calloc(n, sizeof *t), *r = malloc(n * sizeof *r);
   double *u = malloc(n * sizeof *u);
-  xp_conv *c = xp_conv_new(n, dx, pr->Estar, pr->periodic);
+  xp_conv *c = xp_conv_new(n, dx, pr->Estar, pr->periodic, pr->threads);
   if (!g || !t || !r || !u || !c) {
     free(g), free(t), free(r), free(u), xp_conv_free(c);
     return IC_ENOMEM;
@@ -81,9 +98,12 @@ int xp_solve(const xp_problem *pr, double *p, double *gap, xp_stats *st) {
     double G;
     size_t nc = pk_gap_on_contact(n, u, pr->shape, p, g, &delta, &G);
     if (!nc) break;
-    for (size_t i = 0; i < n; i++)                            /* (b) */
-      t[i] = p[i] > 0.0 ? g[i] + (restart ? 0.0 : G / G_old) * t[i] : 0.0;
-    G_old = G;
+    /* (b), with the residual preconditioned (into r, free until (c)) when asked */
+    double Gz = pr->precond ? pk_precondition(c, n, p, g, r, nc) : G;
+    const double *z = pr->precond ? r : g;
+    for (size_t i = 0; i < n; i++)
+      t[i] = p[i] > 0.0 ? z[i] + (restart ? 0.0 : Gz / G_old) * t[i] : 0.0;
+    G_old = Gz;
     xp_conv_apply(c, t, r);                                   /* (c) */
     double rbar = 0.0;
     for (size_t i = 0; i < n; i++)
@@ -106,6 +126,7 @@ int xp_solve(const xp_problem *pr, double *p, double *gap, xp_stats *st) {
     int overlap = 0, clipped = 0;
     pk_step(n, tau, t, g, p, &overlap, &clipped);
     restart = overlap;
+
     have_u = !overlap && !clipped;
     sum = 0.0;                                                /* (f) */
     for (size_t i = 0; i < n; i++) sum += p[i];
@@ -120,6 +141,7 @@ int xp_solve(const xp_problem *pr, double *p, double *gap, xp_stats *st) {
       diff += fabs(p[i] - r[i]);
     }
     change = diff * dx / pr->load;
+    if (pr->progress) pr->progress(pr->data, it + 1, change);
     if (change < pr->tol) {
       status = IC_OK;
       it++;

@@ -29,6 +29,7 @@
 #include <time.h>
 
 #include "impcontact.h"
+#include "batch.h"
 #include "result.h"
 #include "microgeometry.h"
 #include "punch.h"
@@ -141,6 +142,17 @@ static void measure(const ic_explicit *e, const level *L, xp_quantities *q, doub
   if (nspots) *nspots = ns;
 }
 
+/* xp_solve's progress, told to the caller's callback with the level's place in the window. */
+static void level_progress(void *data, size_t iteration, double change) {
+  ic_explicit *e = data;
+  double f = change > 0.0 && change < 1.0 ? fmin(1.0, log(change) / e->log_tol) : change > 0.0 ? 0.0 : 1.0;
+  e->pg.iteration = iteration;
+  e->pg.change = change;
+  /* the change is not monotone: the share never goes back within a window */
+  e->pg.done = fmax(e->pg.done, (e->work_before + f * (double)e->pg.cells) / e->work_total);
+  e->progress(&e->pg, e->pdata);
+}
+
 /* Solve the window on the levels; 1 if the contact came near the window's edge. */
 static int solve_window(ic_explicit *e, const ic_plan *pl, size_t n, double dx, int *near_edge) {
   size_t nlev = 1;
@@ -151,6 +163,11 @@ static int solve_window(ic_explicit *e, const ic_plan *pl, size_t n, double dx, 
   level L = {0}, C = {0};
   int st = IC_OK;
   e->iterations = 0;
+  e->pg.window++;
+  e->pg.levels = nlev;
+  e->work_before = e->pg.done = 0.0;
+  e->work_total = 0.0; /* the levels' cells */
+  for (size_t k = 0; k < nlev; k++) e->work_total += (double)(n >> k);
   for (size_t k = nlev; k-- > 0;) {
     L.n = n >> k;
     L.dx = dx * (double)(1u << k);
@@ -172,9 +189,14 @@ static int solve_window(ic_explicit *e, const ic_plan *pl, size_t n, double dx, 
      * pressure is still a start */
     int start_only = k >= 3;
     xp_problem pr = {L.n, L.dx, 0, L.shape, e->P, e->Estar, start_only ? 1e-5 : e->tol,
-                     start_only ? 2000 : 20000 + 20 * (size_t)sqrt((double)L.n)};
+                     start_only ? 2000 : 20000 + 20 * (size_t)sqrt((double)L.n), 1,
+                     e->threads, e->progress ? level_progress : NULL, e};
+    e->pg.level = nlev - k;
+    e->pg.cells = L.n;
+    e->log_tol = log(pr.tol);
     xp_stats xs;
     st = xp_solve(&pr, L.p, L.gap, &xs);
+    e->work_before += (double)L.n;
     if (getenv("IC_EXPLICIT_TRACE"))
       fprintf(stderr, "explicit: level %zu cells: %zu iterations, change %.3g, status %d\n", L.n, xs.iterations, xs.change, st);
     if (start_only && st == IC_ENOCONV) st = IC_OK;
@@ -321,6 +343,7 @@ static void explicit_estimates(ic_explicit *e) {
     /* twice the difference: the error of a quantity converging at any order q >= log2(1.5)
      * is |q1 - q2| / (2^q - 1) <= 2 |q1 - q2| */
     e->est[k] = 2.0 * (q1 != 0.0 ? fabs(q1 - q2) / fabs(q1) : fabs(q1 - q2));
+
     e->order[k] = log2(fabs(q4 - q2) / fabs(q2 - q1));
   }
   e->a0_extrapolated = NAN;
@@ -329,10 +352,23 @@ static void explicit_estimates(ic_explicit *e) {
     e->a0_extrapolated = e->q[0].v[XQ_A0] + (e->q[0].v[XQ_A0] - e->q[1].v[XQ_A0]) / (pow(2.0, ord) - 1.0);
 }
 
-int ic_explicit_solve(const ic_scene *sc, ic_explicit **out) {
+/* The FFTW threads opt asks for: jobs as in batch mode (0: one per available core). */
+static int explicit_threads(const ic_explicit_options *opt) {
+  if (!opt || opt->jobs == 1 || opt->jobs < 0) return 1;
+  if (opt->jobs > 1) return opt->jobs;
+  long n = ic_batch_cores();
+  return n < 64 ? (int)n : 64;
+}
+
+int ic_explicit_solve(const ic_scene *sc, ic_explicit **out) { return ic_explicit_solve_with(sc, NULL, out); }
+
+int ic_explicit_solve_with(const ic_scene *sc, const ic_explicit_options *opt, ic_explicit **out) {
   ic_explicit *e = calloc(1, sizeof *e);
   *out = e;
   if (!e) return IC_ENOMEM;
+  e->threads = explicit_threads(opt);
+  e->progress = opt ? opt->progress : NULL;
+  e->pdata = opt ? opt->data : NULL;
   double t0 = now_s();
   ic_plan *pl = NULL;
   int st = ic_plan_prepare(sc, NULL, 0, &pl, NULL, e->msg, sizeof e->msg);

@@ -26,6 +26,10 @@ typedef struct {
   double Estar;        /* plane-strain modulus E / (1 - nu^2) */
   double tol;          /* on dx sum |p_new - p_old| / load */
   size_t max_iter;
+  int precond;         /* precondition the residual by fftconv's approximate inverse of K */
+  int threads;         /* FFTW threads per transform (1: none) */
+  void (*progress)(void *data, size_t iteration, double change); /* after each step, or NULL */
+  void *data;
 } xp_problem;
 
 typedef struct {

@@ -33,6 +33,12 @@ struct ic_explicit {
   double est[XQ_N], order[XQ_N];
   double a0_extrapolated, approach, time_s;
   size_t iterations;
+  /* ic_explicit_solve_with's options, and where the solve is (for the progress callback) */
+  int threads;
+  ic_explicit_progress_fn progress;
+  void *pdata;
+  ic_explicit_progress pg;
+  double work_before, work_total, log_tol;
   /* ic_explicit_compare */
   int have_model, have_match;
   double model_a_moment, H_match, H_lo, H_hi;

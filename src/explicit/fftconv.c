@@ -16,12 +16,16 @@ struct xp_conv {
   double *buf;
   fftw_complex *hat;
   double *khat; /* the kernel's transform: real, the kernel being even */
+  double kinv;  /* the preconditioner's |k| weight: pi E* / (m dx) per mode index, over m */
   fftw_plan fwd, bwd;
 };
 
 /* Only fftw_execute is thread-safe; planning (and destroying plans) touches FFTW's global
  * state, so distinct threads' solves take turns for it. */
 static pthread_mutex_t plan_lock = PTHREAD_MUTEX_INITIALIZER;
+/* Below this transform length FFTW's threads cost more than they save (doc/validation.md). */
+#define THREADS_MIN ((size_t)1 << 17)
+static int threads_ok = -1; /* fftw_init_threads' answer, under plan_lock; -1: not asked */
 
 /* int_{j - 1/2}^{j + 1/2} ln|s| ds, from the primitive s ln|s| - s. */
 static double cell_log(double j) {
@@ -41,7 +45,7 @@ static size_t fast_length(size_t m) {
   }
 }
 
-xp_conv *xp_conv_new(size_t n, double dx, double Estar, int periodic) {
+xp_conv *xp_conv_new(size_t n, double dx, double Estar, int periodic, int threads) {
   xp_conv *c = calloc(1, sizeof *c);
   if (!c) return NULL;
   c->n = n;
@@ -55,6 +59,13 @@ xp_conv *xp_conv_new(size_t n, double dx, double Estar, int periodic) {
     return NULL;
   }
   pthread_mutex_lock(&plan_lock);
+#ifdef HAVE_FFTW3_THREADS
+  if (threads > 1 && threads_ok < 0) threads_ok = fftw_init_threads() != 0;
+  /* the count is global to FFTW's planner: set for each plan (1 when threads failed) */
+  if (threads_ok > 0) fftw_plan_with_nthreads(threads > 1 && m >= THREADS_MIN ? threads : 1);
+#else
+  (void)threads, (void)threads_ok;
+#endif
   c->fwd = fftw_plan_dft_r2c_1d((int)m, c->buf, c->hat, FFTW_ESTIMATE);
   c->bwd = fftw_plan_dft_c2r_1d((int)m, c->hat, c->buf, FFTW_ESTIMATE);
   pthread_mutex_unlock(&plan_lock);
@@ -63,6 +74,7 @@ xp_conv *xp_conv_new(size_t n, double dx, double Estar, int periodic) {
     return NULL;
   }
   double scale = -2.0 / (M_PI * Estar) * dx;
+  c->kinv = M_PI * Estar / ((double)m * dx) / (double)m;
   for (size_t i = 0; i < m; i++) c->buf[i] = 0.0;
   if (periodic) {
     /* int over the cell of ln|2 sin(pi t / l)| = -(l / 2 pi) [Cl2(2 pi t / l)] (Clausen) */
@@ -102,6 +114,20 @@ void xp_conv_apply(xp_conv *c, const double *in, double *out) {
   for (size_t i = n; i < m; i++) c->buf[i] = 0.0;
   fftw_execute(c->fwd);
   for (size_t k = 0; k < mh; k++) c->hat[k] *= c->khat[k];
+  fftw_execute(c->bwd);
+  for (size_t i = 0; i < n; i++) out[i] = c->buf[i];
+}
+
+void xp_conv_precond(xp_conv *c, const double *in, double *out) {
+  size_t n = c->n, m = c->m, mh = m / 2 + 1;
+  for (size_t i = 0; i < n; i++) c->buf[i] = in[i];
+  for (size_t i = n; i < m; i++) c->buf[i] = 0.0;
+  fftw_execute(c->fwd);
+  /* the Flamant symbol is 2 / (E* |w|): its inverse (E* / 2) |w|, w = 2 pi k / (m dx), in
+   * the units of K's (the cells entering the contact take their pressure from the gap);
+   * the mean (k = 0), which the load fixes, at half the first mode's weight */
+  c->hat[0] *= 0.5 * c->kinv;
+  for (size_t k = 1; k < mh; k++) c->hat[k] *= c->kinv * (double)k;
   fftw_execute(c->bwd);
   for (size_t i = 0; i < n; i++) out[i] = c->buf[i];
 }

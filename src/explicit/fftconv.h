@@ -22,11 +22,14 @@
 
 typedef struct xp_conv xp_conv;
 
-/* NULL when out of memory. */
-xp_conv *xp_conv_new(size_t n, double dx, double Estar, int periodic);
+/* NULL when out of memory; threads: FFTW's threads per transform (1: none). */
+xp_conv *xp_conv_new(size_t n, double dx, double Estar, int periodic, int threads);
 void xp_conv_free(xp_conv *c);
 /* out = K * in (n values each; in and out may be the same array). */
 void xp_conv_apply(xp_conv *c, const double *in, double *out);
+/* out = M in, M an approximate inverse of K up to a factor: the multiplier |k| on the same
+ * transform (the preconditioner of Vollebregt, J. Comput. Phys. 257, 2014). */
+void xp_conv_precond(xp_conv *c, const double *in, double *out);
 /* Bytes the convolution holds (buffers, plans excluded). */
 size_t xp_conv_bytes(const xp_conv *c);
 
