@@ -22,7 +22,7 @@
 
 int batch_option(batch_args *b, int c, const char *arg) {
   char *end;
-  b->given = 1;
+  b->given |= c == 'J' ? 1 : c == 'K' ? 2 : 4;
   errno = 0;
   if (c == 'J') {
     long v = strtol(arg, &end, 10);
@@ -51,11 +51,12 @@ int batch_option(batch_args *b, int c, const char *arg) {
 }
 
 int batch_check(const batch_args *b, ic_format fmt, int have_format, const char *outpath, int grid,
-                const char *scene) {
+                int explicit_solve, const char *scene) {
   const char *bad = NULL;
   if (!b->input) {
-    if (b->given)
-      bad = "--jobs, --shard and --resume need --batch";
+    if (b->given & (explicit_solve ? ~1 : ~0))
+      bad = explicit_solve ? "--shard and --resume need --batch"
+                           : "--jobs needs --batch or --explicit; --shard and --resume need --batch";
   } else if (grid)
     bad = "--batch cannot be combined with --sweep or --convergence";
   else if (have_format && fmt == IC_FORMAT_TEXT)

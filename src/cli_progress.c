@@ -42,7 +42,8 @@ static int watch_main(void *arg) {
     if (until.tv_nsec >= 1000000000L) until.tv_sec++, until.tv_nsec -= 1000000000L;
     if (cnd_timedwait(&w->c, &w->m, &until) != thrd_timedout || w->done) continue;
     double t = since(&t0);
-    int len = fprintf(stderr, "\r%s: solving %s ... %.1f s", prog, w->what, t);
+    int len = fprintf(stderr, "\r%s: solving %s%s ... %.1f s", prog, w->what, w->detail, t);
+    if (len < shown) fprintf(stderr, "%*s", shown - len, ""); /* a shorter line than the last */
     if (len > shown) shown = len;
     fflush(stderr);
     next = t + 0.2;
@@ -80,4 +81,18 @@ void watch_stop(watch *w) {
   thrd_join(w->t, NULL);
   cnd_destroy(&w->c);
   mtx_destroy(&w->m);
+}
+
+void watch_explicit(const ic_explicit_progress *pg, void *data) {
+  watch *w = data;
+  mtx_lock(&w->m);
+  snprintf(w->detail, sizeof w->detail, " (explicit: level %zu/%zu, %zu cells, iteration %zu, %.0f %%)", pg->level,
+           pg->levels, pg->cells, pg->iteration, 100.0 * pg->done);
+  mtx_unlock(&w->m);
+}
+
+void watch_note(watch *w, const char *detail) {
+  mtx_lock(&w->m);
+  snprintf(w->detail, sizeof w->detail, "%s", detail);
+  mtx_unlock(&w->m);
 }

@@ -6,6 +6,8 @@
 #include <stddef.h>
 #include <threads.h>
 
+#include "impcontact.h"
+
 /* A progress bar on standard error, redrawn in place (an ic_progress_fn). */
 void show_progress(size_t done, size_t total, void *data);
 
@@ -19,6 +21,7 @@ typedef struct {
   int done;
   double delay;
   const char *what;
+  char detail[128]; /* where the solve is, when it says (watch_explicit), under m */
 } watch;
 
 /* Start the thread; scene names the solve in the line (NULL: the default
@@ -26,5 +29,10 @@ typedef struct {
 int watch_start(watch *w, const char *scene);
 /* End the thread and erase its line. */
 void watch_stop(watch *w);
+/* The explicit solve's progress (an ic_explicit_progress_fn, data the watch): the level,
+ * iteration and share of the work join the line. */
+void watch_explicit(const ic_explicit_progress *pg, void *data);
+/* Set the line's detail (after the scene's name). */
+void watch_note(watch *w, const char *detail);
 
 #endif

@@ -48,7 +48,8 @@ static void usage(FILE *f) {
           "                               (default: on when standard error is a terminal)\n"
           "      --batch FILE             solve one line of JSON overrides per line of FILE ('-':\n"
           "                               standard input) on the scene; write JSON Lines (or TSV)\n"
-          "      --jobs N                 batch: solve on N threads (0: one per core; default 1)\n"
+          "      --jobs N                 batch: solve on N threads; --explicit: N threads per\n"
+          "                               transform (0: one per core; default 1)\n"
           "      --shard K/N              batch: take only lines K, K+N, K+2N, ... (1 <= K <= N)\n"
           "      --resume OUT             batch: skip ids already in OUT, append the rest to OUT\n"
           "      --list-keys              list every scene key with its unit and range\n"
@@ -281,7 +282,9 @@ static int solve_explicit(const ic_scene *sc, const cli_options *o, const ic_res
   ic_explicit *e = NULL;
   watch w;
   int watching = o->progress && watch_start(&w, o->scene);
-  int st = ic_explicit_solve(sc, &e);
+  ic_explicit_options xo = {o->batch.jobs, watching ? watch_explicit : NULL, &w};
+  int st = ic_explicit_solve_with(sc, &xo, &e);
+  if (watching) watch_note(&w, " (explicit: comparing with the model)");
   if (!st) st = ic_explicit_compare(sc, r, e);
   if (watching) watch_stop(&w);
   if (st) {
@@ -354,7 +357,7 @@ static int run(int argc, char **argv, cli_options *o) {
   int rc = parse_options(argc, argv, o);
   if (rc >= 0) return rc;
   if (batch_check(&o->batch, o->fmt, o->have_format, o->outpath, o->convergence || o->sweeps.n,
-                  o->scene))
+                  o->explicit_solve, o->scene))
     return EXIT_USAGE;
   ic_scene *sc = NULL;
   if ((rc = load_scene(o, &sc)) >= 0) return rc;
