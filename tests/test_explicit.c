@@ -185,6 +185,43 @@ static void steel(void) {
   ic_scene_free(sc);
 }
 
+/* Undulated surfaces under the cylinder: each reported quantity's estimate at the default 64
+ * points per period against its error from a solve at 1024 (doc/validation.md, "estimates
+ * on undulated surfaces").  An estimate of 1 or more claims no digit; none (infinite) is the
+ * triangle's log-singular p_max. */
+static void undulated(const char *profile, const char *l, const char *A, int want_flag) {
+  static const char *const q[] = {"a0", "contact_left", "contact_right", "spots", "contact_fraction",
+                                  "a_moment", "p_max", "p_period_max"};
+  const char *kv[] = {"surface.profile", profile, "surface.period", l, "surface.amplitude", A,
+                      "explicit.load_curve", "0", "explicit.points_per_period", "1024", NULL};
+  ic_scene *sc = scene(kv);
+  ic_explicit *ref = NULL, *e = NULL;
+  int st = ic_explicit_solve(sc, &ref);
+  ic_scene_set(sc, "explicit.points_per_period", "64");
+  if (!st) st = ic_explicit_solve(sc, &e);
+  tap_ok(st == IC_OK, "%s l = %s A = %s: solves at 64 and 1024 points per period (%s)", profile, l, A,
+         ic_explicit_message(e ? e : ref));
+  int honest = st == IC_OK;
+  char bad[512] = "";
+  for (size_t k = 0; honest && k < sizeof q / sizeof *q; k++) {
+    double v = get(e, q[k]), r = get(ref, q[k]), err = fabs(v - r) / fabs(r);
+    char name[64];
+    snprintf(name, sizeof name, "error_estimate.%s", q[k]);
+    double est = get(e, name);
+    if (!(est >= err || est >= 1.0))
+      snprintf(bad + strlen(bad), sizeof bad - strlen(bad), " %s (error %.2g, estimate %.2g)", q[k], err, est);
+  }
+  tap_ok(honest && !*bad, "%s l = %s A = %s: every estimate at least its error against 1024 points per period%s",
+         profile, l, A, bad);
+  if (want_flag) /* the finer grids' new outer spots, which no two coarse grids show */
+    tap_ok(get(e, "spots") != get(ref, "spots") && get(e, "error_estimate.spots") > 0,
+           "%s l = %s A = %s: %g spots at 64 points per period, %g at 1024: spots' estimate %g > 0", profile, l, A,
+           get(e, "spots"), get(ref, "spots"), get(e, "error_estimate.spots"));
+  ic_explicit_free(e);
+  ic_explicit_free(ref);
+  ic_scene_free(sc);
+}
+
 typedef struct {
   size_t calls, last_level, back;
   double last_done;
@@ -226,6 +263,11 @@ int main(void) {
   westergaard_tests();
   refusals();
   steel();
+  undulated("sine", "1e-5", "1e-6", 0);
+  undulated("sine", "1e-5", "1e-7", 0);
+  undulated("sine", "4e-6", "8e-8", 0);
+  undulated("triangle", "1e-5", "1e-6", 1);
+  undulated("triangle", "1e-5", "1e-7", 0);
   progress_and_threads();
   return tap_done();
 }

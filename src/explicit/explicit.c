@@ -92,8 +92,19 @@ static double cum_at(const double *cum, size_t n, double x0, double dx, const do
   return cum[k] + p[k] * (u - (double)k) * dx;
 }
 
+/* The least gap over the cells from 1/2 to 3/2 of mk cells (one period) beyond cell end,
+ * outward dir: the next crest out, and where it is. */
+static void next_crest(const ic_explicit *e, const level *L, size_t end, int dir, size_t mk, double *g, double *x) {
+  *g = *x = NAN;
+  for (size_t d = mk / 2; d <= mk + mk / 2; d++) {
+    if (dir < 0 ? end < d : end + d >= L->n) break;
+    size_t i = dir < 0 ? end - d : end + d;
+    if (!(L->gap[i] >= *g)) *g = L->gap[i], *x = e->x0 + ((double)i + 0.5) * L->dx;
+  }
+}
+
 static void measure(const ic_explicit *e, const level *L, xp_quantities *q, double *spots, size_t *nspots) {
-  size_t n = L->n, ns = 0;
+  size_t n = L->n, ns = 0, first = 0, last = 0;
   double dx = L->dx, left = NAN, right = NAN, width = 0.0, mom = 0.0, pmax = 0.0;
   for (size_t i = 0; i < n;) {
     if (!(L->p[i] > 0.0)) {
@@ -105,8 +116,8 @@ static void measure(const ic_explicit *e, const level *L, xp_quantities *q, doub
     double a, b;
     xp_spot_ends(L->p, L->gap, n, e->x0, dx, i, j, &a, &b);
     if (spots) spots[2 * ns] = a, spots[2 * ns + 1] = b;
-    if (!ns) left = a;
-    right = b;
+    if (!ns) left = a, first = i;
+    right = b, last = j;
     width += b - a;
     ns++;
     i = j + 1;
@@ -124,6 +135,12 @@ static void measure(const ic_explicit *e, const level *L, xp_quantities *q, doub
   q->v[XQ_MOMENT] = 2.0 * sqrt(mom / e->P);
   q->v[XQ_PMAX] = pmax;
   q->v[XQ_PPERIOD] = NAN;
+  q->gnext[0] = q->gnext[1] = q->xnext[0] = q->xnext[1] = NAN;
+  size_t mk = (size_t)llround(e->l / dx);
+  if (e->profiled && ns && mk >= 4) {
+    next_crest(e, L, first, -1, mk, &q->gnext[0], &q->xnext[0]);
+    next_crest(e, L, last, 1, mk, &q->gnext[1], &q->xnext[1]);
+  }
   if (e->profiled && e->l > 0.0) {
     double *cum = malloc((n + 1) * sizeof *cum);
     if (cum) {
@@ -286,6 +303,7 @@ static int explicit_setup(ic_explicit *e, const ic_scene *sc, const ic_plan *pl)
   e->a_H = pl->a_H;
   e->L_ref = isfinite(pl->R) && pl->R > 0.0 ? pl->R : pl->a_H;
   e->profiled = pl->surface.profile == MG_PROFILE_TABLE || pl->surface.amplitude > 0.0;
+  e->corners = e->profiled && pl->surface.profile == MG_PROFILE_TRIANGLE;
   e->tol = ic_scene_user_set(sc, IC_K_EXPLICIT_TOL) ? ic_scene_num(sc, IC_K_EXPLICIT_TOL) : 1e-9;
   if (!e->profiled) {
     e->l = isfinite(pl->surface.period) ? pl->surface.period : 0.0;
@@ -337,15 +355,46 @@ static int explicit_windows(ic_explicit *e, const ic_plan *pl) {
 
 /* The estimates from the three grids, the observed orders, a0 extrapolated where its order is
  * one a grid's refinement can show. */
+/* The bound from three grids: twice the last difference (the error of a quantity converging at
+ * any order q >= log2(1.5) is |q1 - q2| / (2^q - 1) <= 2 |q1 - q2|), and no less than the
+ * difference before it (the grids before the asymptotic range converge erratically: a spot's
+ * few cells, doc/validation.md). */
+static double bound3(double q1, double q2, double q4) { return fmax(2.0 * fabs(q1 - q2), fabs(q2 - q4)); }
+
+/* A crest beyond the outermost spot whose gap is within its own bound of 0 may touch on a finer
+ * grid (a profile sampled at the cell centres misses a sharp crest's tip): then the end may
+ * move there, and the ends', a0's, spots' and fraction's estimates say so. */
+static void explicit_next_crests(ic_explicit *e) {
+  const xp_quantities *q = e->q;
+  double d[2] = {0.0, 0.0}, ends[2] = {q[0].v[XQ_LEFT], q[0].v[XQ_RIGHT]};
+  int moved = 0;
+  for (int s = 0; s < 2; s++) {
+    double g1 = q[0].gnext[s], b = bound3(g1, q[1].gnext[s], q[2].gnext[s]);
+    /* or closing without the shrinking steps the bound assumes (ratio above 2^-0.58) */
+    double g2 = q[1].gnext[s], g4 = q[2].gnext[s];
+    int closing = g1 < g2 && fabs(g1 - g2) > 0.67 * fabs(g2 - g4);
+    if (!isfinite(b) || !(g1 <= b || closing)) continue;
+    d[s] = fabs(q[0].xnext[s] - ends[s]);
+    e->est[s ? XQ_RIGHT : XQ_LEFT] = fmax(e->est[s ? XQ_RIGHT : XQ_LEFT], d[s] / fabs(ends[s]));
+    moved++;
+  }
+  if (!moved) return;
+  e->est[XQ_A0] = fmax(e->est[XQ_A0], 0.5 * (d[0] + d[1]) / q[0].v[XQ_A0]);
+  e->est[XQ_SPOTS] = fmax(e->est[XQ_SPOTS], (double)moved / q[0].v[XQ_SPOTS]);
+  e->est[XQ_FRACTION] = fmax(e->est[XQ_FRACTION], (d[0] + d[1]) / (ends[1] - ends[0]));
+}
+
 static void explicit_estimates(ic_explicit *e) {
   for (int k = 0; k < XQ_N; k++) {
-    double q1 = e->q[0].v[k], q2 = e->q[1].v[k], q4 = e->q[2].v[k];
-    /* twice the difference: the error of a quantity converging at any order q >= log2(1.5)
-     * is |q1 - q2| / (2^q - 1) <= 2 |q1 - q2| */
-    e->est[k] = 2.0 * (q1 != 0.0 ? fabs(q1 - q2) / fabs(q1) : fabs(q1 - q2));
+    double q1 = e->q[0].v[k], q2 = e->q[1].v[k], q4 = e->q[2].v[k], b = bound3(q1, q2, q4);
+    e->est[k] = q1 != 0.0 ? b / fabs(q1) : b;
 
     e->order[k] = log2(fabs(q4 - q2) / fabs(q2 - q1));
   }
+  explicit_next_crests(e);
+  /* the triangle's crests are corners, under which the local pressure is log-singular: its
+   * peak grows with every halving and has no error to estimate */
+  if (e->corners) e->est[XQ_PMAX] = INFINITY;
   e->a0_extrapolated = NAN;
   double ord = e->order[XQ_A0];
   if (ord >= 0.9 && ord <= 3.0)

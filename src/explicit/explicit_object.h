@@ -12,6 +12,9 @@ enum { XQ_A0 = 0, XQ_LEFT, XQ_RIGHT, XQ_SPOTS, XQ_FRACTION, XQ_MOMENT, XQ_PMAX, 
 
 typedef struct {
   double v[XQ_N];
+  /* each side (left, right): the least gap over the next period beyond the outermost spot
+   * (the next crest out; NAN at amplitude 0 or past the window) and where it is */
+  double gnext[2], xnext[2];
 } xp_quantities;
 
 /* One load of the load curve: the model's and the explicit a0, a_moment and peak pressures. */
@@ -22,6 +25,7 @@ struct ic_explicit {
   char msg[1024];
   double Estar, P, a_H, L_ref, tol;
   int profiled;     /* undulations drawn (amplitude > 0 or a table); else Hertz's body */
+  int corners;      /* the profile's crests are corners (the triangle) */
   double l, hmax;   /* the period and max h0 */
   size_t m, cpw;    /* points per period / cells per a_H (the plane boundary) */
   size_t n;         /* the finest grid: n cells from x0, width dx */

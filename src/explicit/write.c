@@ -125,9 +125,11 @@ static void text_report(FILE *f, const ic_result *m, const ic_explicit *e) {
   fprintf(f, "  peak pressure    p_max = %.10g Pa (local)", e->q[0].v[XQ_PMAX]);
   if (e->profiled) fprintf(f, ", %.10g Pa (averaged over a period)", e->q[0].v[XQ_PPERIOD]);
   fprintf(f, "\n  approach         %.10g m (displacement datum at %.4g m from a line load)\n", e->approach, e->L_ref);
-  fprintf(f, "  error estimate   %.2g (a0), %.2g (a_moment), %.2g (p_max)", e->est[XQ_A0], e->est[XQ_MOMENT], e->est[XQ_PMAX]);
+  fprintf(f, "  error estimate   %.2g (a0), %.2g (a_moment), ", e->est[XQ_A0], e->est[XQ_MOMENT]);
+  if (isfinite(e->est[XQ_PMAX])) fprintf(f, "%.2g (p_max)", e->est[XQ_PMAX]);
+  else fputs("none (p_max: log-singular under the corners)", f);
   if (e->profiled) fprintf(f, ", %.2g (p_period_max)", e->est[XQ_PPERIOD]);
-  fputs(", relative, from the grid of half the points\n", f);
+  fputs(", relative, from the grids of half and a quarter of the points\n", f);
   fprintf(f, "  time             %.3g s\n", e->time_s);
   row r[8];
   size_t n = rows_of(m, e, r);
