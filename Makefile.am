@@ -179,7 +179,7 @@ TESTS_ENVIRONMENT = IMPCONTACT=$(abs_top_builddir)/tests/impcontact-uninstalled 
 dist_man_MANS = man/impcontact.1 man/impcontact.5 man/libimpcontact.3
 EXTRA_DIST = tests/cli.sh tests/man.sh examples/api-example.c impcontact.pc.in README.md \
 	tests/bad-inputs.sh tests/bad-inputs.tsv tests/bad \
-	tests/install.sh tests/sweep.sh quickstart.sh bench/fig2-sweep.sh bench/punch-orders.sh bench/explicit-study.sh bench/corpus-moves.py \
+	tests/install.sh tests/sweep.sh quickstart.sh bench/fig2-sweep.sh bench/punch-orders.sh bench/explicit-study.sh bench/explicit-estimates.sh bench/corpus-moves.py \
 	tests/output.sh tests/premises.sh tests/terminal.sh \
 	tests/batch.sh \
 	tests/abi.sh tests/version.sh tests/header-functions.sh \

@@ -3,7 +3,11 @@
  * by ic_explicit_solve; the median wall time of `runs` solves, the unknowns (the finest
  * grid's cells) and the peak resident memory the solve added, per unknown (getrusage).
  *
- *   bench/explicit PERIODS [RUNS]      e.g. 200 (about 2^14 unknowns), 13300 (2^20)
+ *   bench/explicit PERIODS [RUNS [JOBS]]   e.g. 200 (about 2^14 unknowns), 13300 (2^20)
+ *
+ * JOBS: FFTW threads per transform (ic_explicit_options.jobs; default 1).  The first run also
+ * prints each level's cells and CG iterations (from the progress callback) and the process's
+ * CPU time, which on a shared machine says more than the wall time.
  *
  * The window holds the contact (2.2 a_H with the explicit solution's widening) and a
  * margin: about 1.3 a_H + 2 l on each side; the peak memory is the process's, taken in a
@@ -28,6 +32,24 @@ static long maxrss_kb(void) {
   return ru.ru_maxrss;
 }
 
+static double cpu_s(void) {
+  struct rusage ru;
+  getrusage(RUSAGE_SELF, &ru);
+  return (double)ru.ru_utime.tv_sec + 1e-6 * (double)ru.ru_utime.tv_usec + (double)ru.ru_stime.tv_sec +
+         1e-6 * (double)ru.ru_stime.tv_usec;
+}
+
+/* Each level's last iteration count, printed when the next level starts. */
+typedef struct {
+  size_t level, cells, iteration;
+} levels_seen;
+
+static void on_progress(const ic_explicit_progress *pg, void *data) {
+  levels_seen *s = data;
+  if (pg->level != s->level && s->level) printf(" %zu:%zu", s->cells, s->iteration);
+  s->level = pg->level, s->cells = pg->cells, s->iteration = pg->iteration;
+}
+
 static int cmp(const void *a, const void *b) {
   double x = *(const double *)a, y = *(const double *)b;
   return (x > y) - (x < y);
@@ -41,6 +63,7 @@ int main(int argc, char **argv) {
   double periods = atof(argv[1]);
   int runs = argc > 2 ? atoi(argv[2]) : 5;
   if (runs < 1 || runs > 99) runs = 5;
+  int jobs = argc > 3 ? atoi(argv[3]) : 1;
   ic_scene *sc;
   ic_scene_new(&sc);
   ic_scene_load_default(sc);
@@ -56,9 +79,14 @@ int main(int argc, char **argv) {
   double n = 0, a0 = 0, est = 0, spots = 0, it = 0;
   for (int r = 0; r < runs; r++) {
     ic_explicit *e = NULL;
-    double t0 = now();
-    int st = ic_explicit_solve(sc, &e);
+    levels_seen seen = {0};
+    ic_explicit_options opt = {jobs, r == 0 ? on_progress : NULL, &seen};
+    if (r == 0) printf("levels (cells:iterations):");
+    double t0 = now(), c0 = cpu_s();
+    int st = ic_explicit_solve_with(sc, &opt, &e);
     t[r] = now() - t0;
+    if (r == 0) printf(" %zu:%zu\nfirst run: %.3f s wall, %.3f s CPU (jobs %d)\n", seen.cells, seen.iteration, t[r],
+                       cpu_s() - c0, jobs);
     if (st) {
       fprintf(stderr, "explicit: %s\n", ic_explicit_message(e));
       return 1;
