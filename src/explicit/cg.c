@@ -73,6 +73,34 @@ static double pk_precondition(xp_conv *c, size_t n, const double *p, const doubl
   return gz;
 }
 
+/* (c): the step's numerator sum g t and denominator sum (r - mean r) t on the contact set. */
+static void pk_line(size_t n, const double *p, const double *g, const double *t, const double *r, size_t nc,
+                    double *num, double *den) {
+  double rbar = 0.0;
+  for (size_t i = 0; i < n; i++)
+    if (p[i] > 0.0) rbar += r[i];
+  rbar /= (double)nc;
+  *num = *den = 0.0;
+  for (size_t i = 0; i < n; i++)
+    if (p[i] > 0.0) *num += g[i] * t[i], *den += (r[i] - rbar) * t[i];
+}
+
+/* (f): p, and u = K p with it, scaled to the load; *change = dx sum |p - p_old| / load.
+ * 0 when the sum is not a positive number. */
+static int pk_scale(size_t n, double dx, double load, double *p, double *u, const double *p_old, double *change) {
+  double sum = 0.0;
+  for (size_t i = 0; i < n; i++) sum += p[i];
+  if (!(sum > 0.0) || !isfinite(sum)) return 0;
+  double scale = load / (dx * sum), diff = 0.0;
+  for (size_t i = 0; i < n; i++) {
+    p[i] *= scale;
+    u[i] *= scale;
+    diff += fabs(p[i] - p_old[i]);
+  }
+  *change = diff * dx / load;
+  return 1;
+}
+
 int xp_solve(const xp_problem *pr, double *p, double *gap, xp_stats *st) {
   size_t n = pr->n;
   double dx = pr->dx;
@@ -105,13 +133,8 @@ int xp_solve(const xp_problem *pr, double *p, double *gap, xp_stats *st) {
       t[i] = p[i] > 0.0 ? z[i] + (restart ? 0.0 : Gz / G_old) * t[i] : 0.0;
     G_old = Gz;
     xp_conv_apply(c, t, r);                                   /* (c) */
-    double rbar = 0.0;
-    for (size_t i = 0; i < n; i++)
-      if (p[i] > 0.0) rbar += r[i];
-    rbar /= (double)nc;
-    double num = 0.0, den = 0.0;
-    for (size_t i = 0; i < n; i++)
-      if (p[i] > 0.0) num += g[i] * t[i], den += (r[i] - rbar) * t[i];
+    double num, den;
+    pk_line(n, p, g, t, r, nc, &num, &den);
     if (!(den > 0.0)) { /* converged to rounding (t = 0), or a lost direction: restart */
       if (G == 0.0) {
         status = IC_OK;
@@ -126,21 +149,11 @@ int xp_solve(const xp_problem *pr, double *p, double *gap, xp_stats *st) {
     int overlap = 0, clipped = 0;
     pk_step(n, tau, t, g, p, &overlap, &clipped);
     restart = overlap;
-
     have_u = !overlap && !clipped;
-    sum = 0.0;                                                /* (f) */
-    for (size_t i = 0; i < n; i++) sum += p[i];
-    if (!(sum > 0.0) || !isfinite(sum)) {
+    if (!pk_scale(n, dx, pr->load, p, u, r, &change)) {     /* (f) */
       status = IC_ENONFINITE;
       break;
     }
-    double scale = pr->load / (dx * sum), diff = 0.0;
-    for (size_t i = 0; i < n; i++) {
-      p[i] *= scale;
-      u[i] *= scale;
-      diff += fabs(p[i] - r[i]);
-    }
-    change = diff * dx / pr->load;
     if (pr->progress) pr->progress(pr->data, it + 1, change);
     if (change < pr->tol) {
       status = IC_OK;

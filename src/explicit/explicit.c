@@ -170,6 +170,37 @@ static void level_progress(void *data, size_t iteration, double change) {
   e->progress(&e->pg, e->pdata);
 }
 
+/* A new window of nlev levels for the progress callback: its work is the levels' cells. */
+static void progress_window(ic_explicit *e, size_t n, size_t nlev) {
+  e->pg.window++;
+  e->pg.levels = nlev;
+  e->work_before = e->pg.done = 0.0;
+  e->work_total = 0.0;
+  for (size_t k = 0; k < nlev; k++) e->work_total += (double)(n >> k);
+}
+
+/* The finest level's spots, quantities and approach, and whether the contact came near the
+ * window's edge. */
+static int finest_results(ic_explicit *e, const level *L, const xp_stats *xs, int *near_edge) {
+  size_t cnt = 0, ns = 0;
+  for (size_t i = 0; i < L->n; i++)
+    if (L->p[i] > 0.0 && (i == 0 || !(L->p[i - 1] > 0.0))) cnt++;
+  free(e->spots);
+  e->spots = malloc((2 * cnt + 1) * sizeof *e->spots);
+  if (!e->spots) return fail(e, IC_ENOMEM, "explicit: out of memory");
+  measure(e, L, &e->q[0], e->spots, &ns);
+  e->nspots = ns;
+  /* datum of the approach: the displacement vanishes at distance L_ref from a line load
+   * (fftconv's is the cell width) */
+  e->approach = xs->delta - 2.0 / (M_PI * e->Estar) * e->P * log(L->dx / e->L_ref);
+  size_t first = 0, last = L->n - 1;
+  while (first < L->n && !(L->p[first] > 0.0)) first++;
+  while (last > first && !(L->p[last] > 0.0)) last--;
+  size_t margin = e->m ? e->m : 4;
+  *near_edge = first < margin || last + margin >= L->n;
+  return IC_OK;
+}
+
 /* Solve the window on the levels; 1 if the contact came near the window's edge. */
 static int solve_window(ic_explicit *e, const ic_plan *pl, size_t n, double dx, int *near_edge) {
   size_t nlev = 1;
@@ -180,11 +211,7 @@ static int solve_window(ic_explicit *e, const ic_plan *pl, size_t n, double dx, 
   level L = {0}, C = {0};
   int st = IC_OK;
   e->iterations = 0;
-  e->pg.window++;
-  e->pg.levels = nlev;
-  e->work_before = e->pg.done = 0.0;
-  e->work_total = 0.0; /* the levels' cells */
-  for (size_t k = 0; k < nlev; k++) e->work_total += (double)(n >> k);
+  progress_window(e, n, nlev);
   for (size_t k = nlev; k-- > 0;) {
     L.n = n >> k;
     L.dx = dx * (double)(1u << k);
@@ -225,35 +252,11 @@ static int solve_window(ic_explicit *e, const ic_plan *pl, size_t n, double dx, 
     }
     free(L.shape);
     L.shape = NULL;
-    if (k < 3) {
-      double *spots = NULL;
-      size_t ns = 0;
-      if (k == 0) {
-        size_t cnt = 0;
-        for (size_t i = 0; i < L.n; i++)
-          if (L.p[i] > 0.0 && (i == 0 || !(L.p[i - 1] > 0.0))) cnt++;
-        free(e->spots);
-        e->spots = malloc((2 * cnt + 1) * sizeof *e->spots);
-        if (!e->spots) {
-          st = fail(e, IC_ENOMEM, "explicit: out of memory");
-          break;
-        }
-        spots = e->spots;
-      }
-      measure(e, &L, &e->q[k], spots, &ns);
-      if (k == 0) {
-        e->nspots = ns;
-        /* datum of the approach: the displacement vanishes at distance L_ref from a
-         * line load (fftconv's is the cell width) */
-        e->approach = xs.delta - 2.0 / (M_PI * e->Estar) * e->P * log(L.dx / e->L_ref);
-        size_t first = 0, last = L.n - 1;
-        while (first < L.n && !(L.p[first] > 0.0)) first++;
-        while (last > first && !(L.p[last] > 0.0)) last--;
-        size_t margin = e->m ? e->m : 4;
-        *near_edge = first < margin || last + margin >= L.n;
-      }
+    if (k == 0) {
+      st = finest_results(e, &L, &xs, near_edge);
+      break;
     }
-    if (k == 0) break;
+    if (k < 3) measure(e, &L, &e->q[k], NULL, NULL);
     C = L;
     L = (level){0};
   }
