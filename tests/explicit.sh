@@ -45,5 +45,22 @@ ok $? "no profile: exit 2 with the reason (rc $rc: $(cat "$tmp/e"))"
 [ $rc = 2 ] && grep -q 'not with a sweep' "$tmp/e"; ok $? "--explicit with a sweep: usage error (rc $rc)"
 "$IMPCONTACT" --no-progress --explicit -s explicit.points_per_period=30 > "$tmp/o" 2> "$tmp/e"; rc=$?
 [ $rc = 2 ] && grep -q 'multiple of 4' "$tmp/e"; ok $? "points_per_period not a multiple of 4: exit 2 (rc $rc)"
+# --jobs: the explicit solve's FFTW threads (not only batch mode's); --shard still needs --batch
+"$IMPCONTACT" --no-progress --explicit --jobs 2 -f json -s explicit.load_curve=0 > "$tmp/o" 2> "$tmp/e"; rc=$?
+[ $rc = 0 ] && grep -q '^  "explicit": {"a0": ' "$tmp/o"; ok $? "--explicit --jobs 2 solves (rc $rc)"
+"$IMPCONTACT" --no-progress --explicit --shard 1/2 > "$tmp/o" 2> "$tmp/e"; rc=$?
+[ $rc = 2 ] && grep -q -- '--shard and --resume need --batch' "$tmp/e"; ok $? "--explicit --shard: usage error (rc $rc)"
+"$IMPCONTACT" --jobs 2 > "$tmp/o" 2> "$tmp/e"; rc=$?
+[ $rc = 2 ] && grep -q -- '--jobs needs --batch or --explicit' "$tmp/e"; ok $? "--jobs alone: usage error (rc $rc)"
+# the progress line: the explicit solve's level and iteration, only when asked (or on a
+# terminal); not with standard error a file, as under CI
+IMPCONTACT_PROGRESS_DELAY=0 "$IMPCONTACT" --progress --explicit -s explicit.load_curve=0 -s explicit.points_per_period=256 \
+  -o "$tmp/o" 2> "$tmp/e"; rc=$?
+[ $rc = 0 ] && tr '\r' '\n' < "$tmp/e" | grep -q 'solving the default scene (explicit: level [0-9]*/[0-9]*, [0-9]* cells, iteration [0-9]*, [0-9]* %) \.\.\. [0-9.]* s'
+ok $? "--progress: the explicit solve's line names level, cells, iteration and share (rc $rc)"
+tail -c 2 "$tmp/e" | od -An -c | grep -q ' \\r'; ok $? "... and is erased at the end"
+IMPCONTACT_PROGRESS_DELAY=0 CI=true "$IMPCONTACT" --explicit -s explicit.load_curve=0 -s explicit.points_per_period=256 \
+  -o "$tmp/o" 2> "$tmp/e"; rc=$?
+[ $rc = 0 ] && [ ! -s "$tmp/e" ]; ok $? "standard error not a terminal (CI=true): nothing on it (rc $rc)"
 echo "1..$n"
 [ $failed = 0 ]
