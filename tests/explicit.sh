@@ -53,9 +53,10 @@ ok $? "no profile: exit 2 with the reason (rc $rc: $(cat "$tmp/e"))"
 "$IMPCONTACT" --jobs 2 > "$tmp/o" 2> "$tmp/e"; rc=$?
 [ $rc = 2 ] && grep -q -- '--jobs needs --batch or --explicit' "$tmp/e"; ok $? "--jobs alone: usage error (rc $rc)"
 # the progress line: the explicit solve's level and iteration, only when asked (or on a
-# terminal); not with standard error a file, as under CI
-IMPCONTACT_PROGRESS_DELAY=0 "$IMPCONTACT" --progress --explicit -s explicit.load_curve=0 -s explicit.points_per_period=256 \
-  -o "$tmp/o" 2> "$tmp/e"; rc=$?
+# terminal); not with standard error a file, as under CI.  The line is redrawn every 0.2 s:
+# a solve of about a second (56320 cells) to be sure it shows during the levels
+IMPCONTACT_PROGRESS_DELAY=0 "$IMPCONTACT" --progress --explicit -s explicit.load_curve=0 -s explicit.points_per_period=1024 \
+  -s surface.period=4e-6 -s surface.amplitude=8e-8 -o "$tmp/o" 2> "$tmp/e"; rc=$?
 [ $rc = 0 ] && tr '\r' '\n' < "$tmp/e" | grep -q 'solving the default scene (explicit: level [0-9]*/[0-9]*, [0-9]* cells, iteration [0-9]*, [0-9]* %) \.\.\. [0-9.]* s'
 ok $? "--progress: the explicit solve's line names level, cells, iteration and share (rc $rc)"
 tail -c 2 "$tmp/e" | od -An -c | grep -q ' \\r'; ok $? "... and is erased at the end"
