@@ -126,9 +126,9 @@ static void cores_of_the_mask(void) {
   while (first < CPU_SETSIZE && !CPU_ISSET(first, &all)) first++;
   CPU_ZERO(&one);
   CPU_SET(first, &one);
-  long before = ic_batch_cores();
+  long before = ic_available_cores();
   int pinned = sched_setaffinity(0, sizeof one, &one) == 0;
-  long after = ic_batch_cores();
+  long after = ic_available_cores();
   if (pinned) sched_setaffinity(0, sizeof all, &all);
   tap_ok(before == CPU_COUNT(&all) && (!pinned || after == 1),
          "jobs = 0: the affinity mask's cores (%ld of them; pinned to one core: %ld)", before, after);

@@ -6,7 +6,5 @@
 
 #include "impcontact.h"
 
-/* The cores the calling thread may run on (its affinity mask), what jobs = 0 takes. */
-long ic_batch_cores(void);
 
 #endif

@@ -33,6 +33,7 @@
 #include "micro/microgeometry.h"
 #include "punch/punch.h"
 #include "scene/scene.h"
+#include "util/util.h"
 #include "explicit/explicit.h"
 #include "explicit/explicit_object.h"
 
@@ -91,8 +92,19 @@ static double cum_at(const double *cum, size_t n, double x0, double dx, const do
   return cum[k] + p[k] * (u - (double)k) * dx;
 }
 
+/* The least gap over the cells from 1/2 to 3/2 of mk cells (one period) beyond cell end,
+ * outward dir: the next crest out, and where it is. */
+static void next_crest(const ic_explicit *e, const level *L, size_t end, int dir, size_t mk, double *g, double *x) {
+  *g = *x = NAN;
+  for (size_t d = mk / 2; d <= mk + mk / 2; d++) {
+    if (dir < 0 ? end < d : end + d >= L->n) break;
+    size_t i = dir < 0 ? end - d : end + d;
+    if (!(L->gap[i] >= *g)) *g = L->gap[i], *x = e->x0 + ((double)i + 0.5) * L->dx;
+  }
+}
+
 static void measure(const ic_explicit *e, const level *L, xp_quantities *q, double *spots, size_t *nspots) {
-  size_t n = L->n, ns = 0;
+  size_t n = L->n, ns = 0, first = 0, last = 0;
   double dx = L->dx, left = NAN, right = NAN, width = 0.0, mom = 0.0, pmax = 0.0;
   for (size_t i = 0; i < n;) {
     if (!(L->p[i] > 0.0)) {
@@ -104,8 +116,8 @@ static void measure(const ic_explicit *e, const level *L, xp_quantities *q, doub
     double a, b;
     xp_spot_ends(L->p, L->gap, n, e->x0, dx, i, j, &a, &b);
     if (spots) spots[2 * ns] = a, spots[2 * ns + 1] = b;
-    if (!ns) left = a;
-    right = b;
+    if (!ns) left = a, first = i;
+    right = b, last = j;
     width += b - a;
     ns++;
     i = j + 1;
@@ -123,6 +135,12 @@ static void measure(const ic_explicit *e, const level *L, xp_quantities *q, doub
   q->v[XQ_MOMENT] = 2.0 * sqrt(mom / e->P);
   q->v[XQ_PMAX] = pmax;
   q->v[XQ_PPERIOD] = NAN;
+  q->gnext[0] = q->gnext[1] = q->xnext[0] = q->xnext[1] = NAN;
+  size_t mk = (size_t)llround(e->l / dx);
+  if (e->profiled && ns && mk >= 4) {
+    next_crest(e, L, first, -1, mk, &q->gnext[0], &q->xnext[0]);
+    next_crest(e, L, last, 1, mk, &q->gnext[1], &q->xnext[1]);
+  }
   if (e->profiled && e->l > 0.0) {
     double *cum = malloc((n + 1) * sizeof *cum);
     if (cum) {
@@ -141,6 +159,48 @@ static void measure(const ic_explicit *e, const level *L, xp_quantities *q, doub
   if (nspots) *nspots = ns;
 }
 
+/* xp_solve's progress, told to the caller's callback with the level's place in the window. */
+static void level_progress(void *data, size_t iteration, double change) {
+  ic_explicit *e = data;
+  double f = change > 0.0 && change < 1.0 ? fmin(1.0, log(change) / e->log_tol) : change > 0.0 ? 0.0 : 1.0;
+  e->pg.iteration = iteration;
+  e->pg.change = change;
+  /* the change is not monotone: the share never goes back within a window */
+  e->pg.done = fmax(e->pg.done, (e->work_before + f * (double)e->pg.cells) / e->work_total);
+  e->progress(&e->pg, e->pdata);
+}
+
+/* A new window of nlev levels for the progress callback: its work is the levels' cells. */
+static void progress_window(ic_explicit *e, size_t n, size_t nlev) {
+  e->pg.window++;
+  e->pg.levels = nlev;
+  e->work_before = e->pg.done = 0.0;
+  e->work_total = 0.0;
+  for (size_t k = 0; k < nlev; k++) e->work_total += (double)(n >> k);
+}
+
+/* The finest level's spots, quantities and approach, and whether the contact came near the
+ * window's edge. */
+static int finest_results(ic_explicit *e, const level *L, const xp_stats *xs, int *near_edge) {
+  size_t cnt = 0, ns = 0;
+  for (size_t i = 0; i < L->n; i++)
+    if (L->p[i] > 0.0 && (i == 0 || !(L->p[i - 1] > 0.0))) cnt++;
+  free(e->spots);
+  e->spots = malloc((2 * cnt + 1) * sizeof *e->spots);
+  if (!e->spots) return fail(e, IC_ENOMEM, "explicit: out of memory");
+  measure(e, L, &e->q[0], e->spots, &ns);
+  e->nspots = ns;
+  /* datum of the approach: the displacement vanishes at distance L_ref from a line load
+   * (fftconv's is the cell width) */
+  e->approach = xs->delta - 2.0 / (M_PI * e->Estar) * e->P * log(L->dx / e->L_ref);
+  size_t first = 0, last = L->n - 1;
+  while (first < L->n && !(L->p[first] > 0.0)) first++;
+  while (last > first && !(L->p[last] > 0.0)) last--;
+  size_t margin = e->m ? e->m : 4;
+  *near_edge = first < margin || last + margin >= L->n;
+  return IC_OK;
+}
+
 /* Solve the window on the levels; 1 if the contact came near the window's edge. */
 static int solve_window(ic_explicit *e, const ic_plan *pl, size_t n, double dx, int *near_edge) {
   size_t nlev = 1;
@@ -151,6 +211,7 @@ static int solve_window(ic_explicit *e, const ic_plan *pl, size_t n, double dx, 
   level L = {0}, C = {0};
   int st = IC_OK;
   e->iterations = 0;
+  progress_window(e, n, nlev);
   for (size_t k = nlev; k-- > 0;) {
     L.n = n >> k;
     L.dx = dx * (double)(1u << k);
@@ -172,11 +233,14 @@ static int solve_window(ic_explicit *e, const ic_plan *pl, size_t n, double dx, 
      * pressure is still a start */
     int start_only = k >= 3;
     xp_problem pr = {L.n, L.dx, 0, L.shape, e->P, e->Estar, start_only ? 1e-5 : e->tol,
-                     start_only ? 2000 : 20000 + 20 * (size_t)sqrt((double)L.n)};
+                     start_only ? 2000 : 20000 + 20 * (size_t)sqrt((double)L.n), 1,
+                     e->threads, e->progress ? level_progress : NULL, e};
+    e->pg.level = nlev - k;
+    e->pg.cells = L.n;
+    e->log_tol = log(pr.tol);
     xp_stats xs;
     st = xp_solve(&pr, L.p, L.gap, &xs);
-    if (getenv("IC_EXPLICIT_TRACE"))
-      fprintf(stderr, "explicit: level %zu cells: %zu iterations, change %.3g, status %d\n", L.n, xs.iterations, xs.change, st);
+    e->work_before += (double)L.n;
     if (start_only && st == IC_ENOCONV) st = IC_OK;
     e->iterations += xs.iterations;
     if (st) {
@@ -186,35 +250,11 @@ static int solve_window(ic_explicit *e, const ic_plan *pl, size_t n, double dx, 
     }
     free(L.shape);
     L.shape = NULL;
-    if (k < 3) {
-      double *spots = NULL;
-      size_t ns = 0;
-      if (k == 0) {
-        size_t cnt = 0;
-        for (size_t i = 0; i < L.n; i++)
-          if (L.p[i] > 0.0 && (i == 0 || !(L.p[i - 1] > 0.0))) cnt++;
-        free(e->spots);
-        e->spots = malloc((2 * cnt + 1) * sizeof *e->spots);
-        if (!e->spots) {
-          st = fail(e, IC_ENOMEM, "explicit: out of memory");
-          break;
-        }
-        spots = e->spots;
-      }
-      measure(e, &L, &e->q[k], spots, &ns);
-      if (k == 0) {
-        e->nspots = ns;
-        /* datum of the approach: the displacement vanishes at distance L_ref from a
-         * line load (fftconv's is the cell width) */
-        e->approach = xs.delta - 2.0 / (M_PI * e->Estar) * e->P * log(L.dx / e->L_ref);
-        size_t first = 0, last = L.n - 1;
-        while (first < L.n && !(L.p[first] > 0.0)) first++;
-        while (last > first && !(L.p[last] > 0.0)) last--;
-        size_t margin = e->m ? e->m : 4;
-        *near_edge = first < margin || last + margin >= L.n;
-      }
+    if (k == 0) {
+      st = finest_results(e, &L, &xs, near_edge);
+      break;
     }
-    if (k == 0) break;
+    if (k < 3) measure(e, &L, &e->q[k], NULL, NULL);
     C = L;
     L = (level){0};
   }
@@ -264,6 +304,7 @@ static int explicit_setup(ic_explicit *e, const ic_scene *sc, const ic_plan *pl)
   e->a_H = pl->a_H;
   e->L_ref = isfinite(pl->R) && pl->R > 0.0 ? pl->R : pl->a_H;
   e->profiled = pl->surface.profile == MG_PROFILE_TABLE || pl->surface.amplitude > 0.0;
+  e->corners = e->profiled && pl->surface.profile == MG_PROFILE_TRIANGLE;
   e->tol = ic_scene_user_set(sc, IC_K_EXPLICIT_TOL) ? ic_scene_num(sc, IC_K_EXPLICIT_TOL) : 1e-9;
   if (!e->profiled) {
     e->l = isfinite(pl->surface.period) ? pl->surface.period : 0.0;
@@ -315,24 +356,69 @@ static int explicit_windows(ic_explicit *e, const ic_plan *pl) {
 
 /* The estimates from the three grids, the observed orders, a0 extrapolated where its order is
  * one a grid's refinement can show. */
+/* The bound from three grids: twice the last difference (the error of a quantity converging at
+ * any order q >= log2(1.5) is |q1 - q2| / (2^q - 1) <= 2 |q1 - q2|), and no less than the
+ * difference before it (the grids before the asymptotic range converge erratically: a spot's
+ * few cells, doc/validation.md). */
+static double bound3(double q1, double q2, double q4) { return fmax(2.0 * fabs(q1 - q2), fabs(q2 - q4)); }
+
+/* A crest beyond the outermost spot whose gap is within its own bound of 0 may touch on a finer
+ * grid (a profile sampled at the cell centres misses a sharp crest's tip): then the end may
+ * move there, and the ends', a0's, spots' and fraction's estimates say so. */
+static void explicit_next_crests(ic_explicit *e) {
+  const xp_quantities *q = e->q;
+  double d[2] = {0.0, 0.0}, ends[2] = {q[0].v[XQ_LEFT], q[0].v[XQ_RIGHT]};
+  int moved = 0;
+  for (int s = 0; s < 2; s++) {
+    double g1 = q[0].gnext[s], b = bound3(g1, q[1].gnext[s], q[2].gnext[s]);
+    /* or closing without the shrinking steps the bound assumes (ratio above 2^-0.58) */
+    double g2 = q[1].gnext[s], g4 = q[2].gnext[s];
+    int closing = g1 < g2 && fabs(g1 - g2) > 0.67 * fabs(g2 - g4);
+    if (!isfinite(b) || !(g1 <= b || closing)) continue;
+    d[s] = fabs(q[0].xnext[s] - ends[s]);
+    e->est[s ? XQ_RIGHT : XQ_LEFT] = fmax(e->est[s ? XQ_RIGHT : XQ_LEFT], d[s] / fabs(ends[s]));
+    moved++;
+  }
+  if (!moved) return;
+  e->est[XQ_A0] = fmax(e->est[XQ_A0], 0.5 * (d[0] + d[1]) / q[0].v[XQ_A0]);
+  e->est[XQ_SPOTS] = fmax(e->est[XQ_SPOTS], (double)moved / q[0].v[XQ_SPOTS]);
+  e->est[XQ_FRACTION] = fmax(e->est[XQ_FRACTION], (d[0] + d[1]) / (ends[1] - ends[0]));
+}
+
 static void explicit_estimates(ic_explicit *e) {
   for (int k = 0; k < XQ_N; k++) {
-    double q1 = e->q[0].v[k], q2 = e->q[1].v[k], q4 = e->q[2].v[k];
-    /* twice the difference: the error of a quantity converging at any order q >= log2(1.5)
-     * is |q1 - q2| / (2^q - 1) <= 2 |q1 - q2| */
-    e->est[k] = 2.0 * (q1 != 0.0 ? fabs(q1 - q2) / fabs(q1) : fabs(q1 - q2));
+    double q1 = e->q[0].v[k], q2 = e->q[1].v[k], q4 = e->q[2].v[k], b = bound3(q1, q2, q4);
+    e->est[k] = q1 != 0.0 ? b / fabs(q1) : b;
+
     e->order[k] = log2(fabs(q4 - q2) / fabs(q2 - q1));
   }
+  explicit_next_crests(e);
+  /* the triangle's crests are corners, under which the local pressure is log-singular: its
+   * peak grows with every halving and has no error to estimate */
+  if (e->corners) e->est[XQ_PMAX] = INFINITY;
   e->a0_extrapolated = NAN;
   double ord = e->order[XQ_A0];
   if (ord >= 0.9 && ord <= 3.0)
     e->a0_extrapolated = e->q[0].v[XQ_A0] + (e->q[0].v[XQ_A0] - e->q[1].v[XQ_A0]) / (pow(2.0, ord) - 1.0);
 }
 
-int ic_explicit_solve(const ic_scene *sc, ic_explicit **out) {
+/* The FFTW threads opt asks for: jobs as in batch mode (0: one per available core). */
+static int explicit_threads(const ic_explicit_options *opt) {
+  if (!opt || opt->jobs == 1 || opt->jobs < 0) return 1;
+  if (opt->jobs > 1) return opt->jobs;
+  long n = ic_available_cores();
+  return n < 64 ? (int)n : 64;
+}
+
+int ic_explicit_solve(const ic_scene *sc, ic_explicit **out) { return ic_explicit_solve_with(sc, NULL, out); }
+
+int ic_explicit_solve_with(const ic_scene *sc, const ic_explicit_options *opt, ic_explicit **out) {
   ic_explicit *e = calloc(1, sizeof *e);
   *out = e;
   if (!e) return IC_ENOMEM;
+  e->threads = explicit_threads(opt);
+  e->progress = opt ? opt->progress : NULL;
+  e->pdata = opt ? opt->data : NULL;
   double t0 = now_s();
   ic_plan *pl = NULL;
   int st = ic_plan_prepare(sc, NULL, 0, &pl, NULL, e->msg, sizeof e->msg);

@@ -2,6 +2,7 @@
 #include "config.h"
 
 #include <errno.h>
+#include <sched.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -9,6 +10,7 @@
 #include <sys/stat.h>
 #include <threads.h>
 #include <time.h>
+#include <unistd.h>
 
 #include <gsl/gsl_errno.h>
 
@@ -148,4 +150,16 @@ void ic_warning_add(char **list, size_t *n, size_t cap, const char *text) {
   if (*n >= cap) return;
   char *w = ic_strdup(text);
   if (w) list[(*n)++] = w;
+}
+
+/* The cores this process may run on: its affinity mask (what taskset, a Slurm or cgroup
+ * cpuset leaves it), not the machine's online count, which on a 64-core node running a
+ * 4-core job would start 64 solve threads on 4 cores. */
+long ic_available_cores(void) {
+#ifdef CPU_COUNT
+  cpu_set_t set;
+  if (sched_getaffinity(0, sizeof set, &set) == 0 && CPU_COUNT(&set) > 0) return CPU_COUNT(&set);
+#endif
+  long n = sysconf(_SC_NPROCESSORS_ONLN);
+  return n < 1 ? 1 : n;
 }

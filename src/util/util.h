@@ -29,4 +29,7 @@ void ic_warning_add(char **list, size_t *n, size_t cap, const char *text);
 /* Switch GSL's abort-on-error handler off, once per process (thread-safe). */
 void ic_gsl_quiet(void);
 
+/* The cores the calling thread may run on (its affinity mask), what jobs = 0 takes. */
+long ic_available_cores(void);
+
 #endif
