@@ -3,7 +3,7 @@
 
 #include <complex.h>
 #include <math.h>
-#include <pthread.h>
+#include <threads.h>
 #include <stdlib.h>
 
 #include <fftw3.h>
@@ -22,7 +22,15 @@ struct xp_conv {
 
 /* Only fftw_execute is thread-safe; planning (and destroying plans) touches FFTW's global
  * state, so distinct threads' solves take turns for it. */
-static pthread_mutex_t plan_lock = PTHREAD_MUTEX_INITIALIZER;
+static mtx_t plan_lock;
+static once_flag plan_once = ONCE_FLAG_INIT;
+static int plan_lock_ok;
+static void plan_lock_init(void) { plan_lock_ok = mtx_init(&plan_lock, mtx_plain) == thrd_success; }
+/* C11 threads as everywhere in the library; a lock that cannot be made refuses the plan */
+static int plan_lock_take(void) {
+  call_once(&plan_once, plan_lock_init);
+  return plan_lock_ok && mtx_lock(&plan_lock) == thrd_success;
+}
 /* Below this transform length FFTW's threads cost more than they save (doc/validation.md). */
 #define THREADS_MIN ((size_t)1 << 17)
 static int threads_ok = -1; /* fftw_init_threads' answer, under plan_lock; -1: not asked */
@@ -58,7 +66,10 @@ xp_conv *xp_conv_new(size_t n, double dx, double Estar, int periodic, int thread
     xp_conv_free(c);
     return NULL;
   }
-  pthread_mutex_lock(&plan_lock);
+  if (!plan_lock_take()) {
+    xp_conv_free(c);
+    return NULL;
+  }
 #ifdef HAVE_FFTW3_THREADS
   if (threads > 1 && threads_ok < 0) threads_ok = fftw_init_threads() != 0;
   /* the count is global to FFTW's planner: set for each plan (1 when threads failed) */
@@ -68,7 +79,7 @@ xp_conv *xp_conv_new(size_t n, double dx, double Estar, int periodic, int thread
 #endif
   c->fwd = fftw_plan_dft_r2c_1d((int)m, c->buf, c->hat, FFTW_ESTIMATE);
   c->bwd = fftw_plan_dft_c2r_1d((int)m, c->hat, c->buf, FFTW_ESTIMATE);
-  pthread_mutex_unlock(&plan_lock);
+  mtx_unlock(&plan_lock);
   if (!c->fwd || !c->bwd) {
     xp_conv_free(c);
     return NULL;
@@ -98,10 +109,12 @@ xp_conv *xp_conv_new(size_t n, double dx, double Estar, int periodic, int thread
 
 void xp_conv_free(xp_conv *c) {
   if (!c) return;
-  pthread_mutex_lock(&plan_lock);
-  if (c->fwd) fftw_destroy_plan(c->fwd);
-  if (c->bwd) fftw_destroy_plan(c->bwd);
-  pthread_mutex_unlock(&plan_lock);
+  if (c->fwd || c->bwd) { /* plans exist only where the lock was made */
+    plan_lock_take();
+    if (c->fwd) fftw_destroy_plan(c->fwd);
+    if (c->bwd) fftw_destroy_plan(c->bwd);
+    mtx_unlock(&plan_lock);
+  }
   fftw_free(c->buf);
   fftw_free(c->hat);
   free(c->khat);
