@@ -21,7 +21,7 @@ libimpcontact_la_SOURCES = \
 	src/microgeometry.c src/microgeometry.h \
 	src/punch.c src/punch.h src/complete.c src/complete.h \
 	src/discretisation.c src/discretisation.h \
-	src/disc_paper.c src/disc_spectral.c src/disc_winkler.c src/disc_mapped.c \
+	src/disc_paper.c src/disc_spectral.c src/disc_winkler.c src/disc_mapped.c src/disc_panel.c \
 	src/mapped_angle.c src/mapped_angle.h \
 	src/kernel_sweeps.c src/kernel_sweeps.h src/mapped_tables.c src/mapped_tables.h \
 	src/linsolve.c src/linsolve.h src/blas_threads.c \

@@ -13,7 +13,7 @@
 #include "impcontact.h"
 
 const ic_disc_type *const ic_schemes[] = {&ic_disc_enriched, &ic_disc_mapped, &ic_disc_spectral,
-                                          &ic_disc_paper, &ic_disc_winkler, NULL};
+                                          &ic_disc_paper, &ic_disc_winkler, &ic_disc_panel, NULL};
 
 const ic_disc_type *ic_scheme_by_name(const char *name) {
   for (size_t i = 0; ic_schemes[i]; i++)

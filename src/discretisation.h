@@ -38,10 +38,14 @@ typedef struct {
   double alpha0, beta0;     /* as the scene states them (full problem: at a0 = a_H) */
   double alpha_lo, beta_hi; /* their extremes over the a0 the solve may reach */
   const char *rough;        /* the punch's name if its f is not analytic (punch.h), else NULL */
+  size_t breakpoints;       /* the non-smooth points the punch declares (ic_punch_breakpoints) */
   double tol;               /* solver.tol: what the solve must reach */
 } ic_disc_regime;
 
 enum { IC_DISC_KERNEL = 1 << 0, IC_DISC_WINKLER = 1 << 1 }; /* ic_disc_type.models */
+/* ic_disc_type.automatic: a candidate of solver.method = auto, or one only where applicable()
+ * holds (not even as the last resort elsewhere) */
+enum { IC_DISC_AUTO = 1, IC_DISC_AUTO_WHERE_APPLICABLE = 2 };
 
 typedef struct ic_disc_type {
   const char *name;   /* value of solver.method */
@@ -123,6 +127,7 @@ extern const ic_disc_type ic_disc_spectral;  /* Chebyshev-U collocation, exact C
 extern const ic_disc_type ic_disc_enriched;  /* the same, enriched with the edge-singular terms */
 extern const ic_disc_type ic_disc_mapped;    /* the same basis in a mapped angle (MATH §6) */
 extern const ic_disc_type ic_disc_winkler;   /* Winkler layer (t = 0) */
+extern const ic_disc_type ic_disc_panel;     /* graded panels towards the punch's non-smooth points */
 
 /* The estimators a table may name (ladder.c).  Order-based: |q_n - q_nc| / (r^(0.75 p) - 1),
  * or the plain difference where three levels show the sequence is not yet asymptotic. */

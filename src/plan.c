@@ -616,8 +616,18 @@ static int candidates(const ctx *c, ic_plan *p, char *msg, size_t len) {
       .alpha_lo = full ? p->scaling.Ahat / 1.3 : p->alpha0,
       .beta_hi = full ? p->scaling.Chat * 1.3 : p->beta0,
       .rough = ic_punch_smooth(&p->punch) ? NULL : p->punch.type->name,
+      .breakpoints = ic_punch_breakpoints(&p->punch, NULL, 0),
       .tol = p->tol,
   };
+  /* a scheme that is a candidate only where it applies (the panel scheme) is no fallback */
+  size_t kept = 0;
+  for (size_t i = 0; i < p->ncandidates; i++) {
+    const ic_disc_type *t = p->candidates[i];
+    char why[512];
+    if (!p->automatic || t->automatic != IC_DISC_AUTO_WHERE_APPLICABLE || t->applicable(&p->regime, why, sizeof why))
+      p->candidates[kept++] = t;
+  }
+  p->ncandidates = kept;
   /* a fixed solver.n is not solved to a tolerance: the table's order (enriched in its range
    * of n, then mapped, then spectral), as documented, whatever solver.tol says */
   if (p->automatic && !p->n_fixed) by_cost(p);

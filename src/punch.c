@@ -152,6 +152,20 @@ int ic_punch_scale_free(const ic_punch *pu) { return pu->type->scale_free; }
 int ic_punch_smooth(const ic_punch *pu) { return !pu->type->smooth || pu->type->smooth(pu); }
 int ic_punch_pressure_bounded(const ic_punch *pu) { return !pu->type->bounded || pu->type->bounded(pu); }
 int ic_punch_is_cylinder(const ic_punch *pu) { return pu->type == &ic_punch_type_cylinder; }
+size_t ic_punch_breakpoints(const ic_punch *pu, double *s, size_t max) {
+  return pu->type->breakpoints ? pu->type->breakpoints(pu, s, max) : 0;
+}
+
+/* The points of a symmetric list +-c_k (c_k > 0 ascending; c_0 = 0 counted once) into s. */
+static size_t symmetric_points(const double *c, size_t nc, double *s, size_t max) {
+  size_t n = 0, total = 0;
+  for (size_t k = nc; k-- > 0;) total += c[k] > 0 ? 2 : 1;
+  for (size_t k = nc; k-- > 0;)
+    if (c[k] > 0 && n < max) s[n++] = -c[k];
+  for (size_t k = 0; k < nc; k++)
+    if (n < max) s[n++] = c[k];
+  return total;
+}
 
 ic_punch ic_punch_at(const ic_punch *pu, double rho) {
   ic_punch q = *pu;
@@ -318,6 +332,12 @@ static int pow_smooth(const ic_punch *pu) {
   return k == 2.0 * floor(k / 2.0);
 }
 static int pow_bounded(const ic_punch *pu) { return pu->param[POW_K] > 1.0; }
+/* the apex s = 0 unless f is analytic there */
+static size_t pow_breakpoints(const ic_punch *pu, double *s, size_t max) {
+  if (pow_smooth(pu)) return 0;
+  if (max > 0) s[0] = 0.0;
+  return 1;
+}
 static int never(const ic_punch *pu) {
   (void)pu;
   return 0;
@@ -326,6 +346,7 @@ static int never(const ic_punch *pu) {
 const ic_punch_type ic_punch_type_power = {
     .smooth = pow_smooth,
     .bounded = pow_bounded,
+    .breakpoints = pow_breakpoints,
     .name = "power",
     .param_names = {"coefficient", "exponent"},
     .symmetric = 1,
@@ -392,6 +413,12 @@ static double flat_rhs_primitive(const ic_punch *pu, double s) {
   if (!pu->drho) return v * v / h;
   return c[FC_DQ] * (-2.0 * v / h - v * v * c[FC_DH] / (h * h));
 }
+/* the corners |s| = q = b/a0, where the curvature jumps (b = 0: the cylinder, none) */
+static size_t flat_breakpoints(const ic_punch *pu, double *s, size_t max) {
+  double q = pu->cache[FC_Q];
+  if (!(q > 0 && q < 1)) return 0;
+  return symmetric_points(&q, 1, s, max);
+}
 static double flat_lam(const ic_punch *pu, double rho) {
   double qr = pu->param[FLAT_B] / pu->a_ref, q = qr / rho;
   return rho * rho * flat_h(q) / flat_h(qr);
@@ -446,6 +473,7 @@ static double flat_plane_pressure(const ic_punch *pu, double P, double a, double
 
 const ic_punch_type ic_punch_type_flat = {
     .smooth = never, /* the kink of f at |s| = b/a0 */
+    .breakpoints = flat_breakpoints,
     .name = "flat",
     .param_names = {"R", "flat_halfwidth"},
     .symmetric = 1,
@@ -621,6 +649,19 @@ static double tab_width_from_load(const ic_punch *pu, double mu, double nu, doub
   }
   return 0.5 * (lo + hi);
 }
+/* the samples inside the contact, where the interpolant's g'' jumps */
+static size_t tab_breakpoints(const ic_punch *pu, double *s, size_t max) {
+  const mg_table *t = pu->data;
+  double a = pu->a_ref * pu->rho;
+  size_t n = 0, total = 0;
+  for (size_t i = 0; i < t->n; i++) {
+    double c = t->x[i] / a;
+    if (!(c > -1 && c < 1)) continue;
+    if (n < max) s[n++] = c;
+    total++;
+  }
+  return total;
+}
 static double tab_plane_pstar(const ic_punch *pu, double s) { return plane_pstar_quadrature(pu, s); }
 static double tab_plane_pstar_max(const ic_punch *pu, double *s_at) { return pstar_max_search(pu, s_at); }
 static double tab_peak_pressure(const ic_punch *pu, double P, double a) {
@@ -640,6 +681,7 @@ const ic_punch_type ic_punch_type_table = {
     .symmetric = 1,
     .scale_free = 0,
     .smooth = never, /* the interpolant's g'' jumps at the samples */
+    .breakpoints = tab_breakpoints,
     .height = tab_height,
     .slope = tab_slope,
     .rhs = tab_rhs,

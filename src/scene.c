@@ -34,7 +34,7 @@ typedef struct {
   const char *help;
 } key_info;
 
-static const char *const methods[] = {"auto", "spectral", "paper", "enriched", "mapped", NULL};
+static const char *const methods[] = {"auto", "spectral", "paper", "enriched", "mapped", "panel", NULL};
 static const char *const nonlinears[] = {"kinsol", "bracket", NULL};
 static const char *const punches[] = {"cylinder", "power", "flat", "table", NULL};
 static const char *const profiles[] = {"none", "sine", "triangle", "table", NULL};
