@@ -64,20 +64,32 @@ typedef struct {
   double U[UP_POINTS * MAX_DEG];              /* U[r p + j] = L_j(T_r) at the upsampled nodes */
 } gl_rule;
 
+/* A panel: u in anchor + [dm - half, dm + half], the offsets from the singular point it was
+ * graded towards, so that panels of width 1e-30 next to u = 0 or pi/2 keep their nodes apart
+ * (u itself resolves only 1e-16 there). */
 typedef struct {
-  double a, b, mid, half;
-  int p, first; /* degree (nodes), first: the panel at u = 0 (basis u/u_j L_j) */
-  size_t off;   /* its nodes' index */
+  double P, dm, half; /* anchor, signed offset of the midpoint, half-width */
+  int p, first;       /* degree (nodes); first: the panel at u = 0 (basis u/u_j L_j) */
+  size_t off;         /* its nodes' index */
 } panel;
 
 typedef struct {
   size_t np, N;
   panel pn[MAX_PANELS];
-  double *u, *s, *sn; /* nodes: angle, cos, sin */
+  double *P, *du, *u, *s, *sn; /* nodes: anchor, offset, angle, cos, sin */
   gl_rule *rule[MAX_DEG + 1];
   double T[UP_POINTS], G[UP_POINTS]; /* the upsampled rule */
   double kx[KQ], kw[KQ];             /* the kernel pieces' rule */
 } panel_state;
+
+/* (Pa + da) - (Pb + db) without losing the offsets to the anchors' size */
+static double gap(double Pa, double da, double Pb, double db) { return Pa == Pb ? da - db : (Pa - Pb) + (da - db); }
+
+/* cos and sin of P + d, exact near the anchors 0 and pi/2 */
+static void cos_sin(double P, double d, double *c, double *sn) {
+  if (P == 0.5 * M_PI) *c = -sin(d), *sn = cos(d);
+  else *c = cos(P + d), *sn = sin(P + d);
+}
 
 /* ---- Gauss-Legendre rules and interpolation */
 
@@ -181,57 +193,51 @@ static mesh_params params_of(size_t n) {
   return m;
 }
 
-static int add_panel(panel_state *st, double a, double b, int p) {
-  if (st->np >= MAX_PANELS || !(b > a)) return b > a ? IC_ENOMEM : IC_OK;
+/* The narrowest panel at an anchor: offsets resolve any width at u = 0 and pi/2 (s = 1 and 0
+ * are represented to full relative precision), an interior breakpoint's s only to 1e-16. */
+static double narrowest(double P) { return P == 0.0 || P == 0.5 * M_PI ? 1e-200 : 1e-13; }
+
+static int add_panel(panel_state *st, double P, int dir, double lo, double hi, int p) {
+  if (!(hi > lo)) return IC_OK;
+  if (st->np >= MAX_PANELS) return IC_ENOMEM;
   if (p > MAX_DEG) p = MAX_DEG;
-  panel *P = &st->pn[st->np++];
-  *P = (panel){.a = a, .b = b, .mid = 0.5 * (a + b), .half = 0.5 * (b - a), .p = p, .first = a == 0.0};
+  st->pn[st->np++] = (panel){.P = P, .dm = 0.5 * dir * (lo + hi), .half = 0.5 * (hi - lo), .p = p,
+                             .first = P == 0.0 && lo == 0.0};
   return IC_OK;
 }
 
-/* Panels on [lo, hi] graded geometrically towards lo (dir > 0) or hi (dir < 0): the panel
- * at depth j (0: outermost) spans D sigma^(j+1)..D sigma^j from the point, degree falling by
- * mu a level. */
-static int grade(panel_state *st, double lo, double hi, int dir, const mesh_params *mp) {
-  double D = hi - lo, P = dir > 0 ? lo : hi;
-  int st_ = IC_OK;
-  for (int j = mp->levels; j >= 0 && !st_; j--) {
-    double inner = j == mp->levels ? 0.0 : D * pow(mp->sigma, j + 1), outer = D * pow(mp->sigma, j);
+/* Panels on the offsets [0, D] from the anchor P, on the side dir, graded geometrically
+ * towards it: the panel at depth j (0: outermost) spans D sigma^(j+1)..D sigma^j, its degree
+ * falling by mu a level (hp grading), the innermost [0, D sigma^levels]. */
+static int grade(panel_state *st, double P, int dir, double D, const mesh_params *mp) {
+  int levels = mp->levels, s = IC_OK;
+  while (levels > 0 && D * pow(mp->sigma, levels) < narrowest(P)) levels--;
+  for (int j = levels; j >= 0 && !s; j--) {
+    double inner = j == levels ? 0.0 : D * pow(mp->sigma, j + 1), outer = D * pow(mp->sigma, j);
     int p = (int)lround(mp->p_out - mp->mu * j);
-    if (p < mp->p_min) p = mp->p_min;
-    st_ = dir > 0 ? add_panel(st, P + inner, P + outer, p) : add_panel(st, P - outer, P - inner, p);
+    s = add_panel(st, P, dir, inner, outer, p < mp->p_min ? mp->p_min : p);
   }
-  return st_;
+  return s;
 }
 
-/* Sort the panels by angle (grade() adds the toward-hi pieces outside in). */
-static void sort_panels(panel_state *st) {
-  for (size_t i = 1; i < st->np; i++) {
-    panel x = st->pn[i];
-    size_t j = i;
-    for (; j > 0 && st->pn[j - 1].a > x.a; j--) st->pn[j] = st->pn[j - 1];
-    st->pn[j] = x;
-  }
-}
-
-/* The singular angles: 0 (the edge), acos(c) for the punch's breakpoints 0 < c < 1, and
- * whether c = 0 (an apex at pi/2) is one. */
+/* The singular angles: 0 (the edge), acos(c) for the punch's breakpoints 0 < c < 1, ascending,
+ * then pi/2; *apex: c = 0 (a power law's apex at pi/2) is one.  Returns the segments' count. */
 static size_t singular_angles(const ic_punch *pu, double *th, int *apex) {
-  double c[MAX_BREAK * 2 + 2];
+  double c[2 * MAX_BREAK + 2];
   size_t nb = ic_punch_breakpoints(pu, c, sizeof c / sizeof *c), k = 0;
   *apex = 0;
   th[k++] = 0.0;
-  for (size_t i = 0; i < nb; i++) {
+  for (size_t i = 0; i < nb && i < sizeof c / sizeof *c; i++) {
     if (fabs(c[i]) < 1e-14) *apex = 1;
     else if (c[i] > 0 && c[i] < 1 && k < MAX_BREAK + 1) th[k++] = acos(c[i]);
   }
-  for (size_t i = 1; i < k; i++) /* ascending */
+  for (size_t i = 1; i < k; i++)
     for (size_t j = i; j > 0 && th[j - 1] > th[j]; j--) {
       double x = th[j];
       th[j] = th[j - 1], th[j - 1] = x;
     }
   th[k] = 0.5 * M_PI;
-  return k; /* segments [th[i], th[i+1]], i < k */
+  return k;
 }
 
 static int mesh_build(panel_state *st, const ic_punch *pu, size_t n) {
@@ -246,15 +252,14 @@ static int mesh_build(panel_state *st, const ic_punch *pu, size_t n) {
   for (size_t i = 0; i < k && !s; i++) {
     int right = i + 1 < k || apex; /* a breakpoint, or the apex at pi/2 */
     const mesh_params *ml = i == 0 ? &me : &mp;
+    double D = th[i + 1] - th[i];
     if (right) {
-      double mid = 0.5 * (th[i] + th[i + 1]);
-      s = grade(st, th[i], mid, +1, ml);
-      if (!s) s = grade(st, mid, th[i + 1], -1, &mp);
+      s = grade(st, th[i], +1, 0.5 * D, ml);
+      if (!s) s = grade(st, th[i + 1], -1, 0.5 * D, &mp);
     } else
-      s = grade(st, th[i], th[i + 1], +1, ml);
+      s = grade(st, th[i], +1, D, ml);
   }
   if (s) return s;
-  sort_panels(st);
   size_t N = 0;
   for (size_t j = 0; j < st->np; j++) st->pn[j].off = N, N += (size_t)st->pn[j].p;
   st->N = N;
@@ -266,7 +271,7 @@ static int mesh_build(panel_state *st, const ic_punch *pu, size_t n) {
 static void panel_free(panel_state *st) {
   if (!st) return;
   for (int p = 0; p <= MAX_DEG; p++) free(st->rule[p]);
-  free(st->u), free(st->s), free(st->sn), free(st);
+  free(st->P), free(st->du), free(st->u), free(st->s), free(st->sn), free(st);
 }
 
 static int panel_init(ic_disc *d) {
@@ -279,10 +284,10 @@ static int panel_init(ic_disc *d) {
   }
   gl_points(UP_POINTS, st->T, st->G);
   gl_points(KQ, st->kx, st->kw);
-  st->u = malloc(st->N * sizeof(double));
-  st->s = malloc(st->N * sizeof(double));
-  st->sn = malloc(st->N * sizeof(double));
-  if (!st->u || !st->s || !st->sn) {
+  size_t N = st->N;
+  st->P = malloc(N * sizeof(double)), st->du = malloc(N * sizeof(double));
+  st->u = malloc(N * sizeof(double)), st->s = malloc(N * sizeof(double)), st->sn = malloc(N * sizeof(double));
+  if (!st->P || !st->du || !st->u || !st->s || !st->sn) {
     panel_free(st);
     return IC_ENOMEM;
   }
@@ -294,12 +299,13 @@ static int panel_init(ic_disc *d) {
     }
     const gl_rule *R = st->rule[P->p];
     for (int q = 0; q < P->p; q++) {
-      double u = P->mid + P->half * R->t[q];
-      st->u[P->off + q] = u, st->s[P->off + q] = cos(u), st->sn[P->off + q] = sin(u);
+      size_t k = P->off + (size_t)q;
+      st->P[k] = P->P, st->du[k] = P->dm + P->half * R->t[q], st->u[k] = P->P + st->du[k];
+      cos_sin(P->P, st->du[k], &st->s[k], &st->sn[k]);
     }
   }
   d->state = st;
-  d->m = st->N + 1;
+  d->m = N + 1;
   return IC_OK;
 }
 
@@ -310,28 +316,30 @@ static double r1(double x) {
   if (fabs(x) < 1e-4) return x / 6.0 + 7.0 * x * x * x / 360.0;
   return 1.0 / sin(x) - 1.0 / x;
 }
-/* 1/sin y - 1/y - 1/(pi - y), analytic on [0, pi] */
-static double r2(double y) { return y <= 0.5 * M_PI ? r1(y) - 1.0 / (M_PI - y) : r1(M_PI - y) - 1.0 / y; }
+/* 1/sin y - 1/y - 1/(pi - y), analytic on [0, pi], from y and py = pi - y */
+static double r2(double y, double py) { return y <= py ? r1(y) - 1.0 / py : r1(py) - 1.0 / y; }
 
 /* Row i's Cauchy entries of panel P into row (pi times them, the basis of P): the poles
- * u = th, -th and pi - th exactly, the rest by the panel's rule. */
+ * u = th, -th and pi - th exactly (each as an anchor and an offset), the rest by the panel's rule. */
 static void cauchy_panel(const panel_state *st, const panel *P, size_t i, double *row) {
   const gl_rule *R = st->rule[P->p];
-  double th = st->u[i], w[MAX_DEG];
+  double A = st->P[i], di = st->du[i], th = st->u[i], w[MAX_DEG];
   int p = P->p, own = i >= P->off && i < P->off + (size_t)p ? (int)(i - P->off) : -1;
-  const double y[3] = {th, -th, M_PI - th}, sg[3] = {1.0, 1.0, -1.0};
+  const double ya[3] = {A, -A, M_PI - A}, yd[3] = {di, -di, -di}, sg[3] = {1.0, 1.0, -1.0};
+  const double y[3] = {th, -th, M_PI - th};
   for (int j = 0; j < p; j++) row[j] = 0.0;
   for (int k = 0; k < 3; k++) {
-    cauchy_weights(st, R, p, (y[k] - P->mid) / P->half, k == 0 ? own : -1, w);
+    cauchy_weights(st, R, p, gap(ya[k], yd[k], P->P, P->dm) / P->half, k == 0 ? own : -1, w);
     for (int j = 0; j < p; j++) {
       /* the panel at u = 0: (u/u_j) L_j, int = (1/u_j) (int L_j du + y int L_j/(u - y) du) */
-      double v = P->first ? (P->half * R->g[j] + y[k] * w[j]) / st->u[P->off + j] : w[j];
+      double v = P->first ? (P->half * R->g[j] + y[k] * w[j]) / st->u[P->off + (size_t)j] : w[j];
       row[j] += sg[k] * v;
     }
   }
   for (int j = 0; j < p; j++) {
-    double u = st->u[P->off + j];
-    row[j] += P->half * R->g[j] * (r1(u - th) + r2(u + th));
+    size_t q = P->off + (size_t)j;
+    double x = gap(P->P, st->du[q], A, di), yy = st->u[q] + th, py = gap(M_PI - A, -di, P->P, st->du[q]);
+    row[j] += P->half * R->g[j] * (r1(x) + r2(yy, py));
   }
 }
 
@@ -358,31 +366,35 @@ static int panel_constant(const ic_disc *d, double *M0, double *b) {
   return IC_OK;
 }
 
-/* The reduced kernel at s = cos th, e = cos u (side: -1 for u < th, where e > s), and its
- * alpha0-derivative into *dk. */
-static double kred(double s, double th, double u, double e, int side, double alpha, double *dk) {
-  double z = 2.0 * sin(0.5 * (u + th)) * sin(0.5 * fabs(u - th)); /* |s - e| without cancellation */
-  double ea = exp(-z / alpha), zb = s + e, eb = exp(-zb / alpha);
+/* The reduced kernel at s = cos th, e = cos u, x = u - th (its sign the side: e > s for
+ * x < 0), and its alpha0-derivative into *dk. */
+static double kred(double s, double th, double u, double e, double x, double alpha, double *dk) {
+  double z = 2.0 * sin(0.5 * (u + th)) * sin(0.5 * fabs(x)); /* |s - e| without cancellation */
+  double side = x < 0 ? -1.0 : 1.0, ea = exp(-z / alpha), zb = s + e, eb = exp(-zb / alpha);
   *dk = (side * z * ea + zb * eb) / (alpha * alpha);
   return side * ea + eb;
 }
 
-/* Row i's kernel entries of panel P (acc, dacc: the panel's p columns), by the panel's own
- * nodes where its rule integrates the kernel to rounding, else by pieces (kernel_pieces). */
 static void kernel_pieces(const panel_state *st, const panel *P, size_t i, double alpha, double *acc, double *dacc);
 
+/* Row i's kernel entries of panel P (acc, dacc: the panel's p columns), by the panel's own
+ * nodes where its rule integrates the kernel to rounding (the remainder of Gauss-Legendre for
+ * e^-z over r = width/(2 alpha0) is about r^(p+1)/(p+1)!), else by pieces. */
 static void kernel_panel(const panel_state *st, const panel *P, size_t i, double alpha, double *acc, double *dacc) {
-  double s = st->s[i], th = st->u[i], ea = cos(P->a), eb = cos(P->b);
-  int p = P->p, inside = th > P->a && th < P->b;
+  double s = st->s[i], xa = gap(P->P, P->dm - P->half, st->P[i], st->du[i]), xb = xa + 2.0 * P->half;
+  double ea, eb, sn;
+  cos_sin(P->P, P->dm - P->half, &ea, &sn);
+  cos_sin(P->P, P->dm + P->half, &eb, &sn);
+  int p = P->p, inside = xa < 0 && xb > 0;
   for (int j = 0; j < p; j++) acc[j] = dacc[j] = 0.0;
   double dist = inside ? 0.0 : fmin(fabs(s - ea), fabs(s - eb));
   if (dist / alpha >= KCUT && (s + eb) / alpha >= KCUT) return; /* below rounding */
-  double W = ea - eb, r = W / (2.0 * alpha);
-  if (!inside && (p + 1) * log(r) - lgamma(p + 2.0) < -39.0) {
+  double r = (ea - eb) / (2.0 * alpha);
+  if (!inside && (r == 0.0 || (p + 1) * log(r) - lgamma(p + 2.0) < -39.0)) {
     const gl_rule *R = st->rule[p];
     for (int j = 0; j < p; j++) {
       size_t q = P->off + (size_t)j;
-      double dk, k = kred(s, th, st->u[q], st->s[q], st->u[q] < th ? -1 : 1, alpha, &dk);
+      double dk, k = kred(s, st->u[i], st->u[q], st->s[q], gap(P->P, st->du[q], st->P[i], st->du[i]), alpha, &dk);
       double w = P->half * R->g[j] * st->sn[q];
       acc[j] = w * k, dacc[j] = w * dk;
     }
@@ -391,33 +403,40 @@ static void kernel_panel(const panel_state *st, const panel *P, size_t i, double
   kernel_pieces(st, P, i, alpha, acc, dacc);
 }
 
+/* The panel in pieces of offsets: split at th where th lies inside, each part cut into at
+ * most KPIECE alpha0 in e, pieces where the kernel is below e^-KCUT skipped. */
 static void kernel_pieces(const panel_state *st, const panel *P, size_t i, double alpha, double *acc, double *dacc) {
   const gl_rule *R = st->rule[P->p];
-  double s = st->s[i], th = st->u[i], L[MAX_DEG];
+  double s = st->s[i], th = st->u[i], L[MAX_DEG], lo0 = P->dm - P->half, hi0 = P->dm + P->half;
+  double xi = gap(st->P[i], st->du[i], P->P, 0.0); /* th's offset from the anchor */
   int p = P->p;
-  double cut[3] = {P->a, P->b, P->b};
+  double cut[3] = {lo0, hi0, hi0};
   int nsub = 1;
-  if (th > P->a && th < P->b) cut[1] = th, nsub = 2;
+  if (xi > lo0 && xi < hi0) cut[1] = xi, nsub = 2;
   for (int c = 0; c < nsub; c++) {
-    double u0 = cut[c], u1 = cut[c + 1], e0 = cos(u0), e1 = cos(u1);
-    int side = u1 <= th ? -1 : 1;
+    double e0, e1, sn;
+    cos_sin(P->P, cut[c], &e0, &sn);
+    cos_sin(P->P, cut[c + 1], &e1, &sn);
     size_t np = (size_t)ceil((e0 - e1) / (KPIECE * alpha));
     if (np < 1) np = 1;
-    double lo = u0;
+    double lo = cut[c];
     for (size_t k = 1; k <= np; k++) {
-      double hi = k == np ? u1 : acos(e0 - (double)k * (e0 - e1) / (double)np);
-      double elo = cos(hi), ehi = cos(lo);
-      double dmin = side < 0 ? elo - s : s - ehi; /* e > s on the side u < th */
+      double hi = k == np ? cut[c + 1] : acos(e0 - (double)k * (e0 - e1) / (double)np) - P->P;
+      double elo, ehi;
+      cos_sin(P->P, hi, &elo, &sn);
+      cos_sin(P->P, lo, &ehi, &sn);
+      double dmin = hi <= xi ? elo - s : s - ehi; /* e > s on the side u < th */
       if (fmax(dmin, 0.0) / alpha < KCUT || (s + elo) / alpha < KCUT) {
         double mid = 0.5 * (lo + hi), half = 0.5 * (hi - lo);
         for (int q = 0; q < KQ; q++) {
-          double u = mid + half * st->kx[q], e = cos(u), dk;
-          double w = half * st->kw[q] * sin(u), kv = w * kred(s, th, u, e, side, alpha, &dk);
+          double d = mid + half * st->kx[q], e, snu, dk;
+          cos_sin(P->P, d, &e, &snu);
+          double u = P->P + d, w = half * st->kw[q] * snu;
+          double kv = w * kred(s, th, u, e, gap(P->P, d, st->P[i], st->du[i]), alpha, &dk);
           dk *= w;
-          lagrange(R, p, (u - P->mid) / P->half, L);
-          double f = P->first ? u : 1.0;
+          lagrange(R, p, (d - P->dm) / P->half, L);
           for (int j = 0; j < p; j++) {
-            double bj = P->first ? L[j] * f / st->u[P->off + (size_t)j] : L[j];
+            double bj = P->first ? L[j] * d / st->du[P->off + (size_t)j] : L[j];
             acc[j] += kv * bj, dacc[j] += dk * bj;
           }
         }
@@ -446,26 +465,31 @@ static int panel_kernel(const ic_disc *d, double alpha0, double *K, double *dK) 
   return IC_OK;
 }
 
-/* F at u by the interpolant of its panel */
+/* p*(s): the interpolant of the panel that holds u = acos|s|, found by the offset from each
+ * panel's anchor (exact near u = 0 and pi/2). */
 static double panel_pressure(const ic_disc *d, const double *x, double s) {
   const panel_state *st = d->state;
   if (!(fabs(s) < 1)) return 0.0;
-  double a = fabs(s), u = 2.0 * asin(sqrt(0.5 * (1.0 - a))); /* acos(a) without cancellation at 1 */
-  size_t lo = 0, hi = st->np - 1;
-  while (lo < hi) {
-    size_t mid = (lo + hi + 1) / 2;
-    if (st->pn[mid].a <= u) lo = mid;
-    else hi = mid - 1;
+  double a = fabs(s), u = 2.0 * asin(sqrt(0.5 * (1.0 - a))), from_top = -asin(a); /* acos(a) */
+  size_t best = 0;
+  double t = INFINITY, dq = 0.0; /* the panel that holds u, or (rounding at its end) is nearest */
+  for (size_t k = 0; k < st->np && fabs(t) > 1.0; k++) {
+    const panel *P = &st->pn[k];
+    double dk = P->P == 0.5 * M_PI ? from_top : P->P == 0.0 ? u : u - P->P, tk = (dk - P->dm) / P->half;
+    if (fabs(tk) < fabs(t)) t = tk, dq = dk, best = k;
   }
-  const panel *P = &st->pn[lo];
-  const gl_rule *R = st->rule[P->p];
-  double L[MAX_DEG], sum = 0.0;
-  lagrange(R, P->p, (u - P->mid) / P->half, L);
-  for (int j = 0; j < P->p; j++) {
-    double v = x[P->off + (size_t)j];
-    sum += (P->first ? L[j] * u / st->u[P->off + (size_t)j] : L[j]) * v;
+  {
+    const panel *P = &st->pn[best];
+    if (fabs(t) > 1.0) t = t > 0 ? 1.0 : -1.0;
+    const gl_rule *R = st->rule[P->p];
+    double L[MAX_DEG], sum = 0.0;
+    lagrange(R, P->p, t, L);
+    for (int j = 0; j < P->p; j++) {
+      size_t q = P->off + (size_t)j;
+      sum += (P->first ? L[j] * dq / st->du[q] : L[j]) * x[q];
+    }
+    return sum;
   }
-  return sum;
 }
 
 /* ---- policy */
