@@ -57,6 +57,12 @@
 #define KCUT 40.0     /* e^-40: a kernel contribution below rounding */
 #define MAX_BREAK 8   /* more breakpoints (a fine table's knots): not this scheme's */
 #define MAX_PANELS 512
+#define EQ 16         /* Gauss-Legendre points of the outermost piece of the enrichment's graded
+                       * rule (rho = 3.4 there: 3.4^-32 = 1e-17), one fewer every other level in
+                       * (the pieces' share falls like 0.3^k), at least EQ_MIN */
+#define EQ_MIN 4
+#define ESIGMA 0.3    /* its grading towards the breakpoint: the singular end at 1.86 half-widths */
+#define ELEVELS 36    /* down to 0.3^36 = 1.5e-19 of the panel */
 
 typedef struct {
   double t[MAX_DEG], g[MAX_DEG], bw[MAX_DEG]; /* nodes, weights, barycentric weights on [-1, 1] */
@@ -66,20 +72,30 @@ typedef struct {
 
 /* A panel: u in anchor + [dm - half, dm + half], the offsets from the singular point it was
  * graded towards, so that panels of width 1e-30 next to u = 0 or pi/2 keep their nodes apart
- * (u itself resolves only 1e-16 there). */
+ * (u itself resolves only 1e-16 there).  An enriched panel (pe > 0) touches its anchor, a
+ * breakpoint, and adds psi(delta) L_j, delta = |u - anchor|, to its p nodal functions. */
 typedef struct {
   double P, dm, half; /* anchor, signed offset of the midpoint, half-width */
-  int p, first;       /* degree (nodes); first: the panel at u = 0 (basis u/u_j L_j) */
-  size_t off;         /* its nodes' index */
+  int dir, p, pe, first; /* side of the anchor; nodal functions, enrichment; first: at u = 0 */
+  double gam;         /* enrichment psi = delta^gam, times log(delta) if logt */
+  int logt;
+  size_t off;         /* its first unknown (nodal p, then pe enrichment) and collocation row */
+  size_t nq;          /* enriched: the graded rule on [0, 2 half] in delta (qd, qw), psi L_j at */
+  double *qd, *qw, *qv; /* its nodes (qv[r pe + j]) */
+  /* enriched: the functions the unknowns multiply, E_i = sum_j G_ij psi L_j + sum_q H_iq L_q:
+   * psi L_j less its projection on the polynomials, orthonormalised (enrich_basis) */
+  double *G, *H;
 } panel;
 
 typedef struct {
   size_t np, N;
   panel pn[MAX_PANELS];
-  double *P, *du, *u, *s, *sn; /* nodes: anchor, offset, angle, cos, sin */
+  double *P, *du, *u, *s, *sn;      /* nodal unknowns: anchor, offset, angle, cos, sin */
+  double *rP, *rdu, *ru, *rs, *rsn; /* collocation rows: the same */
   gl_rule *rule[MAX_DEG + 1];
   double T[UP_POINTS], G[UP_POINTS]; /* the upsampled rule */
   double kx[KQ], kw[KQ];             /* the kernel pieces' rule */
+  double ex[EQ + 1][EQ], ew[EQ + 1][EQ]; /* the enrichment's pieces' rules, ex[n] of n points */
 } panel_state;
 
 /* (Pa + da) - (Pb + db) without losing the offsets to the anchors' size */
@@ -181,15 +197,19 @@ static double env_or(const char *name, double dflt) {
 
 typedef struct {
   double sigma, mu;
-  int levels, p_out, p_min;
+  int levels, p_out, p_min, pe;
 } mesh_params;
 
+/* Resolution n: degree 4 + n on every panel, as many enrichment functions; the edge graded
+ * n/2 levels deep (its terms th^3 log th need few), the degree falling 3.5 a level there. */
 static mesh_params params_of(size_t n) {
-  mesh_params m = {.sigma = env_or("IC_PANEL_SIGMA", 0.3), .mu = env_or("IC_PANEL_MU", 1.8)};
-  m.levels = (int)n + (int)env_or("IC_PANEL_DEEP", 14.0);
-  m.p_out = (int)env_or("IC_PANEL_POUT", 6.0 + (double)n);
-  m.p_min = (int)env_or("IC_PANEL_PMIN", 3.0);
+  mesh_params m = {.sigma = env_or("IC_PANEL_SIGMA", 0.3), .mu = env_or("IC_PANEL_EMU", 2.5)};
+  m.levels = (int)env_or("IC_PANEL_ELEV", (double)(n / 2));
+  m.p_out = (int)env_or("IC_PANEL_POUT", 4.0 + (double)n);
+  m.p_min = 3;
+  m.pe = (int)env_or("IC_PANEL_PE", 4.0);
   if (m.p_out > MAX_DEG) m.p_out = MAX_DEG;
+  if (m.pe > MAX_DEG) m.pe = MAX_DEG;
   return m;
 }
 
@@ -197,112 +217,260 @@ static mesh_params params_of(size_t n) {
  * are represented to full relative precision), an interior breakpoint's s only to 1e-16. */
 static double narrowest(double P) { return P == 0.0 || P == 0.5 * M_PI ? 1e-200 : 1e-13; }
 
-static int add_panel(panel_state *st, double P, int dir, double lo, double hi, int p) {
-  if (!(hi > lo)) return IC_OK;
-  if (st->np >= MAX_PANELS) return IC_ENOMEM;
+static panel *add_panel(panel_state *st, double P, int dir, double lo, double hi, int p) {
+  if (!(hi > lo) || st->np >= MAX_PANELS) return NULL;
   if (p > MAX_DEG) p = MAX_DEG;
-  st->pn[st->np++] = (panel){.P = P, .dm = 0.5 * dir * (lo + hi), .half = 0.5 * (hi - lo), .p = p,
-                             .first = P == 0.0 && lo == 0.0};
-  return IC_OK;
+  panel *pn = &st->pn[st->np++];
+  *pn = (panel){.P = P, .dm = 0.5 * dir * (lo + hi), .half = 0.5 * (hi - lo), .dir = dir, .p = p,
+                .first = P == 0.0 && lo == 0.0};
+  return pn;
 }
 
 /* Panels on the offsets [0, D] from the anchor P, on the side dir, graded geometrically
  * towards it: the panel at depth j (0: outermost) spans D sigma^(j+1)..D sigma^j, its degree
  * falling by mu a level (hp grading), the innermost [0, D sigma^levels]. */
 static int grade(panel_state *st, double P, int dir, double D, const mesh_params *mp) {
-  int levels = mp->levels, s = IC_OK;
+  int levels = mp->levels;
   while (levels > 0 && D * pow(mp->sigma, levels) < narrowest(P)) levels--;
-  for (int j = levels; j >= 0 && !s; j--) {
+  for (int j = levels; j >= 0; j--) {
     double inner = j == levels ? 0.0 : D * pow(mp->sigma, j + 1), outer = D * pow(mp->sigma, j);
     int p = (int)lround(mp->p_out - mp->mu * j);
-    s = add_panel(st, P, dir, inner, outer, p < mp->p_min ? mp->p_min : p);
+    if (!add_panel(st, P, dir, inner, outer, p < mp->p_min ? mp->p_min : p)) return IC_ENOMEM;
   }
-  return s;
+  return IC_OK;
+}
+
+/* The side [0, D] of a breakpoint of order gam (f ~ |s - c|^gam): the enriched panel
+ * [0, D/2] (psi = delta^gam, with log delta for an integer gam: the pressure's local form
+ * (s - c) log|s - c|, |s|^(k-1), log|s|, each times an analytic function) and the plain
+ * [D/2, D], whose singularity then lies a panel-width off (Bernstein ellipse rho = 5.8). */
+static int enriched_side(panel_state *st, double P, int dir, double D, double gam, const mesh_params *mp) {
+  double f = env_or("IC_PANEL_EFRAC", 0.5);
+  int pl = (int)env_or("IC_PANEL_PLAIN", 1.0);
+  panel *e = add_panel(st, P, dir, 0.0, f * D, mp->p_out);
+  if (!e) return IC_ENOMEM;
+  for (int k = 0; k < pl; k++) /* geometric towards the enriched panel */
+    if (!add_panel(st, P, dir, D * pow(f, (double)(pl - k) / pl), D * pow(f, (double)(pl - k - 1) / pl), mp->p_out)) return IC_ENOMEM;
+  e->pe = mp->pe;
+  e->gam = gam;
+  e->logt = gam == floor(gam);
+  return IC_OK;
 }
 
 /* The singular angles: 0 (the edge), acos(c) for the punch's breakpoints 0 < c < 1, ascending,
- * then pi/2; *apex: c = 0 (a power law's apex at pi/2) is one.  Returns the segments' count. */
-static size_t singular_angles(const ic_punch *pu, double *th, int *apex) {
-  double c[2 * MAX_BREAK + 2];
-  size_t nb = ic_punch_breakpoints(pu, c, sizeof c / sizeof *c), k = 0;
+ * then pi/2, with their orders (ord[k]); *apex: c = 0 (a power law's apex at pi/2) is one, of
+ * order *apex_ord.  Returns the segments' count. */
+static size_t singular_angles(const ic_punch *pu, double *th, double *ord, int *apex, double *apex_ord) {
+  double c[2 * MAX_BREAK + 2], o[2 * MAX_BREAK + 2];
+  size_t nb = ic_punch_breakpoints(pu, c, o, sizeof c / sizeof *c), k = 0;
   *apex = 0;
-  th[k++] = 0.0;
+  th[k] = 0.0, ord[k++] = 0.0;
   for (size_t i = 0; i < nb && i < sizeof c / sizeof *c; i++) {
-    if (fabs(c[i]) < 1e-14) *apex = 1;
-    else if (c[i] > 0 && c[i] < 1 && k < MAX_BREAK + 1) th[k++] = acos(c[i]);
+    if (fabs(c[i]) < 1e-14) *apex = 1, *apex_ord = o[i];
+    else if (c[i] > 0 && c[i] < 1 && k < MAX_BREAK + 1) th[k] = acos(c[i]), ord[k++] = o[i];
   }
   for (size_t i = 1; i < k; i++)
     for (size_t j = i; j > 0 && th[j - 1] > th[j]; j--) {
-      double x = th[j];
-      th[j] = th[j - 1], th[j - 1] = x;
+      double x = th[j], y = ord[j];
+      th[j] = th[j - 1], ord[j] = ord[j - 1], th[j - 1] = x, ord[j - 1] = y;
     }
   th[k] = 0.5 * M_PI;
   return k;
 }
 
+/* Each segment between singular angles: graded towards the edge u = 0, enriched at a
+ * breakpoint or the apex (split at the midpoint where both ends are singular). */
 static int mesh_build(panel_state *st, const ic_punch *pu, size_t n) {
   mesh_params mp = params_of(n);
-  double th[MAX_BREAK + 2];
+  double th[MAX_BREAK + 2], ord[MAX_BREAK + 2], apex_ord = 0.0;
   int apex, s = IC_OK;
-  size_t k = singular_angles(pu, th, &apex);
-  mesh_params me = mp; /* the edge u = 0: its terms (th^3 log th) are milder */
-  me.levels = (int)env_or("IC_PANEL_ELEV", (double)(n / 2));
-  me.sigma = env_or("IC_PANEL_ESIGMA", mp.sigma);
-  me.mu = env_or("IC_PANEL_EMU", 3.5);
+  size_t k = singular_angles(pu, th, ord, &apex, &apex_ord);
   for (size_t i = 0; i < k && !s; i++) {
     int right = i + 1 < k || apex; /* a breakpoint, or the apex at pi/2 */
-    const mesh_params *ml = i == 0 ? &me : &mp;
-    double D = th[i + 1] - th[i];
-    if (right) {
-      s = grade(st, th[i], +1, 0.5 * D, ml);
-      if (!s) s = grade(st, th[i + 1], -1, 0.5 * D, &mp);
-    } else
-      s = grade(st, th[i], +1, D, ml);
+    double D = th[i + 1] - th[i], Dl = right ? 0.5 * D : D;
+    s = i == 0 ? grade(st, 0.0, +1, Dl, &mp) : enriched_side(st, th[i], +1, Dl, ord[i], &mp);
+    if (!s && right) s = enriched_side(st, th[i + 1], -1, 0.5 * D, i + 1 < k ? ord[i + 1] : apex_ord, &mp);
   }
   if (s) return s;
   size_t N = 0;
-  for (size_t j = 0; j < st->np; j++) st->pn[j].off = N, N += (size_t)st->pn[j].p;
+  for (size_t j = 0; j < st->np; j++) st->pn[j].off = N, N += (size_t)(st->pn[j].p + st->pn[j].pe);
   st->N = N;
   return IC_OK;
 }
 
 /* ---- the scheme's state */
 
+/* psi in the panel's own scale (delta/(2 half)): delta log(delta) would carry log(2 half)
+ * times a polynomial, which the nodal functions hold already */
+static double psi(const panel *P, double delta) {
+  double x = delta / (2.0 * P->half), v = P->gam == 0.0 ? 1.0 : pow(x, P->gam);
+  return P->logt ? v * log(x) : v;
+}
+
+/* The panel's nodal functions' argument t at the distance delta from its anchor */
+static double t_of(const panel *P, double delta) { return (P->dir * delta - P->dm) / P->half; }
+
+/* The enriched panel's graded rule: pieces [D sigma^(k+1), D sigma^k] towards delta = 0
+ * (ESIGMA, ELEVELS), EQ points each, and psi(delta) L_j(t) at its nodes. */
+static int eq_at(int level) { return EQ - level / 2 < EQ_MIN ? EQ_MIN : EQ - level / 2; }
+
+static int enrich_rule(panel_state *st, panel *P) {
+  size_t nq = 0;
+  for (int k = 0; k <= ELEVELS; k++) nq += (size_t)eq_at(k);
+  P->qd = malloc(nq * sizeof(double)), P->qw = malloc(nq * sizeof(double));
+  P->qv = malloc(nq * (size_t)P->pe * sizeof(double));
+  if (!P->qd || !P->qw || !P->qv) return IC_ENOMEM;
+  double D = 2.0 * P->half, L[MAX_DEG];
+  const gl_rule *R = st->rule[P->pe];
+  size_t r = 0;
+  for (int k = ELEVELS; k >= 0; k--) {
+    double lo = k == ELEVELS ? 0.0 : D * pow(ESIGMA, k + 1), hi = D * pow(ESIGMA, k);
+    double mid = 0.5 * (lo + hi), half = 0.5 * (hi - lo);
+    int n = eq_at(k);
+    for (int q = 0; q < n; q++, r++) {
+      double d = mid + half * st->ex[n][q], ps = psi(P, d);
+      P->qd[r] = d, P->qw[r] = half * st->ew[n][q];
+      lagrange(R, P->pe, t_of(P, d), L);
+      for (int j = 0; j < P->pe; j++) P->qv[r * (size_t)P->pe + (size_t)j] = ps * L[j];
+    }
+  }
+  P->nq = nq;
+  return IC_OK;
+}
+
+/* Legendre P_0..P_{n-1} at t */
+static void legendre(int n, double t, double *P) {
+  P[0] = 1.0;
+  if (n > 1) P[1] = t;
+  for (int k = 1; k + 1 < n; k++) P[k + 1] = ((2 * k + 1) * t * P[k] - k * P[k - 1]) / (k + 1);
+}
+
+/* Why: psi L_j is close to a polynomial of degree p (delta log delta is, to 1/p^2), so the raw
+ * set {L_q} + {psi L_j} is nearly dependent (rcond 1e-9 at pe = 4) and the solve loses what the
+ * basis gains.  E_i spans the same space: the residuals of psi L_j after their Legendre
+ * projection on degree < p, orthonormalised (modified Gram-Schmidt) in the graded rule's inner
+ * product.  Any G, H give the same discrete solution up to rounding; these keep it well
+ * conditioned. */
+static int enrich_basis(panel_state *st, panel *P) {
+  int p = P->p, pe = P->pe;
+  size_t nq = P->nq;
+  double *res = malloc(nq * (size_t)pe * sizeof(double)), *A = calloc((size_t)(pe * p), sizeof(double));
+  P->G = calloc((size_t)(pe * pe), sizeof(double)), P->H = calloc((size_t)(pe * p), sizeof(double));
+  if (!res || !A || !P->G || !P->H) {
+    free(res), free(A);
+    return IC_ENOMEM;
+  }
+  double Pk[MAX_DEG];
+  for (size_t r = 0; r < nq; r++) { /* Legendre coefficients a_jk of psi L_j (A[j p + k]) */
+    legendre(p, t_of(P, P->qd[r]), Pk);
+    for (int j = 0; j < pe; j++)
+      for (int k = 0; k < p; k++) A[j * p + k] += (2 * k + 1) / 2.0 * P->qw[r] / P->half * P->qv[r * (size_t)pe + (size_t)j] * Pk[k];
+  }
+  for (size_t r = 0; r < nq; r++) {
+    legendre(p, t_of(P, P->qd[r]), Pk);
+    for (int j = 0; j < pe; j++) {
+      double v = P->qv[r * (size_t)pe + (size_t)j];
+      for (int k = 0; k < p; k++) v -= A[j * p + k] * Pk[k];
+      res[r * (size_t)pe + (size_t)j] = v;
+    }
+  }
+  const gl_rule *R = st->rule[p];
+  for (int i = 0; i < pe; i++) { /* G = the Gram-Schmidt combination of the residuals */
+    for (int j = 0; j < pe; j++) P->G[i * pe + j] = i == j;
+    for (int k = 0; k < i; k++) {
+      double dot = 0.0;
+      for (size_t r = 0; r < nq; r++) dot += P->qw[r] * res[r * (size_t)pe + (size_t)i] * res[r * (size_t)pe + (size_t)k];
+      for (size_t r = 0; r < nq; r++) res[r * (size_t)pe + (size_t)i] -= dot * res[r * (size_t)pe + (size_t)k];
+      for (int j = 0; j < pe; j++) P->G[i * pe + j] -= dot * P->G[k * pe + j];
+    }
+    double nrm = 0.0;
+    for (size_t r = 0; r < nq; r++) nrm += P->qw[r] * res[r * (size_t)pe + (size_t)i] * res[r * (size_t)pe + (size_t)i];
+    nrm = nrm > 0 ? 1.0 / sqrt(nrm) : 1.0;
+    for (size_t r = 0; r < nq; r++) res[r * (size_t)pe + (size_t)i] *= nrm;
+    for (int j = 0; j < pe; j++) P->G[i * pe + j] *= nrm;
+  }
+  for (int q = 0; q < p; q++) { /* H_iq = -sum_j G_ij sum_k a_jk P_k(t_q) */
+    legendre(p, R->t[q], Pk);
+    for (int j = 0; j < pe; j++) {
+      double pj = 0.0;
+      for (int k = 0; k < p; k++) pj += A[j * p + k] * Pk[k];
+      for (int i = 0; i < pe; i++) P->H[i * p + q] -= P->G[i * pe + j] * pj;
+    }
+  }
+  free(res), free(A);
+  return IC_OK;
+}
+
+/* Values (or integrals) v of the raw functions L_q, psi L_j of panel P to those of L_q, E_i. */
+static void to_basis(const panel *P, double *v) {
+  int p = P->p, pe = P->pe;
+  if (!pe) return;
+  double e[MAX_DEG];
+  for (int i = 0; i < pe; i++) {
+    double x = 0.0;
+    for (int j = 0; j < pe; j++) x += P->G[i * pe + j] * v[p + j];
+    for (int q = 0; q < p; q++) x += P->H[i * p + q] * v[q];
+    e[i] = x;
+  }
+  for (int i = 0; i < pe; i++) v[p + i] = e[i];
+}
+
 static void panel_free(panel_state *st) {
   if (!st) return;
   for (int p = 0; p <= MAX_DEG; p++) free(st->rule[p]);
-  free(st->P), free(st->du), free(st->u), free(st->s), free(st->sn), free(st);
+  for (size_t k = 0; k < st->np; k++)
+    free(st->pn[k].qd), free(st->pn[k].qw), free(st->pn[k].qv), free(st->pn[k].G), free(st->pn[k].H);
+  free(st->P), free(st->du), free(st->u), free(st->s), free(st->sn);
+  free(st->rP), free(st->rdu), free(st->ru), free(st->rs), free(st->rsn), free(st);
+}
+
+/* Nodes, collocation points (an enriched panel's: Gauss-Legendre of its p + pe unknowns;
+ * pe = p keeps them off the nodes), rules. */
+static int panel_points(panel_state *st) {
+  for (size_t j = 0; j < st->np; j++) {
+    panel *P = &st->pn[j];
+    int rules[2] = {P->p, P->pe};
+    for (int k = 0; k < 2; k++)
+      if (rules[k] && !st->rule[rules[k]] && !(st->rule[rules[k]] = rule_new(rules[k], st->T))) return IC_ENOMEM;
+    if (P->pe && (enrich_rule(st, P) || enrich_basis(st, P))) return IC_ENOMEM;
+    const gl_rule *R = st->rule[P->p];
+    double t[2 * MAX_DEG], w[2 * MAX_DEG];
+    int nr = P->p + P->pe;
+    if (P->pe) gl_points((size_t)nr, t, w);
+    for (int q = 0; q < nr; q++) {
+      size_t k = P->off + (size_t)q;
+      if (q < P->p) {
+        st->P[k] = P->P, st->du[k] = P->dm + P->half * R->t[q], st->u[k] = P->P + st->du[k];
+        cos_sin(P->P, st->du[k], &st->s[k], &st->sn[k]);
+      }
+      double tq = P->pe ? t[q] : R->t[q];
+      if (P->pe) { /* clustered towards the anchor */
+        double cp = env_or("IC_PANEL_CPOW", 1.5), x = pow(0.5 * (1.0 + tq), cp);
+        st->rdu[k] = P->dir * 2.0 * P->half * x;
+      } else
+        st->rdu[k] = P->dm + P->half * tq;
+      st->rP[k] = P->P, st->ru[k] = P->P + st->rdu[k];
+      cos_sin(P->P, st->rdu[k], &st->rs[k], &st->rsn[k]);
+    }
+  }
+  return IC_OK;
 }
 
 static int panel_init(ic_disc *d) {
   panel_state *st = calloc(1, sizeof *st);
   if (!st) return IC_ENOMEM;
   int s = mesh_build(st, &d->punch, d->n);
+  gl_points(UP_POINTS, st->T, st->G);
+  gl_points(KQ, st->kx, st->kw);
+  for (int q = EQ_MIN; q <= EQ; q++) gl_points((size_t)q, st->ex[q], st->ew[q]);
+  size_t N = st->N;
+  double **arr[] = {&st->P, &st->du, &st->u, &st->s, &st->sn, &st->rP, &st->rdu, &st->ru, &st->rs, &st->rsn};
+  for (size_t k = 0; k < sizeof arr / sizeof *arr && !s; k++)
+    if (!(*arr[k] = calloc(N, sizeof(double)))) s = IC_ENOMEM;
+  if (!s) s = panel_points(st);
   if (s) {
     panel_free(st);
     return s;
-  }
-  gl_points(UP_POINTS, st->T, st->G);
-  gl_points(KQ, st->kx, st->kw);
-  size_t N = st->N;
-  st->P = malloc(N * sizeof(double)), st->du = malloc(N * sizeof(double));
-  st->u = malloc(N * sizeof(double)), st->s = malloc(N * sizeof(double)), st->sn = malloc(N * sizeof(double));
-  if (!st->P || !st->du || !st->u || !st->s || !st->sn) {
-    panel_free(st);
-    return IC_ENOMEM;
-  }
-  for (size_t j = 0; j < st->np; j++) {
-    const panel *P = &st->pn[j];
-    if (!st->rule[P->p] && !(st->rule[P->p] = rule_new(P->p, st->T))) {
-      panel_free(st);
-      return IC_ENOMEM;
-    }
-    const gl_rule *R = st->rule[P->p];
-    for (int q = 0; q < P->p; q++) {
-      size_t k = P->off + (size_t)q;
-      st->P[k] = P->P, st->du[k] = P->dm + P->half * R->t[q], st->u[k] = P->P + st->du[k];
-      cos_sin(P->P, st->du[k], &st->s[k], &st->sn[k]);
-    }
   }
   d->state = st;
   d->m = N + 1;
@@ -319,15 +487,42 @@ static double r1(double x) {
 /* 1/sin y - 1/y - 1/(pi - y), analytic on [0, pi], from y and py = pi - y */
 static double r2(double y, double py) { return y <= py ? r1(y) - 1.0 / py : r1(py) - 1.0 / y; }
 
-/* Row i's Cauchy entries of panel P into row (pi times them, the basis of P): the poles
- * u = th, -th and pi - th exactly (each as an anchor and an offset), the rest by the panel's rule. */
+/* int_0^{2 half} psi L_j / (delta - dy) d delta for the enriched panel P: by subtraction of
+ * psi L_j(dy) where dy lies on the panel's side of its anchor (the quotient is then smooth
+ * but for psi's own singularity, which the graded rule resolves), else directly. */
+static void enrich_cauchy(const panel_state *st, const panel *P, double dy, double *w) {
+  int pe = P->pe;
+  double D = 2.0 * P->half, S = 0.0, gy[MAX_DEG];
+  int sub = dy > 0 && dy < 2.0 * D;
+  if (sub) {
+    double L[MAX_DEG], ps = psi(P, dy);
+    lagrange(st->rule[pe], pe, t_of(P, dy), L);
+    for (int j = 0; j < pe; j++) gy[j] = ps * L[j];
+  }
+  for (int j = 0; j < pe; j++) w[j] = 0.0;
+  for (size_t r = 0; r < P->nq; r++) {
+    double f = P->qw[r] / (P->qd[r] - dy);
+    const double *v = P->qv + r * (size_t)pe;
+    for (int j = 0; j < pe; j++) w[j] += f * v[j];
+    S += f;
+  }
+  if (sub) {
+    double c = log(fabs((D - dy) / dy)) - S;
+    for (int j = 0; j < pe; j++) w[j] += gy[j] * c;
+  }
+}
+
+/* Row i's Cauchy entries of panel P into row (pi times them, the panel's p + pe functions):
+ * the poles u = th, -th and pi - th exactly (each as an anchor and an offset), the rest by the
+ * panel's rule. */
 static void cauchy_panel(const panel_state *st, const panel *P, size_t i, double *row) {
   const gl_rule *R = st->rule[P->p];
-  double A = st->P[i], di = st->du[i], th = st->u[i], w[MAX_DEG];
-  int p = P->p, own = i >= P->off && i < P->off + (size_t)p ? (int)(i - P->off) : -1;
+  double A = st->rP[i], di = st->rdu[i], th = st->ru[i], w[MAX_DEG];
+  int p = P->p, pe = P->pe;
+  int own = !pe && i >= P->off && i < P->off + (size_t)p ? (int)(i - P->off) : -1;
   const double ya[3] = {A, -A, M_PI - A}, yd[3] = {di, -di, -di}, sg[3] = {1.0, 1.0, -1.0};
   const double y[3] = {th, -th, M_PI - th};
-  for (int j = 0; j < p; j++) row[j] = 0.0;
+  for (int j = 0; j < p + pe; j++) row[j] = 0.0;
   for (int k = 0; k < 3; k++) {
     cauchy_weights(st, R, p, gap(ya[k], yd[k], P->P, P->dm) / P->half, k == 0 ? own : -1, w);
     for (int j = 0; j < p; j++) {
@@ -335,12 +530,21 @@ static void cauchy_panel(const panel_state *st, const panel *P, size_t i, double
       double v = P->first ? (P->half * R->g[j] + y[k] * w[j]) / st->u[P->off + (size_t)j] : w[j];
       row[j] += sg[k] * v;
     }
+    if (!pe) continue;
+    enrich_cauchy(st, P, P->dir * gap(ya[k], yd[k], P->P, 0.0), w); /* u - y = dir (delta - dy) */
+    for (int j = 0; j < pe; j++) row[p + j] += sg[k] * P->dir * w[j];
   }
   for (int j = 0; j < p; j++) {
     size_t q = P->off + (size_t)j;
     double x = gap(P->P, st->du[q], A, di), yy = st->u[q] + th, py = gap(M_PI - A, -di, P->P, st->du[q]);
     row[j] += P->half * R->g[j] * (r1(x) + r2(yy, py));
   }
+  for (size_t r = 0; r < P->nq; r++) {
+    double d = P->dir * P->qd[r], x = gap(P->P, d, A, di), py = gap(M_PI - A, -di, P->P, d);
+    double f = P->qw[r] * (r1(x) + r2(P->P + d + th, py));
+    for (int j = 0; j < pe; j++) row[p + j] += f * P->qv[r * (size_t)pe + (size_t)j];
+  }
+  to_basis(P, row);
 }
 
 static int panel_constant(const ic_disc *d, double *M0, double *b) {
@@ -348,19 +552,27 @@ static int panel_constant(const ic_disc *d, double *M0, double *b) {
   size_t N = st->N, m = d->m;
   memset(M0, 0, m * m * sizeof(double));
   memset(b, 0, m * sizeof(double));
-  double row[MAX_DEG];
+  double row[2 * MAX_DEG];
   for (size_t i = 0; i < N; i++) {
     for (size_t k = 0; k < st->np; k++) {
       const panel *P = &st->pn[k];
       cauchy_panel(st, P, i, row);
-      for (int j = 0; j < P->p; j++) M0[i + (P->off + (size_t)j) * m] = row[j] / M_PI;
+      for (int j = 0; j < P->p + P->pe; j++) M0[i + (P->off + (size_t)j) * m] = row[j] / M_PI;
     }
-    M0[i + N * m] = -ic_punch_rhs(&d->punch, st->s[i]);
+    M0[i + N * m] = -ic_punch_rhs(&d->punch, st->rs[i]);
   }
   for (size_t k = 0; k < st->np; k++) { /* (24): 2 int_0^{pi/2} F sin u du */
     const panel *P = &st->pn[k];
     const gl_rule *R = st->rule[P->p];
-    for (int j = 0; j < P->p; j++) M0[N + (P->off + (size_t)j) * m] = 2.0 * P->half * R->g[j] * st->sn[P->off + (size_t)j];
+    for (int j = 0; j < P->p; j++) row[j] = 2.0 * P->half * R->g[j] * st->sn[P->off + (size_t)j];
+    for (int j = 0; j < P->pe; j++) row[P->p + j] = 0.0;
+    for (size_t r = 0; r < P->nq; r++) {
+      double c, sn;
+      cos_sin(P->P, P->dir * P->qd[r], &c, &sn);
+      for (int j = 0; j < P->pe; j++) row[P->p + j] += 2.0 * P->qw[r] * sn * P->qv[r * (size_t)P->pe + (size_t)j];
+    }
+    to_basis(P, row);
+    for (int j = 0; j < P->p + P->pe; j++) M0[N + (P->off + (size_t)j) * m] = row[j];
   }
   b[N] = 1.0;
   return IC_OK;
@@ -375,75 +587,100 @@ static double kred(double s, double th, double u, double e, double x, double alp
   return side * ea + eb;
 }
 
-static void kernel_pieces(const panel_state *st, const panel *P, size_t i, double alpha, double *acc, double *dacc);
+/* The functions of panel P at the offset d (signed) into f (p + pe values). */
+static void basis_at(const panel_state *st, const panel *P, double d, double *f) {
+  double L[MAX_DEG];
+  lagrange(st->rule[P->p], P->p, (d - P->dm) / P->half, L);
+  for (int j = 0; j < P->p; j++) f[j] = P->first ? L[j] * d / st->du[P->off + (size_t)j] : L[j];
+  if (!P->pe) return;
+  double delta = P->dir * d, ps = psi(P, delta);
+  lagrange(st->rule[P->pe], P->pe, t_of(P, delta), L);
+  for (int j = 0; j < P->pe; j++) f[P->p + j] = ps * L[j];
+}
 
-/* Row i's kernel entries of panel P (acc, dacc: the panel's p columns), by the panel's own
- * nodes where its rule integrates the kernel to rounding (the remainder of Gauss-Legendre for
- * e^-z over r = width/(2 alpha0) is about r^(p+1)/(p+1)!), else by pieces. */
+/* Add sum_q w_q K(s_i, u_q) f(u_q) over EQ or KQ Gauss-Legendre points of the offsets [lo, hi]. */
+static void kernel_piece(const panel_state *st, const panel *P, size_t i, double alpha, double lo, double hi,
+                         int nq, const double *x, const double *wq, double *acc, double *dacc) {
+  double mid = 0.5 * (lo + hi), half = 0.5 * (hi - lo), f[2 * MAX_DEG];
+  int nf = P->p + P->pe;
+  for (int q = 0; q < nq; q++) {
+    double d = mid + half * x[q], e, snu, dk;
+    cos_sin(P->P, d, &e, &snu);
+    double w = half * wq[q] * snu;
+    double kv = w * kred(st->rs[i], st->ru[i], P->P + d, e, gap(P->P, d, st->rP[i], st->rdu[i]), alpha, &dk);
+    dk *= w;
+    basis_at(st, P, d, f);
+    for (int j = 0; j < nf; j++) acc[j] += kv * f[j], dacc[j] += dk * f[j];
+  }
+}
+
+/* The panel in pieces of offsets: at the enrichment's graded cuts, split at th where th lies
+ * inside, each part cut into at most KPIECE alpha0 in e, pieces where the kernel is below
+ * e^-KCUT skipped. */
+static void kernel_pieces(const panel_state *st, const panel *P, size_t i, double alpha, double *acc, double *dacc) {
+  double s = st->rs[i], lo0 = P->dm - P->half, hi0 = P->dm + P->half;
+  double xi = gap(st->rP[i], st->rdu[i], P->P, 0.0); /* th's offset from the anchor */
+  double cut[ELEVELS + 4];
+  int nc = 0;
+  cut[nc++] = lo0;
+  if (P->pe) /* towards the anchor: dir = +1 from lo0 = 0 up, dir = -1 from hi0 = 0 down */
+    for (int k = ELEVELS; k >= 1; k--) cut[nc++] = P->dir > 0 ? 2.0 * P->half * pow(ESIGMA, k) : -2.0 * P->half * pow(ESIGMA, ELEVELS + 1 - k);
+  cut[nc++] = hi0;
+  for (int a = 1; a < nc; a++) /* ascending, then th inserted */
+    for (int b = a; b > 0 && cut[b - 1] > cut[b]; b--) {
+      double t = cut[b];
+      cut[b] = cut[b - 1], cut[b - 1] = t;
+    }
+  for (int a = 0; a + 1 < nc; a++)
+    if (xi > cut[a] && xi < cut[a + 1]) {
+      memmove(cut + a + 2, cut + a + 1, (size_t)(nc - a - 1) * sizeof(double));
+      cut[a + 1] = xi, nc++;
+      break;
+    }
+  for (int c = 0; c + 1 < nc; c++) {
+    double e0, e1, sn;
+    cos_sin(P->P, cut[c], &e0, &sn);
+    cos_sin(P->P, cut[c + 1], &e1, &sn);
+    double dmin = cut[c + 1] <= xi ? e1 - s : s - e0; /* e > s on the side u < th */
+    if (!(fmax(dmin, 0.0) / alpha < KCUT || (s + e1) / alpha < KCUT)) continue;
+    size_t np = (size_t)ceil((e0 - e1) / (KPIECE * alpha));
+    if (np < 1) np = 1;
+    double lo = cut[c];
+    for (size_t k = 1; k <= np; k++) {
+      double hi = k == np ? cut[c + 1] : acos(e0 - (double)k * (e0 - e1) / (double)np) - P->P;
+      if (P->pe) kernel_piece(st, P, i, alpha, lo, hi, EQ, st->ex[EQ], st->ew[EQ], acc, dacc);
+      else kernel_piece(st, P, i, alpha, lo, hi, KQ, st->kx, st->kw, acc, dacc);
+      lo = hi;
+    }
+  }
+}
+
+/* Row i's kernel entries of panel P (acc, dacc: its p + pe columns), by the panel's own nodes
+ * where its rule integrates the kernel to rounding (the remainder of Gauss-Legendre for e^-z
+ * over r = width/(2 alpha0) is about r^(p+1)/(p+1)!), else by pieces. */
 static void kernel_panel(const panel_state *st, const panel *P, size_t i, double alpha, double *acc, double *dacc) {
-  double s = st->s[i], xa = gap(P->P, P->dm - P->half, st->P[i], st->du[i]), xb = xa + 2.0 * P->half;
+  double s = st->rs[i], xa = gap(P->P, P->dm - P->half, st->rP[i], st->rdu[i]), xb = xa + 2.0 * P->half;
   double ea, eb, sn;
   cos_sin(P->P, P->dm - P->half, &ea, &sn);
   cos_sin(P->P, P->dm + P->half, &eb, &sn);
   int p = P->p, inside = xa < 0 && xb > 0;
-  for (int j = 0; j < p; j++) acc[j] = dacc[j] = 0.0;
+  for (int j = 0; j < p + P->pe; j++) acc[j] = dacc[j] = 0.0;
   double dist = inside ? 0.0 : fmin(fabs(s - ea), fabs(s - eb));
   if (dist / alpha >= KCUT && (s + eb) / alpha >= KCUT) return; /* below rounding */
   double r = (ea - eb) / (2.0 * alpha);
-  if (!inside && (r == 0.0 || (p + 1) * log(r) - lgamma(p + 2.0) < -39.0)) {
+  if (!P->pe && !inside && (r == 0.0 || (p + 1) * log(r) - lgamma(p + 2.0) < -39.0)) {
     const gl_rule *R = st->rule[p];
     for (int j = 0; j < p; j++) {
       size_t q = P->off + (size_t)j;
-      double dk, k = kred(s, st->u[i], st->u[q], st->s[q], gap(P->P, st->du[q], st->P[i], st->du[i]), alpha, &dk);
+      double dk, k = kred(s, st->ru[i], st->u[q], st->s[q], gap(P->P, st->du[q], st->rP[i], st->rdu[i]), alpha, &dk);
       double w = P->half * R->g[j] * st->sn[q];
       acc[j] = w * k, dacc[j] = w * dk;
     }
     return;
   }
   kernel_pieces(st, P, i, alpha, acc, dacc);
-}
-
-/* The panel in pieces of offsets: split at th where th lies inside, each part cut into at
- * most KPIECE alpha0 in e, pieces where the kernel is below e^-KCUT skipped. */
-static void kernel_pieces(const panel_state *st, const panel *P, size_t i, double alpha, double *acc, double *dacc) {
-  const gl_rule *R = st->rule[P->p];
-  double s = st->s[i], th = st->u[i], L[MAX_DEG], lo0 = P->dm - P->half, hi0 = P->dm + P->half;
-  double xi = gap(st->P[i], st->du[i], P->P, 0.0); /* th's offset from the anchor */
-  int p = P->p;
-  double cut[3] = {lo0, hi0, hi0};
-  int nsub = 1;
-  if (xi > lo0 && xi < hi0) cut[1] = xi, nsub = 2;
-  for (int c = 0; c < nsub; c++) {
-    double e0, e1, sn;
-    cos_sin(P->P, cut[c], &e0, &sn);
-    cos_sin(P->P, cut[c + 1], &e1, &sn);
-    size_t np = (size_t)ceil((e0 - e1) / (KPIECE * alpha));
-    if (np < 1) np = 1;
-    double lo = cut[c];
-    for (size_t k = 1; k <= np; k++) {
-      double hi = k == np ? cut[c + 1] : acos(e0 - (double)k * (e0 - e1) / (double)np) - P->P;
-      double elo, ehi;
-      cos_sin(P->P, hi, &elo, &sn);
-      cos_sin(P->P, lo, &ehi, &sn);
-      double dmin = hi <= xi ? elo - s : s - ehi; /* e > s on the side u < th */
-      if (fmax(dmin, 0.0) / alpha < KCUT || (s + elo) / alpha < KCUT) {
-        double mid = 0.5 * (lo + hi), half = 0.5 * (hi - lo);
-        for (int q = 0; q < KQ; q++) {
-          double d = mid + half * st->kx[q], e, snu, dk;
-          cos_sin(P->P, d, &e, &snu);
-          double u = P->P + d, w = half * st->kw[q] * snu;
-          double kv = w * kred(s, th, u, e, gap(P->P, d, st->P[i], st->du[i]), alpha, &dk);
-          dk *= w;
-          lagrange(R, p, (d - P->dm) / P->half, L);
-          for (int j = 0; j < p; j++) {
-            double bj = P->first ? L[j] * d / st->du[P->off + (size_t)j] : L[j];
-            acc[j] += kv * bj, dacc[j] += dk * bj;
-          }
-        }
-      }
-      lo = hi;
-    }
-  }
+  to_basis(P, acc);
+  to_basis(P, dacc);
 }
 
 static int panel_kernel(const ic_disc *d, double alpha0, double *K, double *dK) {
@@ -452,12 +689,12 @@ static int panel_kernel(const ic_disc *d, double alpha0, double *K, double *dK) 
   memset(K, 0, m * m * sizeof(double));
   if (dK) memset(dK, 0, m * m * sizeof(double));
   if (!(alpha0 > 0)) return IC_OK;
-  double acc[MAX_DEG], dacc[MAX_DEG];
+  double acc[2 * MAX_DEG], dacc[2 * MAX_DEG];
   for (size_t i = 0; i < N; i++)
     for (size_t k = 0; k < st->np; k++) {
       const panel *P = &st->pn[k];
       kernel_panel(st, P, i, alpha0, acc, dacc);
-      for (int j = 0; j < P->p; j++) {
+      for (int j = 0; j < P->p + P->pe; j++) {
         K[i + (P->off + (size_t)j) * m] = acc[j];
         if (dK) dK[i + (P->off + (size_t)j) * m] = dacc[j];
       }
@@ -465,7 +702,7 @@ static int panel_kernel(const ic_disc *d, double alpha0, double *K, double *dK) 
   return IC_OK;
 }
 
-/* p*(s): the interpolant of the panel that holds u = acos|s|, found by the offset from each
+/* p*(s): the functions of the panel that holds u = acos|s|, found by the offset from each
  * panel's anchor (exact near u = 0 and pi/2). */
 static double panel_pressure(const ic_disc *d, const double *x, double s) {
   const panel_state *st = d->state;
@@ -478,18 +715,14 @@ static double panel_pressure(const ic_disc *d, const double *x, double s) {
     double dk = P->P == 0.5 * M_PI ? from_top : P->P == 0.0 ? u : u - P->P, tk = (dk - P->dm) / P->half;
     if (fabs(tk) < fabs(t)) t = tk, dq = dk, best = k;
   }
-  {
-    const panel *P = &st->pn[best];
-    if (fabs(t) > 1.0) t = t > 0 ? 1.0 : -1.0;
-    const gl_rule *R = st->rule[P->p];
-    double L[MAX_DEG], sum = 0.0;
-    lagrange(R, P->p, t, L);
-    for (int j = 0; j < P->p; j++) {
-      size_t q = P->off + (size_t)j;
-      sum += (P->first ? L[j] * dq / st->du[q] : L[j]) * x[q];
-    }
-    return sum;
-  }
+  const panel *P = &st->pn[best];
+  if (fabs(t) > 1.0) dq = P->dm + (t > 0 ? P->half : -P->half);
+  if (P->pe && P->dir * dq <= 0.0) dq = P->dir * 1e-300; /* at the anchor itself: psi's limit */
+  double f[2 * MAX_DEG], sum = 0.0;
+  basis_at(st, P, dq, f);
+  to_basis(P, f);
+  for (int j = 0; j < P->p + P->pe; j++) sum += f[j] * x[P->off + (size_t)j];
+  return sum;
 }
 
 /* ---- policy */

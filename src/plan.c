@@ -616,7 +616,7 @@ static int candidates(const ctx *c, ic_plan *p, char *msg, size_t len) {
       .alpha_lo = full ? p->scaling.Ahat / 1.3 : p->alpha0,
       .beta_hi = full ? p->scaling.Chat * 1.3 : p->beta0,
       .rough = ic_punch_smooth(&p->punch) ? NULL : p->punch.type->name,
-      .breakpoints = ic_punch_breakpoints(&p->punch, NULL, 0),
+      .breakpoints = ic_punch_breakpoints(&p->punch, NULL, NULL, 0),
       .tol = p->tol,
   };
   /* a scheme that is a candidate only where it applies (the panel scheme) is no fallback */

@@ -152,19 +152,8 @@ int ic_punch_scale_free(const ic_punch *pu) { return pu->type->scale_free; }
 int ic_punch_smooth(const ic_punch *pu) { return !pu->type->smooth || pu->type->smooth(pu); }
 int ic_punch_pressure_bounded(const ic_punch *pu) { return !pu->type->bounded || pu->type->bounded(pu); }
 int ic_punch_is_cylinder(const ic_punch *pu) { return pu->type == &ic_punch_type_cylinder; }
-size_t ic_punch_breakpoints(const ic_punch *pu, double *s, size_t max) {
-  return pu->type->breakpoints ? pu->type->breakpoints(pu, s, max) : 0;
-}
-
-/* The points of a symmetric list +-c_k (c_k > 0 ascending; c_0 = 0 counted once) into s. */
-static size_t symmetric_points(const double *c, size_t nc, double *s, size_t max) {
-  size_t n = 0, total = 0;
-  for (size_t k = nc; k-- > 0;) total += c[k] > 0 ? 2 : 1;
-  for (size_t k = nc; k-- > 0;)
-    if (c[k] > 0 && n < max) s[n++] = -c[k];
-  for (size_t k = 0; k < nc; k++)
-    if (n < max) s[n++] = c[k];
-  return total;
+size_t ic_punch_breakpoints(const ic_punch *pu, double *s, double *order, size_t max) {
+  return pu->type->breakpoints ? pu->type->breakpoints(pu, s, order, max) : 0;
 }
 
 ic_punch ic_punch_at(const ic_punch *pu, double rho) {
@@ -333,9 +322,9 @@ static int pow_smooth(const ic_punch *pu) {
 }
 static int pow_bounded(const ic_punch *pu) { return pu->param[POW_K] > 1.0; }
 /* the apex s = 0 unless f is analytic there */
-static size_t pow_breakpoints(const ic_punch *pu, double *s, size_t max) {
+static size_t pow_breakpoints(const ic_punch *pu, double *s, double *order, size_t max) {
   if (pow_smooth(pu)) return 0;
-  if (max > 0) s[0] = 0.0;
+  if (max > 0) s[0] = 0.0, order[0] = pu->param[POW_K] - 1.0;
   return 1;
 }
 static int never(const ic_punch *pu) {
@@ -414,10 +403,11 @@ static double flat_rhs_primitive(const ic_punch *pu, double s) {
   return c[FC_DQ] * (-2.0 * v / h - v * v * c[FC_DH] / (h * h));
 }
 /* the corners |s| = q = b/a0, where the curvature jumps (b = 0: the cylinder, none) */
-static size_t flat_breakpoints(const ic_punch *pu, double *s, size_t max) {
+static size_t flat_breakpoints(const ic_punch *pu, double *s, double *order, size_t max) {
   double q = pu->cache[FC_Q];
   if (!(q > 0 && q < 1)) return 0;
-  return symmetric_points(&q, 1, s, max);
+  for (size_t k = 0; k < 2 && k < max; k++) s[k] = k ? q : -q, order[k] = 1.0;
+  return 2;
 }
 static double flat_lam(const ic_punch *pu, double rho) {
   double qr = pu->param[FLAT_B] / pu->a_ref, q = qr / rho;
@@ -650,14 +640,14 @@ static double tab_width_from_load(const ic_punch *pu, double mu, double nu, doub
   return 0.5 * (lo + hi);
 }
 /* the samples inside the contact, where the interpolant's g'' jumps */
-static size_t tab_breakpoints(const ic_punch *pu, double *s, size_t max) {
+static size_t tab_breakpoints(const ic_punch *pu, double *s, double *order, size_t max) {
   const mg_table *t = pu->data;
   double a = pu->a_ref * pu->rho;
   size_t n = 0, total = 0;
   for (size_t i = 0; i < t->n; i++) {
     double c = t->x[i] / a;
     if (!(c > -1 && c < 1)) continue;
-    if (n < max) s[n++] = c;
+    if (n < max) order[n] = 1.0, s[n++] = c;
     total++;
   }
   return total;

@@ -49,10 +49,11 @@ typedef struct {
    * schemes' error expansions hold.  Else the ladder estimates from the observed order. */
   int (*smooth)(const ic_punch *pu);
   /* Optional (NULL: none): the points of (-1, 1) where f is not analytic, in s at the punch's
-   * rho (they move with a0 in the full problem): up to max of them into s (ascending), the
-   * count returned.  The flat's corners +-b/a0, a power law's apex 0 (k not an even integer),
-   * a table's knots.  Schemes that grade towards them (disc_panel.c) read them here. */
-  size_t (*breakpoints)(const ic_punch *pu, double *s, size_t max);
+   * rho (they move with a0 in the full problem): up to max of them into s (ascending), with
+   * their orders into order (f - its smooth part ~ |s - c|^order there), the count returned.
+   * The flat's corners +-b/a0 (order 1: a kink), a power law's apex 0 (order k - 1, k not an
+   * even integer), a table's knots (1).  disc_panel.c builds its basis on them. */
+  size_t (*breakpoints)(const ic_punch *pu, double *s, double *order, size_t max);
   /* the pressure is bounded (not the wedge's apex): p_max is a converging quantity */
   int (*bounded)(const ic_punch *pu);
   /* Shape, physical: height g(x) above the lowest point (m) and its slope g'(x). */
@@ -136,8 +137,9 @@ int ic_punch_rho_ok(const ic_punch *pu, double rho);
 int ic_punch_is_cylinder(const ic_punch *pu);
 int ic_punch_smooth(const ic_punch *pu);
 int ic_punch_pressure_bounded(const ic_punch *pu);
-/* The type's breakpoints (0 and nothing written without any); s may be NULL when max is 0. */
-size_t ic_punch_breakpoints(const ic_punch *pu, double *s, size_t max);
+/* The type's breakpoints (0 and nothing written without any); s and order may be NULL when max
+ * is 0. */
+size_t ic_punch_breakpoints(const ic_punch *pu, double *s, double *order, size_t max);
 
 double ic_punch_height(const ic_punch *pu, double x);
 double ic_punch_slope(const ic_punch *pu, double x);
