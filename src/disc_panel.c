@@ -62,7 +62,7 @@
                        * (the pieces' share falls like 0.3^k), at least EQ_MIN */
 #define EQ_MIN 4
 #define ESIGMA 0.3    /* its grading towards the breakpoint: the singular end at 1.86 half-widths */
-#define ELEVELS 36    /* down to 0.3^36 = 1.5e-19 of the panel */
+#define ELEVELS 36    /* at most down to 0.3^36 = 1.5e-19 of the panel (the wedge's log) */
 
 typedef struct {
   double t[MAX_DEG], g[MAX_DEG], bw[MAX_DEG]; /* nodes, weights, barycentric weights on [-1, 1] */
@@ -78,13 +78,17 @@ typedef struct {
   double P, dm, half; /* anchor, signed offset of the midpoint, half-width */
   int dir, p, pe, first; /* side of the anchor; nodal functions, enrichment; first: at u = 0 */
   double gam;         /* enrichment psi = delta^gam, times log(delta) if logt */
-  int logt;
+  int logt, lev;      /* lev: the levels of its graded rule */
   size_t off;         /* its first unknown (nodal p, then pe enrichment) and collocation row */
   size_t nq;          /* enriched: the graded rule on [0, 2 half] in delta (qd, qw), psi L_j at */
   double *qd, *qw, *qv; /* its nodes (qv[r pe + j]) */
   /* enriched: the functions the unknowns multiply, E_i = sum_j G_ij psi L_j + sum_q H_iq L_q:
    * psi L_j less its projection on the polynomials, orthonormalised (enrich_basis) */
   double *G, *H;
+  /* the kernel's rule where no cut is needed (kernel_rule): offsets, weights times sin u, cos u,
+   * and the raw functions there (kf[r (p + pe) + j]) */
+  size_t nk;
+  double *kd, *kw, *ke, *kf;
 } panel;
 
 typedef struct {
@@ -96,6 +100,8 @@ typedef struct {
   double T[UP_POINTS], G[UP_POINTS]; /* the upsampled rule */
   double kx[KQ], kw[KQ];             /* the kernel pieces' rule */
   double ex[EQ + 1][EQ], ew[EQ + 1][EQ]; /* the enrichment's pieces' rules, ex[n] of n points */
+  double *C; /* the Cauchy part and (24), assembled once (m x m): the full problem's lam column
+              * follows rho through constant_part, which then only copies it */
 } panel_state;
 
 /* (Pa + da) - (Pb + db) without losing the offsets to the anchors' size */
@@ -312,21 +318,32 @@ static double t_of(const panel *P, double delta) { return (P->dir * delta - P->d
 
 /* The enriched panel's graded rule: pieces [D sigma^(k+1), D sigma^k] towards delta = 0
  * (ESIGMA, ELEVELS), EQ points each, and psi(delta) L_j(t) at its nodes. */
-static int eq_at(int level) { return EQ - level / 2 < EQ_MIN ? EQ_MIN : EQ - level / 2; }
+/* Level k's share of an integral of psi is about 0.3^(k (1 + gam)): the points it needs fall
+ * by (1 + gam)/2 a level (3.4^-2 per point, 0.3^(1 + gam) per level), and the levels end
+ * where the share is below 1e-22. */
+static int eq_at(const panel *P, int k) {
+  int n = EQ - (int)floor(0.5 * k * (1.0 + fmax(P->gam, 0.0)));
+  return n < EQ_MIN ? EQ_MIN : n;
+}
+static int levels_of(double gam) {
+  int l = (int)ceil(42.0 / (1.0 + fmax(gam, 0.0)));
+  return l > ELEVELS ? ELEVELS : l;
+}
 
 static int enrich_rule(panel_state *st, panel *P) {
   size_t nq = 0;
-  for (int k = 0; k <= ELEVELS; k++) nq += (size_t)eq_at(k);
+  P->lev = levels_of(P->gam);
+  for (int k = 0; k <= P->lev; k++) nq += (size_t)eq_at(P, k);
   P->qd = malloc(nq * sizeof(double)), P->qw = malloc(nq * sizeof(double));
   P->qv = malloc(nq * (size_t)P->pe * sizeof(double));
   if (!P->qd || !P->qw || !P->qv) return IC_ENOMEM;
   double D = 2.0 * P->half, L[MAX_DEG];
   const gl_rule *R = st->rule[P->pe];
   size_t r = 0;
-  for (int k = ELEVELS; k >= 0; k--) {
-    double lo = k == ELEVELS ? 0.0 : D * pow(ESIGMA, k + 1), hi = D * pow(ESIGMA, k);
+  for (int k = P->lev; k >= 0; k--) {
+    double lo = k == P->lev ? 0.0 : D * pow(ESIGMA, k + 1), hi = D * pow(ESIGMA, k);
     double mid = 0.5 * (lo + hi), half = 0.5 * (hi - lo);
-    int n = eq_at(k);
+    int n = eq_at(P, k);
     for (int q = 0; q < n; q++, r++) {
       double d = mid + half * st->ex[n][q], ps = psi(P, d);
       P->qd[r] = d, P->qw[r] = half * st->ew[n][q];
@@ -419,7 +436,9 @@ static void panel_free(panel_state *st) {
   if (!st) return;
   for (int p = 0; p <= MAX_DEG; p++) free(st->rule[p]);
   for (size_t k = 0; k < st->np; k++)
-    free(st->pn[k].qd), free(st->pn[k].qw), free(st->pn[k].qv), free(st->pn[k].G), free(st->pn[k].H);
+    free(st->pn[k].qd), free(st->pn[k].qw), free(st->pn[k].qv), free(st->pn[k].G), free(st->pn[k].H),
+        free(st->pn[k].kd), free(st->pn[k].kw), free(st->pn[k].ke), free(st->pn[k].kf);
+  free(st->C);
   free(st->P), free(st->du), free(st->u), free(st->s), free(st->sn);
   free(st->rP), free(st->rdu), free(st->ru), free(st->rs), free(st->rsn), free(st);
 }
@@ -456,6 +475,9 @@ static int panel_points(panel_state *st) {
   return IC_OK;
 }
 
+static void cauchy_assemble(const panel_state *st, size_t m, double *C);
+static int kernel_rule(const panel_state *st, panel *P);
+
 static int panel_init(ic_disc *d) {
   panel_state *st = calloc(1, sizeof *st);
   if (!st) return IC_ENOMEM;
@@ -468,6 +490,9 @@ static int panel_init(ic_disc *d) {
   for (size_t k = 0; k < sizeof arr / sizeof *arr && !s; k++)
     if (!(*arr[k] = calloc(N, sizeof(double)))) s = IC_ENOMEM;
   if (!s) s = panel_points(st);
+  for (size_t k = 0; k < st->np && !s; k++) s = kernel_rule(st, &st->pn[k]);
+  if (!s && !(st->C = malloc((N + 1) * (N + 1) * sizeof(double)))) s = IC_ENOMEM;
+  if (!s) cauchy_assemble(st, N + 1, st->C);
   if (s) {
     panel_free(st);
     return s;
@@ -547,20 +572,17 @@ static void cauchy_panel(const panel_state *st, const panel *P, size_t i, double
   to_basis(P, row);
 }
 
-static int panel_constant(const ic_disc *d, double *M0, double *b) {
-  const panel_state *st = d->state;
-  size_t N = st->N, m = d->m;
-  memset(M0, 0, m * m * sizeof(double));
-  memset(b, 0, m * sizeof(double));
+/* The Cauchy rows and (24) into C (m x m, the lam column left 0). */
+static void cauchy_assemble(const panel_state *st, size_t m, double *C) {
+  size_t N = st->N;
   double row[2 * MAX_DEG];
-  for (size_t i = 0; i < N; i++) {
+  memset(C, 0, m * m * sizeof(double));
+  for (size_t i = 0; i < N; i++)
     for (size_t k = 0; k < st->np; k++) {
       const panel *P = &st->pn[k];
       cauchy_panel(st, P, i, row);
-      for (int j = 0; j < P->p + P->pe; j++) M0[i + (P->off + (size_t)j) * m] = row[j] / M_PI;
+      for (int j = 0; j < P->p + P->pe; j++) C[i + (P->off + (size_t)j) * m] = row[j] / M_PI;
     }
-    M0[i + N * m] = -ic_punch_rhs(&d->punch, st->rs[i]);
-  }
   for (size_t k = 0; k < st->np; k++) { /* (24): 2 int_0^{pi/2} F sin u du */
     const panel *P = &st->pn[k];
     const gl_rule *R = st->rule[P->p];
@@ -572,8 +594,16 @@ static int panel_constant(const ic_disc *d, double *M0, double *b) {
       for (int j = 0; j < P->pe; j++) row[P->p + j] += 2.0 * P->qw[r] * sn * P->qv[r * (size_t)P->pe + (size_t)j];
     }
     to_basis(P, row);
-    for (int j = 0; j < P->p + P->pe; j++) M0[N + (P->off + (size_t)j) * m] = row[j];
+    for (int j = 0; j < P->p + P->pe; j++) C[N + (P->off + (size_t)j) * m] = row[j];
   }
+}
+
+static int panel_constant(const ic_disc *d, double *M0, double *b) {
+  const panel_state *st = d->state;
+  size_t N = st->N, m = d->m;
+  memcpy(M0, st->C, m * m * sizeof(double));
+  memset(b, 0, m * sizeof(double));
+  for (size_t i = 0; i < N; i++) M0[i + N * m] = -ic_punch_rhs(&d->punch, st->rs[i]);
   b[N] = 1.0;
   return IC_OK;
 }
@@ -581,7 +611,8 @@ static int panel_constant(const ic_disc *d, double *M0, double *b) {
 /* The reduced kernel at s = cos th, e = cos u, x = u - th (its sign the side: e > s for
  * x < 0), and its alpha0-derivative into *dk. */
 static double kred(double s, double th, double u, double e, double x, double alpha, double *dk) {
-  double z = 2.0 * sin(0.5 * (u + th)) * sin(0.5 * fabs(x)); /* |s - e| without cancellation */
+  /* |s - e|, without cancellation where the angles are close */
+  double z = fabs(x) > 0.01 ? fabs(s - e) : 2.0 * sin(0.5 * (u + th)) * sin(0.5 * fabs(x));
   double side = x < 0 ? -1.0 : 1.0, ea = exp(-z / alpha), zb = s + e, eb = exp(-zb / alpha);
   *dk = (side * z * ea + zb * eb) / (alpha * alpha);
   return side * ea + eb;
@@ -624,7 +655,7 @@ static void kernel_pieces(const panel_state *st, const panel *P, size_t i, doubl
   int nc = 0;
   cut[nc++] = lo0;
   if (P->pe) /* towards the anchor: dir = +1 from lo0 = 0 up, dir = -1 from hi0 = 0 down */
-    for (int k = ELEVELS; k >= 1; k--) cut[nc++] = P->dir > 0 ? 2.0 * P->half * pow(ESIGMA, k) : -2.0 * P->half * pow(ESIGMA, ELEVELS + 1 - k);
+    for (int k = P->lev; k >= 1; k--) cut[nc++] = P->dir * 2.0 * P->half * pow(ESIGMA, k);
   cut[nc++] = hi0;
   for (int a = 1; a < nc; a++) /* ascending, then th inserted */
     for (int b = a; b > 0 && cut[b - 1] > cut[b]; b--) {
@@ -655,6 +686,41 @@ static void kernel_pieces(const panel_state *st, const panel *P, size_t i, doubl
   }
 }
 
+static void basis_at(const panel_state *st, const panel *P, double d, double *f);
+
+/* The rule of a panel's kernel integrals where no cut is needed (th outside the panel, the
+ * panel within KPIECE alpha0 in e): the enriched panel's graded rule, a plain panel's KQ
+ * points; the functions there in their final basis. */
+static int kernel_rule(const panel_state *st, panel *P) {
+  int nf = P->p + P->pe;
+  size_t nk = P->pe ? P->nq : KQ, skip = 0;
+  P->kd = malloc(nk * sizeof(double)), P->kw = malloc(nk * sizeof(double)), P->ke = malloc(nk * sizeof(double));
+  P->kf = malloc(nk * (size_t)nf * sizeof(double));
+  if (!P->kd || !P->kw || !P->ke || !P->kf) return IC_ENOMEM;
+  for (size_t r = 0; r < nk; r++) {
+    double d, w, e, sn;
+    if (P->pe) d = P->dir * P->qd[skip + r], w = P->qw[skip + r];
+    else d = P->dm + P->half * st->kx[r], w = P->half * st->kw[r];
+    cos_sin(P->P, d, &e, &sn);
+    P->kd[r] = d, P->kw[r] = w * sn, P->ke[r] = e;
+    basis_at(st, P, d, P->kf + r * (size_t)nf);
+    to_basis(P, P->kf + r * (size_t)nf);
+  }
+  P->nk = nk;
+  return IC_OK;
+}
+
+static void kernel_fast(const panel_state *st, const panel *P, size_t i, double alpha, double *acc, double *dacc) {
+  int nf = P->p + P->pe;
+  double s = st->rs[i], th = st->ru[i];
+  for (size_t r = 0; r < P->nk; r++) {
+    double dk, kv = kred(s, th, P->P + P->kd[r], P->ke[r], gap(P->P, P->kd[r], st->rP[i], st->rdu[i]), alpha, &dk);
+    double w = P->kw[r], a = w * kv, b = w * dk;
+    const double *f = P->kf + r * (size_t)nf;
+    for (int j = 0; j < nf; j++) acc[j] += a * f[j], dacc[j] += b * f[j];
+  }
+}
+
 /* Row i's kernel entries of panel P (acc, dacc: its p + pe columns), by the panel's own nodes
  * where its rule integrates the kernel to rounding (the remainder of Gauss-Legendre for e^-z
  * over r = width/(2 alpha0) is about r^(p+1)/(p+1)!), else by pieces. */
@@ -676,6 +742,10 @@ static void kernel_panel(const panel_state *st, const panel *P, size_t i, double
       double w = P->half * R->g[j] * st->sn[q];
       acc[j] = w * k, dacc[j] = w * dk;
     }
+    return;
+  }
+  if (!inside && P->nk && r <= KPIECE / 2.0) {
+    kernel_fast(st, P, i, alpha, acc, dacc);
     return;
   }
   kernel_pieces(st, P, i, alpha, acc, dacc);
@@ -744,8 +814,9 @@ static int panel_applicable(const ic_disc_regime *g, char *why, size_t len) {
 
 static double panel_cost(const ic_disc_regime *g) { return panel_applies(g) ? 1.0 : INFINITY; }
 
-static size_t panel_next(size_t n) { return n + 1; }
-static size_t panel_coarse(size_t n) { return n > 1 ? n - 1 : 1; }
+/* n = 6, 8, 10, ...: a step adds 2 to every panel's degree and a level of the edge's grading */
+static size_t panel_next(size_t n) { return n < 6 ? 6 : n + 2; }
+static size_t panel_coarse(size_t n) { return n > 3 ? n - 2 : 1; }
 
 const ic_disc_type ic_disc_panel = {
     .name = "panel",
@@ -758,9 +829,9 @@ const ic_disc_type ic_disc_panel = {
     .models = IC_DISC_KERNEL,
     .winkler_form = &ic_disc_winkler,
     .automatic = IC_DISC_AUTO_WHERE_APPLICABLE,
-    .n_min = 1,
-    .n_max = 40,
-    .n_first = 4,
+    .n_min = 2,
+    .n_max = 24,
+    .n_first = 8,
     .next_n = panel_next,
     .coarse_n = panel_coarse,
     .ratio = ic_seq_ratio,
