@@ -82,6 +82,7 @@ typedef struct {
   size_t off;         /* its first unknown (nodal p, then pe enrichment) and collocation row */
   size_t nq;          /* enriched: the graded rule on [0, 2 half] in delta (qd, qw), psi L_j at */
   double *qd, *qw, *qv; /* its nodes (qv[r pe + j]) */
+  double *qc, *qs;      /* cos u, sin u there */
   /* enriched: the functions the unknowns multiply, E_i = sum_j G_ij psi L_j + sum_q H_iq L_q:
    * psi L_j less its projection on the polynomials, orthonormalised (enrich_basis) */
   double *G, *H;
@@ -89,6 +90,7 @@ typedef struct {
    * and the raw functions there (kf[r (p + pe) + j]) */
   size_t nk;
   double *kd, *kw, *ke, *kf;
+  double *kp, *km; /* exp(+-e/alpha0) at those nodes, for the alpha0 of the assembly under way */
 } panel;
 
 typedef struct {
@@ -263,6 +265,17 @@ static int enriched_side(panel_state *st, double P, int dir, double D, double ga
   return IC_OK;
 }
 
+/* The edge u = 0: one panel, enriched with the layer's edge terms u^3 log u (phi = p* / sin u
+ * carries (1-s) log(1-s), (1-s) = 2 sin^2(u/2)); the nodal functions vanish at u = 0 (25). */
+static int edge_panel(panel_state *st, double D, const mesh_params *mp) {
+  panel *e = add_panel(st, 0.0, +1, 0.0, D, mp->p_out);
+  if (!e) return IC_ENOMEM;
+  e->pe = mp->pe;
+  e->gam = 3.0;
+  e->logt = 1;
+  return IC_OK;
+}
+
 /* The singular angles: 0 (the edge), acos(c) for the punch's breakpoints 0 < c < 1, ascending,
  * then pi/2, with their orders (ord[k]); *apex: c = 0 (a power law's apex at pi/2) is one, of
  * order *apex_ord.  Returns the segments' count. */
@@ -294,7 +307,9 @@ static int mesh_build(panel_state *st, const ic_punch *pu, size_t n) {
   for (size_t i = 0; i < k && !s; i++) {
     int right = i + 1 < k || apex; /* a breakpoint, or the apex at pi/2 */
     double D = th[i + 1] - th[i], Dl = right ? 0.5 * D : D;
-    s = i == 0 ? grade(st, 0.0, +1, Dl, &mp) : enriched_side(st, th[i], +1, Dl, ord[i], &mp);
+    if (i > 0) s = enriched_side(st, th[i], +1, Dl, ord[i], &mp);
+    else if (env_or("IC_PANEL_EDGE_ENRICH", 1.0) > 0) s = edge_panel(st, Dl, &mp);
+    else s = grade(st, 0.0, +1, Dl, &mp);
     if (!s && right) s = enriched_side(st, th[i + 1], -1, 0.5 * D, i + 1 < k ? ord[i + 1] : apex_ord, &mp);
   }
   if (s) return s;
@@ -336,7 +351,8 @@ static int enrich_rule(panel_state *st, panel *P) {
   for (int k = 0; k <= P->lev; k++) nq += (size_t)eq_at(P, k);
   P->qd = malloc(nq * sizeof(double)), P->qw = malloc(nq * sizeof(double));
   P->qv = malloc(nq * (size_t)P->pe * sizeof(double));
-  if (!P->qd || !P->qw || !P->qv) return IC_ENOMEM;
+  P->qc = malloc(nq * sizeof(double)), P->qs = malloc(nq * sizeof(double));
+  if (!P->qd || !P->qw || !P->qv || !P->qc || !P->qs) return IC_ENOMEM;
   double D = 2.0 * P->half, L[MAX_DEG];
   const gl_rule *R = st->rule[P->pe];
   size_t r = 0;
@@ -347,6 +363,7 @@ static int enrich_rule(panel_state *st, panel *P) {
     for (int q = 0; q < n; q++, r++) {
       double d = mid + half * st->ex[n][q], ps = psi(P, d);
       P->qd[r] = d, P->qw[r] = half * st->ew[n][q];
+      cos_sin(P->P, P->dir * d, &P->qc[r], &P->qs[r]);
       lagrange(R, P->pe, t_of(P, d), L);
       for (int j = 0; j < P->pe; j++) P->qv[r * (size_t)P->pe + (size_t)j] = ps * L[j];
     }
@@ -355,66 +372,48 @@ static int enrich_rule(panel_state *st, panel *P) {
   return IC_OK;
 }
 
-/* Legendre P_0..P_{n-1} at t */
-static void legendre(int n, double t, double *P) {
-  P[0] = 1.0;
-  if (n > 1) P[1] = t;
-  for (int k = 1; k + 1 < n; k++) P[k + 1] = ((2 * k + 1) * t * P[k] - k * P[k - 1]) / (k + 1);
+/* Modified Gram-Schmidt of vector i (length nq, stride ld, in v) against vectors 0..i-1, all
+ * with the rule's weights w; the combination in c (row i of an n x n matrix, c[i][k] over the
+ * original vectors, the first i rows already orthonormal combinations). */
+static void mgs_step(double *v, size_t ld, size_t nq, const double *w, int i, double *c, int n) {
+  for (int k = 0; k < n; k++) c[i * n + k] = k == i;
+  for (int k = 0; k < i; k++) {
+    double dot = 0.0;
+    for (size_t r = 0; r < nq; r++) dot += w[r] * v[r * ld + (size_t)i] * v[r * ld + (size_t)k];
+    for (size_t r = 0; r < nq; r++) v[r * ld + (size_t)i] -= dot * v[r * ld + (size_t)k];
+    for (int l = 0; l < n; l++) c[i * n + l] -= dot * c[k * n + l];
+  }
+  double nrm = 0.0;
+  for (size_t r = 0; r < nq; r++) nrm += w[r] * v[r * ld + (size_t)i] * v[r * ld + (size_t)i];
+  nrm = nrm > 0 ? 1.0 / sqrt(nrm) : 1.0;
+  for (size_t r = 0; r < nq; r++) v[r * ld + (size_t)i] *= nrm;
+  for (int l = 0; l < n; l++) c[i * n + l] *= nrm;
 }
 
 /* Why: psi L_j is close to a polynomial of degree p (delta log delta is, to 1/p^2), so the raw
  * set {L_q} + {psi L_j} is nearly dependent (rcond 1e-9 at pe = 4) and the solve loses what the
- * basis gains.  E_i spans the same space: the residuals of psi L_j after their Legendre
- * projection on degree < p, orthonormalised (modified Gram-Schmidt) in the graded rule's inner
- * product.  Any G, H give the same discrete solution up to rounding; these keep it well
- * conditioned. */
+ * basis gains.  E_i spans the same space: the residuals of psi L_j after their projection on the
+ * panel's nodal functions, orthonormalised (modified Gram-Schmidt in the graded rule's inner
+ * product: the nodal functions first, then the residuals).  Any G, H give the same discrete
+ * solution up to rounding; these keep it well conditioned. */
+static void basis_at(const panel_state *st, const panel *P, double d, double *f);
+
 static int enrich_basis(panel_state *st, panel *P) {
-  int p = P->p, pe = P->pe;
+  int p = P->p, pe = P->pe, nf = p + pe;
   size_t nq = P->nq;
-  double *res = malloc(nq * (size_t)pe * sizeof(double)), *A = calloc((size_t)(pe * p), sizeof(double));
+  double *v = malloc(nq * (size_t)nf * sizeof(double)), *c = calloc((size_t)(nf * nf), sizeof(double));
   P->G = calloc((size_t)(pe * pe), sizeof(double)), P->H = calloc((size_t)(pe * p), sizeof(double));
-  if (!res || !A || !P->G || !P->H) {
-    free(res), free(A);
+  if (!v || !c || !P->G || !P->H) {
+    free(v), free(c);
     return IC_ENOMEM;
   }
-  double Pk[MAX_DEG];
-  for (size_t r = 0; r < nq; r++) { /* Legendre coefficients a_jk of psi L_j (A[j p + k]) */
-    legendre(p, t_of(P, P->qd[r]), Pk);
-    for (int j = 0; j < pe; j++)
-      for (int k = 0; k < p; k++) A[j * p + k] += (2 * k + 1) / 2.0 * P->qw[r] / P->half * P->qv[r * (size_t)pe + (size_t)j] * Pk[k];
+  for (size_t r = 0; r < nq; r++) basis_at(st, P, P->dir * P->qd[r], v + r * (size_t)nf);
+  for (int i = 0; i < nf; i++) mgs_step(v, (size_t)nf, nq, P->qw, i, c, nf);
+  for (int i = 0; i < pe; i++) { /* E_i = the orthonormal vector p + i, over the raw functions */
+    for (int j = 0; j < pe; j++) P->G[i * pe + j] = c[(p + i) * nf + p + j];
+    for (int q = 0; q < p; q++) P->H[i * p + q] = c[(p + i) * nf + q];
   }
-  for (size_t r = 0; r < nq; r++) {
-    legendre(p, t_of(P, P->qd[r]), Pk);
-    for (int j = 0; j < pe; j++) {
-      double v = P->qv[r * (size_t)pe + (size_t)j];
-      for (int k = 0; k < p; k++) v -= A[j * p + k] * Pk[k];
-      res[r * (size_t)pe + (size_t)j] = v;
-    }
-  }
-  const gl_rule *R = st->rule[p];
-  for (int i = 0; i < pe; i++) { /* G = the Gram-Schmidt combination of the residuals */
-    for (int j = 0; j < pe; j++) P->G[i * pe + j] = i == j;
-    for (int k = 0; k < i; k++) {
-      double dot = 0.0;
-      for (size_t r = 0; r < nq; r++) dot += P->qw[r] * res[r * (size_t)pe + (size_t)i] * res[r * (size_t)pe + (size_t)k];
-      for (size_t r = 0; r < nq; r++) res[r * (size_t)pe + (size_t)i] -= dot * res[r * (size_t)pe + (size_t)k];
-      for (int j = 0; j < pe; j++) P->G[i * pe + j] -= dot * P->G[k * pe + j];
-    }
-    double nrm = 0.0;
-    for (size_t r = 0; r < nq; r++) nrm += P->qw[r] * res[r * (size_t)pe + (size_t)i] * res[r * (size_t)pe + (size_t)i];
-    nrm = nrm > 0 ? 1.0 / sqrt(nrm) : 1.0;
-    for (size_t r = 0; r < nq; r++) res[r * (size_t)pe + (size_t)i] *= nrm;
-    for (int j = 0; j < pe; j++) P->G[i * pe + j] *= nrm;
-  }
-  for (int q = 0; q < p; q++) { /* H_iq = -sum_j G_ij sum_k a_jk P_k(t_q) */
-    legendre(p, R->t[q], Pk);
-    for (int j = 0; j < pe; j++) {
-      double pj = 0.0;
-      for (int k = 0; k < p; k++) pj += A[j * p + k] * Pk[k];
-      for (int i = 0; i < pe; i++) P->H[i * p + q] -= P->G[i * pe + j] * pj;
-    }
-  }
-  free(res), free(A);
+  free(v), free(c);
   return IC_OK;
 }
 
@@ -437,7 +436,9 @@ static void panel_free(panel_state *st) {
   for (int p = 0; p <= MAX_DEG; p++) free(st->rule[p]);
   for (size_t k = 0; k < st->np; k++)
     free(st->pn[k].qd), free(st->pn[k].qw), free(st->pn[k].qv), free(st->pn[k].G), free(st->pn[k].H),
-        free(st->pn[k].kd), free(st->pn[k].kw), free(st->pn[k].ke), free(st->pn[k].kf);
+        free(st->pn[k].qc), free(st->pn[k].qs),
+        free(st->pn[k].kd), free(st->pn[k].kw), free(st->pn[k].ke), free(st->pn[k].kf), free(st->pn[k].kp),
+        free(st->pn[k].km);
   free(st->C);
   free(st->P), free(st->du), free(st->u), free(st->s), free(st->sn);
   free(st->rP), free(st->rdu), free(st->ru), free(st->rs), free(st->rsn), free(st);
@@ -451,7 +452,6 @@ static int panel_points(panel_state *st) {
     int rules[2] = {P->p, P->pe};
     for (int k = 0; k < 2; k++)
       if (rules[k] && !st->rule[rules[k]] && !(st->rule[rules[k]] = rule_new(rules[k], st->T))) return IC_ENOMEM;
-    if (P->pe && (enrich_rule(st, P) || enrich_basis(st, P))) return IC_ENOMEM;
     const gl_rule *R = st->rule[P->p];
     double t[2 * MAX_DEG], w[2 * MAX_DEG];
     int nr = P->p + P->pe;
@@ -471,6 +471,7 @@ static int panel_points(panel_state *st) {
       st->rP[k] = P->P, st->ru[k] = P->P + st->rdu[k];
       cos_sin(P->P, st->rdu[k], &st->rs[k], &st->rsn[k]);
     }
+    if (P->pe && (enrich_rule(st, P) || enrich_basis(st, P))) return IC_ENOMEM; /* after the nodes */
   }
   return IC_OK;
 }
@@ -497,6 +498,12 @@ static int panel_init(ic_disc *d) {
     panel_free(st);
     return s;
   }
+  if (getenv("IC_PANEL_DEBUG"))
+    for (size_t k = 0; k < st->np; k++) {
+      const panel *P = &st->pn[k];
+      fprintf(stderr, "panel %zu: anchor %.6f dir %d offsets [%.3g, %.3g] p %d pe %d cols %zu..%zu\n", k, P->P, P->dir,
+              P->dm - P->half, P->dm + P->half, P->p, P->pe, P->off, P->off + (size_t)(P->p + P->pe) - 1);
+    }
   d->state = st;
   d->m = N + 1;
   return IC_OK;
@@ -509,8 +516,14 @@ static double r1(double x) {
   if (fabs(x) < 1e-4) return x / 6.0 + 7.0 * x * x * x / 360.0;
   return 1.0 / sin(x) - 1.0 / x;
 }
-/* 1/sin y - 1/y - 1/(pi - y), analytic on [0, pi], from y and py = pi - y */
-static double r2(double y, double py) { return y <= py ? r1(y) - 1.0 / py : r1(py) - 1.0 / y; }
+/* r1(u - th) + (1/sin y - 1/y - 1/(pi - y)), y = u + th (analytic on [0, pi]), from x = u - th, y = u + th, py = pi - y and the sines and cosines of
+ * u and th: sin(u -+ th) by the addition theorems (no sin() a node and row) where that loses
+ * nothing that matters, sin(u - th) directly for |x| < 0.1 (there the difference would cancel). */
+static double cauchy_rest(double x, double y, double py, double su, double cu, double st_, double ct) {
+  double a = fabs(x) < 0.1 ? r1(x) : 1.0 / (su * ct - cu * st_) - 1.0 / x;
+  double sy = su * ct + cu * st_; /* sin y = sin py: a sum of two positive terms */
+  return a + 1.0 / sy - 1.0 / y - 1.0 / py;
+}
 
 /* int_0^{2 half} psi L_j / (delta - dy) d delta for the enriched panel P: by subtraction of
  * psi L_j(dy) where dy lies on the panel's side of its anchor (the quotient is then smooth
@@ -562,11 +575,11 @@ static void cauchy_panel(const panel_state *st, const panel *P, size_t i, double
   for (int j = 0; j < p; j++) {
     size_t q = P->off + (size_t)j;
     double x = gap(P->P, st->du[q], A, di), yy = st->u[q] + th, py = gap(M_PI - A, -di, P->P, st->du[q]);
-    row[j] += P->half * R->g[j] * (r1(x) + r2(yy, py));
+    row[j] += P->half * R->g[j] * cauchy_rest(x, yy, py, st->sn[q], st->s[q], st->rsn[i], st->rs[i]);
   }
   for (size_t r = 0; r < P->nq; r++) {
     double d = P->dir * P->qd[r], x = gap(P->P, d, A, di), py = gap(M_PI - A, -di, P->P, d);
-    double f = P->qw[r] * (r1(x) + r2(P->P + d + th, py));
+    double f = P->qw[r] * cauchy_rest(x, P->P + d + th, py, P->qs[r], P->qc[r], st->rsn[i], st->rs[i]);
     for (int j = 0; j < pe; j++) row[p + j] += f * P->qv[r * (size_t)pe + (size_t)j];
   }
   to_basis(P, row);
@@ -696,7 +709,8 @@ static int kernel_rule(const panel_state *st, panel *P) {
   size_t nk = P->pe ? P->nq : KQ, skip = 0;
   P->kd = malloc(nk * sizeof(double)), P->kw = malloc(nk * sizeof(double)), P->ke = malloc(nk * sizeof(double));
   P->kf = malloc(nk * (size_t)nf * sizeof(double));
-  if (!P->kd || !P->kw || !P->ke || !P->kf) return IC_ENOMEM;
+  P->kp = malloc(nk * sizeof(double)), P->km = malloc(nk * sizeof(double));
+  if (!P->kd || !P->kw || !P->ke || !P->kf || !P->kp || !P->km) return IC_ENOMEM;
   for (size_t r = 0; r < nk; r++) {
     double d, w, e, sn;
     if (P->pe) d = P->dir * P->qd[skip + r], w = P->qw[skip + r];
@@ -710,12 +724,19 @@ static int kernel_rule(const panel_state *st, panel *P) {
   return IC_OK;
 }
 
-static void kernel_fast(const panel_state *st, const panel *P, size_t i, double alpha, double *acc, double *dacc) {
+/* The same by the precomputed rule: exp(-|s - e|/alpha0) = exp(-+s/alpha0) exp(+-e/alpha0), the
+ * node factors (kp, km) computed once per assembly, the row's (sp = exp(s/alpha0), sm) once per
+ * row: two exponentials a node instead of two a node and row.  |s - e| itself (dK's factor)
+ * without cancellation where the angles are close. */
+static void kernel_fast(const panel_state *st, const panel *P, size_t i, double alpha, double sp, double sm,
+                        double *acc, double *dacc) {
   int nf = P->p + P->pe;
-  double s = st->rs[i], th = st->ru[i];
+  double s = st->rs[i], th = st->ru[i], a2 = alpha * alpha;
   for (size_t r = 0; r < P->nk; r++) {
-    double dk, kv = kred(s, th, P->P + P->kd[r], P->ke[r], gap(P->P, P->kd[r], st->rP[i], st->rdu[i]), alpha, &dk);
-    double w = P->kw[r], a = w * kv, b = w * dk;
+    double x = gap(P->P, P->kd[r], st->rP[i], st->rdu[i]), e = P->ke[r];
+    double z = fabs(x) > 0.01 ? fabs(s - e) : 2.0 * sin(0.5 * (P->P + P->kd[r] + th)) * sin(0.5 * fabs(x));
+    double ea = x < 0 ? P->km[r] * sp : P->kp[r] * sm, eb = sm * P->km[r], side = x < 0 ? -1.0 : 1.0;
+    double w = P->kw[r], a = w * (side * ea + eb), b = w * (side * z * ea + (s + e) * eb) / a2;
     const double *f = P->kf + r * (size_t)nf;
     for (int j = 0; j < nf; j++) acc[j] += a * f[j], dacc[j] += b * f[j];
   }
@@ -724,7 +745,8 @@ static void kernel_fast(const panel_state *st, const panel *P, size_t i, double 
 /* Row i's kernel entries of panel P (acc, dacc: its p + pe columns), by the panel's own nodes
  * where its rule integrates the kernel to rounding (the remainder of Gauss-Legendre for e^-z
  * over r = width/(2 alpha0) is about r^(p+1)/(p+1)!), else by pieces. */
-static void kernel_panel(const panel_state *st, const panel *P, size_t i, double alpha, double *acc, double *dacc) {
+static void kernel_panel(const panel_state *st, const panel *P, size_t i, double alpha, double sp, double sm,
+                         double *acc, double *dacc) {
   double s = st->rs[i], xa = gap(P->P, P->dm - P->half, st->rP[i], st->rdu[i]), xb = xa + 2.0 * P->half;
   double ea, eb, sn;
   cos_sin(P->P, P->dm - P->half, &ea, &sn);
@@ -744,8 +766,8 @@ static void kernel_panel(const panel_state *st, const panel *P, size_t i, double
     }
     return;
   }
-  if (!inside && P->nk && r <= KPIECE / 2.0) {
-    kernel_fast(st, P, i, alpha, acc, dacc);
+  if (!inside && P->nk && r <= KPIECE / 2.0 && sp > 0) {
+    kernel_fast(st, P, i, alpha, sp, sm, acc, dacc);
     return;
   }
   kernel_pieces(st, P, i, alpha, acc, dacc);
@@ -760,15 +782,22 @@ static int panel_kernel(const ic_disc *d, double alpha0, double *K, double *dK) 
   if (dK) memset(dK, 0, m * m * sizeof(double));
   if (!(alpha0 > 0)) return IC_OK;
   double acc[2 * MAX_DEG], dacc[2 * MAX_DEG];
-  for (size_t i = 0; i < N; i++)
+  int separable = 1.0 / alpha0 < 600.0; /* exp(1/alpha0) in range */
+  for (size_t k = 0; k < st->np && separable; k++) {
+    panel *P = (panel *)&st->pn[k]; /* the scratch of this assembly */
+    for (size_t r = 0; r < P->nk; r++) P->kp[r] = exp(P->ke[r] / alpha0), P->km[r] = 1.0 / P->kp[r];
+  }
+  for (size_t i = 0; i < N; i++) {
+    double sp = separable ? exp(st->rs[i] / alpha0) : 0.0, sm = separable ? 1.0 / sp : 0.0;
     for (size_t k = 0; k < st->np; k++) {
       const panel *P = &st->pn[k];
-      kernel_panel(st, P, i, alpha0, acc, dacc);
+      kernel_panel(st, P, i, alpha0, sp, sm, acc, dacc);
       for (int j = 0; j < P->p + P->pe; j++) {
         K[i + (P->off + (size_t)j) * m] = acc[j];
         if (dK) dK[i + (P->off + (size_t)j) * m] = dacc[j];
       }
     }
+  }
   return IC_OK;
 }
 
@@ -835,6 +864,7 @@ const ic_disc_type ic_disc_panel = {
     .next_n = panel_next,
     .coarse_n = panel_coarse,
     .ratio = ic_seq_ratio,
+    .meshes_breakpoints = 1,
     .levels = 2,
     .estimate = ic_estimate_pair,
     .order = 12.0,

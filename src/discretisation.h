@@ -95,6 +95,10 @@ typedef struct ic_disc_type {
    * estimate falls (ic_estimate_pair; NULL: the enriched scheme's 1e-14 n^2 (1 + beta0/2)) */
   double (*rounding)(size_t n, double beta0);
   int samples_kernel; /* the kernel is only sampled at the nodes: needs node spacing <= alpha0 */
+  /* The basis is built on the punch's breakpoints at its rho (disc_panel.c): in the full problem
+   * a punch that is not scale-free moves them with a0, and the ladder rebuilds a level at the
+   * rho it found until the two agree (ic_ladder_level). */
+  int meshes_breakpoints;
   double resolve;     /* levels are trusted only for n * theta_edge >= resolve (ladder.c) */
   size_t n_trust;     /* and only from this n on (the first triple or pair that is asymptotic) */
   /* NULL or: a floor of its own on n for the scene's alpha0, beta0 (beside resolve) */

@@ -32,6 +32,7 @@
 
 #include <math.h>
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 
 #include "ladder.h"
@@ -114,14 +115,17 @@ static int solve_level(ic_result *r, ic_level *L, ic_level_values *v) {
   int st;
   if (p->problem == IC_PROBLEM_SIMPLIFIED) {
     double coef = p->model == IC_MODEL_WINKLER ? p->kappa : p->beta0;
-    /* a plane boundary (a punch other than the cylinder): coef = 0, any alpha0 */
-    st = ic_level_solve_linear(L, coef, p->model == IC_MODEL_HERTZ ? 1.0 : p->alpha0);
+    /* a plane boundary (a punch other than the cylinder): coef = 0, and alpha0 = 0 spares every
+     * scheme the kernel's assembly (K = 0: the same A = M0 + 0 K) */
+    st = ic_level_solve_linear(L, coef, p->model == IC_MODEL_HERTZ ? 0.0 : p->alpha0);
     if (st) return st;
     v->lam = L->x[L->m - 1];
     v->rho = 1.0;
   } else {
     double rho = v->rho > 0 ? v->rho : 1.0; /* start from the Hertz width */
-    st = ic_level_solve_full(L, &p->scaling, p->bracket, &rho, &r->nl, r->msg, sizeof r->msg);
+    ic_scaling sc = p->scaling;
+    if (p->model == IC_MODEL_HERTZ) sc.Ahat = 0.0; /* coef = 0: no kernel to assemble, as above */
+    st = ic_level_solve_full(L, &sc, p->bracket, &rho, &r->nl, r->msg, sizeof r->msg);
     r->have_nonlinear = 1;
     if (st) return st;
     v->rho = rho;
@@ -140,6 +144,29 @@ static const char *regime(const ic_plan *p) {
   return "moderate parameters";
 }
 
+/* A level at n, solved.  A scheme whose basis sits on the punch's breakpoints, in the full
+ * problem with a punch that is not scale-free (the flat's corners at b/a0), is rebuilt at the
+ * rho it finds until the basis's rho and the solution's agree: each rebuild is cheap against
+ * the levels (its Newton starts at the answer), and the answer's dependence on where the basis
+ * puts the corners is weak, so a few rounds settle it to rounding. */
+static int init_and_solve(ic_result *r, const ic_disc_type *t, size_t n, ic_level *L, ic_level_values *v) {
+  const ic_plan *p = r->plan;
+  int follow = t->meshes_breakpoints && p->problem == IC_PROBLEM_FULL && !ic_punch_scale_free(&p->punch);
+  double rho_mesh = v->rho > 0 ? v->rho : 1.0;
+  for (int round = 0;; round++) {
+    ic_punch at = follow ? ic_punch_at(&p->punch, rho_mesh) : p->punch;
+    int st = ic_level_init(L, t, n, &at);
+    if (st) return st;
+    st = solve_level(r, L, v);
+    if (st || !follow || fabs(v->rho - rho_mesh) <= 1e-14 * v->rho || round == 8 ||
+        !ic_punch_rho_ok(&p->punch, v->rho))
+      return st;
+    if (getenv("IC_DEBUG_REMESH")) fprintf(stderr, "n=%zu round %d rho_mesh %.17g rho %.17g\n", n, round, rho_mesh, v->rho);
+    rho_mesh = v->rho;
+    ic_level_free(L);
+  }
+}
+
 int ic_ladder_level(ic_ladder *ld, size_t n, ic_level_values *out, int keep) {
   ic_result *r = ld->r;
   int cached = 0;
@@ -151,10 +178,8 @@ int ic_ladder_level(ic_ladder *ld, size_t n, ic_level_values *out, int keep) {
   if (cached && (!keep || (r->have_level && r->level.d.n == n))) return IC_OK;
   const ic_plan *p = r->plan;
   ic_level L;
-  int st = ic_level_init(&L, ld->t, n, &p->punch);
-  if (st) return st;
   ic_level_values v = {.rho = ld->rho_guess};
-  st = solve_level(r, &L, &v);
+  int st = init_and_solve(r, ld->t, n, &L, &v);
   double rcond = L.rcond;
   if (st) {
     r->rcond = rcond;
