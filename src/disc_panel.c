@@ -198,32 +198,23 @@ static void cauchy_weights(const panel_state *st, const gl_rule *R, int p, doubl
 
 /* ---- the mesh */
 
-static double env_or(const char *name, double dflt) {
-  const char *v = getenv(name);
-  return v && *v ? atof(v) : dflt;
-}
-
+/* Resolution n: degree 4 + n on every panel (at most MAX_DEG) with PE enrichment functions
+ * where the pressure has a singular local form, and 1 + n/5 plain panels between a breakpoint's
+ * enriched panel and the rest of its side (GRADE_RATIO): the kernel's scale alpha0 and the
+ * large-beta0 edge layer put structure near the breakpoints that the enrichment's analytic
+ * factor then need not carry (doc/validation.md, "The panel scheme"). */
+#define PE 4             /* enrichment functions a panel: more only add rounding (validation.md) */
+#define GRADE_RATIO 0.45 /* the singularity then lies 1.6 half-widths off a plain panel: rho = 3.2 */
+#define CLUSTER 1.5      /* an enriched panel's collocation points, t -> ((1 + t)/2)^1.5 */
 typedef struct {
-  double sigma, mu;
-  int levels, p_out, p_min, pe;
+  int p_out, pe, plain;
 } mesh_params;
 
-/* Resolution n: degree 4 + n on every panel, as many enrichment functions; the edge graded
- * n/2 levels deep (its terms th^3 log th need few), the degree falling 3.5 a level there. */
 static mesh_params params_of(size_t n) {
-  mesh_params m = {.sigma = env_or("IC_PANEL_SIGMA", 0.3), .mu = env_or("IC_PANEL_EMU", 2.5)};
-  m.levels = (int)env_or("IC_PANEL_ELEV", (double)(n / 2));
-  m.p_out = (int)env_or("IC_PANEL_POUT", 4.0 + (double)n);
-  m.p_min = 3;
-  m.pe = (int)env_or("IC_PANEL_PE", 4.0);
+  mesh_params m = {.p_out = 4 + (int)n, .pe = PE, .plain = 1 + (int)n / 5};
   if (m.p_out > MAX_DEG) m.p_out = MAX_DEG;
-  if (m.pe > MAX_DEG) m.pe = MAX_DEG;
   return m;
 }
-
-/* The narrowest panel at an anchor: offsets resolve any width at u = 0 and pi/2 (s = 1 and 0
- * are represented to full relative precision), an interior breakpoint's s only to 1e-16. */
-static double narrowest(double P) { return P == 0.0 || P == 0.5 * M_PI ? 1e-200 : 1e-13; }
 
 static panel *add_panel(panel_state *st, double P, int dir, double lo, double hi, int p) {
   if (!(hi > lo) || st->np >= MAX_PANELS) return NULL;
@@ -234,31 +225,16 @@ static panel *add_panel(panel_state *st, double P, int dir, double lo, double hi
   return pn;
 }
 
-/* Panels on the offsets [0, D] from the anchor P, on the side dir, graded geometrically
- * towards it: the panel at depth j (0: outermost) spans D sigma^(j+1)..D sigma^j, its degree
- * falling by mu a level (hp grading), the innermost [0, D sigma^levels]. */
-static int grade(panel_state *st, double P, int dir, double D, const mesh_params *mp) {
-  int levels = mp->levels;
-  while (levels > 0 && D * pow(mp->sigma, levels) < narrowest(P)) levels--;
-  for (int j = levels; j >= 0; j--) {
-    double inner = j == levels ? 0.0 : D * pow(mp->sigma, j + 1), outer = D * pow(mp->sigma, j);
-    int p = (int)lround(mp->p_out - mp->mu * j);
-    if (!add_panel(st, P, dir, inner, outer, p < mp->p_min ? mp->p_min : p)) return IC_ENOMEM;
-  }
-  return IC_OK;
-}
-
-/* The side [0, D] of a breakpoint of order gam (f ~ |s - c|^gam): the enriched panel
- * [0, D/2] (psi = delta^gam, with log delta for an integer gam: the pressure's local form
- * (s - c) log|s - c|, |s|^(k-1), log|s|, each times an analytic function) and the plain
- * [D/2, D], whose singularity then lies a panel-width off (Bernstein ellipse rho = 5.8). */
+/* The side [0, D] of a breakpoint of order gam (f ~ |s - c|^gam): the enriched panel at the
+ * breakpoint (psi = delta^gam, with log delta for an integer gam: the pressure's local form
+ * (s - c) log|s - c|, |s|^(k-1), log|s|, each times an analytic function), then mp->plain
+ * panels growing by 1/GRADE_RATIO to D. */
 static int enriched_side(panel_state *st, double P, int dir, double D, double gam, const mesh_params *mp) {
-  double f = env_or("IC_PANEL_EFRAC", 0.5);
-  int pl = (int)env_or("IC_PANEL_PLAIN", 1.0);
-  panel *e = add_panel(st, P, dir, 0.0, f * D, mp->p_out);
+  int pl = mp->plain;
+  panel *e = add_panel(st, P, dir, 0.0, D * pow(GRADE_RATIO, pl), mp->p_out);
   if (!e) return IC_ENOMEM;
-  for (int k = 0; k < pl; k++) /* geometric towards the enriched panel */
-    if (!add_panel(st, P, dir, D * pow(f, (double)(pl - k) / pl), D * pow(f, (double)(pl - k - 1) / pl), mp->p_out)) return IC_ENOMEM;
+  for (int k = pl; k > 0; k--)
+    if (!add_panel(st, P, dir, D * pow(GRADE_RATIO, k), D * pow(GRADE_RATIO, k - 1), mp->p_out)) return IC_ENOMEM;
   e->pe = mp->pe;
   e->gam = gam;
   e->logt = gam == floor(gam);
@@ -307,9 +283,7 @@ static int mesh_build(panel_state *st, const ic_punch *pu, size_t n) {
   for (size_t i = 0; i < k && !s; i++) {
     int right = i + 1 < k || apex; /* a breakpoint, or the apex at pi/2 */
     double D = th[i + 1] - th[i], Dl = right ? 0.5 * D : D;
-    if (i > 0) s = enriched_side(st, th[i], +1, Dl, ord[i], &mp);
-    else if (env_or("IC_PANEL_EDGE_ENRICH", 1.0) > 0) s = edge_panel(st, Dl, &mp);
-    else s = grade(st, 0.0, +1, Dl, &mp);
+    s = i > 0 ? enriched_side(st, th[i], +1, Dl, ord[i], &mp) : edge_panel(st, Dl, &mp);
     if (!s && right) s = enriched_side(st, th[i + 1], -1, 0.5 * D, i + 1 < k ? ord[i + 1] : apex_ord, &mp);
   }
   if (s) return s;
@@ -464,7 +438,7 @@ static int panel_points(panel_state *st) {
       }
       double tq = P->pe ? t[q] : R->t[q];
       if (P->pe) { /* clustered towards the anchor */
-        double cp = env_or("IC_PANEL_CPOW", 1.5), x = pow(0.5 * (1.0 + tq), cp);
+        double x = pow(0.5 * (1.0 + tq), CLUSTER);
         st->rdu[k] = P->dir * 2.0 * P->half * x;
       } else
         st->rdu[k] = P->dm + P->half * tq;
@@ -498,12 +472,6 @@ static int panel_init(ic_disc *d) {
     panel_free(st);
     return s;
   }
-  if (getenv("IC_PANEL_DEBUG"))
-    for (size_t k = 0; k < st->np; k++) {
-      const panel *P = &st->pn[k];
-      fprintf(stderr, "panel %zu: anchor %.6f dir %d offsets [%.3g, %.3g] p %d pe %d cols %zu..%zu\n", k, P->P, P->dir,
-              P->dm - P->half, P->dm + P->half, P->p, P->pe, P->off, P->off + (size_t)(P->p + P->pe) - 1);
-    }
   d->state = st;
   d->m = N + 1;
   return IC_OK;

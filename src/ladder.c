@@ -32,7 +32,6 @@
 
 #include <math.h>
 #include <stdio.h>
-#include <stdlib.h>
 #include <string.h>
 
 #include "ladder.h"
@@ -161,7 +160,6 @@ static int init_and_solve(ic_result *r, const ic_disc_type *t, size_t n, ic_leve
     if (st || !follow || fabs(v->rho - rho_mesh) <= 1e-14 * v->rho || round == 8 ||
         !ic_punch_rho_ok(&p->punch, v->rho))
       return st;
-    if (getenv("IC_DEBUG_REMESH")) fprintf(stderr, "n=%zu round %d rho_mesh %.17g rho %.17g\n", n, round, rho_mesh, v->rho);
     rho_mesh = v->rho;
     ic_level_free(L);
   }
