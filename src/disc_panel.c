@@ -784,7 +784,10 @@ static double panel_pressure(const ic_disc *d, const double *x, double s) {
   }
   const panel *P = &st->pn[best];
   if (fabs(t) > 1.0) dq = P->dm + (t > 0 ? P->half : -P->half);
-  if (P->pe && P->dir * dq <= 0.0) dq = P->dir * 1e-300; /* at the anchor itself: psi's limit */
+  /* at the anchor itself: psi's limit, or where psi is unbounded (the wedge's log, k < 1) its
+   * value 1e-12 of the panel off, the discretisation's finite stand-in (pipeline.c warns) */
+  double dmin = P->gam > 0 ? 1e-300 : 2e-12 * P->half;
+  if (P->pe && P->dir * dq < dmin) dq = P->dir * dmin;
   double f[2 * MAX_DEG], sum = 0.0;
   basis_at(st, P, dq, f);
   to_basis(P, f);
