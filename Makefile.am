@@ -79,7 +79,10 @@ check_PROGRAMS = tests/test_microgeometry tests/test_winkler tests/test_schemes 
 	tests/test_threads tests/test_honesty tests/test_messages tests/test_batch tests/test_record \
 	tests/test_punch tests/test_plan tests/test_roundtrip tests/test_punch_profiles tests/test_mapped \
 	tests/test_complete tests/test_punch_orders tests/test_asymmetric tests/test_mapped_tables \
-	tests/test_idle tests/test_continuation tests/test_explicit
+	tests/test_idle tests/test_continuation tests/test_explicit tests/test_panel
+tests_test_panel_SOURCES = tests/test_panel.c tests/tap.h tests/solve.h
+tests_test_panel_LDFLAGS = -static
+tests_test_panel_LDADD = $(TEST_LIBS)
 tests_test_explicit_SOURCES = tests/test_explicit.c tests/tap.h
 tests_test_explicit_LDFLAGS = -static
 tests_test_explicit_LDADD = $(TEST_LIBS)

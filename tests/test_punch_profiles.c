@@ -168,8 +168,10 @@ int main(void) {
     ic_result_free(rc), ic_result_free(rp);
   }
 
-  /* honest estimates on the micro-undulated boundary, against the spectral scheme at n = 1065
-   * (its own a0 error: 2e-7 for the wedge, 1e-8 for the flat punch, against n = 4096) */
+  /* honest estimates of the spectral scheme on the micro-undulated boundary, against itself at
+   * n = 1065 (its own a0 error: 2e-7 for the wedge, 1e-8 for the flat punch, against n = 4096;
+   * solver.method = auto takes the panel scheme for these punches, which tests/test_panel.c
+   * checks, and whose answers are closer than that reference) */
   {
     const char *wedge[] = {"punch.profile", "power", "punch.exponent", "1", "punch.coefficient", "0.02",
                            "load.P", "5e5", NULL};
@@ -180,7 +182,8 @@ int main(void) {
       const char *sets[20], *ref[20];
       size_t k = 0;
       for (; cases[c][k]; k++) sets[k] = ref[k] = cases[c][k];
-      sets[k] = "solver.tol", sets[k + 1] = "1e-4", sets[k + 2] = NULL;
+      sets[k] = "solver.tol", sets[k + 1] = "1e-4", sets[k + 2] = "solver.method", sets[k + 3] = "spectral";
+      sets[k + 4] = NULL;
       ref[k] = "solver.method", ref[k + 1] = "spectral", ref[k + 2] = "solver.n", ref[k + 3] = "1065";
       ref[k + 4] = NULL;
       ic_result *r, *rr;
