@@ -88,8 +88,10 @@ typedef struct {
   double *G, *H;
   /* the kernel's rule where no cut is needed (kernel_rule): offsets, weights times sin u, cos u,
    * and the raw functions there (kf[r (p + pe) + j]) */
-  size_t nk;
-  double *kd, *kw, *ke, *kf;
+  size_t nk, npc;      /* npc pieces, piece c the nodes pc0[c]..pc0[c + 1] on the offsets */
+  double *kd, *kw, *ke, *kf; /* plo[c]..phi[c] (the enriched rule's levels; a plain panel whole) */
+  size_t pc0[ELEVELS + 2];
+  double plo[ELEVELS + 1], phi[ELEVELS + 1];
   double *kp, *km; /* exp(+-e/alpha0) at those nodes, for the alpha0 of the assembly under way */
 } panel;
 
@@ -679,6 +681,19 @@ static int kernel_rule(const panel_state *st, panel *P) {
   P->kf = malloc(nk * (size_t)nf * sizeof(double));
   P->kp = malloc(nk * sizeof(double)), P->km = malloc(nk * sizeof(double));
   if (!P->kd || !P->kw || !P->ke || !P->kf || !P->kp || !P->km) return IC_ENOMEM;
+  if (P->pe) { /* the levels, innermost first, as enrich_rule laid them out */
+    double D = 2.0 * P->half;
+    size_t r = 0;
+    P->npc = 0;
+    for (int k = P->lev; k >= 0; k--, P->npc++) {
+      double lo = k == P->lev ? 0.0 : D * pow(ESIGMA, k + 1), hi = D * pow(ESIGMA, k);
+      P->pc0[P->npc] = r;
+      P->plo[P->npc] = P->dir > 0 ? lo : -hi, P->phi[P->npc] = P->dir > 0 ? hi : -lo;
+      r += (size_t)eq_at(P, k);
+    }
+    P->pc0[P->npc] = r;
+  } else
+    P->npc = 1, P->pc0[0] = 0, P->pc0[1] = KQ, P->plo[0] = P->dm - P->half, P->phi[0] = P->dm + P->half;
   for (size_t r = 0; r < nk; r++) {
     double d, w, e, sn;
     if (P->pe) d = P->dir * P->qd[skip + r], w = P->qw[skip + r];
@@ -697,10 +712,10 @@ static int kernel_rule(const panel_state *st, panel *P) {
  * row: two exponentials a node instead of two a node and row.  |s - e| itself (dK's factor)
  * without cancellation where the angles are close. */
 static void kernel_fast(const panel_state *st, const panel *P, size_t i, double alpha, double sp, double sm,
-                        double *acc, double *dacc) {
+                        size_t r0, size_t r1, double *acc, double *dacc) {
   int nf = P->p + P->pe;
   double s = st->rs[i], th = st->ru[i], a2 = alpha * alpha;
-  for (size_t r = 0; r < P->nk; r++) {
+  for (size_t r = r0; r < r1; r++) {
     double x = gap(P->P, P->kd[r], st->rP[i], st->rdu[i]), e = P->ke[r];
     double z = fabs(x) > 0.01 ? fabs(s - e) : 2.0 * sin(0.5 * (P->P + P->kd[r] + th)) * sin(0.5 * fabs(x));
     double ea = x < 0 ? P->km[r] * sp : P->kp[r] * sm, eb = sm * P->km[r], side = x < 0 ? -1.0 : 1.0;
@@ -734,8 +749,28 @@ static void kernel_panel(const panel_state *st, const panel *P, size_t i, double
     }
     return;
   }
-  if (!inside && P->nk && r <= KPIECE / 2.0 && sp > 0) {
-    kernel_fast(st, P, i, alpha, sp, sm, acc, dacc);
+  if (P->nk && r <= KPIECE / 2.0 && sp > 0) {
+    if (!inside) {
+      kernel_fast(st, P, i, alpha, sp, sm, 0, P->nk, acc, dacc);
+      return;
+    }
+    /* th inside: the rule's pieces but the one holding th, that one split there (the kernel's
+     * jump), its contribution in the raw functions turned into the final ones */
+    double xi = gap(st->rP[i], st->rdu[i], P->P, 0.0), ra[2 * MAX_DEG], rd[2 * MAX_DEG];
+    for (int j = 0; j < p + P->pe; j++) ra[j] = rd[j] = 0.0;
+    for (size_t c = 0; c < P->npc; c++) {
+      if (!(xi > P->plo[c] && xi < P->phi[c])) {
+        kernel_fast(st, P, i, alpha, sp, sm, P->pc0[c], P->pc0[c + 1], acc, dacc);
+        continue;
+      }
+      const double *x = P->pe ? st->ex[EQ] : st->kx, *w = P->pe ? st->ew[EQ] : st->kw;
+      int nq = P->pe ? EQ : KQ;
+      kernel_piece(st, P, i, alpha, P->plo[c], xi, nq, x, w, ra, rd);
+      kernel_piece(st, P, i, alpha, xi, P->phi[c], nq, x, w, ra, rd);
+    }
+    to_basis(P, ra);
+    to_basis(P, rd);
+    for (int j = 0; j < p + P->pe; j++) acc[j] += ra[j], dacc[j] += rd[j];
     return;
   }
   kernel_pieces(st, P, i, alpha, acc, dacc);
