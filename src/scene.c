@@ -116,7 +116,7 @@ static const key_info keys[IC_NKEYS] = {
                               "remove the tables' straight-line trend (a tilted specimen) first: yes "
                               "or no (default no)"},
     [IC_K_SOLVER_METHOD] = {"solver.method", T_CHOICE, "", 0, 0, 0, methods,
-                            "discretisation: auto (enriched, mapped beyond its range, spectral beyond both), enriched, mapped, spectral, paper"},
+                            "discretisation: auto (enriched, mapped beyond its range, spectral beyond both; panel for a punch with non-smooth points), enriched, mapped, spectral, paper, panel"},
     [IC_K_SOLVER_N] = {"solver.n", T_INT, "", R_LO | R_HI, 2, 8191, NULL,
                        "fixed resolution; disables the automatic choice of n"},
     [IC_K_SOLVER_TOL] = {"solver.tol", T_REAL, "", R_LO | R_LO_OPEN | R_HI | R_HI_OPEN, 0, 1,

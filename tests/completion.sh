@@ -33,7 +33,7 @@ complete_line "impcontact -s " | sort > "$tmp/ckeys"
 got=$(complete_line "impcontact -s surface.profile=" | tr '\n' ' ')
 [ "$got" = "none sine triangle table " ]; ok $? "choice values after '=': $got"
 got=$(complete_line "impcontact -s solver.method=" | tr '\n' ' ')
-[ "$got" = "auto enriched mapped spectral paper " ]; ok $? "solver.method values: $got"
+[ "$got" = "auto enriched mapped spectral paper panel " ]; ok $? "solver.method values: $got"
 got=$(complete_line "impcontact --format=j")
 [ "$got" = json ]; ok $? "--format=j completes to json"
 echo "1..$n"
