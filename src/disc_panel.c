@@ -14,29 +14,37 @@
  * (s = cos th).  In u the square-root edge is regular (F ~ u) and the unbounded homogeneous
  * solution 1/sqrt(1 - s^2) is 1/sin u, which no basis vanishing at u = 0 approximates.
  *
- * Panels.  [0, pi/2] is cut at the singular angles (u = 0, the edge, always: the layer puts
- * (1-s) log(1-s) terms there; acos(c) for each breakpoint 0 < c < 1; pi/2 for c = 0), and each
- * piece is graded geometrically towards its singular ends (ratio SIGMA, `levels` panels), the
- * degree falling towards the point (hp grading: Schwab; the local error of a log or power
- * singularity on a panel at distance d is about d times the panel's, so a low degree does
- * there).  On each panel F is the interpolant at its Gauss-Legendre nodes (the unknowns are
- * F at the nodes); on the panel at u = 0 it is u/u_j times that (F(0) = 0 built in).
- * Collocation at the same nodes.
+ * Panels.  [0, pi/2] is cut at the singular angles: acos(c) for each breakpoint 0 < c < 1
+ * (pi/2 for c = 0, an apex), with the order gam of f there (f ~ |s - c|^gam).  The panel that
+ * touches a breakpoint carries, beside the interpolant at its Gauss-Legendre nodes, psi L_j
+ * (psi = delta^gam, times log delta for an integer gam, delta = |u - acos c|): the pressure's
+ * local form (s - c) log|s - c| at a kink, |s|^(k-1) or log|s| at an apex, times an analytic
+ * factor (enriched_side); between it and the rest of its side lie 1 + n/5 plain panels graded
+ * geometrically (the kernel's scale alpha0 puts structure there that four enrichment terms
+ * do not carry).  The edge u = 0 is one panel with u^3 log u (the layer's (1-s) log(1-s) in
+ * p* / sqrt(1-s^2)), its nodal functions u/u_j L_j (F(0) = 0, (25)).  The enrichment is
+ * orthonormalised against the panel's polynomials (enrich_basis: psi L_j is nearly a
+ * polynomial); an enriched panel is collocated at its p + pe Gauss-Legendre points clustered
+ * towards the breakpoint (CLUSTER), the others at their nodes.  Every panel keeps its nodes as
+ * offsets from its breakpoint, so that widths far below 1e-16 stay resolved at s = 1 and 0.
  *
  * Product integration.  1/sin x = 1/x + r1(x) (r1 analytic for |x| < pi) and
- * 1/sin y = 1/y + 1/(pi - y) + r2(y) (analytic on [0, pi]): the three poles u = th, -th,
- * pi - th are integrated exactly against the interpolant (cauchy_weights: singularity
- * subtraction, exact for polynomials, near the panel; an upsampled Gauss-Legendre rule away
- * from it), r1 and r2 by the panel's own rule.  The exponential kernel, reduced to u >= 0,
+ * 1/sin y = 1/y + 1/(pi - y) + (analytic on [0, pi]): the three poles u = th, -th, pi - th are
+ * integrated exactly against the interpolant (cauchy_weights: singularity subtraction, exact
+ * for polynomials, near the panel; an upsampled Gauss-Legendre rule away from it), the
+ * enrichment by a rule graded towards its breakpoint (enrich_rule, with subtraction where the
+ * pole lies on the panel's side), the rest by the panels' rules (cauchy_rest).  The exponential
+ * kernel, reduced to u >= 0,
  *
  *   int_{-1}^{1} p*(e) sgn(s-e) e^{-|s-e|/alpha0} de = int_0^{pi/2} F(u) sin u
  *       [sgn(s - cos u) e^{-|s - cos u|/alpha0} + e^{-(s + cos u)/alpha0}] du,
  *
- * by Gauss-Legendre pieces split at u = th and no wider than KPIECE alpha0 in e, skipped where
- * the kernel is below e^-KCUT (kernel_row).  int p* = 2 int_0^{pi/2} F(u) sin u du (24).
+ * by precomputed rules (kernel_rule) split at u = th where th lies inside, pieces no wider than
+ * KPIECE alpha0 in e where a panel is wider, skipped where the kernel is below e^-KCUT.
+ * int p* = 2 int_0^{pi/2} F(u) sin u du (24).  doc/theory.md §4, doc/validation.md.
  *
- * Resolution n: the grading depth; the degree of the outermost panels is DEG_MIN + n/2 ...
- * (mesh_degree).  The unknowns are F at N nodes and lam, m = N + 1.
+ * Resolution n (2..24): degree 4 + n on every panel (params_of).  The unknowns are F at the
+ * nodes, the enrichment's coefficients and lam, m = N + 1.
  */
 #include "config.h"
 
