@@ -31,7 +31,7 @@ libimpcontact_la_SOURCES = \
 	src/result/result.c src/result/result.h src/result/kind.h \
 	src/adapt/ladder.c src/adapt/ladder.h src/adapt/estimate.c src/adapt/estimate.h \
 	src/adapt/climb.c src/adapt/climb.h \
-	src/scheme/paper.c src/scheme/spectral.c src/scheme/winkler.c src/scheme/mapped.c \
+	src/scheme/paper.c src/scheme/spectral.c src/scheme/winkler.c src/scheme/mapped.c src/scheme/panel.c \
 	src/problem/centred.c src/problem/complete.c \
 	src/pipeline/pipeline.c src/pipeline/checks.c \
 	src/output/record.c src/output/record.h src/output/report.c \
@@ -81,15 +81,18 @@ src_impcontact_LDADD = libimpcontact.la
 # Unit tests link the library's objects directly (internal headers);
 # CLI tests drive the installed-style binary.
 TEST_LIBS = libimpcontact.la $(SUNDIALS_LIBS) $(UMFPACK_LIBS) $(GSL_LIBS) $(FFTW_LIBS) -lm
-# the longest first (test_honesty, test_complete, test_punch_orders, test_punch_profiles): under
+# the longest first (test_honesty, test_complete, test_punch_orders, test_panel, test_punch_profiles): under
 # make check -j2 a long test started last runs alone at the end
-check_PROGRAMS = tests/test_honesty tests/test_complete tests/test_punch_orders tests/test_punch_profiles \
+check_PROGRAMS = tests/test_honesty tests/test_complete tests/test_punch_orders tests/test_panel tests/test_punch_profiles \
 	tests/test_schemes tests/test_microgeometry tests/test_winkler tests/test_full \
 	tests/test_checks tests/test_stress \
 	tests/test_threads tests/test_messages tests/test_batch tests/test_record \
 	tests/test_punch tests/test_plan tests/test_roundtrip tests/test_mapped \
 	tests/test_asymmetric tests/test_mapped_tables \
 	tests/test_idle tests/test_continuation tests/test_explicit
+tests_test_panel_SOURCES = tests/test_panel.c tests/tap.h tests/solve.h
+tests_test_panel_LDFLAGS = -static
+tests_test_panel_LDADD = $(TEST_LIBS)
 tests_test_explicit_SOURCES = tests/test_explicit.c tests/tap.h
 tests_test_explicit_LDFLAGS = -static
 tests_test_explicit_LDADD = $(TEST_LIBS)

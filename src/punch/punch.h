@@ -48,6 +48,12 @@ typedef struct {
   /* f analytic on [-1, 1] (the cylinder; a power law of even integer exponent): the
    * schemes' error expansions hold.  Else the ladder estimates from the observed order. */
   int (*smooth)(const ic_punch *pu);
+  /* Optional (NULL: none): the points of (-1, 1) where f is not analytic, in s at the punch's
+   * rho (they move with a0 in the full problem): up to max of them into s (ascending), with
+   * their orders into order (f - its smooth part ~ |s - c|^order there), the count returned.
+   * The flat's corners +-b/a0 (order 1: a kink), a power law's apex 0 (order k - 1, k not an
+   * even integer), a table's knots (1).  scheme/panel.c builds its basis on them. */
+  size_t (*breakpoints)(const ic_punch *pu, double *s, double *order, size_t max);
   /* the pressure is bounded (not the wedge's apex): p_max is a converging quantity */
   int (*bounded)(const ic_punch *pu);
   /* Shape, physical: height g(x) above the lowest point (m) and its slope g'(x). */
@@ -146,6 +152,9 @@ int ic_punch_pressure_bounded(const ic_punch *pu);
 /* An unbounded pressure's apex law |x|^(k-1): k, the power punch's exponent (1, the wedge's
  * log-singular apex, for the others). */
 double ic_punch_apex_exponent(const ic_punch *pu);
+/* The type's breakpoints (0 and nothing written without any); s and order may be NULL when max
+ * is 0. */
+size_t ic_punch_breakpoints(const ic_punch *pu, double *s, double *order, size_t max);
 
 double ic_punch_height(const ic_punch *pu, double x);
 double ic_punch_slope(const ic_punch *pu, double x);
