@@ -3,7 +3,8 @@
  * them and not for the cylinder, and on the plane boundary at solver.tol = 1e-10 the flat punch
  * with rounded corners and the power laws of exponent 1, 1.5, 3, 5 meet their closed forms
  * (a0, the load, p* at 21 points) within 1e-10, with estimates not below the errors; on the
- * micro-undulated boundary the fretting pad meets a solve at n = 22 within its estimate.
+ * micro-undulated boundary the fretting pad meets a solve at n = 22 within its estimate; the
+ * wedge's log-singular apex is reported as such, with its coefficient.
  * IC_TEST_VERBOSE=1 prints every error (doc/validation.md, "The panel scheme"). */
 #include "config.h"
 
@@ -128,6 +129,39 @@ static void fretting(void) {
   ic_result_free(ref);
 }
 
+/* The wedge's apex: p_max is reported infinite, with p* ~ C* ln(1/|s|), C* = lam/pi; the
+ * solution's own slope in ln s near the apex (s = 1e-8 .. 1e-10, where the next term, of order
+ * s ln s, is below 1e-7 of it) must agree, on the micro-undulated boundary as on the plane.  On
+ * the Winkler layer the apex is bounded: no log coefficient. */
+static void log_apex(void) {
+  const char *layers[][3] = {{"surface.profile", "sine", "the layer"}, {"surface.profile", "none", "the plane boundary"}};
+  for (int i = 0; i < 2; i++) {
+    const char *keys[] = {"punch.profile", "power", "punch.exponent", "1", "punch.coefficient", "0.02", "load.P", "5e5",
+                          layers[i][0], layers[i][1], "solver.tol", "1e-10", "output.flat_layer", "no", NULL};
+    ic_result *r = NULL;
+    int st = solve_keys(keys, &r);
+    double p1 = NAN, p2 = NAN, pmax = NAN;
+    if (!st) ic_result_pressure(r, 1e-8, &p1), ic_result_pressure(r, 1e-10, &p2);
+    double c = test_get(r, "pstar_log_coefficient"), slope = (p2 - p1) / log(100.0);
+    (void)ic_result_get(r, "p_max", &pmax);
+    tap_ok(st == IC_OK && isinf(pmax), "wedge on %s: p_max reported infinite (%g)", layers[i][2], pmax);
+    tap_ok(fabs(c / (test_get(r, "lam") / M_PI) - 1.0) < 1e-15 && fabs(slope / c - 1.0) < 1e-6,
+           "wedge on %s: p* ~ C* ln(1/|s|), C* = lam/pi = %.10g, the solution's slope %.10g", layers[i][2], c, slope);
+    double C = test_get(r, "p_log_coefficient"), want = E / (1.0 - NU * NU) * 0.02 / M_PI;
+    tap_ok(fabs(C / want - 1.0) < 1e-14, "wedge on %s: C = E* cot(alpha)/pi = %.10g Pa (%.10g)", layers[i][2], C, want);
+    ic_result_free(r);
+  }
+  const char *winkler[] = {"punch.profile", "power", "punch.exponent", "1", "punch.coefficient", "0.02", "load.P", "5e5",
+                           "layer.t", "0", "layer.k", "3e15", "solver.tol", "1e-3",
+                           "output.flat_layer", "no", NULL};
+  ic_result *r = NULL;
+  int st = solve_keys(winkler, &r);
+  double c = 0.0;
+  tap_ok(st == IC_OK && ic_result_get(r, "p_log_coefficient", &c) == IC_ENOTFOUND && isfinite(test_get(r, "p_max")),
+         "wedge on the Winkler layer: bounded at the apex, no log coefficient (status %d)", st);
+  ic_result_free(r);
+}
+
 int main(void) {
   verbose = getenv("IC_TEST_VERBOSE") != NULL;
   breakpoints();
@@ -154,5 +188,6 @@ int main(void) {
     plane_case(name, keys, &pu, 1e5, atof(exps[i]) == 1.0);
   }
   fretting();
+  log_apex();
   return tap_done();
 }

@@ -306,7 +306,7 @@ int ic_estimate_richardson(ic_ladder *ld, size_t n, size_t nc, size_t ncc, ic_le
  * bounded (the wedge's grows like log n at its apex: pipeline.c reports it as such). */
 static double worst_estimate(const ic_result *r) {
   double e = fmax(r->est_lam, r->est_a0);
-  return ic_punch_pressure_bounded(&r->plan->punch) ? fmax(e, r->est_pmax) : e;
+  return r->plan->peak_bounded ? fmax(e, r->est_pmax) : e;
 }
 
 /* The pair's difference estimate (levels nc < n), checked against the level before nc

@@ -92,6 +92,10 @@ static size_t collect(const ic_result *r, named *out) {
   PUT("E_punch", p->E_punch, phys && p->elastic_punch);
   PUT("nu_punch", p->nu_punch, phys && p->elastic_punch);
   PUT("E_composite", p->E_composite, phys && p->elastic_punch);
+  /* the wedge's log-singular apex (p_max infinite): p* ~ C* ln(1/|s|), p ~ C ln(1/|x|); last,
+   * so that the batch TSV's earlier columns keep their places */
+  PUT("pstar_log_coefficient", r->pstar_log, r->have_log);
+  PUT("p_log_coefficient", r->p_log, r->have_log && phys);
 #undef PUT
   return n;
 }
@@ -168,6 +172,7 @@ const char *ic_value_unit(const char *name) {
            {"ell", "m"},     {"mu", "Pa"},       {"lambda", "Pa"}, {"E", "Pa"},
            {"R", "m"},       {"a_plane", "m"},   {"p_plane_max", "Pa"},
            {"edge_coefficient", "N/m"},          {"p_centre", "Pa"},
+           {"p_log_coefficient", "Pa"},
            {"contact_left", "m"}, {"contact_right", "m"}, {"centre", "m"}, {"tilt", "rad"},
            {"M", "N"}, {"contact_left_plane", "m"}, {"contact_right_plane", "m"}, {"error_estimate.centre", ""},
            {"E_punch", "Pa"}, {"E_composite", "Pa"}};

@@ -37,6 +37,14 @@ static int rec_present(const ic_record *rec, const char *name) {
   return 0;
 }
 
+/* The wedge's apex, where the pressure is log-singular: its coefficient instead of a peak. */
+static int put_log_apex(FILE *f, const ic_record *rec) {
+  if (!rec_present(rec, "p_log_coefficient")) return 0;
+  fprintf(f, "  peak pressure    p_max = inf: log-singular at the apex, p ~ C ln(1/|x|), C = %.10g Pa\n",
+          V("p_log_coefficient"));
+  return 1;
+}
+
 /* The answer: load, half-width and peak pressure beside Hertz's, or the nondimensional lam. */
 static void put_answer(FILE *f, const ic_record *rec) {
   if (rec_present(rec, "edge_coefficient")) { /* complete contact */
@@ -68,14 +76,16 @@ static void put_answer(FILE *f, const ic_record *rec) {
         fprintf(f, "                   so surface.H and surface.decay, not the undulations, make most of\n"
                    "                   this answer (impcontact(5), output.flat_layer)\n");
     }
-    fprintf(f, "  peak pressure    p_max = %.10g Pa (%s %.10g Pa)\n", V("p_max"), plane_label(rec),
-            V(tilted_plane ? "p_plane_max" : "p_H_max"));
+    if (!put_log_apex(f, rec))
+      fprintf(f, "  peak pressure    p_max = %.10g Pa (%s %.10g Pa)\n", V("p_max"), plane_label(rec),
+              V(tilted_plane ? "p_plane_max" : "p_H_max"));
   } else if (rec->physical) {
     fprintf(f, "  half-width       a0 = %.10g m (prescribed)\n", V("a0"));
     fprintf(f, "  load             P = %.10g N/m   (%s P_H = %.10g N/m)\n", V("P"), plane_label(rec), V("P_H"));
     fprintf(f, "  P/P_H            %.12f\n", V("P_over_PH"));
-    fprintf(f, "  peak pressure    p_max = %.10g Pa (%s %.10g Pa for the same load)\n",
-            V("p_max"), plane_label(rec), V("p_H_max"));
+    if (!put_log_apex(f, rec))
+      fprintf(f, "  peak pressure    p_max = %.10g Pa (%s %.10g Pa for the same load)\n", V("p_max"),
+              plane_label(rec), V("p_H_max"));
   }
   if (rec->physical && !isnan(V("centre"))) { /* the asymmetric contact */
     fprintf(f, "  contact          %.10g m .. %.10g m, centre %.10g m\n", V("contact_left"),

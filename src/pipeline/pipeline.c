@@ -31,30 +31,45 @@ static void layer_values(ic_result *r) {
   }
 }
 
+/* An apex where the pressure is not bounded.  The wedge's is log-singular with a known
+ * coefficient: p_max is infinite, and the coefficient is reported in its place. */
 static void unbounded_warning(ic_result *r) {
+  const ic_plan *p = r->plan;
   r->est_pmax = INFINITY;
-  double k = ic_punch_apex_exponent(&r->plan->punch);
+  double k = ic_punch_apex_exponent(&p->punch);
+  if (p->model == IC_MODEL_WINKLER) {
+    ic_result_warn(r, "on the Winkler layer the pressure at the punch's apex is bounded (p* ~ |s|^%g there), but "
+                      "the winkler scheme's p_max converges only algebraically and is not held to solver.tol: it "
+                      "is the discretisation's at n = %zu", k, r->n);
+    return;
+  }
+  if (k == 1.0) {
+    /* p* ~ (lam/pi) ln(1/|s|): the plane law's 1/pi times lam = P_plane(a0)/P */
+    r->have_log = 1;
+    r->pstar_log = r->lam / M_PI;
+    r->p_log = ic_punch_apex_log_coefficient(&p->punch, p->mu_c, p->nu); /* punches are physical */
+    r->pstar_max = r->p_max = INFINITY;
+    ic_result_warn(r, "the wedge's pressure is log-singular at its apex, p ~ C ln(1/|x|) with C = E* cot(alpha)/pi "
+                      "= %.6g Pa (p_log_coefficient): p_max is infinite", r->p_log);
+    return;
+  }
   if (k < 1)
     ic_result_warn(r, "the pressure of a power punch of exponent %g < 1 is singular at its apex like "
                       "|x|^(%g): p_max is the discretisation's at n = %zu (it grows with n), not a "
                       "converged value, and the sampled pressure oscillates about the exact one "
                       "within a0/2 of the apex (solver.tol judges lam and a0 only)", k, k - 1.0, r->n);
-  else
-    ic_result_warn(r, "the wedge's pressure is log-singular at its apex: p_max is the discretisation's "
-                      "at n = %zu (it grows like log n), not a converged value",
-                   r->n);
 }
 
 static int finish(ic_result *r) {
   layer_values(r);
   int st = r->kind->finish(r);
   if (st) return st;
-  if (r->have_level && !ic_punch_pressure_bounded(&r->plan->punch)) unbounded_warning(r);
+  if (r->have_level && !r->plan->peak_bounded) unbounded_warning(r);
   ic_findings f = {.n = 0};
   ic_checks_run(r, &f);
   r->stages |= IC_STAGE_CHECKS;
   for (size_t i = 0; i < f.n; i++) ic_result_warn(r, "%s", f.text[i]);
-  double vals[] = {r->lam, r->rho, r->kind->peak(r), r->alpha0, r->beta0, r->kappa};
+  double vals[] = {r->lam, r->rho, r->have_log ? 0.0 : r->kind->peak(r), r->alpha0, r->beta0, r->kappa};
   for (size_t i = 0; i < sizeof vals / sizeof *vals; i++)
     if (!isfinite(vals[i])) {
       snprintf(r->msg, sizeof r->msg, "a computed value is not finite (NaN or Inf)");

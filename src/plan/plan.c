@@ -721,6 +721,7 @@ static int prepare(const ic_scene *sc, ic_plan *p, int numbers_only, unsigned *r
                          "square-root singular edges, which the Winkler layer (t = 0) cannot carry: "
                          "its displacement p/k would be infinite at the corners; round them "
                          "(punch.R > 0) or give the layer a shear stiffness (t > 0)");
+  p->peak_bounded = ic_punch_pressure_bounded(&p->punch);
   return candidates(&c, p, msg, len);
 }
 

@@ -78,6 +78,10 @@ typedef struct ic_plan {
    * stay the half-space's (mu, lambda): the boundary layer is its own. */
   double mu_c;
   int elastic_punch;
+  /* the pressure is bounded where the punch says so (not at the wedge's apex, nor a power's
+   * below 1): p_max is then held to solver.tol.  (On the Winkler layer every apex is bounded,
+   * p* ~ |s|^k, but the winkler scheme's p_max converges too slowly there to be held.) */
+  int peak_bounded;
   double E_punch, nu_punch, E_composite;
   double t, k, ell;
   double alpha0, beta0, kappa; /* simplified problem */

@@ -940,7 +940,7 @@ static double asym_estimate(ic_result *r, const ic_plan *p, const asym_level *L,
                  rel(L->pmax / L->rho, b->pmax / b->rho, L->pmax / L->rho), rel(L->xi, b->xi, L->rho),
                  p->moment_given ? rel(L->tilt, b->tilt, fmax(fabs(L->tilt), 1.0 / Q)) : 0.0};
   double d = fmax(fmax(e[0], e[1]), fmax(e[3], e[4]));
-  if (ic_punch_pressure_bounded(&p->punch)) d = fmax(d, e[2]);
+  if (p->peak_bounded) d = fmax(d, e[2]);
   /* The difference to the level below, times the observed order's factor (2 where the
    * differences do not fall: the first pair, or the flat punch's log terms oscillating). */
   double factor = ic_observed_factor(d, *d_prev, (double)L->N / (double)b->N);
@@ -990,7 +990,7 @@ static int asym_result(ic_result *r, const ic_plan *p, asym_level *L) {
 static int asym_not_met(ic_result *r, const ic_plan *p, size_t cap) {
   /* the largest of those the ladder judged: p_max counts where it is bounded */
   double e = fmax(fmax(fmax(r->est_a0, r->est_lam), fmax(r->est_centre, r->est_tilt)),
-                  ic_punch_pressure_bounded(&p->punch) ? r->est_pmax : 0.0);
+                  p->peak_bounded ? r->est_pmax : 0.0);
   snprintf(r->msg, sizeof r->msg,
            "the asymmetric contact did not meet solver.tol = %.3g within n = %zu (estimate %.3g; its "
            "ladder's ceiling is n = %zu, %s); solver.tol = %g is met at that n",

@@ -766,3 +766,8 @@ const char *ic_punch_plane_label(const ic_punch *pu) {
 int ic_punch_rhs_linear(const ic_punch *pu) {
   return pu->type == &ic_punch_type_cylinder || (pu->type == &ic_punch_type_power && pu->param[1] == 2.0);
 }
+
+double ic_punch_apex_log_coefficient(const ic_punch *pu, double mu_c, double nu) {
+  if (pu->type != &ic_punch_type_power || pu->param[1] != 1.0) return NAN;
+  return 2.0 * mu_c / (1.0 - nu) * pu->param[0] / M_PI;
+}

@@ -152,6 +152,10 @@ int ic_punch_pressure_bounded(const ic_punch *pu);
 /* An unbounded pressure's apex law |x|^(k-1): k, the power punch's exponent (1, the wedge's
  * log-singular apex, for the others). */
 double ic_punch_apex_exponent(const ic_punch *pu);
+/* The wedge's log-singular apex, p ~ C ln(1/|x|): C = E*_c cot(alpha)/pi (Pa) for the
+ * half-plane compliance (1 - nu)/mu_c, on the plane boundary and on any two-parameter layer
+ * alike (the Cauchy term alone is singular there); NAN for another punch. */
+double ic_punch_apex_log_coefficient(const ic_punch *pu, double mu_c, double nu);
 /* The type's breakpoints (0 and nothing written without any); s and order may be NULL when max
  * is 0. */
 size_t ic_punch_breakpoints(const ic_punch *pu, double *s, double *order, size_t max);

@@ -66,6 +66,9 @@ struct ic_result {
   /* a_moment = 2 sqrt(int x^2 p dx / P) of the model's pressure (physical scenes) */
   int have_a_moment;
   double a_moment;
+  /* the wedge's log-singular apex: p* ~ pstar_log ln(1/|s|), p ~ p_log ln(1/|x|) (Pa) */
+  int have_log;
+  double pstar_log, p_log;
   int have_level;
   char *warnings[IC_MAX_WARNINGS];
   size_t nwarnings;
