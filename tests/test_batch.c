@@ -14,6 +14,7 @@
 #include <string.h>
 
 #include "batch/batch.h"
+#include "util/util.h"
 #include "impcontact.h"
 #include "tap.h"
 
