@@ -14,51 +14,17 @@
 
 typedef ic_named named;
 
-/* Every scalar a result can carry, with whether this scene produced it. */
-static size_t collect(const ic_result *r, named *out) {
-  static const ic_plan unplanned; /* a blank result (the names alone): nothing present */
-  const ic_plan *p = r->plan ? r->plan : &unplanned;
-  int phys = p->physical, full = p->problem == IC_PROBLEM_FULL;
+/* out holds IC_RESULT_NVALUES: a name beyond it is dropped, never written past the end */
+#define PUT(nm, v, pr) ((void)(n < IC_RESULT_NVALUES ? (out[n++] = (named){nm, (double)(v), (pr)}, 0) : 0))
+
+/* The values only some punches or kinds have, after the common ones (collect). */
+static size_t collect_kinds(const ic_result *r, const ic_plan *p, named *out, size_t n) {
+  int phys = p->physical;
   unsigned kind = r->kind ? r->kind->reports : IC_REPORTS_PEAK; /* a blank result: centred's */
   int peak = !!(kind & IC_REPORTS_PEAK), edge = !!(kind & IC_REPORTS_EDGE), as = !!(kind & IC_REPORTS_ENDS);
-  int disc = r->have_level || r->have_complete, layer2 = p->model == IC_MODEL_TWO_PARAMETER;
-  int tk = phys && p->model != IC_MODEL_HERTZ;
   /* another punch than the cylinder: its plane-boundary reference under the names of the
    * general punch (the a_H names stay, in the same meaning: the plane width of the load) */
   int plane = phys && p->punch.type && !ic_punch_plane_closed_form(&p->punch);
-  size_t n = 0;
-  /* out holds IC_RESULT_NVALUES: a name beyond it is dropped, never written past the end */
-#define PUT(nm, v, pr) ((void)(n < IC_RESULT_NVALUES ? (out[n++] = (named){nm, (double)(v), (pr)}, 0) : 0))
-  PUT("alpha0", r->alpha0, p->model != IC_MODEL_WINKLER);
-  PUT("beta0", r->beta0, p->model != IC_MODEL_WINKLER);
-  PUT("kappa", r->kappa, p->model == IC_MODEL_WINKLER);
-  PUT("lam", r->lam, !r->no_lam);
-  PUT("P_over_PH", 1.0 / r->lam, !r->no_lam);
-  PUT("a0_over_aH", r->rho, 1);
-  PUT("pstar_max", r->pstar_max, peak);
-  PUT("n", r->n, disc);
-  PUT("time_s", r->time_s, 1);
-  PUT("rcond", r->rcond, r->have_level);
-  PUT("a0", r->a0, phys);
-  PUT("a_H", r->a_H, phys);
-  PUT("P", r->P, phys);
-  PUT("P_H", r->P_H, phys && !isnan(r->P_H));
-  PUT("p_max", r->p_max, phys && peak);
-  PUT("p_H_max", r->p_H_max, phys && peak);
-  PUT("t", p->t, tk);
-  PUT("k", p->k, tk);
-  PUT("ell", r->ell, tk && layer2);
-  PUT("mu", p->mu, phys);
-  PUT("lambda", p->lambda, phys);
-  PUT("E", p->E, phys);
-  PUT("nu", p->nu, phys);
-  PUT("R", p->R, phys && !isnan(p->R));
-  PUT("time_microgeometry_s", r->time_microgeometry_s, p->averaging);
-  PUT("error_estimate.lam", r->est_lam, r->have_estimate);
-  PUT("error_estimate.a0", r->est_a0, r->have_estimate && full);
-  PUT("error_estimate.p_max", r->est_pmax, r->have_estimate && peak);
-  PUT("a0_flat_layer", r->a0_flat, r->have_flat);
-  PUT("a_moment", r->a_moment, r->have_a_moment);
   /* Listed always, present only for their punches: the batch TSV's columns are those of a
    * blank result (one header for every line), so a flat or power punch's line fills these
    * columns and a cylinder's says NA (its plane references are a_H and p_H_max).  A plane
@@ -96,9 +62,51 @@ static size_t collect(const ic_result *r, named *out) {
    * so that the batch TSV's earlier columns keep their places */
   PUT("pstar_log_coefficient", r->pstar_log, r->have_log);
   PUT("p_log_coefficient", r->p_log, r->have_log && phys);
-#undef PUT
   return n;
 }
+
+/* Every scalar a result can carry, with whether this scene produced it. */
+static size_t collect(const ic_result *r, named *out) {
+  static const ic_plan unplanned; /* a blank result (the names alone): nothing present */
+  const ic_plan *p = r->plan ? r->plan : &unplanned;
+  int phys = p->physical, full = p->problem == IC_PROBLEM_FULL;
+  int peak = !r->kind || (r->kind->reports & IC_REPORTS_PEAK);
+  int disc = r->have_level || r->have_complete, layer2 = p->model == IC_MODEL_TWO_PARAMETER;
+  int tk = phys && p->model != IC_MODEL_HERTZ;
+  size_t n = 0;
+  PUT("alpha0", r->alpha0, p->model != IC_MODEL_WINKLER);
+  PUT("beta0", r->beta0, p->model != IC_MODEL_WINKLER);
+  PUT("kappa", r->kappa, p->model == IC_MODEL_WINKLER);
+  PUT("lam", r->lam, !r->no_lam);
+  PUT("P_over_PH", 1.0 / r->lam, !r->no_lam);
+  PUT("a0_over_aH", r->rho, 1);
+  PUT("pstar_max", r->pstar_max, peak);
+  PUT("n", r->n, disc);
+  PUT("time_s", r->time_s, 1);
+  PUT("rcond", r->rcond, r->have_level);
+  PUT("a0", r->a0, phys);
+  PUT("a_H", r->a_H, phys);
+  PUT("P", r->P, phys);
+  PUT("P_H", r->P_H, phys && !isnan(r->P_H));
+  PUT("p_max", r->p_max, phys && peak);
+  PUT("p_H_max", r->p_H_max, phys && peak);
+  PUT("t", p->t, tk);
+  PUT("k", p->k, tk);
+  PUT("ell", r->ell, tk && layer2);
+  PUT("mu", p->mu, phys);
+  PUT("lambda", p->lambda, phys);
+  PUT("E", p->E, phys);
+  PUT("nu", p->nu, phys);
+  PUT("R", p->R, phys && !isnan(p->R));
+  PUT("time_microgeometry_s", r->time_microgeometry_s, p->averaging);
+  PUT("error_estimate.lam", r->est_lam, r->have_estimate);
+  PUT("error_estimate.a0", r->est_a0, r->have_estimate && full);
+  PUT("error_estimate.p_max", r->est_pmax, r->have_estimate && peak);
+  PUT("a0_flat_layer", r->a0_flat, r->have_flat);
+  PUT("a_moment", r->a_moment, r->have_a_moment);
+  return collect_kinds(r, p, out, n);
+}
+#undef PUT
 
 size_t ic_result_collect(const ic_result *r, ic_named *out, size_t cap) {
   named v[IC_RESULT_NVALUES];

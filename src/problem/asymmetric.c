@@ -105,38 +105,33 @@ enum { ASYM_N_FIRST = 8, ASYM_N_MIN = 4, ASYM_N_CAP = 400, ASYM_GL = 12, ASYM_N_
  * tabulated start (one leaves 1.3e-15). */
 #define MAP_NEWTON 2
 
-/* The plain angle: p* = sqrt(1-s^2) sum c_j U_j(s), by Clenshaw. */
-static double pressure_plain(size_t N, const double *x, double s) {
-  if (!(fabs(s) < 1.0)) return 0.0;
+/* sum_{j<N} c_j U_j(x), by Clenshaw. */
+static double clenshaw_u(size_t N, const double *c, double x) {
   double b1 = 0.0, b2 = 0.0;
   for (size_t k = N; k-- > 0;) {
-    double b0 = x[k] + 2.0 * s * b1 - b2;
+    double b0 = c[k] + 2.0 * x * b1 - b2;
     b2 = b1, b1 = b0;
   }
-  return sqrt((1.0 - s) * (1.0 + s)) * b1;
+  return b1;
+}
+
+/* The plain angle: p* = sqrt(1-s^2) sum c_j U_j(s). */
+static double pressure_plain(size_t N, const double *x, double s) {
+  if (!(fabs(s) < 1.0)) return 0.0;
+  return sqrt((1.0 - s) * (1.0 + s)) * clenshaw_u(N, x, s);
 }
 
 /* The mapped basis: p*(cos g(t)) = sum c_j sin((j+1) t) = sin t sum c_j U_j(cos t). */
 static double pressure_mapped(size_t N, const double *x, double s) {
   if (!(fabs(s) < 1.0)) return 0.0;
-  double t = ic_map_inverse(ic_map_acos(s), MAP_NEWTON), ct = cos(t);
-  double b1 = 0.0, b2 = 0.0;
-  for (size_t k = N; k-- > 0;) {
-    double b0 = x[k] + 2.0 * ct * b1 - b2;
-    b2 = b1, b1 = b0;
-  }
-  return sin(t) * b1;
+  double t = ic_map_inverse(ic_map_acos(s), MAP_NEWTON);
+  return sin(t) * clenshaw_u(N, x, cos(t));
 }
 
 /* The Winkler basis: p* = (1-s^2) sum c_j U_j(s). */
 static double pressure_winkler(size_t N, const double *x, double s) {
   if (!(fabs(s) < 1.0)) return 0.0;
-  double b1 = 0.0, b2 = 0.0;
-  for (size_t k = N; k-- > 0;) {
-    double b0 = x[k] + 2.0 * s * b1 - b2;
-    b2 = b1, b1 = b0;
-  }
-  return (1.0 - s) * (1.0 + s) * b1;
+  return (1.0 - s) * (1.0 + s) * clenshaw_u(N, x, s);
 }
 
 /* Which basis: the Winkler basis for the Winkler layer; the mapped angle for a smooth punch
