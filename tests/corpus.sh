@@ -135,13 +135,26 @@ same() { # EXPECTED GOT: a reason on standard output when they differ; CORPUS_ME
     }' "$1" "$2"
 }
 
+# Cases whose Newton stops at the rounding level (the panel scheme's on the fretting pad: its
+# highest enrichment functions carry rounding amplified to about 1e-7, doc/validation.md): the
+# iteration counts, and whether Brent polishes, follow the last bits of the platform's libraries
+# (30 Newton iterations on the recording host, 29 in a fresh Debian 12 root), so their KINSOL
+# line is masked; their values are compared as every case's.
+volatile_newton="fretting-text"
+newton_mask() {
+  case " $volatile_newton " in
+  *" $1 "*) sed -e 's/^\(  KINSOL  *\).*/\1N/' ;;
+  *) cat ;;
+  esac
+}
+
 if [ $update = 1 ]; then platform > "$dir/expected/PLATFORM"
 else echo "# recorded on: $(tr '\n' ' ' < "$dir/expected/PLATFORM")"; echo "# this machine: $(platform | tr '\n' ' ')"; fi
 T=0
 FAILED=0
 while IFS='	' read -r name args || [ -n "$name" ]; do
   case $name in ''|'#'*) continue ;; esac
-  run_case "$name" "$args" | mask > "$tmp/got"
+  run_case "$name" "$args" | mask | newton_mask "$name" > "$tmp/got"
   if [ $update = 1 ]; then cp "$tmp/got" "$dir/expected/$name.out"; continue; fi
   T=$((T + 1))
   if [ ! -f "$dir/expected/$name.out" ]; then
