@@ -110,10 +110,10 @@ xp_conv *xp_conv_new(size_t n, double dx, double Estar, int periodic, int thread
 void xp_conv_free(xp_conv *c) {
   if (!c) return;
   if (c->fwd || c->bwd) { /* plans exist only where the lock was made */
-    plan_lock_take();
+    int locked = plan_lock_take();
     if (c->fwd) fftw_destroy_plan(c->fwd);
     if (c->bwd) fftw_destroy_plan(c->bwd);
-    mtx_unlock(&plan_lock);
+    if (locked) mtx_unlock(&plan_lock);
   }
   fftw_free(c->buf);
   fftw_free(c->hat);
