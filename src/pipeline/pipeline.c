@@ -43,11 +43,12 @@ static void unbounded_warning(ic_result *r) {
                       "is the discretisation's at n = %zu", k, r->n);
     return;
   }
-  if (k == 1.0) {
+  double C = ic_punch_apex_log_coefficient(&p->punch, p->mu_c, p->nu); /* NAN but for the wedge */
+  if (!isnan(C)) {
     /* p* ~ (lam/pi) ln(1/|s|): the plane law's 1/pi times lam = P_plane(a0)/P */
     r->have_log = 1;
     r->pstar_log = r->lam / M_PI;
-    r->p_log = ic_punch_apex_log_coefficient(&p->punch, p->mu_c, p->nu); /* punches are physical */
+    r->p_log = C;
     r->pstar_max = r->p_max = INFINITY;
     ic_result_warn(r, "the wedge's pressure is log-singular at its apex, p ~ C ln(1/|x|) with C = E* cot(alpha)/pi "
                       "= %.6g Pa (p_log_coefficient): p_max is infinite", r->p_log);
