@@ -4,7 +4,7 @@
 #include "impcontact.h"
 #include "adapt/climb.h"
 
-int ic_climb_run(const ic_climb *c, void *ctx, size_t n, double tol, int stop_on_tol, size_t *levels) {
+int ic_climb_run(const ic_climb *c, void *ctx, size_t n, double tol, int stop_on_tol) {
   size_t k = 0;
   int st = IC_OK;
   for (;;) {
@@ -19,6 +19,5 @@ int ic_climb_run(const ic_climb *c, void *ctx, size_t n, double tol, int stop_on
     }
     n = next;
   }
-  *levels = k;
   return st;
 }

@@ -20,7 +20,7 @@ typedef struct {
 
 /* Climb from n.  With stop_on_tol: IC_OK where a level's estimate met tol (after min_levels),
  * IC_ETOL where the sequence ended first; without (a fixed n): IC_OK after the sequence.  A
- * level's failure is returned as it is.  *levels: the levels solved. */
-int ic_climb_run(const ic_climb *c, void *ctx, size_t n, double tol, int stop_on_tol, size_t *levels);
+ * level's failure is returned as it is. */
+int ic_climb_run(const ic_climb *c, void *ctx, size_t n, double tol, int stop_on_tol);
 
 #endif

@@ -1058,8 +1058,7 @@ static int asym_solve(ic_result *r) {
   cl.s0 = asym_first_start(r, p);
   r->have_nonlinear = 1;
   static const ic_climb climb = {asym_climb_solve, asym_climb_estimate, asym_climb_next, 3};
-  size_t levels;
-  st = ic_climb_run(&climb, &cl, seq[0], p->tol, !p->n_fixed, &levels);
+  st = ic_climb_run(&climb, &cl, seq[0], p->tol, !p->n_fixed);
   SUNContext_Free(&cl.ctx);
   if (!st || st == IC_ETOL) {
     int sr = asym_result(r, p, &cl.lv[cl.nl - 1]);

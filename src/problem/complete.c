@@ -83,8 +83,7 @@ int ic_complete_solve(double alpha0, double beta0, size_t n_fixed, size_t n_max,
   }
   complete_climb cl = {alpha0, beta0, n_fixed, n_max, {0}, {0}, out, msg, len};
   static const ic_climb climb = {level_m, estimate_m, next_m, 3};
-  size_t levels;
-  int st = ic_climb_run(&climb, &cl, n_fixed ? n_fixed : 8, tol, !n_fixed, &levels);
+  int st = ic_climb_run(&climb, &cl, n_fixed ? n_fixed : 8, tol, !n_fixed);
   if (st == IC_ETOL)
     snprintf(msg, len,
              "complete contact: the tolerance %g is not met by n = %zu, the last level within n = %zu "
