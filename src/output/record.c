@@ -17,10 +17,13 @@ typedef ic_named named;
 /* out holds IC_RESULT_NVALUES: a name beyond it is dropped, never written past the end */
 #define PUT(nm, v, pr) ((void)(n < IC_RESULT_NVALUES ? (out[n++] = (named){nm, (double)(v), (pr)}, 0) : 0))
 
+/* The groups of values r's kind reports (a blank result: the centred kind's). */
+static unsigned reports_of(const ic_result *r) { return r->kind ? r->kind->reports : IC_REPORTS_PEAK; }
+
 /* The values only some punches or kinds have, after the common ones (collect). */
 static size_t collect_kinds(const ic_result *r, const ic_plan *p, named *out, size_t n) {
   int phys = p->physical;
-  unsigned kind = r->kind ? r->kind->reports : IC_REPORTS_PEAK; /* a blank result: centred's */
+  unsigned kind = reports_of(r);
   int peak = !!(kind & IC_REPORTS_PEAK), edge = !!(kind & IC_REPORTS_EDGE), as = !!(kind & IC_REPORTS_ENDS);
   /* another punch than the cylinder: its plane-boundary reference under the names of the
    * general punch (the a_H names stay, in the same meaning: the plane width of the load) */
@@ -70,7 +73,7 @@ static size_t collect(const ic_result *r, named *out) {
   static const ic_plan unplanned; /* a blank result (the names alone): nothing present */
   const ic_plan *p = r->plan ? r->plan : &unplanned;
   int phys = p->physical, full = p->problem == IC_PROBLEM_FULL;
-  int peak = !r->kind || (r->kind->reports & IC_REPORTS_PEAK);
+  int peak = !!(reports_of(r) & IC_REPORTS_PEAK);
   int disc = r->have_level || r->have_complete, layer2 = p->model == IC_MODEL_TWO_PARAMETER;
   int tk = phys && p->model != IC_MODEL_HERTZ;
   size_t n = 0;
